@@ -1,0 +1,30 @@
+cmake_minimum_required(VERSION 3.25)
+project(quadfault VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(QUADFAULT_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(QUADFAULT_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(QUADFAULT_BUILD_BENCH "Build the Google Benchmark suites" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(QuadfaultWarnings)
+include(QuadfaultDependencies)
+
+# Which library folders to configure (a subset builds one layer alone, e.g. -DQUADFAULT_MODULES=core).
+set(QUADFAULT_MODULES "core;plant;faults;reports" CACHE STRING "Library folders to build, in dependency order")
+foreach(module IN LISTS QUADFAULT_MODULES)
+  add_subdirectory(${module})
+endforeach()
+if(QUADFAULT_BUILD_BENCH AND "plant" IN_LIST QUADFAULT_MODULES)
+  add_subdirectory(bench)
+endif()
+if(QUADFAULT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

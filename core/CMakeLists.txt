@@ -1,0 +1,13 @@
+add_library(quadfault_core
+  src/validation.cpp
+  src/vehicle_params.cpp
+  src/nominal_model.cpp
+  src/backstepping_position.cpp
+  src/mixer.cpp
+  src/attitude_backstepping.cpp
+  src/controller_registry.cpp
+  src/reference_trajectory.cpp
+)
+add_library(quadfault::core ALIAS quadfault_core)
+target_include_directories(quadfault_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(quadfault_core PUBLIC Eigen3::Eigen PRIVATE quadfault::warnings)

@@ -1,0 +1,36 @@
+#pragma once
+// The paper's on-board attitude controller (section 3.2, eq 23-24) feeding the mixer (eq 25):
+//   z_a1 = q - q_d, alpha_a1 = -ka z_a1, z_a2 = q' - alpha_a1, u_a = -kr z_a2,
+// with u_a = (U2, U3, U4) in the mixer's scaled units (model.md section 5 reading).
+#include <string>
+
+#include "quadfault/core/controller.hpp"
+#include "quadfault/core/mixer.hpp"
+
+namespace quadfault::core {
+
+struct AttitudeParams {
+  double ka_per_s = 10.0;   ///< ka of eq 24 (1/s), value of eq 38
+  double kr = 12.0;         ///< kr of eq 24 (scaled input per rad/s), value of eq 38
+  MixerParams mixer;        ///< eq 25, 37
+  void validate() const;
+};
+
+class AttitudeBacksteppingController final : public AttitudeController {
+ public:
+  /// Throws InvalidParameter if params fail validate().
+  explicit AttitudeBacksteppingController(const AttitudeParams& params);
+  [[nodiscard]] std::string_view name() const noexcept override { return "attitude-backstepping"; }
+  void reset() noexcept override {}
+  [[nodiscard]] bool step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd, double dt_s,
+                          RotorSpeedCommand& out) noexcept override;
+  /// Eq 23-24 alone: the scaled torque inputs (U2, U3, U4).
+  [[nodiscard]] Vec3 torque_inputs(const AttitudeMeasurement& meas,
+                                   const AttitudeCommand& cmd) const noexcept;
+
+ private:
+  AttitudeParams params_;
+  Mixer mixer_;
+};
+
+}  // namespace quadfault::core

@@ -1,0 +1,42 @@
+#pragma once
+// The disturbance observer of eq 19 with the saturation of eq 22.
+//
+// Reading (model.md section 4): w~ = lambda (x2 - v^), v^' = F0(x) + G0(x) u_applied + w~,
+// v^(0) = x2(0). With lambda = 1 this is eq 19 with the velocity controller's input v, and it gives
+// w~' = lambda (w - w~): a first-order low-pass estimate of the lumped disturbance w (eq 18).
+// The saturation |w~| <= Mw (eq 22) acts on the observer state (anti-windup): when it clips,
+// v^ is moved so that lambda (x2 - v^) equals the clipped estimate.
+#include "quadfault/core/types.hpp"
+
+namespace quadfault::core {
+
+class DisturbanceObserver {
+ public:
+  DisturbanceObserver(double bandwidth_radps, double limit_mps2) noexcept
+      : bandwidth_radps_(bandwidth_radps), limit_mps2_(limit_mps2) {}
+
+  /// v^(0) = x2(0): the estimate starts at zero.
+  void reset(const Vec3& vel_mps) noexcept {
+    vel_pred_mps_ = vel_mps;
+    estimate_mps2_.setZero();
+  }
+  /// The estimate w~ for the current velocity x2, clipped to Mw (eq 22), with anti-windup.
+  const Vec3& estimate(const Vec3& vel_mps) noexcept {
+    estimate_mps2_ = (bandwidth_radps_ * (vel_mps - vel_pred_mps_)).cwiseMax(-limit_mps2_).cwiseMin(limit_mps2_);
+    vel_pred_mps_ = vel_mps - estimate_mps2_ / bandwidth_radps_;
+    return estimate_mps2_;
+  }
+  /// Integrates v^ over dt_s with the nominal acceleration of the input actually applied.
+  void propagate(const Vec3& nominal_acc_mps2, double dt_s) noexcept {
+    vel_pred_mps_ += dt_s * (nominal_acc_mps2 + estimate_mps2_);
+  }
+  [[nodiscard]] const Vec3& last_estimate_mps2() const noexcept { return estimate_mps2_; }
+
+ private:
+  double bandwidth_radps_;
+  double limit_mps2_;
+  Vec3 vel_pred_mps_ = Vec3::Zero();
+  Vec3 estimate_mps2_ = Vec3::Zero();
+};
+
+}  // namespace quadfault::core

@@ -1,0 +1,47 @@
+#pragma once
+// The mixer (eq 25 with the gains of eq 37): scaled inputs (U1..U4) to rotor speed commands.
+//
+// Rotor layout of eq 1 (body frame, Z up): rotor 1 at (+L, 0), rotor 2 at (0, -L), rotor 3 at
+// (-L, 0), rotor 4 at (0, +L), so that U2 = (F4 - F2) L is the roll torque about X_B,
+// U3 = (F3 - F1) L the pitch torque about Y_B and U4 = M1 - M2 + M3 - M4 the yaw torque.
+// Eq 1 fixes the signs (model.md: "eq 1 wins"):
+//   Omega1 = kT U1 - k_theta U3 + k_psi U4,   Omega2 = kT U1 - k_phi U2 - k_psi U4,
+//   Omega3 = kT U1 + k_theta U3 + k_psi U4,   Omega4 = kT U1 + k_phi U2 - k_psi U4.
+// U1 is scaled so that kT U1 is the speed at which each rotor gives a quarter of the thrust
+// (inverse of eq 34). Speeds are clamped to the rotor's [1, 8000] RPM.
+#include "quadfault/core/rotor_curve.hpp"
+#include "quadfault/core/types.hpp"
+
+namespace quadfault::core {
+
+struct MixerParams {
+  double thrust_gain_rpm = 4000.0;   ///< kT of eq 37 (RPM per scaled U1)
+  double roll_gain_rpm = 40.0;       ///< k_phi of eq 37 (RPM per scaled U2)
+  double pitch_gain_rpm = 40.0;      ///< k_theta of eq 37 (RPM per scaled U3)
+  double yaw_gain_rpm = 40.0;        ///< k_psi of eq 37 (RPM per scaled U4)
+  RotorCurve rotor;                  ///< eq 34 for the U1 scaling and the speed limits
+  void validate() const;
+};
+
+/// Scaled inputs of eq 25: U1 in units of kT RPM, U2..U4 in units of k RPM.
+struct ScaledInputs {
+  double thrust = 0.0;
+  Vec3 torque = Vec3::Zero();  ///< (U2, U3, U4)
+};
+
+class Mixer {
+ public:
+  explicit Mixer(const MixerParams& params);
+  /// Scaled U1 for a total thrust (N): kT U1 = Omega with 4 F(Omega) = thrust_N (eq 34).
+  [[nodiscard]] double scaled_thrust(double thrust_N) const noexcept;
+  /// Eq 25 with the signs of eq 1, clamped to the speed limits.
+  [[nodiscard]] Vec4 mix_rpm(const ScaledInputs& u) const noexcept;
+  /// The exact inverse of the unclamped eq 25.
+  [[nodiscard]] ScaledInputs unmix(const Vec4& speed_rpm) const noexcept;
+  [[nodiscard]] const MixerParams& params() const noexcept { return params_; }
+
+ private:
+  MixerParams params_;
+};
+
+}  // namespace quadfault::core

@@ -1,0 +1,41 @@
+#pragma once
+// The controller's nominal model near hover (eq 9-12) and its inverse.
+#include "quadfault/core/types.hpp"
+#include "quadfault/core/vehicle_params.hpp"
+
+namespace quadfault::core {
+
+/// Eq 10: F0(x) = -(1/m) (kx x'|x'|, ky y'|y'|, kz z'|z'| + m g), m/s^2.
+[[nodiscard]] inline Vec3 nominal_drift_mps2(const VehicleParams& v, const Vec3& vel_mps) noexcept {
+  Vec3 a = -(v.drag_coeff_kgpm.array() * vel_mps.array() * vel_mps.array().abs()).matrix() / v.mass_kg;
+  a.z() -= v.gravity_mps2;
+  return a;
+}
+
+/// Limits the inversion respects; the applied input is what these limits let through.
+struct InputLimits {
+  double max_tilt_rad = 0.5;     ///< |phi_d|, |theta_d| bound (rad); the paper gives none, 0.5 rad ~ 29 deg
+  double min_thrust_N = 0.0;     ///< U1 lower bound (N)
+  double max_thrust_N = 22.0;    ///< U1 upper bound (N); 4 F(8000 RPM) of eq 34 is 22.8 N
+  void validate() const;
+};
+
+/// Result of inverting G0 (eq 11-12) for a desired thrust acceleration.
+struct NominalInverse {
+  AttitudeCommand command;        ///< u = (phi_d, theta_d, U1) after the limits, psi_d from the reference
+  Vec3 applied_acc_mps2;          ///< G0(x) u for the clamped u: what the nominal model says the input gives
+  bool saturated = false;         ///< true when a tilt or thrust limit was active
+};
+
+/// Inverts eq 9 for the thrust acceleration a = G0 u (m/s^2, world frame, gravity excluded):
+///   U1 = m a_z / (cos phi cos theta), theta_d = m (a_x cos psi + a_y sin psi) / U1,
+///   phi_d = m (a_x sin psi - a_y cos psi) / U1,
+/// with cos phi cos theta from the measured attitude (cos_tilt) and psi the measured heading.
+/// Limits are applied to U1 first, then to the angles; applied_acc_mps2 is eq 9 evaluated with the
+/// clamped values, so it equals a exactly when no limit is active.
+[[nodiscard]] NominalInverse invert_nominal(const VehicleParams& v, const InputLimits& limits,
+                                            const Vec3& thrust_acc_mps2, double sin_psi,
+                                            double cos_psi, double cos_tilt,
+                                            double yaw_cmd_rad) noexcept;
+
+}  // namespace quadfault::core

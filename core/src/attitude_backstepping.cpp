@@ -1,0 +1,52 @@
+#include "quadfault/core/attitude_backstepping.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include "quadfault/core/validation.hpp"
+
+namespace quadfault::core {
+
+namespace {
+/// Wraps an angle error into [-pi, pi) so that the yaw loop turns the short way.
+double wrap_angle(double a) noexcept {
+  constexpr double kTwoPi = 2.0 * std::numbers::pi;
+  if (a >= std::numbers::pi) return a - kTwoPi;
+  if (a < -std::numbers::pi) return a + kTwoPi;
+  return a;
+}
+}  // namespace
+
+void AttitudeParams::validate() const {
+  constexpr std::string_view kOwner = "AttitudeParams";
+  require_positive(kOwner, "ka_per_s", ka_per_s);
+  require_positive(kOwner, "kr", kr);
+  mixer.validate();
+}
+
+AttitudeBacksteppingController::AttitudeBacksteppingController(const AttitudeParams& params)
+    : params_((params.validate(), params)), mixer_(params.mixer) {}
+
+Vec3 AttitudeBacksteppingController::torque_inputs(const AttitudeMeasurement& meas,
+                                                   const AttitudeCommand& cmd) const noexcept {
+  const Vec3 z_a1(meas.euler_rad.x() - cmd.roll_rad, meas.euler_rad.y() - cmd.pitch_rad,
+                  wrap_angle(meas.euler_rad.z() - cmd.yaw_rad));       // eq 23
+  const Vec3 alpha_a1 = -params_.ka_per_s * z_a1;                     // eq 24
+  const Vec3 z_a2 = meas.euler_rate_radps - alpha_a1;                 // eq 23
+  return -params_.kr * z_a2;                                          // eq 24: u_a
+}
+
+bool AttitudeBacksteppingController::step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd,
+                                          double dt_s, RotorSpeedCommand& out) noexcept {
+  if (!(dt_s > 0.0) || !meas.euler_rad.allFinite() || !meas.euler_rate_radps.allFinite() ||
+      !std::isfinite(cmd.roll_rad) || !std::isfinite(cmd.pitch_rad) || !std::isfinite(cmd.yaw_rad) ||
+      !std::isfinite(cmd.thrust_N))
+    return false;
+  ScaledInputs u;
+  u.thrust = mixer_.scaled_thrust(cmd.thrust_N);
+  u.torque = torque_inputs(meas, cmd);
+  out.speed_rpm = mixer_.mix_rpm(u);  // eq 25
+  return true;
+}
+
+}  // namespace quadfault::core

@@ -1,0 +1,79 @@
+#include "quadfault/core/backstepping_position.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "quadfault/core/validation.hpp"
+
+namespace quadfault::core {
+
+namespace {
+// Below this cos(phi) cos(theta) (about 78 deg of tilt) eq 9's inversion is meaningless; the
+// controller keeps commanding as if the tilt were this large instead of dividing by ~0.
+constexpr double kMinCosTilt = 0.2;
+
+bool finite_inputs(const PositionMeasurement& m, const Reference& r, double dt_s) noexcept {
+  return dt_s > 0.0 && std::isfinite(dt_s) && m.pos_m.allFinite() && m.vel_mps.allFinite() &&
+         m.euler_rad.allFinite() && r.pos_m.allFinite() && r.vel_mps.allFinite() &&
+         r.acc_mps2.allFinite() && std::isfinite(r.yaw_rad);
+}
+}  // namespace
+
+void BacksteppingParams::validate() const {
+  constexpr std::string_view kOwner = "BacksteppingParams";
+  require_positive(kOwner, "c1p_per_s", c1p_per_s);
+  require_non_negative(kOwner, "c1i_per_s2", c1i_per_s2);
+  require_positive(kOwner, "c2_per_s", c2_per_s);
+  require_positive(kOwner, "observer_bandwidth_radps", observer_bandwidth_radps);
+  require_positive(kOwner, "observer_limit_mps2", observer_limit_mps2);
+  limits.validate();
+}
+
+BacksteppingPositionController::BacksteppingPositionController(std::string name,
+                                                               const VehicleParams& nominal,
+                                                               const BacksteppingParams& params)
+    : name_(std::move(name)),
+      nominal_((nominal.validate(), nominal)),
+      params_((params.validate(), params)),
+      observer_(params.observer_bandwidth_radps, params.observer_limit_mps2) {}
+
+void BacksteppingPositionController::reset(const PositionMeasurement& initial) noexcept {
+  observer_.reset(initial.vel_mps);
+  pos_error_integral_ms_.setZero();
+  z2_mps_.setZero();
+}
+
+Vec3 BacksteppingPositionController::disturbance_estimate_mps2() const noexcept {
+  return params_.use_observer ? observer_.last_estimate_mps2() : Vec3::Zero();
+}
+
+bool BacksteppingPositionController::step(const PositionMeasurement& meas, const Reference& ref,
+                                          double dt_s, AttitudeCommand& cmd) noexcept {
+  if (!finite_inputs(meas, ref, dt_s)) return false;
+  const Vec3& x1 = meas.pos_m;
+  const Vec3& x2 = meas.vel_mps;
+  const double c1p = params_.c1p_per_s;
+  const double c1i = params_.c1i_per_s2;
+
+  const Vec3 z1 = x1 - ref.pos_m;                                              // eq 13
+  const Vec3 alpha1 = -c1p * z1 - c1i * pos_error_integral_ms_ + ref.vel_mps;  // eq 15
+  const Vec3 z2 = x2 - alpha1;                                                 // eq 13
+  const Vec3 alpha1_dot = -c1p * (x2 - ref.vel_mps) - c1i * z1 + ref.acc_mps2; // eq 16
+  const Vec3 drift = nominal_drift_mps2(nominal_, x2);                          // F0, eq 10
+  const Vec3 estimate = params_.use_observer ? observer_.estimate(x2) : Vec3::Zero();  // eq 19, 22
+  const Vec3 thrust_acc = -params_.c2_per_s * z2 + alpha1_dot - drift - estimate;      // eq 21
+
+  const double psi = meas.euler_rad.z();
+  const double cos_tilt = std::max(std::cos(meas.euler_rad.x()) * std::cos(meas.euler_rad.y()), kMinCosTilt);
+  const NominalInverse inverse = invert_nominal(nominal_, params_.limits, thrust_acc, std::sin(psi),
+                                                std::cos(psi), cos_tilt, ref.yaw_rad);
+  // The observer integrates the input actually applied (after the limits), model.md section 4.
+  if (params_.use_observer) observer_.propagate(drift + inverse.applied_acc_mps2, dt_s);
+  pos_error_integral_ms_ += dt_s * z1;
+  z2_mps_ = z2;
+  cmd = inverse.command;
+  return true;
+}
+
+}  // namespace quadfault::core

@@ -1,0 +1,39 @@
+#pragma once
+// The record of one flight: what reports/ turns into metrics and plots.
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "quadfault/core/types.hpp"
+
+namespace quadfault::plant {
+
+/// One recorded instant of a flight (world frame, Z up).
+struct TraceSample {
+  double t_s = 0.0;
+  core::Vec3 ref_pos_m = core::Vec3::Zero();        ///< y_r(t)
+  core::Vec3 pos_m = core::Vec3::Zero();            ///< true position of the centre of mass
+  core::Vec3 vel_mps = core::Vec3::Zero();          ///< true velocity
+  core::Vec3 euler_rad = core::Vec3::Zero();        ///< true (phi, theta, psi)
+  core::Vec4 rotor_speed_rpm = core::Vec4::Zero();  ///< actual rotor speeds (after the lag)
+  core::Vec3 dist_est_mps2 = core::Vec3::Zero();    ///< the observer's w~ (zero without observer)
+  core::Vec3 dist_true_mps2 = core::Vec3::Zero();   ///< w of eq 18 as the plant knows it
+  core::AttitudeCommand command;                    ///< last command the vehicle received
+};
+
+enum class FlightOutcome {
+  completed,          ///< flew the whole duration
+  diverged,           ///< the state became non-finite or absurd; the trace ends there
+  controller_failed,  ///< a controller step reported failure
+};
+
+[[nodiscard]] std::string_view to_string(FlightOutcome outcome) noexcept;
+
+struct FlightResult {
+  std::vector<TraceSample> trace;
+  FlightOutcome outcome = FlightOutcome::completed;
+  std::string message;      ///< why the flight ended early; empty when completed
+  double end_time_s = 0.0;  ///< time the flight ended
+};
+
+}  // namespace quadfault::plant

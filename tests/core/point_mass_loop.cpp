@@ -1,0 +1,42 @@
+#include "point_mass_loop.hpp"
+
+#include <cmath>
+
+namespace quadfault::core::testing {
+
+std::vector<LoopSample> PointMassLoop::run(PositionController& ctl, const ReferenceTrajectory& ref,
+                                           double duration_s, const Vec3& start_m) const {
+  std::vector<LoopSample> out;
+  PositionMeasurement meas;
+  meas.pos_m = start_m;
+  ctl.reset(meas);
+  Vec3 pos = start_m, vel = Vec3::Zero();
+  const double h = control_dt_s / substeps;
+  const auto steps = static_cast<int>(std::lround(duration_s / control_dt_s));
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * control_dt_s;
+    meas.pos_m = pos;
+    meas.vel_mps = vel;
+    AttitudeCommand cmd;
+    if (!ctl.step(meas, ref.at(t), control_dt_s, cmd)) break;
+    meas.euler_rad = Vec3(cmd.roll_rad, cmd.pitch_rad, cmd.yaw_rad);  // ideal attitude loop
+    const Vec3 w = disturbance(t);
+    out.push_back({t, pos, vel, ctl.disturbance_estimate_mps2(), w});
+    const double cp = std::cos(cmd.roll_rad), sp = std::sin(cmd.roll_rad);
+    const double ct = std::cos(cmd.pitch_rad), st = std::sin(cmd.pitch_rad);
+    const double cy = std::cos(cmd.yaw_rad), sy = std::sin(cmd.yaw_rad);
+    // Eq 4: body Z axis of the ZYX rotation times U1 / m.
+    const Vec3 thrust_acc = cmd.thrust_N / vehicle.mass_kg *
+                            Vec3(cp * st * cy + sp * sy, cp * st * sy - sp * cy, cp * ct);
+    for (int i = 0; i < substeps; ++i) {
+      const Vec3 drag = -(vehicle.drag_coeff_kgpm.array() * vel.array() * vel.array().abs()).matrix() /
+                        vehicle.mass_kg;
+      const Vec3 acc = thrust_acc + drag - Vec3(0, 0, vehicle.gravity_mps2) + w;
+      pos += h * vel + 0.5 * h * h * acc;
+      vel += h * acc;
+    }
+  }
+  return out;
+}
+
+}  // namespace quadfault::core::testing
