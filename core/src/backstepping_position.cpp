@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "quadfault/core/fast_trig.hpp"
 #include "quadfault/core/validation.hpp"
 
 namespace quadfault::core {
@@ -14,9 +15,11 @@ namespace {
 constexpr double kMinCosTilt = 0.2;
 
 bool finite_inputs(const PositionMeasurement& m, const Reference& r, double dt_s) noexcept {
-  return dt_s > 0.0 && std::isfinite(dt_s) && m.pos_m.allFinite() && m.vel_mps.allFinite() &&
-         m.euler_rad.allFinite() && r.pos_m.allFinite() && r.vel_mps.allFinite() &&
-         r.acc_mps2.allFinite() && std::isfinite(r.yaw_rad);
+  // x - x is 0 for a finite x and NaN for an infinite or NaN one, so the sum of these differences
+  // is 0 exactly when every input is finite (one comparison instead of one per vector).
+  const Vec3 probe = (m.pos_m - m.pos_m) + (m.vel_mps - m.vel_mps) + (m.euler_rad - m.euler_rad) +
+                     (r.pos_m - r.pos_m) + (r.vel_mps - r.vel_mps) + (r.acc_mps2 - r.acc_mps2);
+  return dt_s > 0.0 && probe.sum() + (r.yaw_rad - r.yaw_rad) + (dt_s - dt_s) == 0.0;
 }
 }  // namespace
 
@@ -64,10 +67,11 @@ bool BacksteppingPositionController::step(const PositionMeasurement& meas, const
   const Vec3 estimate = params_.use_observer ? observer_.estimate(x2) : Vec3::Zero();  // eq 19, 22
   const Vec3 thrust_acc = -params_.c2_per_s * z2 + alpha1_dot - drift - estimate;      // eq 21
 
-  const double psi = meas.euler_rad.z();
-  const double cos_tilt = std::max(std::cos(meas.euler_rad.x()) * std::cos(meas.euler_rad.y()), kMinCosTilt);
-  const NominalInverse inverse = invert_nominal(nominal_, params_.limits, thrust_acc, std::sin(psi),
-                                                std::cos(psi), cos_tilt, ref.yaw_rad);
+  // fast_trig.hpp instead of std::sin/std::cos: inline, within 2 ulp.
+  const SinCos yaw = sin_cos(meas.euler_rad.z());
+  const double cos_tilt = std::max(cos_product(meas.euler_rad.x(), meas.euler_rad.y()), kMinCosTilt);
+  const NominalInverse inverse =
+      invert_nominal(nominal_, params_.limits, thrust_acc, yaw.sin, yaw.cos, cos_tilt, ref.yaw_rad);
   // The observer integrates the input actually applied (after the limits), model.md section 4.
   if (params_.use_observer) observer_.propagate(drift + inverse.applied_acc_mps2, dt_s);
   pos_error_integral_ms_ += dt_s * z1;

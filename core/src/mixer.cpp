@@ -1,5 +1,7 @@
 #include "quadfault/core/mixer.hpp"
 
+#include <cmath>
+
 #include "quadfault/core/validation.hpp"
 
 namespace quadfault::core {
@@ -13,22 +15,11 @@ void MixerParams::validate() const {
   rotor.validate();
 }
 
-Mixer::Mixer(const MixerParams& params) : params_((params.validate(), params)) {}
-
-double Mixer::scaled_thrust(double thrust_N) const noexcept {
-  const double per_rotor_N = thrust_N > 0.0 ? 0.25 * thrust_N : 0.0;
-  return params_.rotor.speed_for_thrust_rpm(per_rotor_N) / params_.thrust_gain_rpm;
-}
-
-Vec4 Mixer::mix_rpm(const ScaledInputs& u) const noexcept {
-  const double base = params_.thrust_gain_rpm * u.thrust;
-  const double roll = params_.roll_gain_rpm * u.torque.x();
-  const double pitch = params_.pitch_gain_rpm * u.torque.y();
-  const double yaw = params_.yaw_gain_rpm * u.torque.z();
-  // Eq 25 with the signs of eq 1 (see the header).
-  const Vec4 speed(base - pitch + yaw, base - roll - yaw, base + pitch + yaw, base + roll - yaw);
-  return speed.cwiseMax(params_.rotor.min_speed_rpm).cwiseMin(params_.rotor.max_speed_rpm);
-}
+Mixer::Mixer(const MixerParams& params)
+    : params_((params.validate(), params)),
+      inverse_thrust_power_(1.0 / params.rotor.thrust_exponent),
+      scaled_speed_per_power_(std::pow(params.rotor.thrust_coeff, -1.0 / params.rotor.thrust_exponent) /
+                              params.thrust_gain_rpm) {}
 
 ScaledInputs Mixer::unmix(const Vec4& s) const noexcept {
   ScaledInputs u;

@@ -13,7 +13,7 @@ namespace quadfault::core {
 class DisturbanceObserver {
  public:
   DisturbanceObserver(double bandwidth_radps, double limit_mps2) noexcept
-      : bandwidth_radps_(bandwidth_radps), limit_mps2_(limit_mps2) {}
+      : bandwidth_radps_(bandwidth_radps), inverse_bandwidth_s_(1.0 / bandwidth_radps), limit_mps2_(limit_mps2) {}
 
   /// v^(0) = x2(0): the estimate starts at zero.
   void reset(const Vec3& vel_mps) noexcept {
@@ -23,7 +23,7 @@ class DisturbanceObserver {
   /// The estimate w~ for the current velocity x2, clipped to Mw (eq 22), with anti-windup.
   const Vec3& estimate(const Vec3& vel_mps) noexcept {
     estimate_mps2_ = (bandwidth_radps_ * (vel_mps - vel_pred_mps_)).cwiseMax(-limit_mps2_).cwiseMin(limit_mps2_);
-    vel_pred_mps_ = vel_mps - estimate_mps2_ / bandwidth_radps_;
+    vel_pred_mps_ = vel_mps - inverse_bandwidth_s_ * estimate_mps2_;
     return estimate_mps2_;
   }
   /// Integrates v^ over dt_s with the nominal acceleration of the input actually applied.
@@ -34,6 +34,7 @@ class DisturbanceObserver {
 
  private:
   double bandwidth_radps_;
+  double inverse_bandwidth_s_;  ///< 1 / lambda: a product instead of a division in the hot step
   double limit_mps2_;
   Vec3 vel_pred_mps_ = Vec3::Zero();
   Vec3 estimate_mps2_ = Vec3::Zero();

@@ -9,6 +9,7 @@
 //   Omega3 = kT U1 + k_theta U3 + k_psi U4,   Omega4 = kT U1 + k_phi U2 - k_psi U4.
 // U1 is scaled so that kT U1 is the speed at which each rotor gives a quarter of the thrust
 // (inverse of eq 34). Speeds are clamped to the rotor's [1, 8000] RPM.
+#include "quadfault/core/fixed_power.hpp"
 #include "quadfault/core/rotor_curve.hpp"
 #include "quadfault/core/types.hpp"
 
@@ -32,16 +33,30 @@ struct ScaledInputs {
 class Mixer {
  public:
   explicit Mixer(const MixerParams& params);
-  /// Scaled U1 for a total thrust (N): kT U1 = Omega with 4 F(Omega) = thrust_N (eq 34).
-  [[nodiscard]] double scaled_thrust(double thrust_N) const noexcept;
+  /// Scaled U1 for a total thrust (N): kT U1 = Omega with 4 F(Omega) = thrust_N (eq 34), i.e.
+  /// Omega = (thrust_N / 4)^(1/eF) kF^(-1/eF), the power by FixedPower (relative error < 1e-15).
+  [[nodiscard]] double scaled_thrust(double thrust_N) const noexcept {
+    const double per_rotor_N = thrust_N > 0.0 ? 0.25 * thrust_N : 0.0;
+    return inverse_thrust_power_(per_rotor_N) * scaled_speed_per_power_;
+  }
   /// Eq 25 with the signs of eq 1, clamped to the speed limits.
-  [[nodiscard]] Vec4 mix_rpm(const ScaledInputs& u) const noexcept;
+  [[nodiscard]] Vec4 mix_rpm(const ScaledInputs& u) const noexcept {
+    const double base = params_.thrust_gain_rpm * u.thrust;
+    const double roll = params_.roll_gain_rpm * u.torque.x();
+    const double pitch = params_.pitch_gain_rpm * u.torque.y();
+    const double yaw = params_.yaw_gain_rpm * u.torque.z();
+    // Eq 25 with the signs of eq 1 (see the header).
+    const Vec4 speed(base - pitch + yaw, base - roll - yaw, base + pitch + yaw, base + roll - yaw);
+    return speed.cwiseMax(params_.rotor.min_speed_rpm).cwiseMin(params_.rotor.max_speed_rpm);
+  }
   /// The exact inverse of the unclamped eq 25.
   [[nodiscard]] ScaledInputs unmix(const Vec4& speed_rpm) const noexcept;
   [[nodiscard]] const MixerParams& params() const noexcept { return params_; }
 
  private:
   MixerParams params_;
+  FixedPower inverse_thrust_power_;   ///< x^(1/eF), the inverse of eq 34 without its coefficient
+  double scaled_speed_per_power_;     ///< kF^(-1/eF) / kT
 };
 
 }  // namespace quadfault::core

@@ -3,6 +3,7 @@
 // (section 5.3.1). A flight is a pure function of its FlightConfig (including the seed).
 #include <cstdint>
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "quadfault/core/controller.hpp"
@@ -28,12 +29,31 @@ struct LoopRates {
 struct InitialState {
   core::Vec3 pos_m = core::Vec3(0.0, 0.0, 1.0);  ///< centre of mass, world frame (Z up)
   double yaw_rad = 0.0;
-  bool on_ground = false;  ///< true: start resting on the ground with rotors at minimum speed
+  /// true: start resting on the ground (pos_m.z replaced by kBodyHalfHeight_m) with rotors at
+  /// minimum speed and a zero-thrust command; false: start in hover trim (rotors at the speed that
+  /// carries m g, the vehicle holding a level m g command as if it had been hovering).
+  bool on_ground = false;
 };
 
 struct SensorParams {
   double mocap_pos_noise_std_m = 0.0;     ///< Gaussian noise on motion-capture position
   double mocap_att_noise_std_rad = 0.0;   ///< Gaussian noise on motion-capture attitude
+  /// Samples in the ground station's least-squares velocity estimate (2 = backward difference,
+  /// 3 = central difference); see MotionCapture.
+  int velocity_window_samples = 3;
+  void validate() const;
+};
+
+/// Which plant flies: Bullet (the simulation) or the independent RK4 reference (cross-checks).
+enum class PlantKind { bullet, reference };
+
+[[nodiscard]] std::string_view to_string(PlantKind kind) noexcept;
+
+/// When a flight counts as diverged (FlightOutcome::diverged); also on a non-finite state or a
+/// flipped attitude (body Z axis pointing down).
+struct DivergenceLimits {
+  double max_distance_m = 1000.0;   ///< |pos| beyond this is absurd
+  double max_speed_mps = 100.0;     ///< |vel| beyond this is absurd
   void validate() const;
 };
 
@@ -46,7 +66,9 @@ struct FlightConfig {
   double duration_s = 10.0;
   std::uint64_t seed = 1;
   int trace_decimation = 10;              ///< record one sample every N physics steps
-  bool ground_enabled = true;             ///< a finite static ground box at z = 0
+  bool ground_enabled = true;             ///< a finite static ground box at z = 0 (Bullet plant only)
+  PlantKind plant = PlantKind::bullet;    ///< the reference plant has no ground: initial.on_ground is invalid
+  DivergenceLimits divergence;
   std::shared_ptr<const core::ReferenceTrajectory> reference;
   /// Each flight needs its own perturbation instances (they may hold filter state).
   std::vector<std::shared_ptr<VehiclePerturbation>> vehicle_perturbations;
@@ -58,6 +80,15 @@ struct FlightConfig {
 
 /// Flies the configuration with the given controllers (reset at the start). Never throws for a
 /// diverging flight: the outcome says so. Throws std::invalid_argument for an invalid config.
+///
+/// The loop (details in flight.cpp): motion capture samples the true pose at mocap_hz (noise, then
+/// SensorPerturbations) and the ground station estimates velocity from those samples (least-squares
+/// slope, MotionCapture); the position controller runs at position_hz on that estimate; its command
+/// crosses a FIFO link (CommandLink) with delay link_delay_s + sum of extra_delay_s; the on-board
+/// attitude controller runs at attitude_hz on the TRUE attitude and Euler rates (an ideal AHRS).
+/// A flight in the air starts in hover trim; one on the ground starts idle. The trace records the
+/// body origin (the vehicle's own centre of mass, which motion capture tracks) and, as
+/// dist_true_mps2, w of eq 18 over the last physics step before each sample.
 [[nodiscard]] FlightResult fly(const FlightConfig& config, core::PositionController& position,
                                core::AttitudeController& attitude);
 

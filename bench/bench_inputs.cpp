@@ -1,0 +1,50 @@
+#include "bench_inputs.hpp"
+
+#include <random>
+
+namespace quadfault::bench {
+
+
+const std::array<ControllerInputs, kInputCount>& controller_inputs() {
+  static const std::array<ControllerInputs, kInputCount> table = [] {
+    std::array<ControllerInputs, kInputCount> t{};
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> pos_m(-0.3, 0.3), vel_mps(-0.5, 0.5), tilt_rad(-0.15, 0.15),
+        rate_radps(-1.0, 1.0), yaw_rad(-3.0, 3.0);
+    constexpr std::size_t kHalf = kInputCount / 2;
+    for (std::size_t i = 0; i < kInputCount; ++i) {
+      ControllerInputs& in = t[i];
+      in.reference.pos_m = core::Vec3(0.0, 0.0, 1.0);
+      in.reference.yaw_rad = yaw_rad(rng);
+      if (i < kHalf) {
+        in.position.pos_m = in.reference.pos_m + core::Vec3(pos_m(rng), pos_m(rng), pos_m(rng));
+        in.position.vel_mps = core::Vec3(vel_mps(rng), vel_mps(rng), vel_mps(rng));
+      } else {
+        in.position.pos_m = 2.0 * in.reference.pos_m - t[i - kHalf].position.pos_m;
+        in.position.vel_mps = -t[i - kHalf].position.vel_mps;
+      }
+      in.position.euler_rad = core::Vec3(tilt_rad(rng), tilt_rad(rng), yaw_rad(rng));
+      in.attitude.euler_rad = in.position.euler_rad;
+      in.attitude.euler_rate_radps = core::Vec3(rate_radps(rng), rate_radps(rng), rate_radps(rng));
+    }
+    return t;
+  }();
+  return table;
+}
+
+std::array<core::Vec4, kInputCount> rotor_commands_rpm(double hover_rpm) {
+  std::array<core::Vec4, kInputCount> t{};
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> offset_rpm(-1.0, 1.0);
+  constexpr std::size_t kQuarter = kInputCount / 4;
+  for (std::size_t i = 0; i < kQuarter; ++i) {
+    const core::Vec4 offset(offset_rpm(rng), offset_rpm(rng), offset_rpm(rng), offset_rpm(rng));
+    t[i] = core::Vec4::Constant(hover_rpm) + offset;
+    t[i + kQuarter] = core::Vec4::Constant(hover_rpm) - offset;
+    t[i + 2 * kQuarter] = core::Vec4::Constant(hover_rpm) - offset;
+    t[i + 3 * kQuarter] = core::Vec4::Constant(hover_rpm) + offset;
+  }
+  return t;
+}
+
+}  // namespace quadfault::bench

@@ -1,0 +1,95 @@
+#pragma once
+// x^a for one exponent a fixed at construction, inline and about 3x faster than std::pow: the
+// rotor curves of eq 34-35 and their inverse in the hot steps (mixer, plant rotors).
+//
+// Method: x = 2^e m with m in [1, 2); m = m_j (1 + r) with m_j the centre of one of 64 equal
+// intervals of [1, 2), so |r| <= 1/129; then
+//   x^a = (2^e)^a * m_j^a * (1 + r)^a,
+// the first two factors from tables filled by std::pow at construction, the last from the binomial
+// series to r^6. The series' remainder is below |binom(a, 7)| |r|^7 < 3e-17 for 0 < a <= 4 (a
+// negative exponent's coefficients grow: -1.3 would give 4e-15), and each table entry and product
+// adds at most half an ulp, so the relative error stays below 1e-15 (tests/core/fast_math_test.cpp
+// measures at most 6.7e-16 against std::pow over seeded sweeps).
+// Outside 2^kMinExponent <= x < 2^(kMaxExponent + 1), for non-finite or non-positive x and for
+// exponents outside 0 < a <= 4 it returns std::pow(x, a).
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace quadfault::core {
+
+namespace fixed_power_detail {
+inline constexpr int kIntervalBits = 6;
+inline constexpr std::size_t kIntervals = std::size_t{1} << kIntervalBits;
+/// m_j = 1 + (j + 1/2)/64 = (129 + 2j)/128, exact in binary.
+constexpr double interval_centre(std::size_t j) noexcept {
+  return (129.0 + 2.0 * static_cast<double>(j)) / 128.0;
+}
+inline constexpr std::array<double, kIntervals> kInverseCentre = [] {
+  std::array<double, kIntervals> inv{};
+  for (std::size_t j = 0; j < kIntervals; ++j) inv[j] = 1.0 / interval_centre(j);
+  return inv;
+}();
+}  // namespace fixed_power_detail
+
+class FixedPower {
+ public:
+  static constexpr int kMinExponent = -32;  ///< smallest binary exponent e served by the tables
+  static constexpr int kMaxExponent = 31;   ///< largest binary exponent e served by the tables
+  static constexpr double kMaxExponentServed = 4.0;  ///< the series bound above holds for 0 < a <= this
+
+  explicit FixedPower(double exponent) noexcept : exponent_(exponent) {
+    fast_ = exponent > 0.0 && exponent <= kMaxExponentServed;
+    for (int e = kMinExponent; e <= kMaxExponent; ++e)
+      power_of_two_[static_cast<std::size_t>(e - kMinExponent)] = std::pow(std::ldexp(1.0, e), exponent);
+    for (std::size_t j = 0; j < kIntervals; ++j)
+      centre_power_[j] = std::pow(fixed_power_detail::interval_centre(j), exponent);
+    // Binomial coefficients binom(a, n) = binom(a, n - 1) (a - n + 1) / n.
+    double c = 1.0;
+    for (std::size_t n = 1; n < series_.size(); ++n) {
+      c *= (exponent - static_cast<double>(n - 1)) / static_cast<double>(n);
+      series_[n] = c;
+    }
+  }
+
+  [[nodiscard]] double exponent() const noexcept { return exponent_; }
+
+  /// x^a; see the header comment for the method, the domain and the accuracy.
+  [[nodiscard]] double operator()(double x) const noexcept {
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
+    // The biased exponent field; a sign bit set (negative x) makes it > 2047 and fails the check.
+    const std::uint64_t biased = bits >> 52;
+    const std::uint64_t index = biased - static_cast<std::uint64_t>(1023 + kMinExponent);
+    if (!fast_ || index >= kExponentCount) [[unlikely]]
+      return pow_libm(x, exponent_);
+    const std::size_t j = static_cast<std::size_t>((bits >> (52 - kIntervalBits)) & (kIntervals - 1));
+    const double m = std::bit_cast<double>((bits & kMantissaMask) | kOneBits);
+    // r = m / m_j - 1 = (m - m_j) / m_j; m - m_j is exact (Sterbenz).
+    const double r = (m - fixed_power_detail::interval_centre(j)) * fixed_power_detail::kInverseCentre[j];
+    const double r2 = r * r;
+    // (1 + r)^a = 1 + c1 r + ... + c6 r^6, Estrin's scheme.
+    const double series = (1.0 + series_[1] * r) + r2 * ((series_[2] + series_[3] * r) +
+                                                         r2 * (series_[4] + series_[5] * r + series_[6] * r2));
+    return power_of_two_[static_cast<std::size_t>(index)] * centre_power_[j] * series;
+  }
+
+ private:
+  static constexpr int kIntervalBits = fixed_power_detail::kIntervalBits;
+  static constexpr std::size_t kIntervals = fixed_power_detail::kIntervals;
+  static constexpr std::size_t kExponentCount = static_cast<std::size_t>(kMaxExponent - kMinExponent + 1);
+  static constexpr std::uint64_t kMantissaMask = (std::uint64_t{1} << 52) - 1;
+  static constexpr std::uint64_t kOneBits = std::uint64_t{1023} << 52;
+
+  /// The libm fallback, out of line and cold so that the hot path keeps its registers.
+  [[gnu::cold, gnu::noinline]] static double pow_libm(double x, double a) noexcept { return std::pow(x, a); }
+
+  double exponent_;
+  bool fast_ = false;
+  std::array<double, kExponentCount> power_of_two_{};
+  std::array<double, kIntervals> centre_power_{};
+  std::array<double, 7> series_{};  ///< binom(a, n), n = 0..6 (index 0 unused: the series starts with 1)
+};
+
+}  // namespace quadfault::core

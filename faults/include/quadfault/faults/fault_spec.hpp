@@ -1,0 +1,50 @@
+#pragma once
+// Every fault type, as the parameters a scenario names (the "type:" key picks the alternative), and
+// how a fresh perturbation instance is made from them for each flight.
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "quadfault/faults/delay_jitter.hpp"
+#include "quadfault/faults/drag_board.hpp"
+#include "quadfault/faults/fan_wind.hpp"
+#include "quadfault/faults/payload_step.hpp"
+#include "quadfault/faults/rotor_damage.hpp"
+#include "quadfault/faults/sensor_noise.hpp"
+#include "quadfault/faults/uniform_wind.hpp"
+#include "quadfault/plant/flight.hpp"
+
+namespace quadfault::faults {
+
+/// A new fault type is one file in faults/ plus one alternative here.
+using FaultSpec = std::variant<PayloadStepParams, RotorDamageParams, FanWindParams, DragBoardParams,
+                               UniformWindParams, DelayJitterParams, SensorNoiseParams>;
+
+/// The kType names of the alternatives of a variant, in order.
+template <class Variant>
+[[nodiscard]] std::vector<std::string> type_names() {
+  return []<std::size_t... I>(std::index_sequence<I...>) {
+    return std::vector<std::string>{std::string(std::variant_alternative_t<I, Variant>::kType)...};
+  }(std::make_index_sequence<std::variant_size_v<Variant>>{});
+}
+
+/// Sets v to the default-constructed alternative whose kType is type; false if there is none.
+template <class Variant>
+[[nodiscard]] bool emplace_type(Variant& v, std::string_view type) {
+  return []<std::size_t... I>(Variant& out, std::string_view t, std::index_sequence<I...>) {
+    return ((std::variant_alternative_t<I, Variant>::kType == t
+                 ? (out.template emplace<I>(), true)
+                 : false) || ...);
+  }(v, type, std::make_index_sequence<std::variant_size_v<Variant>>{});
+}
+
+/// The kType of the alternative v holds.
+template <class Variant>
+[[nodiscard]] std::string_view type_of(const Variant& v) {
+  return std::visit([](const auto& alt) { return std::decay_t<decltype(alt)>::kType; }, v);
+}
+
+/// Adds a new perturbation instance for spec to the matching list of config.
+void install(const FaultSpec& spec, plant::FlightConfig& config);
+
+}  // namespace quadfault::faults

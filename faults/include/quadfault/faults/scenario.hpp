@@ -1,0 +1,176 @@
+#pragma once
+// A scenario: what to fly, what goes wrong and when, and how to judge it (issue 4). Parsed from YAML
+// by scenario_parser.hpp; flown through make_flight_config (scenario_flight.hpp). Every numeric
+// field has a dotted name equal to its path in the file (scenario_parameters.hpp) for sweeps.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "quadfault/core/types.hpp"
+#include "quadfault/faults/fault_spec.hpp"
+#include "quadfault/faults/fields.hpp"
+
+namespace quadfault::faults {
+
+/// Holds start_m until time_s, then target_m (the paper's step reference, Fig 7, 10, 12).
+struct StepReferenceSpec {
+  static constexpr std::string_view kType = "step";
+  core::Vec3 start_m = core::Vec3::Zero();
+  core::Vec3 target_m = core::Vec3::Zero();
+  double time_s = 0.0;
+  double yaw_rad = 0.0;
+  template <class V>
+  void visit(V& v) {
+    v.vector("start_m", start_m, Need::required);
+    v.vector("target_m", target_m, Need::required);
+    v.number("time_s", time_s, Need::required);
+    v.number("yaw_rad", yaw_rad, Need::optional);
+  }
+};
+
+/// Holds start_m until start_s, moves to target_m at speed_mps, then holds (Fig 14).
+struct RampReferenceSpec {
+  static constexpr std::string_view kType = "ramp";
+  core::Vec3 start_m = core::Vec3::Zero();
+  core::Vec3 target_m = core::Vec3::Zero();
+  double start_s = 0.0;
+  double speed_mps = 0.0;
+  double yaw_rad = 0.0;
+  template <class V>
+  void visit(V& v) {
+    v.vector("start_m", start_m, Need::required);
+    v.vector("target_m", target_m, Need::required);
+    v.number("start_s", start_s, Need::required);
+    v.number("speed_mps", speed_mps, Need::required);
+    v.number("yaw_rad", yaw_rad, Need::optional);
+  }
+};
+
+/// Holds start_m until start_s, then flies at velocity_mps (Fig 8's speed control).
+struct VelocityReferenceSpec {
+  static constexpr std::string_view kType = "velocity";
+  core::Vec3 start_m = core::Vec3::Zero();
+  core::Vec3 velocity_mps = core::Vec3::Zero();
+  double start_s = 0.0;
+  double yaw_rad = 0.0;
+  template <class V>
+  void visit(V& v) {
+    v.vector("start_m", start_m, Need::required);
+    v.vector("velocity_mps", velocity_mps, Need::required);
+    v.number("start_s", start_s, Need::required);
+    v.number("yaw_rad", yaw_rad, Need::optional);
+  }
+};
+
+/// Holds position_m for the whole flight.
+struct HoldReferenceSpec {
+  static constexpr std::string_view kType = "hold";
+  core::Vec3 position_m = core::Vec3::Zero();
+  double yaw_rad = 0.0;
+  template <class V>
+  void visit(V& v) {
+    v.vector("position_m", position_m, Need::required);
+    v.number("yaw_rad", yaw_rad, Need::optional);
+  }
+};
+
+using ReferenceSpec =
+    std::variant<StepReferenceSpec, RampReferenceSpec, VelocityReferenceSpec, HoldReferenceSpec>;
+
+/// Where the flight starts (plant::InitialState).
+struct InitialSpec {
+  core::Vec3 position_m = core::Vec3(0.0, 0.0, 1.0);  ///< centre of mass, world frame, Z up
+  double yaw_rad = 0.0;
+  bool on_ground = false;   ///< true: resting on the ground with the rotors at minimum speed
+  template <class V>
+  void visit(V& v) {
+    v.vector("position_m", position_m, Need::required);
+    v.number("yaw_rad", yaw_rad, Need::optional);
+    v.flag("on_ground", on_ground, Need::required);
+  }
+};
+
+/// Overrides of plant::LoopRates; an absent field keeps the plant's default.
+struct RatesSpec {
+  std::optional<double> physics_hz, mocap_hz, position_hz, attitude_hz, link_delay_s,
+      rotor_time_constant_s;
+  template <class V>
+  void visit(V& v) {
+    v.optional_number("physics_hz", physics_hz);
+    v.optional_number("mocap_hz", mocap_hz);
+    v.optional_number("position_hz", position_hz);
+    v.optional_number("attitude_hz", attitude_hz);
+    v.optional_number("link_delay_s", link_delay_s);
+    v.optional_number("rotor_time_constant_s", rotor_time_constant_s);
+  }
+};
+
+/// What the metrics judge: one axis of position (step_m given) or of velocity (step_mps given),
+/// normalised by the step, over the window [window_from_s, window_to_s].
+struct MetricSpec {
+  static constexpr std::string_view kAxisNames[] = {"x", "y", "z"};
+  int axis = 2;                         ///< 0 = x, 1 = y, 2 = z (world)
+  std::optional<double> step_m;         ///< position step the error is a percentage of
+  std::optional<double> step_mps;       ///< velocity step (speed-control studies)
+  double window_from_s = 0.0;           ///< steady-state window start
+  double window_to_s = 0.0;             ///< steady-state window end, <= duration_s
+  double band_percent = 2.0;            ///< the settling band (the paper's "2 % bounds")
+  std::optional<double> settle_from_s;  ///< settling time is measured from here (the disturbance onset)
+
+  [[nodiscard]] bool judges_velocity() const noexcept { return step_mps.has_value(); }
+  /// The step size in m or m/s, whichever is given.
+  [[nodiscard]] double step() const noexcept { return step_m ? *step_m : step_mps.value_or(0.0); }
+  template <class V>
+  void visit(V& v) {
+    v.choice("axis", axis, kAxisNames, Need::required);
+    v.optional_number("step_m", step_m);
+    v.optional_number("step_mps", step_mps);
+    v.number("window_from_s", window_from_s, Need::required);
+    v.number("window_to_s", window_to_s, Need::required);
+    v.number("band_percent", band_percent, Need::optional);
+    v.optional_number("settle_from_s", settle_from_s);
+  }
+};
+
+/// What the paper reports for one controller in this study (model.md section 6).
+struct PaperResult {
+  std::string text;                  ///< as the paper says it, e.g. "SSE 10 %"
+  std::optional<double> sse_percent; ///< the steady-state error it reports, % of the step
+  std::optional<bool> inside_band;   ///< whether it claims the response settles inside the band
+  template <class V>
+  void visit(V& v) {
+    v.text("text", text, Need::required);
+    v.optional_number("sse_percent", sse_percent);
+    v.optional_flag("inside_band", inside_band);
+  }
+};
+
+struct PaperFigures {
+  std::string figure;                           ///< e.g. "Fig 7a"
+  std::string section;                          ///< e.g. "5.2"
+  std::map<std::string, PaperResult> results;   ///< by registered controller name ("dob", "bs", "bs-hi")
+};
+
+struct Scenario {
+  std::string name;               ///< unique id, e.g. "fig7a"
+  std::string description;
+  std::string source_file;        ///< the file it was parsed from (for messages)
+  double duration_s = 0.0;        ///< (0, 600]
+  std::uint64_t seed = 1;         ///< seeds the flight's generator (jitter, noise, turbulence)
+  InitialSpec initial;
+  ReferenceSpec reference;
+  RatesSpec rates;
+  std::vector<FaultSpec> faults;
+  MetricSpec metric;
+  std::optional<PaperFigures> paper;
+};
+
+/// Checks every value and the rules between them; throws InvalidField whose key is the full dotted
+/// path ("faults[0].mass_kg").
+void validate(const Scenario& scenario);
+
+}  // namespace quadfault::faults

@@ -1,0 +1,31 @@
+#pragma once
+// The one error a bad scenario raises: what() is "file:line:column: key 'K': value 'V': reason"
+// (line and column 1-based; "file: key ..." when there is no position, e.g. a sweep's set_parameter).
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace quadfault::faults {
+
+struct SourcePosition {
+  int line = 0;     ///< 1-based
+  int column = 0;   ///< 1-based
+};
+
+class ScenarioError : public std::runtime_error {
+ public:
+  ScenarioError(std::string file, std::optional<SourcePosition> position, std::string key,
+                std::string value, std::string reason);
+  [[nodiscard]] const std::string& file() const noexcept { return file_; }
+  [[nodiscard]] const std::optional<SourcePosition>& position() const noexcept { return position_; }
+  [[nodiscard]] const std::string& key() const noexcept { return key_; }
+  [[nodiscard]] const std::string& value() const noexcept { return value_; }
+  [[nodiscard]] const std::string& reason() const noexcept { return reason_; }
+
+ private:
+  std::string file_;
+  std::optional<SourcePosition> position_;
+  std::string key_, value_, reason_;
+};
+
+}  // namespace quadfault::faults

@@ -1,0 +1,46 @@
+#pragma once
+// Uniform wind (Fig 7c: 4 m/s along -X from t = 3 s; Fig 8): a wind vector switched on at onset_s as
+// a step (ramp_s = 0) or a linear ramp reaching full strength at onset_s + ramp_s, plus optional
+// seeded turbulence (turbulence.hpp) while it blows.
+#include <optional>
+#include <string_view>
+
+#include "quadfault/core/types.hpp"
+#include "quadfault/faults/schedule.hpp"
+#include "quadfault/faults/turbulence.hpp"
+#include "quadfault/plant/perturbation.hpp"
+
+namespace quadfault::faults {
+
+struct UniformWindParams {
+  static constexpr std::string_view kType = "uniform_wind";
+  Schedule schedule;
+  core::Vec3 wind_W_mps = core::Vec3::Zero();   ///< mean air velocity, world frame, |.| <= 30 m/s
+  double ramp_s = 0.0;                          ///< rise time; 0 is a step
+  std::optional<TurbulenceParams> turbulence;   ///< none: steady wind
+
+  void validate(double duration_s) const;
+  template <class V>
+  void visit(V& v) {
+    schedule.visit(v);
+    v.vector("wind_mps", wind_W_mps, Need::required);
+    v.number("ramp_s", ramp_s, Need::optional);
+    v.optional_section("turbulence", turbulence);
+  }
+};
+
+class UniformWind final : public plant::VehiclePerturbation {
+ public:
+  explicit UniformWind(const UniformWindParams& params);
+  void apply(const plant::PerturbationContext& ctx, std::mt19937_64& rng,
+             plant::VehicleCondition& condition) noexcept override;
+  void reset() noexcept override;
+  /// The mean wind at t_s (the step or ramp, no turbulence).
+  [[nodiscard]] core::Vec3 mean_wind_mps(double t_s) const noexcept;
+
+ private:
+  UniformWindParams params_;
+  std::optional<Turbulence> turbulence_;
+};
+
+}  // namespace quadfault::faults

@@ -1,0 +1,17 @@
+#pragma once
+// Validation of vector fields, in the InvalidField style of invalid_field.hpp.
+#include <string>
+#include <string_view>
+
+#include "quadfault/core/types.hpp"
+
+namespace quadfault::faults {
+
+/// "[x, y, z]", as an error message shows a vector value.
+[[nodiscard]] std::string vector_text(const core::Vec3& v);
+/// Throws InvalidField unless every component is finite.
+void require_finite(std::string_view key, const core::Vec3& v);
+/// Throws unless finite with Euclidean norm <= max_norm.
+void require_norm_at_most(std::string_view key, const core::Vec3& v, double max_norm);
+
+}  // namespace quadfault::faults

@@ -1,0 +1,37 @@
+#include "quadfault/faults/catalog.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <map>
+
+#include "quadfault/faults/scenario_parser.hpp"
+
+namespace quadfault::faults {
+
+std::vector<std::filesystem::path> list_catalog(const std::filesystem::path& directory) {
+  std::error_code ec;
+  if (!std::filesystem::is_directory(directory, ec))
+    throw ScenarioError(directory.string(), std::nullopt, "", "", "catalog directory does not exist");
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(directory))
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml") files.push_back(entry.path());
+  std::sort(files.begin(), files.end(),
+            [](const auto& a, const auto& b) { return a.filename() < b.filename(); });
+  return files;
+}
+
+std::vector<Scenario> load_catalog(const std::filesystem::path& directory) {
+  std::vector<Scenario> scenarios;
+  std::map<std::string, std::string> file_by_name;
+  for (const auto& file : list_catalog(directory)) {
+    Scenario s = parse_scenario_file(file);
+    const auto [it, inserted] = file_by_name.emplace(s.name, file.string());
+    if (!inserted)
+      throw ScenarioError(file.string(), std::nullopt, "name", s.name, fmt::format("same name as {}", it->second));
+    scenarios.push_back(std::move(s));
+  }
+  return scenarios;
+}
+
+}  // namespace quadfault::faults

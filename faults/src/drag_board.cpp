@@ -1,0 +1,23 @@
+#include "quadfault/faults/drag_board.hpp"
+
+#include <limits>
+
+#include "quadfault/faults/invalid_field.hpp"
+
+namespace quadfault::faults {
+
+void DragBoardParams::validate(double duration_s) const {
+  schedule.validate(duration_s);
+  require_in_range("multiplier", multiplier, 0.1, 20.0);
+}
+
+DragBoard::DragBoard(const DragBoardParams& params) : params_(params) {
+  params_.validate(std::numeric_limits<double>::infinity());
+}
+
+void DragBoard::apply(const plant::PerturbationContext& ctx, std::mt19937_64& /*rng*/,
+                      plant::VehicleCondition& condition) noexcept {
+  if (params_.schedule.active(ctx.t_s)) condition.drag_multiplier *= params_.multiplier;
+}
+
+}  // namespace quadfault::faults

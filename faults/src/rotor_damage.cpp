@@ -1,0 +1,34 @@
+#include "quadfault/faults/rotor_damage.hpp"
+
+#include <limits>
+
+#include "quadfault/faults/invalid_field.hpp"
+
+namespace quadfault::faults {
+
+void RotorDamageParams::validate(double duration_s) const {
+  schedule.validate(duration_s);
+  if (rotor_index && (*rotor_index < 0 || *rotor_index > 3))
+    throw InvalidField("rotor_index", std::to_string(*rotor_index),
+                       "must be 0..3 (rotor order of eq 1); omit it to damage all four");
+  require_finite("loss_fraction", loss_fraction);
+  if (!(loss_fraction >= 0.0 && loss_fraction < 1.0))
+    throw InvalidField("loss_fraction", number_text(loss_fraction), "must be in [0, 1)");
+  require_in_range("imbalance_N", imbalance_N, 0.0, 20.0);
+}
+
+RotorDamage::RotorDamage(const RotorDamageParams& params) : params_(params) {
+  params_.validate(std::numeric_limits<double>::infinity());
+}
+
+void RotorDamage::apply(const plant::PerturbationContext& ctx, std::mt19937_64& /*rng*/,
+                        plant::VehicleCondition& condition) noexcept {
+  if (!params_.schedule.active(ctx.t_s)) return;
+  for (std::size_t i = 0; i < condition.rotor_efficiency.size(); ++i) {
+    if (params_.rotor_index && static_cast<std::size_t>(*params_.rotor_index) != i) continue;
+    condition.rotor_efficiency[i] *= 1.0 - params_.loss_fraction;
+    condition.rotor_imbalance_N[i] += params_.imbalance_N;
+  }
+}
+
+}  // namespace quadfault::faults

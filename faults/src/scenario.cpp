@@ -1,0 +1,139 @@
+#include "quadfault/faults/scenario.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "quadfault/core/controller_registry.hpp"
+#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/vector_checks.hpp"
+#include "quadfault/plant/perturbation.hpp"
+
+namespace quadfault::faults {
+
+namespace {
+
+/// Runs check(); an InvalidField it throws gets prefix in front of its key.
+template <class F>
+void within(const std::string& prefix, F&& check) {
+  try {
+    check();
+  } catch (const InvalidField& e) {
+    throw InvalidField(prefix + e.key(), e.value(), e.reason());
+  }
+}
+
+void validate_name(const std::string& name) {
+  const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+  });
+  if (!ok) throw InvalidField("name", name, "must be non-empty, of a-z, 0-9, '-' and '_' (it names output files)");
+}
+
+void validate_time(std::string_view key, double t_s, double duration_s) {
+  require_finite(key, t_s);
+  if (!(t_s >= 0.0 && t_s <= duration_s))
+    throw InvalidField(std::string(key), number_text(t_s),
+                       fmt::format("must be in [0, duration_s = {}]", number_text(duration_s)));
+}
+
+void validate_reference(const ReferenceSpec& reference, double duration_s) {
+  struct Check {
+    double duration_s;
+    void operator()(const StepReferenceSpec& r) const {
+      require_finite("start_m", r.start_m);
+      require_finite("target_m", r.target_m);
+      validate_time("time_s", r.time_s, duration_s);
+      require_finite("yaw_rad", r.yaw_rad);
+    }
+    void operator()(const RampReferenceSpec& r) const {
+      require_finite("start_m", r.start_m);
+      require_finite("target_m", r.target_m);
+      if (!((r.target_m - r.start_m).norm() > 0.0))
+        throw InvalidField("target_m", vector_text(r.target_m), "must differ from start_m");
+      validate_time("start_s", r.start_s, duration_s);
+      require_in_range("speed_mps", r.speed_mps, 1e-3, 20.0);
+      require_finite("yaw_rad", r.yaw_rad);
+    }
+    void operator()(const VelocityReferenceSpec& r) const {
+      require_finite("start_m", r.start_m);
+      require_norm_at_most("velocity_mps", r.velocity_mps, 20.0);
+      validate_time("start_s", r.start_s, duration_s);
+      require_finite("yaw_rad", r.yaw_rad);
+    }
+    void operator()(const HoldReferenceSpec& r) const {
+      require_finite("position_m", r.position_m);
+      require_finite("yaw_rad", r.yaw_rad);
+    }
+  };
+  std::visit(Check{duration_s}, reference);
+}
+
+void validate_rates(const RatesSpec& rates) {
+  const std::pair<std::string_view, const std::optional<double>*> rate_fields[] = {
+      {"physics_hz", &rates.physics_hz}, {"mocap_hz", &rates.mocap_hz},
+      {"position_hz", &rates.position_hz}, {"attitude_hz", &rates.attitude_hz}};
+  for (const auto& [key, value] : rate_fields)
+    if (*value) require_in_range(key, **value, 1.0, 1e5);
+  if (rates.link_delay_s) require_in_range("link_delay_s", *rates.link_delay_s, 0.0, 1.0);
+  if (rates.rotor_time_constant_s) require_in_range("rotor_time_constant_s", *rates.rotor_time_constant_s, 0.0, 1.0);
+}
+
+void validate_metric(const MetricSpec& metric, double duration_s) {
+  if (metric.step_m.has_value() == metric.step_mps.has_value())
+    throw InvalidField("step_m", metric.step_m ? number_text(*metric.step_m) : "",
+                       "give exactly one of step_m (judge position) and step_mps (judge velocity)");
+  if (metric.step_m) require_positive("step_m", *metric.step_m);
+  if (metric.step_mps) require_positive("step_mps", *metric.step_mps);
+  validate_time("window_from_s", metric.window_from_s, duration_s);
+  validate_time("window_to_s", metric.window_to_s, duration_s);
+  if (!(metric.window_to_s > metric.window_from_s))
+    throw InvalidField("window_to_s", number_text(metric.window_to_s),
+                       fmt::format("must be after window_from_s ({})", number_text(metric.window_from_s)));
+  require_finite("band_percent", metric.band_percent);
+  if (!(metric.band_percent > 0.0 && metric.band_percent <= 100.0))
+    throw InvalidField("band_percent", number_text(metric.band_percent), "must be in (0, 100]");
+  if (metric.settle_from_s) validate_time("settle_from_s", *metric.settle_from_s, duration_s);
+}
+
+void validate_paper(const PaperFigures& paper) {
+  const std::vector<std::string> known = core::controller_names();
+  for (const auto& [controller, result] : paper.results) {
+    if (std::find(known.begin(), known.end(), controller) == known.end()) {
+      std::string names;
+      for (const auto& n : known) names += (names.empty() ? "" : ", ") + n;
+      throw InvalidField(fmt::format("results.{}", controller), controller,
+                         fmt::format("is not a registered controller ({})", names));
+    }
+    if (result.sse_percent) require_non_negative(fmt::format("results.{}.sse_percent", controller), *result.sse_percent);
+  }
+}
+
+}  // namespace
+
+void validate(const Scenario& s) {
+  validate_name(s.name);
+  require_finite("duration_s", s.duration_s);
+  if (!(s.duration_s > 0.0 && s.duration_s <= 600.0))
+    throw InvalidField("duration_s", number_text(s.duration_s), "must be in (0, 600] s");
+  within("initial.", [&] {
+    require_finite("position_m", s.initial.position_m);
+    require_finite("yaw_rad", s.initial.yaw_rad);
+  });
+  within("reference.", [&] { validate_reference(s.reference, s.duration_s); });
+  within("rates.", [&] { validate_rates(s.rates); });
+  int payloads = 0;
+  for (std::size_t i = 0; i < s.faults.size(); ++i) {
+    within(fmt::format("faults[{}].", i),
+           [&] { std::visit([&](const auto& f) { f.validate(s.duration_s); }, s.faults[i]); });
+    if (std::holds_alternative<PayloadStepParams>(s.faults[i]) &&
+        ++payloads > plant::VehicleCondition::kMaxAttached)
+      throw InvalidField(fmt::format("faults[{}].type", i), "payload_step",
+                         fmt::format("more than {} payloads (VehicleCondition::kMaxAttached)",
+                                     plant::VehicleCondition::kMaxAttached));
+  }
+  within("metric.", [&] { validate_metric(s.metric, s.duration_s); });
+  if (s.paper) within("paper.", [&] { validate_paper(*s.paper); });
+}
+
+}  // namespace quadfault::faults

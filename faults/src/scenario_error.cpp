@@ -1,0 +1,22 @@
+#include "quadfault/faults/scenario_error.hpp"
+
+#include <fmt/format.h>
+
+namespace quadfault::faults {
+
+namespace {
+std::string format(const std::string& file, const std::optional<SourcePosition>& position,
+                   const std::string& key, const std::string& value, const std::string& reason) {
+  const std::string where =
+      position ? fmt::format("{}:{}:{}", file, position->line, position->column) : file;
+  return fmt::format("{}: key '{}': value '{}': {}", where, key, value, reason);
+}
+}  // namespace
+
+ScenarioError::ScenarioError(std::string file, std::optional<SourcePosition> position, std::string key,
+                             std::string value, std::string reason)
+    : std::runtime_error(format(file, position, key, value, reason)),
+      file_(std::move(file)), position_(position), key_(std::move(key)), value_(std::move(value)),
+      reason_(std::move(reason)) {}
+
+}  // namespace quadfault::faults

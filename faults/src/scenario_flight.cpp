@@ -1,0 +1,49 @@
+#include "quadfault/faults/scenario_flight.hpp"
+
+#include "quadfault/faults/overloaded.hpp"
+
+namespace quadfault::faults {
+
+std::shared_ptr<const core::ReferenceTrajectory> make_reference(const ReferenceSpec& spec) {
+  using Ptr = std::shared_ptr<const core::ReferenceTrajectory>;
+  return std::visit(
+      Overloaded{
+          [](const StepReferenceSpec& r) -> Ptr {
+            return std::make_shared<core::StepReference>(r.start_m, r.target_m, r.time_s, r.yaw_rad);
+          },
+          [](const RampReferenceSpec& r) -> Ptr {
+            return std::make_shared<core::RampReference>(r.start_m, r.target_m, r.start_s, r.speed_mps,
+                                                         r.yaw_rad);
+          },
+          [](const VelocityReferenceSpec& r) -> Ptr {
+            return std::make_shared<core::VelocityReference>(r.start_m, r.velocity_mps, r.start_s,
+                                                             r.yaw_rad);
+          },
+          [](const HoldReferenceSpec& r) -> Ptr {
+            return std::make_shared<core::StepReference>(r.position_m, r.position_m, 0.0, r.yaw_rad);
+          },
+      },
+      spec);
+}
+
+plant::FlightConfig make_flight_config(const Scenario& scenario) {
+  plant::FlightConfig config;
+  const RatesSpec& r = scenario.rates;
+  plant::LoopRates& rates = config.rates;
+  rates.physics_hz = r.physics_hz.value_or(rates.physics_hz);
+  rates.mocap_hz = r.mocap_hz.value_or(rates.mocap_hz);
+  rates.position_hz = r.position_hz.value_or(rates.position_hz);
+  rates.attitude_hz = r.attitude_hz.value_or(rates.attitude_hz);
+  rates.link_delay_s = r.link_delay_s.value_or(rates.link_delay_s);
+  rates.rotor_time_constant_s = r.rotor_time_constant_s.value_or(rates.rotor_time_constant_s);
+  config.initial.pos_m = scenario.initial.position_m;
+  config.initial.yaw_rad = scenario.initial.yaw_rad;
+  config.initial.on_ground = scenario.initial.on_ground;
+  config.duration_s = scenario.duration_s;
+  config.seed = scenario.seed;
+  config.reference = make_reference(scenario.reference);
+  for (const FaultSpec& fault : scenario.faults) install(fault, config);
+  return config;
+}
+
+}  // namespace quadfault::faults

@@ -1,0 +1,104 @@
+#include "quadfault/faults/scenario_parser.hpp"
+
+#include <fmt/format.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/yaml_reader.hpp"
+
+namespace quadfault::faults {
+
+namespace {
+
+using yaml::Context;
+using yaml::kind_of;
+using yaml::MapReader;
+using yaml::position_of;
+using yaml::value_text;
+
+void read_faults(Context& ctx, MapReader& top, std::vector<FaultSpec>& faults) {
+  const auto list = top.get("faults", Need::optional);
+  if (!list) return;
+  if (!list->IsSequence()) ctx.fail(*list, "faults", fmt::format("expected a sequence of faults, got {}", kind_of(*list)));
+  for (std::size_t i = 0; i < list->size(); ++i) {
+    FaultSpec fault;
+    top.typed((*list)[i], fmt::format("faults[{}]", i), fault);
+    faults.push_back(std::move(fault));
+  }
+}
+
+void read_paper(Context& ctx, MapReader& top, std::optional<PaperFigures>& paper) {
+  const auto node = top.get("paper", Need::optional);
+  if (!node) return;
+  MapReader reader(ctx, *node, "paper");
+  reader.check_keys({"figure", "section", "results"});
+  PaperFigures figures;
+  reader.text("figure", figures.figure, Need::required);
+  reader.text("section", figures.section, Need::optional);
+  if (const auto results = reader.get("results", Need::optional)) {
+    if (!results->IsMap()) ctx.fail(*results, "paper.results", "expected a mapping by controller name");
+    for (auto it = results->begin(); it != results->end(); ++it) {
+      const std::string controller = ctx.scalar(it->first, "paper.results", "a controller name");
+      const std::string path = fmt::format("paper.results.{}", controller);
+      if (figures.results.count(controller)) ctx.fail(it->first.Mark(), path, controller, "duplicate key");
+      MapReader reader_of_result(ctx, it->second, path);
+      ctx.record(path, it->first);  // after the reader's own record: errors about the name point at it
+      reader_of_result.read(figures.results[controller]);
+    }
+  }
+  paper = std::move(figures);
+}
+
+Scenario read_scenario(Context& ctx, const YAML::Node& root) {
+  if (!root.IsMap()) {
+    // An empty document has no position of its own: point at its start.
+    const YAML::Mark at = root.Mark().is_null() ? YAML::Mark() : root.Mark();
+    ctx.fail(at, "", value_text(root), fmt::format("a scenario file must be a mapping of keys, got {}", kind_of(root)));
+  }
+  MapReader top(ctx, root, "");
+  top.check_keys({"name", "description", "duration_s", "seed", "initial", "reference", "rates", "faults",
+                  "metric", "paper"});
+  Scenario s;
+  s.source_file = ctx.file();
+  top.text("name", s.name, Need::required);
+  top.text("description", s.description, Need::optional);
+  top.number("duration_s", s.duration_s, Need::required);
+  top.count("seed", s.seed, Need::required);
+  top.section("initial", s.initial, Need::required);
+  top.typed(*top.get("reference", Need::required), "reference", s.reference);
+  top.section("rates", s.rates, Need::optional);
+  read_faults(ctx, top, s.faults);
+  top.section("metric", s.metric, Need::required);
+  read_paper(ctx, top, s.paper);
+  return s;
+}
+
+}  // namespace
+
+Scenario parse_scenario_text(std::string_view yaml_text, std::string_view file_name) {
+  Context ctx{std::string(file_name)};
+  Scenario scenario;
+  try {
+    scenario = read_scenario(ctx, YAML::Load(std::string(yaml_text)));
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(ctx.file(), position_of(e.mark), "", "", fmt::format("YAML: {}", e.msg));
+  }
+  try {
+    validate(scenario);
+  } catch (const InvalidField& e) {
+    throw ScenarioError(ctx.file(), ctx.locate(e.key()), e.key(), e.value(), e.reason());
+  }
+  return scenario;
+}
+
+Scenario parse_scenario_file(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw ScenarioError(file.string(), std::nullopt, "", "", "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parse_scenario_text(text.str(), file.string());
+}
+
+}  // namespace quadfault::faults

@@ -1,0 +1,29 @@
+#include "quadfault/faults/sensor_noise.hpp"
+
+#include <limits>
+
+#include "quadfault/faults/invalid_field.hpp"
+
+namespace quadfault::faults {
+
+void SensorNoiseParams::validate(double duration_s) const {
+  schedule.validate(duration_s);
+  require_in_range("position_std_m", position_std_m, 0.0, 1.0);
+  require_in_range("attitude_std_rad", attitude_std_rad, 0.0, 0.5);
+}
+
+SensorNoise::SensorNoise(const SensorNoiseParams& params) : params_(params) {
+  params_.validate(std::numeric_limits<double>::infinity());
+}
+
+void SensorNoise::perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m,
+                          core::Vec3& euler_rad) noexcept {
+  if (!params_.schedule.active(t_s)) return;
+  std::normal_distribution<double> unit(0.0, 1.0);
+  if (params_.position_std_m > 0.0)
+    for (int i = 0; i < 3; ++i) pos_m[i] += params_.position_std_m * unit(rng);
+  if (params_.attitude_std_rad > 0.0)
+    for (int i = 0; i < 3; ++i) euler_rad[i] += params_.attitude_std_rad * unit(rng);
+}
+
+}  // namespace quadfault::faults

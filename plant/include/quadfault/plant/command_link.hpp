@@ -1,0 +1,49 @@
+#pragma once
+// The radio link from the ground station to the vehicle (section 5.3.1, model.md section 3): each
+// packet of the position controller arrives after a transport delay, in order.
+#include <cstddef>
+#include <vector>
+
+#include "quadfault/core/types.hpp"
+
+namespace quadfault::plant {
+
+/// A FIFO of packets in a ring buffer preallocated at construction; send() and deliver() allocate
+/// nothing and never throw.
+///
+/// Ordering: the link delivers in order, so a packet never overtakes an earlier one:
+/// arrival = max(send_time + delay, arrival of the previous packet). (A radio with a serial
+/// receive queue behaves so; a jittered delay therefore bunches packets rather than reordering them.)
+/// A packet arrives at the first deliver() whose time is >= its arrival time (tolerance 1e-9 s, so
+/// that a delay that is a whole number of steps is not lost to rounding).
+class CommandLink {
+ public:
+  /// capacity: packets in flight at once; a packet sent when the buffer is full is dropped.
+  explicit CommandLink(std::size_t capacity);
+
+  /// Empties the link; the vehicle holds `initial` until the first packet arrives.
+  void reset(const core::AttitudeCommand& initial) noexcept;
+  /// Queues a packet. Returns false (and drops it) when the buffer is full.
+  bool send(double send_time_s, double delay_s, const core::AttitudeCommand& command) noexcept;
+  /// Delivers every packet that has arrived by now_s; the newest becomes current().
+  void deliver(double now_s) noexcept;
+
+  /// The command the vehicle last received (or the initial one).
+  [[nodiscard]] const core::AttitudeCommand& current() const noexcept { return current_; }
+  [[nodiscard]] std::size_t in_flight() const noexcept { return count_; }
+  [[nodiscard]] std::size_t dropped() const noexcept { return dropped_; }
+
+ private:
+  struct Packet {
+    double arrival_s = 0.0;
+    core::AttitudeCommand command;
+  };
+  std::vector<Packet> ring_;
+  std::size_t head_ = 0;   ///< oldest packet
+  std::size_t count_ = 0;
+  std::size_t dropped_ = 0;
+  double last_arrival_s_ = 0.0;
+  core::AttitudeCommand current_;
+};
+
+}  // namespace quadfault::plant

@@ -1,0 +1,217 @@
+#include "quadfault/plant/bullet_plant.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "quadfault/plant/rotor_model.hpp"
+
+namespace quadfault::plant {
+namespace {
+
+/// Pools for one body touching one ground box: a handful of manifolds and algorithms instead of
+/// the default 4096 each (about 4 MB and most of the world's creation time).
+constexpr int kManifoldPoolSize = 4;
+constexpr int kAlgorithmPoolSize = 8;
+/// The ground: a finite static box (an infinite plane costs about 30 % more per step), top at z = 0.
+constexpr double kGroundHalfSize_m = 50.0;
+constexpr double kGroundHalfThickness_m = 0.5;
+
+btVector3 to_bt(const core::Vec3& v) noexcept { return {v.x(), v.y(), v.z()}; }
+core::Vec3 to_eigen(const btVector3& v) noexcept { return {v.x(), v.y(), v.z()}; }
+btMatrix3x3 to_bt(const Mat3& m) noexcept {
+  return {m(0, 0), m(0, 1), m(0, 2), m(1, 0), m(1, 1), m(1, 2), m(2, 0), m(2, 1), m(2, 2)};
+}
+Mat3 to_eigen(const btMatrix3x3& m) noexcept {
+  Mat3 out;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out(r, c) = m[r][c];
+  return out;
+}
+
+/// Principal axes (right-handed, columns) and moments of a symmetric inertia tensor; the identity
+/// when the tensor is already diagonal, so the nominal vehicle keeps its body axes.
+void principal_axes(const Mat3& inertia, Mat3& R_BP, core::Vec3& moments) noexcept {
+  const Mat3 off_diagonal = inertia - Mat3(inertia.diagonal().asDiagonal());
+  if (off_diagonal.isZero(0.0)) {
+    R_BP.setIdentity();
+    moments = inertia.diagonal();
+    return;
+  }
+  Eigen::SelfAdjointEigenSolver<Mat3> solver;
+  solver.computeDirect(inertia);
+  R_BP = solver.eigenvectors();
+  if (R_BP.determinant() < 0.0) R_BP.col(2) = -R_BP.col(2);
+  moments = solver.eigenvalues();
+}
+
+}  // namespace
+
+struct BulletPlant::World {
+  btDefaultCollisionConfiguration collision_config;
+  btCollisionDispatcher dispatcher;
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world;
+  btBoxShape ground_shape;
+  btRigidBody ground;
+  btBoxShape body_box;
+  btCompoundShape body_shape;
+  btRigidBody body;
+
+  static btDefaultCollisionConstructionInfo pool_sizes() noexcept {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = kManifoldPoolSize;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = kAlgorithmPoolSize;
+    return info;
+  }
+
+  /// T_WB0: the initial pose, set before the body enters the world so that the broadphase never
+  /// sees it overlapping the ground (which would make Bullet grow its contact arrays for nothing).
+  World(const PlantConfig& config, double mass_kg, const btTransform& T_WB0)
+      : collision_config(pool_sizes()),
+        dispatcher(&collision_config),
+        world(&dispatcher, &broadphase, &solver, &collision_config),
+        ground_shape(btVector3(kGroundHalfSize_m, kGroundHalfSize_m, kGroundHalfThickness_m)),
+        ground(btRigidBody::btRigidBodyConstructionInfo(0.0, nullptr, &ground_shape)),
+        body_box(btVector3(config.vehicle.arm_m, config.vehicle.arm_m, kBodyHalfHeight_m)),
+        body_shape(false, 1),
+        body(btRigidBody::btRigidBodyConstructionInfo(mass_kg, nullptr, &body_box)) {
+    world.setGravity(btVector3(0.0, 0.0, -config.vehicle.gravity_mps2));
+    world.setForceUpdateAllAabbs(false);
+    body_shape.addChildShape(btTransform::getIdentity(), &body_box);
+    if (config.ground_enabled) {
+      ground.setWorldTransform(btTransform(btMatrix3x3::getIdentity(),
+                                           btVector3(0.0, 0.0, -kGroundHalfThickness_m)));
+      world.addRigidBody(&ground);
+    }
+    body.setWorldTransform(T_WB0);
+    body.setActivationState(DISABLE_DEACTIVATION);
+    body.setSleepingThresholds(0.0, 0.0);
+    world.addRigidBody(&body);
+  }
+  ~World() {
+    world.removeRigidBody(&body);
+    if (ground.isInWorld()) world.removeRigidBody(&ground);
+  }
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+};
+
+BulletPlant::BulletPlant(const PlantConfig& config, const PlantInitialState& initial)
+    : config_((config.validate(), config)), rotors_(config_.rotor) {
+  lag_decay_ = std::exp(-config_.dt_s / config_.rotor_time_constant_s);
+  lag_mean_ = config_.rotor_time_constant_s / config_.dt_s * (1.0 - lag_decay_);
+  state_.pos_W_m = initial.pos_W_m;
+  state_.vel_W_mps = initial.vel_W_mps;
+  state_.R_WB = rotation_from_euler(core::Vec3(0.0, 0.0, initial.yaw_rad));
+  world_ = std::make_unique<World>(config_, config_.vehicle.mass_kg,
+                                   btTransform(to_bt(state_.R_WB), to_bt(state_.pos_W_m)));
+  state_.omega_B_radps.setZero();
+  state_.rotor_speed_rpm = clamp_speed_rpm(config_.rotor, initial.rotor_speed_rpm);
+  set_mass_properties(nominal_);
+  read_state();
+}
+
+BulletPlant::~BulletPlant() = default;
+
+int BulletPlant::activation_state() const noexcept { return world_->body.getActivationState(); }
+bool BulletPlant::body_active() const noexcept { return world_->body.isActive(); }
+
+void BulletPlant::set_mass_properties(const VehicleCondition& condition) noexcept {
+  mass_ = plant::mass_properties(config_.vehicle, condition);
+  payloads_.attached = condition.attached;
+  payloads_.attached_count = condition.attached_count;
+  core::Vec3 moments;
+  principal_axes(mass_.inertia_B_kgm2, R_BP_, moments);
+  // Keep the rigid velocity field: origin pose, origin velocity and angular velocity unchanged.
+  const core::Vec3 omega_W = state_.R_WB * state_.omega_B_radps;
+  const core::Vec3 com_offset_W = state_.R_WB * mass_.com_B_m;
+  btRigidBody& body = world_->body;
+  body.setCenterOfMassTransform(
+      btTransform(to_bt(Mat3(state_.R_WB * R_BP_)), to_bt(core::Vec3(state_.pos_W_m + com_offset_W))));
+  body.setMassProps(mass_.mass_kg, to_bt(moments));
+  body.updateInertiaTensor();
+  body.setLinearVelocity(to_bt(core::Vec3(state_.vel_W_mps + omega_W.cross(com_offset_W))));
+  body.setAngularVelocity(to_bt(omega_W));
+  // The collision box stays on the vehicle. Without payload the body frame is the box's own, so
+  // the plain box serves (a compound costs ~20 % more per step); with one, a compound holds the
+  // box at T_PB = T_BP^-1 in the principal frame.
+  recentred_ = !mass_.com_B_m.isZero(0.0) || !R_BP_.isIdentity(0.0);
+  btCollisionShape* shape = &world_->body_box;
+  if (recentred_) {
+    const Mat3 R_PB = R_BP_.transpose();
+    world_->body_shape.updateChildTransform(
+        0, btTransform(to_bt(R_PB), to_bt(core::Vec3(-(R_PB * mass_.com_B_m)))));
+    shape = &world_->body_shape;
+  }
+  if (body.getCollisionShape() != shape) {
+    body.setCollisionShape(shape);
+    world_->world.getBroadphase()->getOverlappingPairCache()->cleanProxyFromPairs(
+        body.getBroadphaseHandle(), &world_->dispatcher);
+  }
+  world_->world.updateSingleAabb(&body);
+}
+
+void BulletPlant::read_state() noexcept {
+  const btRigidBody& body = world_->body;
+  const btTransform& T_WP = body.getCenterOfMassTransform();
+  state_.R_WB = to_eigen(T_WP.getBasis());
+  if (!recentred_) {
+    state_.pos_W_m = to_eigen(T_WP.getOrigin());
+    state_.vel_W_mps = to_eigen(body.getLinearVelocity());
+    state_.omega_B_radps = state_.R_WB.transpose() * to_eigen(body.getAngularVelocity());
+    return;
+  }
+  state_.R_WB *= R_BP_.transpose();
+  const core::Vec3 com_offset_W = state_.R_WB * mass_.com_B_m;
+  const core::Vec3 omega_W = to_eigen(body.getAngularVelocity());
+  state_.pos_W_m = to_eigen(T_WP.getOrigin()) - com_offset_W;
+  state_.vel_W_mps = to_eigen(body.getLinearVelocity()) - omega_W.cross(com_offset_W);
+  state_.omega_B_radps = state_.R_WB.transpose() * omega_W;
+}
+
+void BulletPlant::step(const core::Vec4& rotor_cmd_rpm) noexcept { step(rotor_cmd_rpm, nominal_); }
+
+void BulletPlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleCondition& condition) noexcept {
+  if (!same_payloads(condition, payloads_)) set_mass_properties(condition);
+  const core::Vec4 cmd_rpm = clamp_speed_rpm(config_.rotor, rotor_cmd_rpm);
+  const core::Vec4 lag_rpm = state_.rotor_speed_rpm - cmd_rpm;
+  const core::Vec4 mean_rpm = cmd_rpm + lag_mean_ * lag_rpm;  // eq 2, mean over the step
+  state_.rotor_speed_rpm = cmd_rpm + lag_decay_ * lag_rpm;    // eq 2, end of the step
+  const RotorLoads loads = rotors_.loads(mean_rpm, condition.rotor_efficiency);
+
+  // Eq 1: thrust at each hub (moment arm r_i - c from the combined CoM), drag torques about Z_B.
+  // For a force (0, 0, F) at arm a: a x F = (a_y F, -a_x F, 0).
+  core::Vec3 force_B(0.0, 0.0, 0.0);
+  core::Vec3 torque_B(0.0, 0.0, 0.0);
+  for (int i = 0; i < kRotorCount; ++i) {
+    const auto r = static_cast<std::size_t>(i);
+    const core::Vec3 arm_B = rotor_position_B_m(i, config_.vehicle.arm_m) - mass_.com_B_m;
+    const double F = loads.thrust_N[i];
+    force_B.z() += F;
+    torque_B += core::Vec3(arm_B.y() * F, -arm_B.x() * F, kYawTorqueSign[r] * loads.torque_Nm[i]);
+    if (condition.rotor_imbalance_N[r] != 0.0) {
+      const double phase = imbalance_phase_rad_[i];
+      const core::Vec3 imbalance_B = condition.rotor_imbalance_N[r] *
+                                     core::Vec3(std::cos(phase), std::sin(phase), 0.0);
+      force_B += imbalance_B;
+      torque_B += arm_B.cross(imbalance_B);
+    }
+    imbalance_phase_rad_[i] =
+        wrap_phase_rad(imbalance_phase_rad_[i] + kSpinSign[r] * mean_rpm[i] * kRpmToRadps * config_.dt_s);
+  }
+
+  btRigidBody& body = world_->body;
+  const core::Vec3 air_vel_mps = to_eigen(body.getLinearVelocity()) - condition.wind_W_mps;
+  const core::Vec3 drag_W_N = -condition.drag_multiplier *
+      (config_.vehicle.drag_coeff_kgpm.array() * air_vel_mps.array() * air_vel_mps.array().abs()).matrix();
+  body.applyCentralForce(to_bt(core::Vec3(state_.R_WB * force_B + drag_W_N)));
+  body.applyTorque(to_bt(core::Vec3(state_.R_WB * torque_B)));
+  world_->world.stepSimulation(config_.dt_s, 1, config_.dt_s);
+  state_.t_s = static_cast<double>(++step_count_) * config_.dt_s;
+  read_state();
+}
+
+}  // namespace quadfault::plant

@@ -1,0 +1,44 @@
+#include "quadfault/plant/command_link.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace quadfault::plant {
+namespace {
+constexpr double kArrivalTolerance_s = 1e-9;
+}
+
+CommandLink::CommandLink(std::size_t capacity) : ring_(capacity) {
+  if (capacity == 0) throw std::invalid_argument("CommandLink: capacity = 0, must be >= 1");
+}
+
+void CommandLink::reset(const core::AttitudeCommand& initial) noexcept {
+  head_ = 0;
+  count_ = 0;
+  dropped_ = 0;
+  last_arrival_s_ = 0.0;
+  current_ = initial;
+}
+
+bool CommandLink::send(double send_time_s, double delay_s, const core::AttitudeCommand& command) noexcept {
+  if (count_ == ring_.size()) {
+    ++dropped_;
+    return false;
+  }
+  const double arrival_s = std::max(send_time_s + delay_s, last_arrival_s_);
+  last_arrival_s_ = arrival_s;
+  ring_[(head_ + count_) % ring_.size()] = Packet{arrival_s, command};
+  ++count_;
+  return true;
+}
+
+void CommandLink::deliver(double now_s) noexcept {
+  while (count_ > 0 && ring_[head_].arrival_s <= now_s + kArrivalTolerance_s) {
+    current_ = ring_[head_].command;
+    head_ = (head_ + 1) % ring_.size();
+    --count_;
+  }
+}
+
+}  // namespace quadfault::plant

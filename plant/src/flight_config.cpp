@@ -1,0 +1,76 @@
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "quadfault/core/validation.hpp"
+#include "quadfault/plant/flight.hpp"
+#include "quadfault/plant/motion_capture.hpp"
+
+namespace quadfault::plant {
+namespace {
+
+/// Every loop ticks on a whole number of physics steps, so its rate must divide physics_hz.
+void require_divides(std::string_view field, double rate_hz, double physics_hz) {
+  core::require_positive("LoopRates", field, rate_hz);
+  const double ratio = physics_hz / rate_hz;
+  if (ratio < 1.0 - 1e-9 || std::abs(ratio - std::round(ratio)) > 1e-9 * ratio)
+    core::fail_parameter("LoopRates", field, rate_hz,
+                         "must divide physics_hz = " + std::to_string(physics_hz) + " a whole number of times");
+}
+
+}  // namespace
+
+std::string_view to_string(PlantKind kind) noexcept {
+  switch (kind) {
+    case PlantKind::bullet: return "bullet";
+    case PlantKind::reference: return "reference";
+  }
+  return "unknown";
+}
+
+void LoopRates::validate() const {
+  core::require_positive("LoopRates", "physics_hz", physics_hz);
+  require_divides("mocap_hz", mocap_hz, physics_hz);
+  require_divides("position_hz", position_hz, physics_hz);
+  require_divides("attitude_hz", attitude_hz, physics_hz);
+  core::require_non_negative("LoopRates", "link_delay_s", link_delay_s);
+  core::require_positive("LoopRates", "rotor_time_constant_s", rotor_time_constant_s);
+}
+
+void SensorParams::validate() const {
+  core::require_non_negative("SensorParams", "mocap_pos_noise_std_m", mocap_pos_noise_std_m);
+  core::require_non_negative("SensorParams", "mocap_att_noise_std_rad", mocap_att_noise_std_rad);
+  if (velocity_window_samples < 2 || velocity_window_samples > kMaxVelocityWindow)
+    core::fail_parameter("SensorParams", "velocity_window_samples", velocity_window_samples,
+                         "must be in [2, " + std::to_string(kMaxVelocityWindow) + "]");
+}
+
+void DivergenceLimits::validate() const {
+  core::require_positive("DivergenceLimits", "max_distance_m", max_distance_m);
+  core::require_positive("DivergenceLimits", "max_speed_mps", max_speed_mps);
+}
+
+void FlightConfig::validate() const {
+  vehicle.validate();
+  rotor.validate();
+  rates.validate();
+  sensors.validate();
+  divergence.validate();
+  for (int i = 0; i < 3; ++i) core::require_finite("InitialState", "pos_m", initial.pos_m[i]);
+  core::require_finite("InitialState", "yaw_rad", initial.yaw_rad);
+  core::require_positive("FlightConfig", "duration_s", duration_s);
+  if (trace_decimation < 1)
+    core::fail_parameter("FlightConfig", "trace_decimation", trace_decimation, "must be >= 1");
+  if (!reference) throw core::InvalidParameter("FlightConfig.reference: null, a flight needs a reference");
+  for (const auto& p : vehicle_perturbations)
+    if (!p) throw core::InvalidParameter("FlightConfig.vehicle_perturbations: contains a null entry");
+  for (const auto& p : link_perturbations)
+    if (!p) throw core::InvalidParameter("FlightConfig.link_perturbations: contains a null entry");
+  for (const auto& p : sensor_perturbations)
+    if (!p) throw core::InvalidParameter("FlightConfig.sensor_perturbations: contains a null entry");
+  if (plant == PlantKind::reference && initial.on_ground)
+    throw core::InvalidParameter(
+        "FlightConfig.initial.on_ground: true with plant = reference, which has no ground");
+}
+
+}  // namespace quadfault::plant

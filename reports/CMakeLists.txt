@@ -1,0 +1,32 @@
+# quadfault::reports: metrics, comparison tables (Markdown, CSV, JSON) and gnuplot plots.
+# It reads the plant's data contract (quadfault/plant/trace.hpp, plant::to_string of an outcome) and
+# core's value types, so it links quadfault::plant and quadfault::core.
+add_library(quadfault_reports
+  src/atomic_file.cpp
+  src/claims.cpp
+  src/comparison.cpp
+  src/gnuplot.cpp
+  src/metric_columns.cpp
+  src/metric_spec.cpp
+  src/metrics.cpp
+  src/number_format.cpp
+  src/plots.cpp
+  src/report.cpp
+  src/report_input.cpp
+  src/report_json.cpp
+  src/report_pages.cpp
+  src/report_tables.cpp
+  src/series.cpp
+  src/table.cpp
+)
+add_library(quadfault::reports ALIAS quadfault_reports)
+target_include_directories(quadfault_reports
+  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(quadfault_reports
+  PUBLIC quadfault::plant quadfault::core Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt quadfault::warnings)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()

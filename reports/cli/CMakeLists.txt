@@ -1,0 +1,15 @@
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../matrix ${CMAKE_CURRENT_BINARY_DIR}/../matrix)
+
+add_executable(quadfault
+  main.cpp
+  fly_command.cpp
+  gain_overrides.cpp
+  list_command.cpp
+  matrix_command.cpp
+  matrix_flow.cpp
+  paper_command.cpp
+)
+target_compile_definitions(quadfault PRIVATE
+  QUADFAULT_CATALOG_DIR="${PROJECT_SOURCE_DIR}/faults/catalog"
+  QUADFAULT_PAPER_MATRIX="${PROJECT_SOURCE_DIR}/reports/matrices/paper.yaml")
+target_link_libraries(quadfault PRIVATE quadfault::matrix CLI11::CLI11 fmt::fmt quadfault::warnings)

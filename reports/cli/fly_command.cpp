@@ -1,0 +1,86 @@
+// `quadfault fly`: one flight of a scenario file (or the built-in 1 m step) with one controller;
+// writes the trace CSV.
+#include <cstdint>
+#include <iostream>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "gain_overrides.hpp"
+#include "quadfault/faults/scenario_flight.hpp"
+#include "quadfault/faults/scenario_parser.hpp"
+#include "quadfault/plant/trace_csv.hpp"
+#include "quadfault/reports/atomic_file.hpp"
+
+namespace quadfault::cli {
+
+namespace {
+
+struct FlyOptions {
+  std::string scenario_file;
+  std::string controller = "dob";
+  std::vector<std::string> gains;
+  std::optional<std::uint64_t> seed;
+  std::string plant = "bullet";
+  int decimation = 10;
+  std::string out = "trace.csv";
+};
+
+/// The built-in flight: hover at 1 m, a 1 m climb at t = 1 s, 10 s, no fault.
+plant::FlightConfig builtin_step() {
+  plant::FlightConfig config;
+  config.initial.pos_m = core::Vec3(0.0, 0.0, 1.0);
+  config.duration_s = 10.0;
+  config.reference = std::make_shared<core::StepReference>(core::Vec3(0, 0, 1), core::Vec3(0, 0, 2), 1.0);
+  return config;
+}
+
+int fly(const FlyOptions& opt) {
+  plant::FlightConfig config =
+      opt.scenario_file.empty() ? builtin_step() : faults::make_flight_config(faults::parse_scenario_file(opt.scenario_file));
+  if (opt.seed) config.seed = *opt.seed;
+  config.plant = opt.plant == "reference" ? plant::PlantKind::reference : plant::PlantKind::bullet;
+  config.trace_decimation = opt.decimation;
+  config.validate();
+  auto controller = core::make_controller(opt.controller, gains_with_overrides(opt.controller, opt.gains), config.vehicle);
+  const plant::FlightResult result = plant::fly(config, *controller.position, *controller.attitude);
+  std::ostringstream csv;
+  plant::write_trace_csv(csv, result);
+  reports::write_file_atomically(opt.out, csv.str());
+  const auto& last = result.trace.back();
+  std::cout << fmt::format("{}: {} at t = {:.3f} s{}; final position ({:.4f}, {:.4f}, {:.4f}) m; "
+                           "{} samples -> {}\n",
+                           opt.controller, plant::to_string(result.outcome), result.end_time_s,
+                           result.message.empty() ? "" : " (" + result.message + ")", last.pos_m.x(),
+                           last.pos_m.y(), last.pos_m.z(), result.trace.size(), opt.out);
+  return kExitOk;
+}
+
+}  // namespace
+
+Action add_fly_command(CLI::App& app) {
+  auto opt = std::make_shared<FlyOptions>();
+  CLI::App* cmd = app.add_subcommand("fly", "Fly one scenario (default: a built-in 1 m climb) and write its trace CSV");
+  cmd->add_option("scenario", opt->scenario_file, "Scenario YAML file (faults/catalog/*.yaml); omitted: the built-in step")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("-c,--controller", opt->controller, "Registered controller: dob, bs, bs-hi")
+      ->capture_default_str();
+  cmd->add_option("-g,--gain", opt->gains, "Gain override KEY=VALUE (repeatable), e.g. c1i_per_s2=0.5");
+  cmd->add_option("--seed", opt->seed, "Override the scenario's seed");
+  cmd->add_option("--plant", opt->plant, "bullet (the simulation) or reference (independent RK4)")
+      ->check(CLI::IsMember({"bullet", "reference"}))
+      ->capture_default_str();
+  cmd->add_option("--decimation", opt->decimation, "Record one sample every N physics steps")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("-o,--out", opt->out, "Trace CSV to write")->capture_default_str();
+  return [opt] { return fly(*opt); };
+}
+
+}  // namespace quadfault::cli

@@ -1,0 +1,15 @@
+#pragma once
+// Gain overrides given on the command line as KEY=VALUE (core::set_gain names).
+#include <string>
+#include <vector>
+
+#include "quadfault/core/controller_registry.hpp"
+
+namespace quadfault::cli {
+
+/// The registered controller's default gains with every "key=value" applied; throws
+/// std::invalid_argument naming the option, the key and the value when one is malformed or unknown.
+[[nodiscard]] core::ControllerGains gains_with_overrides(const std::string& controller,
+                                                         const std::vector<std::string>& overrides);
+
+}  // namespace quadfault::cli

@@ -1,0 +1,39 @@
+// quadfault: fly scenarios, run fault matrices, write reports. Exit codes: exit_codes.hpp.
+#include <exception>
+#include <iostream>
+#include <stdexcept>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "quadfault/faults/scenario_error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace quadfault::cli;
+  CLI::App app{"quadfault: fault-injection robustness suite for quadrotor trajectory controllers"};
+  app.require_subcommand(1);
+  const Action fly = add_fly_command(app);
+  const Action paper = add_paper_command(app);
+  const Action matrix = add_matrix_command(app);
+  const Action list = add_list_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? kExitOk : kExitBadInput;
+  }
+  try {
+    if (app.got_subcommand("fly")) return fly();
+    if (app.got_subcommand("paper")) return paper();
+    if (app.got_subcommand("matrix")) return matrix();
+    return list();
+  } catch (const quadfault::faults::ScenarioError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "internal error: " << e.what() << "\n";
+    return kExitInternalError;
+  }
+}

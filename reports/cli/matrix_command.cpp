@@ -1,0 +1,83 @@
+// `quadfault matrix run|merge|cells`: the fault matrix for CI (issue 6).
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "matrix_flow.hpp"
+#include "quadfault/matrix/matrix_parser.hpp"
+#include "quadfault/matrix/merge.hpp"
+#include "quadfault/matrix/progress.hpp"
+
+namespace quadfault::cli {
+
+namespace {
+
+struct MatrixOptions {
+  std::string file, out = "matrix-out", catalog, shard;
+  int threads = 0;
+  bool no_resume = false;
+  std::vector<std::string> shard_dirs;
+};
+
+void add_common(CLI::App* cmd, MatrixOptions& opt) {
+  cmd->add_option("matrix", opt.file, "Matrix YAML file")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--out", opt.out, "Output folder")->capture_default_str();
+  cmd->add_option("--catalog", opt.catalog, "Scenario catalog folder (default: the built-in faults/catalog)");
+}
+
+int run(const MatrixOptions& opt) {
+  MatrixRunRequest request;
+  request.matrix_file = opt.file;
+  request.catalog = opt.catalog;
+  request.options.out_dir = opt.out;
+  request.options.threads = opt.threads;
+  request.options.resume = !opt.no_resume;
+  request.options.progress_bar = matrix::Progress::stderr_is_terminal();
+  if (!opt.shard.empty()) request.options.shard = matrix::parse_shard(opt.shard);
+  return run_matrix(request);
+}
+
+int merge(const MatrixOptions& opt) {
+  const matrix::MatrixSpec spec = matrix::parse_matrix_file(opt.file, opt.catalog.empty() ? default_catalog_dir() : opt.catalog);
+  const auto cells = matrix::expand(spec);
+  std::vector<std::filesystem::path> dirs(opt.shard_dirs.begin(), opt.shard_dirs.end());
+  try {
+    matrix::merge_shards(spec, cells, dirs, opt.out);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+  return finish_matrix(spec, cells, opt.out);
+}
+
+int list_cells(const MatrixOptions& opt) {
+  const matrix::MatrixSpec spec = matrix::parse_matrix_file(opt.file, opt.catalog.empty() ? default_catalog_dir() : opt.catalog);
+  for (const auto& cell : matrix::expand(spec)) std::cout << cell.id << "\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Action add_matrix_command(CLI::App& app) {
+  auto opt = std::make_shared<MatrixOptions>();
+  CLI::App* cmd = app.add_subcommand("matrix", "Run a fault matrix with gates (exit 0 gates hold, 1 a gate fails, 2 bad input, 3 internal error)");
+  cmd->require_subcommand(1);
+  CLI::App* run_cmd = cmd->add_subcommand("run", "Run every cell (or one shard), then write tables, gates and JUnit XML");
+  add_common(run_cmd, *opt);
+  run_cmd->add_option("-j,--threads", opt->threads, "Worker threads (0: the machine's cores)")->capture_default_str();
+  run_cmd->add_option("--shard", opt->shard, "Run only slice K of N (K/N, 1-based); merge the slices with `matrix merge`");
+  run_cmd->add_flag("--no-resume", opt->no_resume, "Fly every cell again even if its result is on disk");
+  CLI::App* merge_cmd = cmd->add_subcommand("merge", "Check shard outputs are complete and disjoint, merge them, write the outputs");
+  add_common(merge_cmd, *opt);
+  merge_cmd->add_option("shards", opt->shard_dirs, "Output folders of the shard runs")->required();
+  CLI::App* cells_cmd = cmd->add_subcommand("cells", "List the cell ids the matrix expands to");
+  add_common(cells_cmd, *opt);
+  return [opt, run_cmd, merge_cmd] {
+    if (run_cmd->parsed()) return run(*opt);
+    if (merge_cmd->parsed()) return merge(*opt);
+    return list_cells(*opt);
+  };
+}
+
+}  // namespace quadfault::cli

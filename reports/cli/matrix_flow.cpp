@@ -1,0 +1,43 @@
+#include "matrix_flow.hpp"
+
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "exit_codes.hpp"
+#include "quadfault/matrix/aggregate.hpp"
+#include "quadfault/matrix/matrix_parser.hpp"
+
+namespace quadfault::cli {
+
+int finish_matrix(const matrix::MatrixSpec& spec, const std::vector<matrix::Cell>& cells,
+                  const std::filesystem::path& out_dir) {
+  const auto results = matrix::read_cell_results(spec, cells, out_dir);
+  const matrix::AggregateSummary summary = matrix::write_outputs(spec, cells, results, out_dir);
+  std::cout << summary.summary_markdown << "\n";
+  for (const auto& gate : summary.gates) {
+    std::cout << fmt::format("gate {:<28} {}  ({} checked){}\n", gate.name, gate.holds ? "holds" : "FAILS",
+                             gate.checked, gate.holds ? "" : ": " + gate.failures.front());
+  }
+  std::cout << fmt::format("report: {}\n", (out_dir / "index.md").string());
+  return summary.all_gates_hold ? kExitOk : kExitGateFailed;
+}
+
+int run_matrix(const MatrixRunRequest& request) {
+  const std::filesystem::path catalog = request.catalog.empty() ? default_catalog_dir() : request.catalog;
+  const matrix::MatrixSpec spec = matrix::parse_matrix_file(request.matrix_file, catalog);
+  const std::vector<matrix::Cell> cells = matrix::expand(spec);
+  const matrix::RunCounts counts = matrix::run_cells(spec, cells, request.options);
+  std::cerr << fmt::format("matrix {}: {} cells, {} flown, {} already done\n", spec.name, counts.total, counts.flown,
+                           counts.skipped);
+  if (request.options.shard) {
+    std::cout << fmt::format("shard {}/{} written to {}; merge the shards with `quadfault matrix merge`\n",
+                             request.options.shard->index, request.options.shard->count,
+                             request.options.out_dir.string());
+    return kExitOk;
+  }
+  return finish_matrix(spec, cells, request.options.out_dir);
+}
+
+}  // namespace quadfault::cli

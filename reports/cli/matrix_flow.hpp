@@ -1,0 +1,26 @@
+#pragma once
+// The steps `matrix run`, `matrix merge` and `paper` share.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "quadfault/matrix/cells.hpp"
+#include "quadfault/matrix/runner.hpp"
+
+namespace quadfault::cli {
+
+struct MatrixRunRequest {
+  std::filesystem::path matrix_file;
+  std::filesystem::path catalog;   ///< empty: the built-in catalog
+  matrix::RunOptions options;
+};
+
+/// Parses, expands and runs the matrix (or its shard); for a whole run, aggregates and prints the
+/// summary and gates. Returns the exit code (0 gates hold, 1 some fail).
+int run_matrix(const MatrixRunRequest& request);
+
+/// Aggregates finished cells in out_dir, prints the summary and the gates, returns the exit code.
+int finish_matrix(const matrix::MatrixSpec& spec, const std::vector<matrix::Cell>& cells,
+                  const std::filesystem::path& out_dir);
+
+}  // namespace quadfault::cli

@@ -1,0 +1,23 @@
+#pragma once
+// Writing output files so that a reader (or a resumed run) never sees half a file.
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace quadfault::reports {
+
+/// Writes `contents` to `path` atomically: creates the parent directories, writes a temporary file
+/// beside it (unique per process and call, so threads may write different files concurrently),
+/// flushes it to disk (fsync) and renames it over `path`. On failure removes the temporary file and
+/// throws std::runtime_error naming the path and the system error.
+void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
+
+/// A temporary name beside `path` for the same purpose ("<path>.tmp-<pid>-<n>"), for outputs that
+/// another program writes (gnuplot) before the caller renames them with commit_file.
+[[nodiscard]] std::filesystem::path temporary_path_for(const std::filesystem::path& path);
+
+/// Renames `temporary` over `path` (atomic on one file system); throws std::runtime_error naming
+/// both on failure.
+void commit_file(const std::filesystem::path& temporary, const std::filesystem::path& path);
+
+}  // namespace quadfault::reports

@@ -1,0 +1,58 @@
+#pragma once
+// What to measure in a flight: the axis, the quantity (position or velocity), the reference step
+// and the fault onset. Reports know nothing of scenario files; the caller (the CLI's adapter from
+// faults::Scenario) fills this in.
+#include <optional>
+#include <string_view>
+
+#include "quadfault/plant/trace.hpp"
+
+namespace quadfault::reports {
+
+/// The signal the metrics judge on MetricSpec::axis.
+enum class MeasuredQuantity {
+  position,  ///< y_k = pos_m[axis] against the recorded reference ref_pos_m[axis] (Fig 7, 10-14)
+  velocity,  ///< y_k = vel_mps[axis] against the velocity step itself (the speed-control study, Fig 8)
+};
+
+/// The step the metrics of metrics.hpp are measured against. The step size is
+/// step_m = target_m - initial_m (non-zero); the settling band is
+/// target_m +- band_fraction * |step_m| (the paper's "2 % bounds", Fig 7).
+///
+/// Units: with quantity == velocity the fields named _m (initial_m, target_m, step_m(), band_m())
+/// hold m/s, not m (the names are kept so that one spec type serves both studies); unit() names
+/// the unit of the spec.
+struct MetricSpec {
+  int axis = 2;                                ///< world axis measured: 0 = x, 1 = y, 2 = z (Z up)
+  double step_time_s = 0.0;                    ///< time the reference starts to move from initial_m to target_m
+  double initial_m = 0.0;                      ///< position (velocity: m/s) on `axis` before the step
+  double target_m = 1.0;                       ///< position (velocity: m/s) on `axis` the reference settles at
+  std::optional<double> fault_onset_s;         ///< first time a fault acts; none for a fault-free flight
+  double band_fraction = 0.02;                 ///< half-width of the settling band as a fraction of |step_m|
+  double final_window_s = 2.0;                 ///< length of the final window of the steady-state error
+  MeasuredQuantity quantity = MeasuredQuantity::position;  ///< the signal judged on `axis`
+
+  [[nodiscard]] double step_m() const noexcept { return target_m - initial_m; }
+  /// Half-width of the settling band (m; m/s for velocity).
+  [[nodiscard]] double band_m() const noexcept;
+  /// Half-width of the settling band in % of the step (band_fraction * 100).
+  [[nodiscard]] double band_pct() const noexcept { return band_fraction * 100.0; }
+  /// "m" for position, "m/s" for velocity: the unit of initial_m, target_m, step_m() and band_m().
+  [[nodiscard]] std::string_view unit() const noexcept;
+  /// The judged signal y_k of `sample` on `axis`: pos_m[axis] or vel_mps[axis].
+  [[nodiscard]] double measured(const plant::TraceSample& sample) const noexcept;
+  /// The reference r_k of `sample` on `axis`. Position: the recorded ref_pos_m[axis]. Velocity: the
+  /// trace records no reference velocity, so r_k is the step itself, initial_m for
+  /// t_k < step_time_s and target_m from step_time_s on.
+  [[nodiscard]] double reference(const plant::TraceSample& sample) const noexcept;
+  /// Throws core::InvalidParameter (a std::invalid_argument) naming the field, its value and the rule.
+  void validate() const;
+};
+
+/// "x", "y" or "z" for axis 0, 1, 2.
+[[nodiscard]] std::string_view axis_name(int axis) noexcept;
+
+/// "position" or "velocity", as written in report.json.
+[[nodiscard]] std::string_view to_string(MeasuredQuantity quantity) noexcept;
+
+}  // namespace quadfault::reports

@@ -1,0 +1,20 @@
+#pragma once
+// Fixed number formatting for every table (fmt, locale-independent): the same double always gives
+// the same bytes.
+#include <string>
+
+namespace quadfault::reports {
+
+/// `value` with exactly `decimals` digits after the point ("1.50"); a result that rounds to zero
+/// never carries a minus sign ("-0.00" is written "0.00"). Non-finite values give "nan", "inf",
+/// "-inf".
+[[nodiscard]] std::string format_fixed(double value, int decimals);
+
+/// Decimals of the machine formats (CSV and JSON): 6, enough for microseconds and micrometres.
+inline constexpr int kMachineDecimals = 6;
+
+/// `value` rounded to kMachineDecimals decimals, as the nearest double to that decimal: JSON then
+/// prints the short decimal ("0.123457"), and CSV and JSON hold the same number.
+[[nodiscard]] double round_for_machines(double value);
+
+}  // namespace quadfault::reports

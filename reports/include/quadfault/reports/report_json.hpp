@@ -1,0 +1,36 @@
+#pragma once
+// report.json: the whole comparison for machines. Schema (version kReportSchemaVersion) in
+// reports/SCHEMA.md; keys appear in a fixed order, numbers rounded by round_for_machines.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "quadfault/reports/comparison.hpp"
+
+namespace quadfault::reports {
+
+inline constexpr int kReportSchemaVersion = 1;
+
+/// Files of one scenario, relative to the report directory.
+struct ScenarioFiles {
+  std::string page;                 ///< "scenarios/<id>.md"
+  std::vector<std::string> images;  ///< "plots/<id>_response.svg", ...
+  std::vector<std::string> notes;   ///< why images are missing
+};
+
+/// {"axis": "z", "step_time_s": .., "initial_m": .., "target_m": .., "step_m": .., "band_fraction": ..,
+///  "band_m": .., "final_window_s": .., "fault_onset_s": number or null}, then "quantity": "velocity"
+/// for a spec measuring velocity (no key for position; the _m values then hold m/s).
+[[nodiscard]] nlohmann::ordered_json spec_json(const MetricSpec& spec);
+
+/// One scenario: id, title, spec, runs (controller, outcome, message, end_time_s, sample_count,
+/// metrics, verdict), claims, files.
+[[nodiscard]] nlohmann::ordered_json scenario_json(const ScenarioComparison& scenario, const ScenarioFiles& files);
+
+/// The document: schema, schema_version, title, plots {"drawn", "note"}, claims tally, scenarios.
+[[nodiscard]] nlohmann::ordered_json report_json(const std::string& title, const std::vector<ScenarioComparison>& scenarios,
+                                                 const std::vector<ScenarioFiles>& files, bool plots_drawn,
+                                                 const std::string& plot_note);
+
+}  // namespace quadfault::reports

@@ -1,0 +1,20 @@
+# quadfault::matrix: the fault matrix runner (issue 6), part of reports/: expansion into cells,
+# parallel deterministic runs, resume, shards and merge, gates, JUnit, robustness curves.
+add_library(quadfault_matrix
+  src/aggregate.cpp
+  src/cell_result.cpp
+  src/cell_runner.cpp
+  src/cells.cpp
+  src/gates.cpp
+  src/junit.cpp
+  src/matrix_parser.cpp
+  src/merge.cpp
+  src/progress.cpp
+  src/robustness.cpp
+  src/runner.cpp
+)
+add_library(quadfault::matrix ALIAS quadfault_matrix)
+target_include_directories(quadfault_matrix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(quadfault_matrix
+  PUBLIC quadfault::reports quadfault::faults quadfault::plant nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp fmt::fmt Threads::Threads quadfault::warnings)

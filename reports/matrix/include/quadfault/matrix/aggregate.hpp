@@ -1,0 +1,28 @@
+#pragma once
+// From the cell files to the outputs: results table (CSV, JSON, Markdown), the comparison report of
+// the paper's claims, robustness curves, gates and JUnit XML. A pure function of the cell files and
+// the matrix, so single, resumed and merged runs write identical bytes.
+#include <filesystem>
+#include <vector>
+
+#include "quadfault/matrix/cell_result.hpp"
+#include "quadfault/matrix/gates.hpp"
+
+namespace quadfault::matrix {
+
+/// Reads every cell's file from OUT/cells; throws std::runtime_error listing missing or stale cells.
+[[nodiscard]] std::vector<CellResult> read_cell_results(const MatrixSpec& spec, const std::vector<Cell>& cells,
+                                                        const std::filesystem::path& out_dir);
+
+struct AggregateSummary {
+  std::vector<GateResult> gates;
+  bool all_gates_hold = true;
+  std::string summary_markdown;  ///< the paper-style summary table (also in OUT/summary.md)
+};
+
+/// Writes OUT/results.{csv,json,md}, OUT/summary.md, OUT/claims.md, OUT/gates.md, OUT/junit.xml,
+/// OUT/robustness/*, OUT/index.md (and per-scenario plots when traces are stored).
+AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& cells,
+                               const std::vector<CellResult>& results, const std::filesystem::path& out_dir);
+
+}  // namespace quadfault::matrix

@@ -1,0 +1,36 @@
+#pragma once
+// Expansion of a matrix into cells with stable ids.
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "quadfault/matrix/matrix_spec.hpp"
+
+namespace quadfault::matrix {
+
+/// One flight of the matrix: a scenario (patched at a sweep point), a controller variant, a seed.
+struct Cell {
+  std::size_t index = 0;        ///< position in expansion order
+  std::string id;               ///< stable, file-name safe: "<scenario>~<controller>[~<parameter>=<value>]~s<seed>"
+  std::string variant_id;       ///< the id without the controller part: cells of one variant are compared
+  std::string scenario;         ///< scenario name
+  std::string controller;       ///< variant name
+  std::optional<std::string> parameter;  ///< the swept parameter, for sweep points
+  double value = 0.0;           ///< the swept value (sweep points only)
+  std::uint64_t seed = 1;
+  bool has_paper = false;       ///< the scenario carries the paper's figures
+  faults::Scenario flown;       ///< the scenario as flown (sweep value and seed applied)
+  const ControllerVariant* variant = nullptr;
+};
+
+/// Cells in a deterministic order: scenarios (file order) x points (nominal, or each sweep that
+/// applies, each value in file order) x seeds x controllers. Throws faults::ScenarioError when a
+/// sweep names a parameter a scenario lacks or a value the scenario rejects.
+[[nodiscard]] std::vector<Cell> expand(const MatrixSpec& spec);
+
+/// "faults[0].mass_kg" -> "faults_0_.mass_kg": every character outside [A-Za-z0-9._=-] becomes '_'.
+[[nodiscard]] std::string file_safe(const std::string& text);
+
+}  // namespace quadfault::matrix

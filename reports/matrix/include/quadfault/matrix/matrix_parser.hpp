@@ -1,0 +1,15 @@
+#pragma once
+// Strict YAML matrix files (format: reports/matrix/README.md). Errors are faults::ScenarioError:
+// "file:line:column: key 'K': value 'V': reason"; nothing is written on error.
+#include <filesystem>
+
+#include "quadfault/matrix/matrix_spec.hpp"
+
+namespace quadfault::matrix {
+
+/// Parses the matrix and the scenarios it names. Catalog names resolve in the file's `catalog:`
+/// folder (relative to the matrix file) or, without one, in default_catalog.
+[[nodiscard]] MatrixSpec parse_matrix_file(const std::filesystem::path& file,
+                                           const std::filesystem::path& default_catalog);
+
+}  // namespace quadfault::matrix

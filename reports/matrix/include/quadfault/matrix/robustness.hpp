@@ -1,0 +1,30 @@
+#pragma once
+// Robustness curves: for a sweep, each controller's metric against the swept severity, and the
+// breaking point: the first severity (in sweep order) at which the controller leaves the settling
+// band (steady-state error above the scenario's band) or its flight does not complete.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "quadfault/matrix/cell_result.hpp"
+#include "quadfault/reports/table.hpp"
+
+namespace quadfault::matrix {
+
+struct BreakingPoint {
+  std::string scenario, controller, parameter;
+  std::optional<double> value;  ///< none: held the band at every swept severity
+  std::string why;              ///< "SSE 3.10 % > 2.00 % band", "diverged", ...
+};
+
+struct RobustnessCurve {
+  std::string scenario, parameter;
+  double band_pct = 2.0;
+  reports::Table table;  ///< Controller | <parameter> | Outcome | SSE (%) | Recovery (s) | Peak dev. (%)
+  std::vector<BreakingPoint> breaking_points;  ///< one per controller, in matrix order
+};
+
+/// One curve per (scenario, swept parameter), in matrix order.
+[[nodiscard]] std::vector<RobustnessCurve> robustness_curves(const MatrixSpec& spec, const std::vector<CellResult>& results);
+
+}  // namespace quadfault::matrix

@@ -1,0 +1,215 @@
+#include "quadfault/matrix/aggregate.hpp"
+
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/matrix/cell_runner.hpp"
+#include "quadfault/matrix/junit.hpp"
+#include "quadfault/matrix/robustness.hpp"
+#include "quadfault/matrix/runner.hpp"
+#include "quadfault/reports/atomic_file.hpp"
+#include "quadfault/reports/metric_columns.hpp"
+#include "quadfault/reports/report_tables.hpp"
+
+namespace quadfault::matrix {
+
+namespace fs = std::filesystem;
+
+std::vector<CellResult> read_cell_results(const MatrixSpec& spec, const std::vector<Cell>& cells,
+                                          const fs::path& out_dir) {
+  std::vector<CellResult> results;
+  std::vector<std::string> missing;
+  for (const Cell& cell : cells) {
+    std::ifstream in(cell_json_path(out_dir, cell.id));
+    const auto doc = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
+    if (!in || doc.is_discarded() || !doc.is_object() || doc.value("digest", "") != spec.digest) {
+      missing.push_back(cell.id);
+      continue;
+    }
+    results.push_back(cell_result_from_json(doc));
+  }
+  if (!missing.empty())
+    throw std::runtime_error(fmt::format("{} of {} cells missing or from another matrix version in {}: {}{}",
+                                         missing.size(), cells.size(), cells_dir(out_dir).string(),
+                                         fmt::join(missing.begin(), missing.begin() + std::min<std::ptrdiff_t>(5, std::ssize(missing)), ", "),
+                                         missing.size() > 5 ? ", ..." : ""));
+  return results;
+}
+
+namespace {
+
+const std::vector<std::string> kKeyColumns = {"id", "scenario", "controller", "parameter", "value", "seed", "outcome", "message"};
+
+std::vector<std::string> key_cells(const CellResult& r) {
+  return {r.id, r.scenario, r.controller, r.parameter.value_or(""), r.parameter ? faults::number_text(r.value) : "",
+          std::to_string(r.seed), r.outcome, r.message};
+}
+
+reports::Table results_csv(const std::vector<CellResult>& results) {
+  reports::Table t;
+  t.header = kKeyColumns;
+  const auto keys = reports::all_metric_keys();
+  for (auto& h : reports::csv_headers(keys)) t.header.push_back(h);
+  for (const CellResult& r : results) {
+    auto row = key_cells(r);
+    for (auto& c : reports::csv_cells(r.metrics, keys)) row.push_back(c);
+    t.add_row(std::move(row));
+  }
+  return t;
+}
+
+reports::Table results_markdown(const std::vector<CellResult>& results) {
+  const std::vector<std::string_view> keys = {"settling_time_s", "recovery_time_s", "sse_abs_pct", "overshoot_pct",
+                                              "peak_deviation_after_fault_pct"};
+  reports::Table t;
+  t.header = {"Cell", "Outcome"};
+  for (auto& h : reports::markdown_headers(keys)) t.header.push_back(h);
+  for (const CellResult& r : results) {
+    std::vector<std::string> row = {r.id, r.outcome};
+    for (auto& c : reports::markdown_cells(r.metrics, keys)) row.push_back(c);
+    t.add_row(std::move(row));
+  }
+  return t;
+}
+
+std::string results_json(const MatrixSpec& spec, const std::vector<CellResult>& results) {
+  nlohmann::ordered_json doc;
+  doc["schema"] = "quadfault.matrix.results/1";
+  doc["matrix"] = spec.name;
+  auto cells = nlohmann::ordered_json::array();
+  for (const CellResult& r : results) {
+    nlohmann::ordered_json c;
+    const auto keys = key_cells(r);
+    for (std::size_t i = 0; i < kKeyColumns.size(); ++i) c[kKeyColumns[i]] = keys[i];
+    c["value"] = r.parameter ? nlohmann::ordered_json(r.value) : nlohmann::ordered_json(nullptr);
+    c["seed"] = r.seed;
+    c["metrics"] = reports::metrics_json(r.metrics);
+    cells.push_back(std::move(c));
+  }
+  doc["cells"] = std::move(cells);
+  return doc.dump(2) + "\n";
+}
+
+/// The paper's claims of a scenario as the reports judge them.
+std::vector<reports::PaperClaim> claims_of(const faults::Scenario& s) {
+  std::vector<reports::PaperClaim> claims;
+  if (!s.paper) return claims;
+  for (const auto& [controller, result] : s.paper->results) {
+    if (!result.inside_band) continue;
+    reports::PaperClaim c;
+    c.controller = controller;
+    c.paper_figure = result.text;
+    c.paper_sse_pct = result.sse_percent;
+    c.inside_band = *result.inside_band;
+    claims.push_back(std::move(c));
+  }
+  return claims;
+}
+
+/// One comparison per variant of a paper scenario (rows: the variant's controllers, in matrix order).
+std::vector<reports::ScenarioComparison> paper_comparisons(const MatrixSpec& spec, const std::vector<CellResult>& results) {
+  std::map<std::string, const faults::Scenario*> by_name;
+  for (const auto& s : spec.scenarios) by_name[s.name] = &s;
+  std::vector<reports::ScenarioComparison> out;
+  std::vector<const faults::Scenario*> scenario_of;
+  std::map<std::string, std::size_t> index;
+  for (const CellResult& r : results) {
+    if (!r.has_paper) continue;
+    const auto [it, fresh] = index.try_emplace(r.variant_id, out.size());
+    if (fresh) {
+      const faults::Scenario& s = *by_name.at(r.scenario);
+      reports::ScenarioComparison c;
+      c.id = r.variant_id;
+      c.title = s.paper->figure + ": " + s.description;
+      c.spec = report_metric_spec(s);
+      out.push_back(std::move(c));
+      scenario_of.push_back(&s);
+    }
+    out[it->second].runs.push_back({r.controller, r.metrics});
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    for (const reports::PaperClaim& claim : claims_of(*scenario_of[i])) {
+      const reports::RunComparison* run = out[i].find_run(claim.controller);
+      reports::ClaimVerdict verdict;
+      if (run) verdict = reports::judge_claim(claim, run->metrics, out[i].spec);
+      out[i].claims.push_back({claim, verdict});
+    }
+  }
+  return out;
+}
+
+std::string gates_markdown(const std::vector<GateResult>& gates) {
+  reports::Table t;
+  t.header = {"Gate", "Holds", "Checked", "What", "Failures"};
+  for (const GateResult& g : gates)
+    t.add_row({g.name, g.holds ? "yes" : "NO", std::to_string(g.checked), g.description,
+               g.failures.empty() ? "" : fmt::format("{}", fmt::join(g.failures, "; "))});
+  return reports::to_markdown(t);
+}
+
+std::string robustness_outputs(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir) {
+  std::string index;
+  reports::Table breaking;
+  breaking.header = {"Scenario", "Parameter", "Controller", "Breaking point", "Why"};
+  for (const RobustnessCurve& curve : robustness_curves(spec, results)) {
+    const std::string stem = file_safe(curve.scenario + "~" + curve.parameter);
+    reports::write_file_atomically(out_dir / "robustness" / (stem + ".csv"), reports::to_csv(curve.table));
+    reports::write_file_atomically(out_dir / "robustness" / (stem + ".md"),
+                                   fmt::format("# {}: {} sweep\n\n", curve.scenario, curve.parameter) +
+                                       reports::to_markdown(curve.table));
+    index += fmt::format("- [{} / {}](robustness/{}.md) ([CSV](robustness/{}.csv))\n", curve.scenario,
+                         curve.parameter, stem, stem);
+    for (const BreakingPoint& bp : curve.breaking_points)
+      breaking.add_row({bp.scenario, bp.parameter, bp.controller,
+                        bp.value ? faults::number_text(*bp.value) : "none (held the band)", bp.why});
+  }
+  if (!breaking.rows.empty()) {
+    const std::string md = reports::to_markdown(breaking);
+    reports::write_file_atomically(out_dir / "robustness" / "breaking_points.md", "# Breaking points\n\n" + md);
+    reports::write_file_atomically(out_dir / "robustness" / "breaking_points.csv", reports::to_csv(breaking));
+    index = "- [Breaking points](robustness/breaking_points.md)\n" + index;
+  }
+  return index;
+}
+
+}  // namespace
+
+AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& cells,
+                               const std::vector<CellResult>& results, const fs::path& out_dir) {
+  AggregateSummary summary;
+  reports::write_file_atomically(out_dir / "results.csv", reports::to_csv(results_csv(results)));
+  reports::write_file_atomically(out_dir / "results.md", "# " + spec.name + ": every cell\n\n" +
+                                                             reports::to_markdown(results_markdown(results)));
+  reports::write_file_atomically(out_dir / "results.json", results_json(spec, results));
+
+  const auto comparisons = paper_comparisons(spec, results);
+  summary.summary_markdown = reports::to_markdown(reports::summary_markdown_table(comparisons));
+  reports::write_file_atomically(out_dir / "summary.md", "# " + spec.name + ": summary against the paper\n\n" +
+                                                             summary.summary_markdown);
+  reports::write_file_atomically(out_dir / "summary.csv", reports::to_csv(reports::summary_csv_table(comparisons)));
+  reports::write_file_atomically(out_dir / "claims.md", "# " + spec.name + ": the paper's claims\n\n" +
+                                                            reports::to_markdown(reports::claims_markdown_table(comparisons)));
+  reports::write_file_atomically(out_dir / "claims.csv", reports::to_csv(reports::claims_csv_table(comparisons)));
+
+  summary.gates = evaluate_gates(spec, results);
+  for (const auto& g : summary.gates) summary.all_gates_hold = summary.all_gates_hold && g.holds;
+  reports::write_file_atomically(out_dir / "gates.md", "# " + spec.name + ": gates\n\n" + gates_markdown(summary.gates));
+  reports::write_file_atomically(out_dir / "junit.xml", junit_xml(spec.name, summary.gates, results));
+  const std::string robustness_index = robustness_outputs(spec, results, out_dir);
+
+  std::string index = fmt::format("# Fault matrix {}\n\n{} cells ({} scenarios, {} controllers). Gates: {}.\n\n",
+                                  spec.name, cells.size(), spec.scenarios.size(), spec.controllers.size(),
+                                  summary.all_gates_hold ? "all hold" : "SOME FAIL");
+  index += "- [Gates](gates.md), [JUnit XML](junit.xml)\n- [Summary against the paper](summary.md) ([CSV](summary.csv))\n"
+           "- [The paper's claims](claims.md) ([CSV](claims.csv))\n- [Every cell](results.md) ([CSV](results.csv), "
+           "[JSON](results.json))\n";
+  if (!robustness_index.empty()) index += "\n## Robustness curves\n\n" + robustness_index;
+  reports::write_file_atomically(out_dir / "index.md", index);
+  return summary;
+}
+
+}  // namespace quadfault::matrix

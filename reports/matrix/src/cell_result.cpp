@@ -1,0 +1,104 @@
+#include "quadfault/matrix/cell_result.hpp"
+
+#include <stdexcept>
+
+#include "quadfault/reports/metric_columns.hpp"
+
+namespace quadfault::matrix {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json metric_exact(const reports::Metric& m) {
+  Json j;
+  j["status"] = std::string(reports::to_string(m.status()));
+  j["value"] = m.value() ? Json(*m.value()) : Json(nullptr);
+  return j;
+}
+
+reports::MetricStatus status_from(const std::string& text) {
+  using S = reports::MetricStatus;
+  for (S s : {S::ok, S::never_settled, S::never_reached, S::flight_aborted, S::not_applicable})
+    if (reports::to_string(s) == text) return s;
+  throw std::runtime_error("metric status '" + text + "' is unknown");
+}
+
+reports::Metric metric_from(const nlohmann::json& j) {
+  const auto status = status_from(j.at("status").get<std::string>());
+  if (status == reports::MetricStatus::ok) return reports::Metric::of(j.at("value").get<double>());
+  return reports::Metric::missing(status);
+}
+
+plant::FlightOutcome outcome_from(const std::string& text) {
+  using O = plant::FlightOutcome;
+  for (O o : {O::completed, O::diverged, O::controller_failed})
+    if (plant::to_string(o) == text) return o;
+  return O::controller_failed;  // "error": the metrics say flight_aborted
+}
+
+}  // namespace
+
+CellResult identity_of(const Cell& cell, const std::string& digest) {
+  CellResult r;
+  r.id = cell.id;
+  r.variant_id = cell.variant_id;
+  r.scenario = cell.scenario;
+  r.controller = cell.controller;
+  r.parameter = cell.parameter;
+  r.value = cell.value;
+  r.seed = cell.seed;
+  r.has_paper = cell.has_paper;
+  r.digest = digest;
+  return r;
+}
+
+nlohmann::ordered_json to_json(const CellResult& r) {
+  Json j;
+  j["id"] = r.id;
+  j["variant_id"] = r.variant_id;
+  j["scenario"] = r.scenario;
+  j["controller"] = r.controller;
+  j["parameter"] = r.parameter ? Json(*r.parameter) : Json(nullptr);
+  j["value"] = r.value;
+  j["seed"] = r.seed;
+  j["has_paper"] = r.has_paper;
+  j["outcome"] = r.outcome;
+  j["message"] = r.message;
+  j["end_time_s"] = r.metrics.end_time_s;
+  j["sample_count"] = r.metrics.sample_count;
+  Json metrics = Json::object();
+  for (const auto& column : reports::kMetricColumns)
+    metrics[std::string(column.key)] = metric_exact(r.metrics.*column.member);
+  j["metrics"] = std::move(metrics);
+  j["digest"] = r.digest;
+  return j;
+}
+
+CellResult cell_result_from_json(const nlohmann::json& j) {
+  try {
+    CellResult r;
+    r.id = j.at("id").get<std::string>();
+    r.variant_id = j.at("variant_id").get<std::string>();
+    r.scenario = j.at("scenario").get<std::string>();
+    r.controller = j.at("controller").get<std::string>();
+    if (!j.at("parameter").is_null()) r.parameter = j.at("parameter").get<std::string>();
+    r.value = j.at("value").get<double>();
+    r.seed = j.at("seed").get<std::uint64_t>();
+    r.has_paper = j.at("has_paper").get<bool>();
+    r.outcome = j.at("outcome").get<std::string>();
+    r.message = j.at("message").get<std::string>();
+    r.metrics.outcome = outcome_from(r.outcome);
+    r.metrics.message = r.message;
+    r.metrics.end_time_s = j.at("end_time_s").get<double>();
+    r.metrics.sample_count = j.at("sample_count").get<int>();
+    for (const auto& column : reports::kMetricColumns)
+      r.metrics.*column.member = metric_from(j.at("metrics").at(std::string(column.key)));
+    r.digest = j.at("digest").get<std::string>();
+    return r;
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(std::string("malformed cell file: ") + e.what());
+  }
+}
+
+}  // namespace quadfault::matrix

@@ -1,0 +1,87 @@
+#include "quadfault/matrix/cell_runner.hpp"
+
+#include <algorithm>
+#include <exception>
+#include <variant>
+
+#include "quadfault/faults/scenario_flight.hpp"
+#include "quadfault/reports/metric_columns.hpp"
+
+namespace quadfault::matrix {
+
+namespace {
+
+/// The first onset among the scenario's faults (every FaultSpec alternative has a schedule).
+std::optional<double> first_fault_onset(const faults::Scenario& s) {
+  std::optional<double> onset;
+  for (const auto& fault : s.faults) {
+    const double t = std::visit([](const auto& f) { return f.schedule.onset_s; }, fault);
+    onset = onset ? std::min(*onset, t) : t;
+  }
+  return onset;
+}
+
+struct StepOnAxis {
+  double time_s = 0.0, initial = 0.0, target = 0.0;
+};
+
+StepOnAxis step_of(const faults::ReferenceSpec& ref, int axis) {
+  const auto i = static_cast<Eigen::Index>(axis);
+  return std::visit(
+      [i](const auto& r) -> StepOnAxis {
+        using T = std::decay_t<decltype(r)>;
+        if constexpr (std::is_same_v<T, faults::StepReferenceSpec>) return {r.time_s, r.start_m[i], r.target_m[i]};
+        else if constexpr (std::is_same_v<T, faults::RampReferenceSpec>) return {r.start_s, r.start_m[i], r.target_m[i]};
+        else if constexpr (std::is_same_v<T, faults::VelocityReferenceSpec>) return {r.start_s, 0.0, r.velocity_mps[i]};
+        else return {0.0, r.position_m[i], r.position_m[i]};
+      },
+      ref);
+}
+
+/// A cell that threw: outcome "error", every metric flight_aborted.
+void fail(CellResult& result, const std::string& message) {
+  result.outcome = "error";
+  result.message = message;
+  result.metrics = reports::FlightMetrics{};
+  result.metrics.outcome = plant::FlightOutcome::controller_failed;
+  result.metrics.message = message;
+  for (const auto& column : reports::kMetricColumns)
+    result.metrics.*column.member = reports::Metric::missing(reports::MetricStatus::flight_aborted);
+}
+
+}  // namespace
+
+reports::MetricSpec report_metric_spec(const faults::Scenario& scenario) {
+  const faults::MetricSpec& m = scenario.metric;
+  const StepOnAxis step = step_of(scenario.reference, m.axis);
+  reports::MetricSpec spec;
+  spec.axis = m.axis;
+  spec.step_time_s = step.time_s;
+  spec.target_m = step.target;
+  // The metric's own step (a hold, or a study that judges against a stated step) wins.
+  spec.initial_m = m.step_m ? step.target - *m.step_m : step.initial;
+  spec.fault_onset_s = m.settle_from_s ? m.settle_from_s : first_fault_onset(scenario);
+  spec.band_fraction = m.band_percent / 100.0;
+  spec.final_window_s = m.window_to_s - m.window_from_s;
+  return spec;
+}
+
+CellRun run_cell(const Cell& cell, const std::string& digest) noexcept {
+  CellRun run;
+  run.result = identity_of(cell, digest);
+  try {
+    const plant::FlightConfig config = faults::make_flight_config(cell.flown);
+    auto controller = core::make_controller(cell.variant->base, cell.variant->resolved, config.vehicle);
+    run.flight = plant::fly(config, *controller.position, *controller.attitude);
+    run.result.outcome = std::string(plant::to_string(run.flight.outcome));
+    run.result.message = run.flight.message;
+    run.result.metrics = reports::compute_metrics(run.flight, report_metric_spec(cell.flown));
+  } catch (const std::exception& e) {
+    fail(run.result, e.what());
+  } catch (...) {
+    fail(run.result, "unknown exception");
+  }
+  return run;
+}
+
+}  // namespace quadfault::matrix

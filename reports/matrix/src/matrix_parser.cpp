@@ -1,0 +1,274 @@
+#include "quadfault/matrix/matrix_parser.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "quadfault/core/validation.hpp"
+#include "quadfault/faults/catalog.hpp"
+#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/scenario_parameters.hpp"
+#include "quadfault/faults/scenario_parser.hpp"
+#include "quadfault/faults/yaml_reader.hpp"
+#include "quadfault/reports/metric_columns.hpp"
+
+namespace quadfault::matrix {
+
+namespace fs = std::filesystem;
+using faults::Need;
+using faults::yaml::Context;
+using faults::yaml::MapReader;
+
+namespace {
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw faults::ScenarioError(path.string(), std::nullopt, "", "", "cannot open the file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+/// FNV-1a 64 over the texts: the digest that tells a resumed run whether a cell file is current.
+std::string digest_of(const std::vector<std::string>& texts) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto& text : texts) {
+    for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
+    h = (h ^ 0xffu) * 1099511628211ull;
+  }
+  return fmt::format("{:016x}", h);
+}
+
+YAML::Node sequence(Context& ctx, MapReader& map, std::string_view key, Need need) {
+  const auto node = map.get(key, need);
+  if (!node) return YAML::Node(YAML::NodeType::Sequence);
+  if (!node->IsSequence())
+    ctx.fail(*node, map.path(key), fmt::format("expected a sequence, got {}", faults::yaml::kind_of(*node)));
+  return *node;
+}
+
+std::vector<std::string> names(Context& ctx, MapReader& map, std::string_view key) {
+  std::vector<std::string> out;
+  const YAML::Node list = sequence(ctx, map, key, Need::optional);
+  for (std::size_t i = 0; i < list.size(); ++i)
+    out.push_back(ctx.scalar(list[i], fmt::format("{}[{}]", map.path(key), i), "a name"));
+  return out;
+}
+
+void read_scenarios(Context& ctx, MapReader& top, const fs::path& base_dir, const fs::path& catalog,
+                    MatrixSpec& spec, std::vector<std::string>& texts) {
+  const auto node = top.get("scenarios", Need::required);
+  std::vector<std::pair<fs::path, YAML::Node>> files;
+  if (node->IsScalar() && node->Scalar() == "all") {
+    for (const auto& f : faults::list_catalog(catalog)) files.emplace_back(f, *node);
+  } else {
+    const YAML::Node list = sequence(ctx, top, "scenarios", Need::required);
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string key = fmt::format("scenarios[{}]", i);
+      const std::string entry = ctx.scalar(list[i], key, "a catalog name or a .yaml path");
+      const fs::path file = entry.ends_with(".yaml") ? base_dir / entry : catalog / (entry + ".yaml");
+      if (!fs::exists(file)) ctx.fail(list[i], key, "no scenario file " + file.string());
+      files.emplace_back(file, list[i]);
+    }
+  }
+  if (files.empty()) ctx.fail(*node, "scenarios", "the matrix names no scenario");
+  std::set<std::string> seen;
+  for (const auto& [file, at] : files) {
+    spec.scenarios.push_back(faults::parse_scenario_file(file));
+    texts.push_back(read_text(file));
+    if (!seen.insert(spec.scenarios.back().name).second)
+      ctx.fail(at, "scenarios", "scenario '" + spec.scenarios.back().name + "' named twice");
+  }
+}
+
+ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const std::string& key) {
+  ControllerVariant v;
+  const auto registered = core::controller_names();
+  YAML::Node gains;
+  if (node.IsScalar()) {
+    v.name = v.base = node.Scalar();
+  } else {
+    MapReader map(ctx, node, key);
+    map.check_keys({"name", "base", "gains"});
+    map.text("name", v.name, Need::required);
+    v.base = v.name;
+    map.text("base", v.base, Need::optional);
+    if (const auto g = map.get("gains", Need::optional)) gains = *g;
+  }
+  if (std::find(registered.begin(), registered.end(), v.base) == registered.end())
+    ctx.fail(node, key, fmt::format("unknown controller '{}' (known: {})", v.base, fmt::join(registered, ", ")));
+  v.resolved = core::default_gains(v.base);
+  if (gains.IsDefined()) {
+    MapReader map(ctx, gains, key + ".gains");
+    map.check_keys(core::gain_names());
+    for (auto it = gains.begin(); it != gains.end(); ++it) {
+      const std::string gain = it->first.Scalar();
+      const double value = ctx.number(it->second, map.path(gain));
+      v.gains.emplace_back(gain, value);
+      core::set_gain(v.resolved, gain, value);
+    }
+  }
+  try {
+    v.resolved.validate();
+  } catch (const core::InvalidParameter& e) {
+    ctx.fail(node, key, e.what());
+  }
+  return v;
+}
+
+void read_controllers(Context& ctx, MapReader& top, MatrixSpec& spec) {
+  const YAML::Node list = sequence(ctx, top, "controllers", Need::required);
+  if (list.size() == 0) ctx.fail(list, "controllers", "the matrix names no controller");
+  std::set<std::string> seen;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string key = fmt::format("controllers[{}]", i);
+    spec.controllers.push_back(read_controller(ctx, list[i], key));
+    if (!seen.insert(spec.controllers.back().name).second)
+      ctx.fail(list[i], key, "controller name '" + spec.controllers.back().name + "' used twice");
+  }
+}
+
+std::vector<double> sweep_values(Context& ctx, MapReader& map) {
+  std::vector<double> values;
+  const auto list = map.get("values", Need::optional);
+  const auto range = map.get("range", Need::optional);
+  if (list.has_value() == range.has_value())
+    ctx.fail(list ? *list : *map.get("parameter", Need::required), map.path("values"), "give exactly one of values or range");
+  if (list) {
+    if (!list->IsSequence() || list->size() == 0) ctx.fail(*list, map.path("values"), "expected a non-empty sequence of numbers");
+    for (std::size_t i = 0; i < list->size(); ++i) values.push_back(ctx.number((*list)[i], fmt::format("{}[{}]", map.path("values"), i)));
+    return values;
+  }
+  MapReader r(ctx, *range, map.path("range"));
+  r.check_keys({"from", "to", "step"});
+  double from = 0, to = 0, step = 0;
+  r.number("from", from, Need::required);
+  r.number("to", to, Need::required);
+  r.number("step", step, Need::required);
+  if (!(step > 0.0) || to < from) ctx.fail(*range, map.path("range"), "need step > 0 and to >= from");
+  const auto n = static_cast<long>(std::floor((to - from) / step + 1e-9));
+  if (n > 10000) ctx.fail(*range, map.path("range"), "more than 10000 values");
+  for (long k = 0; k <= n; ++k) values.push_back(from + static_cast<double>(k) * step);
+  return values;
+}
+
+void read_sweeps(Context& ctx, MapReader& top, MatrixSpec& spec) {
+  const YAML::Node list = sequence(ctx, top, "sweeps", Need::optional);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string key = fmt::format("sweeps[{}]", i);
+    MapReader map(ctx, list[i], key);
+    map.check_keys({"parameter", "values", "range", "scenarios"});
+    Sweep sweep;
+    map.text("parameter", sweep.parameter, Need::required);
+    sweep.values = sweep_values(ctx, map);
+    sweep.scenarios = names(ctx, map, "scenarios");
+    // Every value must give a valid scenario where the sweep applies; at least one must apply.
+    int applies = 0;
+    for (const faults::Scenario& s : spec.scenarios) {
+      const auto params = faults::parameter_names(s);
+      const bool listed = std::find(sweep.scenarios.begin(), sweep.scenarios.end(), s.name) != sweep.scenarios.end();
+      const bool has = std::find(params.begin(), params.end(), sweep.parameter) != params.end();
+      if (!(sweep.scenarios.empty() ? has : listed)) continue;
+      ++applies;
+      for (double v : sweep.values) {
+        faults::Scenario copy = s;
+        try {
+          faults::set_parameter(copy, sweep.parameter, v);
+        } catch (const faults::ScenarioError& e) {
+          ctx.fail(list[i], key, fmt::format("{} = {} in scenario {}: {}", sweep.parameter, faults::number_text(v), s.name, e.reason()));
+        }
+      }
+    }
+    for (const auto& name : sweep.scenarios)
+      if (std::none_of(spec.scenarios.begin(), spec.scenarios.end(), [&](const auto& s) { return s.name == name; }))
+        ctx.fail(list[i], key + ".scenarios", "scenario '" + name + "' is not in the matrix");
+    if (applies == 0) ctx.fail(list[i], key + ".parameter", "no scenario of the matrix has parameter " + sweep.parameter);
+    spec.sweeps.push_back(std::move(sweep));
+  }
+}
+
+void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
+  static constexpr std::string_view kKinds[] = {"threshold", "compare", "no_divergence"};
+  const YAML::Node list = sequence(ctx, top, "gates", Need::optional);
+  std::set<std::string> seen;
+  auto known_controller = [&](const std::string& n) {
+    return std::any_of(spec.controllers.begin(), spec.controllers.end(), [&](const auto& c) { return c.name == n; });
+  };
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string key = fmt::format("gates[{}]", i);
+    MapReader map(ctx, list[i], key);
+    map.check_keys({"name", "kind", "metric", "max", "min", "better", "worse", "controllers", "scenarios",
+                    "paper_only", "nominal_only"});
+    Gate g;
+    map.text("name", g.name, Need::required);
+    if (!seen.insert(g.name).second) ctx.fail(list[i], key + ".name", "gate name used twice");
+    int kind = 0;
+    map.choice("kind", kind, kKinds, Need::required);
+    g.kind = static_cast<GateKind>(kind);
+    if (g.kind != GateKind::no_divergence) {
+      map.text("metric", g.metric, Need::required);
+      try {
+        (void)reports::metric_column(g.metric);
+      } catch (const std::invalid_argument&) {
+        ctx.fail(*map.get("metric", Need::required), key + ".metric",
+                 fmt::format("unknown metric (known: {})", fmt::join(reports::all_metric_keys(), ", ")));
+      }
+    }
+    map.optional_number("max", g.max);
+    map.optional_number("min", g.min);
+    if (g.kind == GateKind::threshold && !g.max && !g.min) ctx.fail(list[i], key, "a threshold gate needs max or min");
+    if (g.kind == GateKind::compare) {
+      map.text("better", g.better, Need::required);
+      map.text("worse", g.worse, Need::required);
+      for (const auto* name : {&g.better, &g.worse})
+        if (!known_controller(*name)) ctx.fail(list[i], key, "controller '" + *name + "' is not in the matrix");
+    }
+    g.scope.controllers = names(ctx, map, "controllers");
+    for (const auto& c : g.scope.controllers)
+      if (!known_controller(c)) ctx.fail(list[i], key + ".controllers", "controller '" + c + "' is not in the matrix");
+    g.scope.scenarios = names(ctx, map, "scenarios");
+    map.flag("paper_only", g.scope.paper_only, Need::optional);
+    map.flag("nominal_only", g.scope.nominal_only, Need::optional);
+    spec.gates.push_back(std::move(g));
+  }
+}
+
+}  // namespace
+
+MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catalog) {
+  const std::string text = read_text(file);
+  Context ctx(file.string());
+  MatrixSpec spec;
+  spec.source_file = file.string();
+  std::vector<std::string> texts = {text};
+  try {
+    const YAML::Node root = YAML::Load(text);
+    MapReader top(ctx, root, "");
+    top.check_keys({"name", "description", "catalog", "scenarios", "controllers", "sweeps", "seeds", "store_traces", "gates"});
+    top.text("name", spec.name, Need::required);
+    std::string description, catalog_text;
+    top.text("description", description, Need::optional);
+    top.text("catalog", catalog_text, Need::optional);
+    const fs::path base_dir = file.parent_path();
+    const fs::path catalog = catalog_text.empty() ? default_catalog : base_dir / catalog_text;
+    read_scenarios(ctx, top, base_dir, catalog, spec, texts);
+    read_controllers(ctx, top, spec);
+    read_sweeps(ctx, top, spec);
+    const YAML::Node seeds = sequence(ctx, top, "seeds", Need::optional);
+    for (std::size_t i = 0; i < seeds.size(); ++i)
+      spec.seeds.push_back(ctx.integer<std::uint64_t>(seeds[i], fmt::format("seeds[{}]", i)));
+    top.flag("store_traces", spec.store_traces, Need::optional);
+    read_gates(ctx, top, spec);
+  } catch (const YAML::Exception& e) {
+    throw faults::ScenarioError(file.string(), faults::yaml::position_of(e.mark), "", "", fmt::format("YAML: {}", e.msg));
+  }
+  spec.digest = digest_of(texts);
+  return spec;
+}
+
+}  // namespace quadfault::matrix

@@ -1,0 +1,94 @@
+#include "quadfault/matrix/merge.hpp"
+
+#include <fstream>
+#include <map>
+#include <set>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "quadfault/matrix/runner.hpp"
+#include "quadfault/reports/atomic_file.hpp"
+
+namespace quadfault::matrix {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read " + path.string());
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+struct Manifest {
+  fs::path dir;
+  Shard shard;
+  std::vector<std::string> cells;
+};
+
+/// The one manifest in a shard folder.
+Manifest read_manifest(const MatrixSpec& spec, const fs::path& dir) {
+  std::vector<fs::path> found;
+  if (fs::is_directory(dir))
+    for (const auto& entry : fs::directory_iterator(dir))
+      if (entry.path().filename().string().starts_with("shard-") && entry.path().extension() == ".json")
+        found.push_back(entry.path());
+  if (found.size() != 1)
+    throw std::runtime_error(fmt::format("{}: expected one shard-K-of-N.json, found {}", dir.string(), found.size()));
+  const auto doc = nlohmann::json::parse(read_text(found[0]), nullptr, false);
+  if (doc.is_discarded() || !doc.contains("digest") || !doc.contains("shard") || !doc.contains("cells"))
+    throw std::runtime_error(found[0].string() + ": not a shard manifest");
+  if (doc["digest"].get<std::string>() != spec.digest)
+    throw std::runtime_error(found[0].string() + ": written for another version of the matrix (digest differs)");
+  Manifest m{dir, parse_shard(doc["shard"].get<std::string>()), doc["cells"].get<std::vector<std::string>>()};
+  return m;
+}
+
+}  // namespace
+
+void merge_shards(const MatrixSpec& spec, const std::vector<Cell>& cells, const std::vector<fs::path>& shard_dirs,
+                  const fs::path& out_dir) {
+  std::vector<Manifest> manifests;
+  for (const auto& dir : shard_dirs) manifests.push_back(read_manifest(spec, dir));
+  if (manifests.empty()) throw std::runtime_error("merge: no shard folders given");
+  const int count = manifests.front().shard.count;
+  std::map<int, fs::path> shards;
+  for (const Manifest& m : manifests) {
+    if (m.shard.count != count)
+      throw std::runtime_error(fmt::format("{} is shard {}/{}, but {} is of {} shards", m.dir.string(), m.shard.index,
+                                           m.shard.count, manifests.front().dir.string(), count));
+    if (const auto [it, fresh] = shards.emplace(m.shard.index, m.dir); !fresh)
+      throw std::runtime_error(fmt::format("shard {}/{} given twice: {} and {}", m.shard.index, count,
+                                           it->second.string(), m.dir.string()));
+  }
+  for (int k = 1; k <= count; ++k)
+    if (!shards.count(k)) throw std::runtime_error(fmt::format("shard {}/{} is missing", k, count));
+
+  std::map<std::string, fs::path> holder;
+  for (const Manifest& m : manifests)
+    for (const auto& id : m.cells)
+      if (const auto [it, fresh] = holder.emplace(id, m.dir); !fresh)
+        throw std::runtime_error(fmt::format("cell {} is in two shards: {} and {}", id, it->second.string(), m.dir.string()));
+  // Every check before the first copy: a failed merge writes nothing.
+  std::set<std::string> expected;
+  std::vector<std::pair<fs::path, fs::path>> copies;  // from, to
+  for (const Cell& c : cells) {
+    expected.insert(c.id);
+    const auto it = holder.find(c.id);
+    if (it == holder.end()) throw std::runtime_error("cell " + c.id + " is in no shard");
+    std::vector<fs::path> files = {cell_json_path(it->second, c.id)};
+    if (spec.store_traces) files.insert(files.begin(), cell_trace_path(it->second, c.id));
+    for (const fs::path& file : files) {
+      if (!fs::exists(file)) throw std::runtime_error("cell " + c.id + ": " + file.string() + " is missing (unfinished shard?)");
+      copies.emplace_back(file, cells_dir(out_dir) / file.filename());
+    }
+  }
+  for (const auto& [id, dir] : holder)
+    if (!expected.count(id)) throw std::runtime_error("cell " + id + " in " + dir.string() + " is not in this matrix");
+  for (const auto& [from, to] : copies) reports::write_file_atomically(to, read_text(from));
+}
+
+}  // namespace quadfault::matrix

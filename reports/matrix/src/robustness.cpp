@@ -1,0 +1,54 @@
+#include "quadfault/matrix/robustness.hpp"
+
+#include <fmt/format.h>
+
+#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/reports/metric_columns.hpp"
+#include "quadfault/reports/number_format.hpp"
+
+namespace quadfault::matrix {
+
+namespace {
+
+/// Why the cell is outside the band, or nothing when it holds it.
+std::optional<std::string> break_reason(const CellResult& r, double band_pct) {
+  if (r.outcome != "completed") return r.outcome;
+  const auto& sse = r.metrics.sse_abs_pct;
+  if (!sse.ok()) return std::string(reports::to_string(sse.status()));
+  if (*sse.value() > band_pct) return fmt::format("SSE {:.2f} % > {:.2f} % band", *sse.value(), band_pct);
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<RobustnessCurve> robustness_curves(const MatrixSpec& spec, const std::vector<CellResult>& results) {
+  std::vector<RobustnessCurve> curves;
+  for (const faults::Scenario& scenario : spec.scenarios) {
+    for (const Sweep& sweep : spec.sweeps) {
+      RobustnessCurve curve;
+      curve.scenario = scenario.name;
+      curve.parameter = sweep.parameter;
+      curve.band_pct = scenario.metric.band_percent;
+      curve.table.header = {"Controller", sweep.parameter, "Outcome", "SSE (%)", "Recovery (s)", "Peak dev. (%)"};
+      for (const ControllerVariant& controller : spec.controllers) {
+        BreakingPoint bp{scenario.name, controller.name, sweep.parameter, std::nullopt, ""};
+        for (const CellResult& r : results) {
+          if (r.scenario != scenario.name || r.controller != controller.name || r.parameter != sweep.parameter) continue;
+          curve.table.add_row({controller.name, faults::number_text(r.value), r.outcome,
+                               reports::markdown_cell(r.metrics.sse_abs_pct, 2),
+                               reports::markdown_cell(r.metrics.recovery_time_s, 2),
+                               reports::markdown_cell(r.metrics.peak_deviation_after_fault_pct, 1)});
+          if (const auto why = break_reason(r, curve.band_pct); why && !bp.value) {
+            bp.value = r.value;
+            bp.why = *why;
+          }
+        }
+        curve.breaking_points.push_back(bp);
+      }
+      if (!curve.table.rows.empty()) curves.push_back(std::move(curve));
+    }
+  }
+  return curves;
+}
+
+}  // namespace quadfault::matrix

@@ -1,0 +1,130 @@
+#include "quadfault/matrix/runner.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "quadfault/matrix/cell_runner.hpp"
+#include "quadfault/matrix/progress.hpp"
+#include "quadfault/plant/trace_csv.hpp"
+#include "quadfault/reports/atomic_file.hpp"
+
+namespace quadfault::matrix {
+
+namespace fs = std::filesystem;
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard shard;
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    std::size_t used = 0;
+    shard.index = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("trailing text");
+    const std::string count = text.substr(slash + 1);
+    shard.count = std::stoi(count, &used);
+    if (used != count.size()) throw std::invalid_argument("trailing text");
+  } catch (const std::exception&) {
+    throw std::invalid_argument("--shard '" + text + "': expected K/N, e.g. 2/4");
+  }
+  if (shard.count < 1 || shard.index < 1 || shard.index > shard.count)
+    throw std::invalid_argument("--shard '" + text + "': need 1 <= K <= N");
+  return shard;
+}
+
+fs::path cells_dir(const fs::path& out_dir) { return out_dir / "cells"; }
+fs::path cell_json_path(const fs::path& out_dir, const std::string& id) { return cells_dir(out_dir) / (id + ".json"); }
+fs::path cell_trace_path(const fs::path& out_dir, const std::string& id) {
+  return cells_dir(out_dir) / (id + ".trace.csv");
+}
+std::string shard_manifest_name(const Shard& shard) {
+  return "shard-" + std::to_string(shard.index) + "-of-" + std::to_string(shard.count) + ".json";
+}
+
+std::vector<const Cell*> select_shard(const std::vector<Cell>& cells, const std::optional<Shard>& shard) {
+  std::vector<const Cell*> out;
+  for (const Cell& c : cells)
+    if (!shard || static_cast<int>(c.index % static_cast<std::size_t>(shard->count)) == shard->index - 1)
+      out.push_back(&c);
+  return out;
+}
+
+namespace {
+
+/// A cell counts as finished when its JSON (written last) parses and carries this run's digest.
+bool finished(const MatrixSpec& spec, const fs::path& out_dir, const Cell& cell) {
+  std::ifstream in(cell_json_path(out_dir, cell.id));
+  if (!in) return false;
+  const auto doc = nlohmann::json::parse(in, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object() || doc.value("digest", "") != spec.digest) return false;
+  return !spec.store_traces || fs::exists(cell_trace_path(out_dir, cell.id));
+}
+
+void write_cell(const MatrixSpec& spec, const fs::path& out_dir, const CellRun& run) {
+  if (spec.store_traces) {
+    std::ostringstream csv;
+    plant::write_trace_csv(csv, run.flight);
+    reports::write_file_atomically(cell_trace_path(out_dir, run.result.id), csv.str());
+  }
+  reports::write_file_atomically(cell_json_path(out_dir, run.result.id), to_json(run.result).dump(2) + "\n");
+}
+
+void write_manifest(const MatrixSpec& spec, const fs::path& out_dir, const Shard& shard,
+                    const std::vector<const Cell*>& selected) {
+  nlohmann::ordered_json doc;
+  doc["matrix"] = spec.name;
+  doc["digest"] = spec.digest;
+  doc["shard"] = std::to_string(shard.index) + "/" + std::to_string(shard.count);
+  auto ids = nlohmann::ordered_json::array();
+  for (const Cell* c : selected) ids.push_back(c->id);
+  doc["cells"] = std::move(ids);
+  reports::write_file_atomically(out_dir / shard_manifest_name(shard), doc.dump(2) + "\n");
+}
+
+}  // namespace
+
+RunCounts run_cells(const MatrixSpec& spec, const std::vector<Cell>& cells, const RunOptions& options) {
+  const std::vector<const Cell*> selected = select_shard(cells, options.shard);
+  std::vector<const Cell*> pending;
+  RunCounts counts;
+  counts.total = selected.size();
+  for (const Cell* c : selected) {
+    if (options.resume && finished(spec, options.out_dir, *c)) ++counts.skipped;
+    else pending.push_back(c);
+  }
+  fs::create_directories(cells_dir(options.out_dir));
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const auto threads = static_cast<std::size_t>(options.threads > 0 ? options.threads : static_cast<int>(hw));
+  Progress progress(pending.size(), options.progress_bar);
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::mutex error_mutex;
+  auto worker = [&] {
+    for (std::size_t i = next++; i < pending.size(); i = next++) {
+      try {
+        write_cell(spec, options.out_dir, run_cell(*pending[i], spec.digest));
+      } catch (...) {
+        const std::lock_guard lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next = pending.size();
+      }
+      progress.cell_done();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (std::size_t t = 1; t < std::min(threads, std::max<std::size_t>(pending.size(), 1)); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  progress.finish();
+  if (error) std::rethrow_exception(error);
+  counts.flown = pending.size();
+  if (options.shard) write_manifest(spec, options.out_dir, *options.shard, selected);
+  return counts;
+}
+
+}  // namespace quadfault::matrix

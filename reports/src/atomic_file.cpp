@@ -1,0 +1,72 @@
+#include "quadfault/reports/atomic_file.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cerrno>
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+
+namespace quadfault::reports {
+namespace {
+
+[[noreturn]] void fail(std::string_view what, const std::filesystem::path& path, int error) {
+  throw std::runtime_error(fmt::format("{} '{}': {}", what, path.string(), std::strerror(error)));
+}
+
+/// Writes all of `contents` to the open descriptor and syncs it; returns 0 or the errno.
+int write_and_sync(int fd, std::string_view contents) {
+  const char* data = contents.data();
+  std::size_t left = contents.size();
+  while (left > 0) {
+    const ssize_t written = ::write(fd, data, left);
+    if (written < 0) {
+      if (errno == EINTR) continue;
+      return errno;
+    }
+    data += written;
+    left -= static_cast<std::size_t>(written);
+  }
+  return ::fsync(fd) == 0 ? 0 : errno;
+}
+
+}  // namespace
+
+std::filesystem::path temporary_path_for(const std::filesystem::path& path) {
+  static std::atomic<unsigned long long> counter{0};
+  return std::filesystem::path(fmt::format("{}.tmp-{}-{}", path.string(), ::getpid(), counter.fetch_add(1)));
+}
+
+void commit_file(const std::filesystem::path& temporary, const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::rename(temporary, path, ec);
+  if (ec) {
+    const std::string reason = ec.message();
+    std::filesystem::remove(temporary, ec);
+    throw std::runtime_error(fmt::format("cannot rename '{}' to '{}': {}", temporary.string(), path.string(), reason));
+  }
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view contents) {
+  if (path.has_parent_path()) {
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    if (ec) fail("cannot create the directory of", path, ec.value());
+  }
+  const std::filesystem::path temporary = temporary_path_for(path);
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) fail("cannot create", temporary, errno);
+  const int write_error = write_and_sync(fd, contents);
+  const int close_error = ::close(fd) == 0 ? 0 : errno;
+  if (write_error != 0 || close_error != 0) {
+    std::error_code ignored;
+    std::filesystem::remove(temporary, ignored);
+    fail("cannot write", temporary, write_error != 0 ? write_error : close_error);
+  }
+  commit_file(temporary, path);
+}
+
+}  // namespace quadfault::reports

@@ -1,0 +1,80 @@
+#include "quadfault/reports/gnuplot.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+#include "quadfault/reports/atomic_file.hpp"
+
+extern char** environ;
+
+namespace quadfault::reports {
+namespace {
+
+/// Runs argv in `directory`, stderr into `stderr_path`; returns nullopt on exit 0, else the reason.
+std::optional<std::string> run_process(std::vector<std::string> argv, const std::filesystem::path& directory,
+                                       const std::filesystem::path& stderr_path) {
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addchdir_np(&actions, directory.c_str());
+  posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<char*> args;
+  for (std::string& a : argv) args.push_back(a.data());
+  args.push_back(nullptr);
+  pid_t pid = 0;
+  const int spawn_error = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawn_error != 0) return fmt::format("cannot start '{}': {}", argv[0], std::strerror(spawn_error));
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) return fmt::format("cannot wait for '{}': {}", argv[0], std::strerror(errno));
+  }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return std::nullopt;
+  // posix_spawnp reports a missing program as exit status 127 of the child on glibc.
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 127) return fmt::format("'{}' was not found", argv[0]);
+  std::ifstream err(stderr_path);
+  std::string text((std::istreambuf_iterator<char>(err)), std::istreambuf_iterator<char>());
+  if (text.size() > 400) text.resize(400);
+  for (char& c : text) {
+    if (c == '\n') c = ' ';
+  }
+  const std::string how = WIFEXITED(status) ? fmt::format("exited with status {}", WEXITSTATUS(status))
+                                            : fmt::format("was killed by signal {}", WTERMSIG(status));
+  return fmt::format("'{}' {}: {}", argv[0], how, text);
+}
+
+/// run_process with the stderr file beside the scripts, removed afterwards. The path is absolute
+/// because the child opens it after changing into `directory`.
+std::optional<std::string> run_and_clean(std::vector<std::string> argv, const std::filesystem::path& directory) {
+  const std::filesystem::path stderr_path = temporary_path_for(std::filesystem::absolute(directory) / "gnuplot.stderr");
+  std::optional<std::string> result = run_process(std::move(argv), directory, stderr_path);
+  std::error_code ignored;
+  std::filesystem::remove(stderr_path, ignored);
+  return result;
+}
+
+}  // namespace
+
+std::optional<std::string> gnuplot_unavailable_reason(const std::string& executable) {
+  std::optional<std::string> reason =
+      run_and_clean({executable, "-e", "set terminal pngcairo; set terminal svg"}, std::filesystem::temp_directory_path());
+  if (!reason) return std::nullopt;
+  return fmt::format("{} (gnuplot with the svg and pngcairo terminals is needed; Debian: apt-get install gnuplot-nox)",
+                     *reason);
+}
+
+std::optional<std::string> run_gnuplot(const std::string& executable, const std::filesystem::path& directory,
+                                       const std::string& script_name) {
+  return run_and_clean({executable, script_name}, directory);
+}
+
+}  // namespace quadfault::reports

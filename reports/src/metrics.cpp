@@ -1,0 +1,146 @@
+#include "quadfault/reports/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "series.hpp"
+
+namespace quadfault::reports {
+namespace {
+
+using detail::first_at_or_after;
+
+/// The trace on one axis as plain arrays, with the errors of metrics.hpp's notation (e and d in the
+/// spec's unit: m, or m/s for velocity).
+struct AxisSeries {
+  std::vector<double> t_s, e, d, progress;
+};
+
+AxisSeries extract(const plant::FlightResult& flight, const MetricSpec& spec) {
+  AxisSeries s;
+  const std::size_t n = flight.trace.size();
+  s.t_s.reserve(n);
+  s.e.reserve(n);
+  s.d.reserve(n);
+  s.progress.reserve(n);
+  for (const plant::TraceSample& sample : flight.trace) {
+    const double y = spec.measured(sample);
+    s.t_s.push_back(sample.t_s);
+    s.e.push_back(y - spec.target_m);
+    s.d.push_back(y - spec.reference(sample));
+    s.progress.push_back((y - spec.initial_m) / spec.step_m());
+  }
+  return s;
+}
+
+bool trace_is_finite(const AxisSeries& s) {
+  const auto finite = [](double v) { return std::isfinite(v); };
+  return std::all_of(s.t_s.begin(), s.t_s.end(), finite) && std::all_of(s.e.begin(), s.e.end(), finite) &&
+         std::all_of(s.d.begin(), s.d.end(), finite);
+}
+
+/// Settling into the band from event_s, staying there for samples [.., to).
+Metric settling_from(const AxisSeries& s, double event_s, std::size_t to, double band) {
+  const std::size_t from = first_at_or_after(s.t_s, event_s);
+  if (from >= to) return Metric::missing(MetricStatus::not_applicable);
+  const std::optional<double> instant = detail::settle_instant(s.t_s, s.e, from, to, band);
+  if (!instant) return Metric::missing(MetricStatus::never_settled);
+  return Metric::of(*instant - event_s);
+}
+
+std::vector<double> mapped(const std::vector<double>& v, double (*f)(double)) {
+  std::vector<double> out(v.size());
+  std::transform(v.begin(), v.end(), out.begin(), f);
+  return out;
+}
+
+double square(double v) { return v * v; }
+double absolute(double v) { return std::abs(v); }
+
+Metric rms_from(const AxisSeries& s, double t0_s) {
+  const std::vector<double> d2 = mapped(s.d, square);
+  const std::optional<double> mean = detail::time_average(s.t_s, d2, t0_s);
+  if (!mean) return Metric::missing(MetricStatus::not_applicable);
+  return Metric::of(std::sqrt(*mean));
+}
+
+/// Settling, SSE, overshoot and rise time: the step-response part.
+void measure_step(const AxisSeries& s, const MetricSpec& spec, FlightMetrics& m) {
+  const double step = spec.step_m();
+  const double step_abs = std::abs(step);
+
+  const double window_start_s = std::max(s.t_s.back() - spec.final_window_s, spec.step_time_s);
+  const std::optional<double> mean_abs = detail::time_average(s.t_s, mapped(s.e, absolute), window_start_s);
+  const std::optional<double> mean_signed = detail::time_average(s.t_s, s.e, window_start_s);
+  m.sse_abs_pct = mean_abs ? Metric::of(*mean_abs / step_abs * 100.0) : Metric::missing(MetricStatus::not_applicable);
+  m.sse_signed_pct = mean_signed ? Metric::of(*mean_signed / step * 100.0) : Metric::missing(MetricStatus::not_applicable);
+
+  const std::size_t from = first_at_or_after(s.t_s, spec.step_time_s);
+  std::size_t to = s.t_s.size();
+  if (spec.fault_onset_s && *spec.fault_onset_s > spec.step_time_s) to = first_at_or_after(s.t_s, *spec.fault_onset_s);
+  if (from >= to) return;  // no pre-fault sample: settling, overshoot and rise stay not_applicable
+  m.settling_time_s = settling_from(s, spec.step_time_s, to, spec.band_m());
+  const double peak_progress = *std::max_element(s.progress.begin() + static_cast<std::ptrdiff_t>(from),
+                                                 s.progress.begin() + static_cast<std::ptrdiff_t>(to));
+  // e_k / S = progress_k - 1.
+  m.overshoot_pct = Metric::of(std::max(0.0, peak_progress - 1.0) * 100.0);
+  const std::optional<double> t10 = detail::first_reaching(s.t_s, s.progress, from, to, 0.1);
+  const std::optional<double> t90 = detail::first_reaching(s.t_s, s.progress, from, to, 0.9);
+  m.rise_time_s = (t10 && t90) ? Metric::of(*t90 - *t10) : Metric::missing(MetricStatus::never_reached);
+}
+
+/// Recovery, RMSE and peak deviation after the fault.
+void measure_fault(const AxisSeries& s, const MetricSpec& spec, FlightMetrics& m) {
+  if (!spec.fault_onset_s) return;
+  const double onset_s = *spec.fault_onset_s;
+  m.recovery_time_s = settling_from(s, onset_s, s.t_s.size(), spec.band_m());
+  m.rmse_after_fault_m = rms_from(s, onset_s);
+  const std::size_t from = first_at_or_after(s.t_s, onset_s);
+  if (from >= s.t_s.size()) return;
+  double peak = 0.0;
+  for (std::size_t k = from; k < s.d.size(); ++k) peak = std::max(peak, std::abs(s.d[k]));
+  m.peak_deviation_after_fault_m = Metric::of(peak);
+  m.peak_deviation_after_fault_pct = Metric::of(peak / std::abs(spec.step_m()) * 100.0);
+}
+
+void set_all(FlightMetrics& m, MetricStatus status) {
+  const Metric none = Metric::missing(status);
+  m.settling_time_s = m.recovery_time_s = m.sse_abs_pct = m.sse_signed_pct = m.overshoot_pct = none;
+  m.rise_time_s = m.rmse_m = m.rmse_after_fault_m = none;
+  m.peak_deviation_after_fault_m = m.peak_deviation_after_fault_pct = none;
+}
+
+}  // namespace
+
+std::string_view to_string(MetricStatus status) noexcept {
+  switch (status) {
+    case MetricStatus::ok: return "ok";
+    case MetricStatus::never_settled: return "never_settled";
+    case MetricStatus::never_reached: return "never_reached";
+    case MetricStatus::flight_aborted: return "flight_aborted";
+    case MetricStatus::not_applicable: return "not_applicable";
+  }
+  return "unknown";
+}
+
+FlightMetrics compute_metrics(const plant::FlightResult& flight, const MetricSpec& spec) {
+  spec.validate();
+  FlightMetrics m;
+  m.outcome = flight.outcome;
+  m.message = flight.message;
+  m.end_time_s = flight.trace.empty() ? 0.0 : flight.trace.back().t_s;
+  m.sample_count = static_cast<int>(flight.trace.size());
+  const AxisSeries s = extract(flight, spec);
+  if (flight.outcome != plant::FlightOutcome::completed || !trace_is_finite(s)) {
+    set_all(m, MetricStatus::flight_aborted);
+    return m;
+  }
+  if (s.t_s.empty()) return m;  // every metric stays not_applicable
+  measure_step(s, spec, m);
+  measure_fault(s, spec, m);
+  m.rmse_m = rms_from(s, s.t_s.front());
+  return m;
+}
+
+}  // namespace quadfault::reports

@@ -1,0 +1,22 @@
+#include "quadfault/reports/number_format.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <cstdlib>
+
+namespace quadfault::reports {
+
+std::string format_fixed(double value, int decimals) {
+  std::string text = fmt::format("{:.{}f}", value, decimals);
+  if (text.front() == '-' && text.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);
+  return text;
+}
+
+double round_for_machines(double value) {
+  if (!std::isfinite(value)) return value;
+  const std::string text = format_fixed(value, kMachineDecimals);
+  return std::strtod(text.c_str(), nullptr);
+}
+
+}  // namespace quadfault::reports

@@ -1,0 +1,186 @@
+#include "quadfault/reports/plots.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "quadfault/reports/atomic_file.hpp"
+#include "quadfault/reports/gnuplot.hpp"
+#include "quadfault/reports/number_format.hpp"
+
+namespace quadfault::reports {
+namespace {
+
+/// Columns of the data file, one index block per run. The measured column holds pos_m or vel_mps
+/// (MetricSpec::measured), the reference column ref_pos_m or the velocity step (MetricSpec::reference).
+constexpr int kColumnTime = 1, kColumnMeasured = 2, kColumnReference = 3, kColumnEstimate = 4, kColumnTrue = 5;
+
+/// A gnuplot single-quoted string ('' stands for ').
+std::string gnuplot_string(std::string_view text) {
+  std::string out = "'";
+  for (const char c : text) {
+    out += c;
+    if (c == '\'') out += '\'';
+  }
+  return out + "'";
+}
+
+std::string data_file(const ScenarioReportInput& s) {
+  const auto axis = static_cast<Eigen::Index>(s.spec.axis);
+  const bool velocity = s.spec.quantity == MeasuredQuantity::velocity;
+  std::string out = fmt::format("# quadfault plot data, scenario {}, axis {}\n", s.id, axis_name(s.spec.axis));
+  out += fmt::format("# one block per controller: t_s {} dist_est_mps2 dist_true_mps2 (non-finite samples left out)\n",
+                     velocity ? "vel_mps ref_vel_mps" : "pos_m ref_pos_m");
+  for (std::size_t i = 0; i < s.runs.size(); ++i) {
+    if (i > 0) out += "\n\n";
+    out += fmt::format("# controller {}\n", s.runs[i].controller);
+    for (const plant::TraceSample& t : s.runs[i].flight.trace) {
+      const double values[] = {t.t_s, s.spec.measured(t), s.spec.reference(t), t.dist_est_mps2[axis], t.dist_true_mps2[axis]};
+      if (!std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); })) continue;
+      out += fmt::format("{} {} {} {} {}\n", format_fixed(values[0], 4), format_fixed(values[1], 6), format_fixed(values[2], 6),
+                         format_fixed(values[3], 6), format_fixed(values[4], 6));
+    }
+  }
+  return out;
+}
+
+bool has_estimate(const ControllerRun& run, int axis) {
+  return std::any_of(run.flight.trace.begin(), run.flight.trace.end(),
+                     [axis](const plant::TraceSample& t) { return t.dist_est_mps2[static_cast<Eigen::Index>(axis)] != 0.0; });
+}
+
+/// Half-height of the zoom panel (the spec's unit): five band widths, or more so that every run's
+/// final window fits.
+double zoom_half_height(const ScenarioReportInput& s) {
+  double half = 5.0 * s.spec.band_m();
+  for (const ControllerRun& run : s.runs) {
+    if (run.flight.trace.empty()) continue;
+    const double window_start_s = run.flight.trace.back().t_s - s.spec.final_window_s;
+    for (const plant::TraceSample& t : run.flight.trace) {
+      const double error = std::abs(s.spec.measured(t) - s.spec.target_m);
+      if (t.t_s >= window_start_s && std::isfinite(error)) half = std::max(half, 1.2 * error);
+    }
+  }
+  return half;
+}
+
+std::string fault_marker(const MetricSpec& spec) {
+  if (!spec.fault_onset_s) return "unset arrow 1\nunset label 1\n";
+  const std::string at = format_fixed(*spec.fault_onset_s, 4);
+  return fmt::format(
+      "set arrow 1 from {0}, graph 0 to {0}, graph 1 nohead dashtype 2 linewidth 1.5 linecolor rgb 'gray30' front\n"
+      "set label 1 'fault onset' at {0}, graph 0.96 offset 0.5, 0 textcolor rgb 'gray30' front\n",
+      at);
+}
+
+/// The plot commands of the response figure (two panels), without terminal and output.
+std::string response_body(const ScenarioReportInput& s, const std::string& data) {
+  const MetricSpec& spec = s.spec;
+  const std::string upper = format_fixed(spec.target_m + spec.band_m(), 6);
+  const std::string lower = format_fixed(spec.target_m - spec.band_m(), 6);
+  std::string curves = fmt::format(
+      "{} index 0 using {}:{} with lines dashtype 2 linewidth 1.5 linecolor rgb 'black' title 'reference', \\\n"
+      "  {} with lines dashtype 3 linewidth 1.5 linecolor rgb 'gray40' title {}, \\\n"
+      "  {} with lines dashtype 3 linewidth 1.5 linecolor rgb 'gray40' notitle",
+      gnuplot_string(data), kColumnTime, kColumnReference, upper, gnuplot_string(fmt::format("{} % band", format_fixed(spec.band_pct(), 1))), lower);
+  for (std::size_t i = 0; i < s.runs.size(); ++i) {
+    curves += fmt::format(", \\\n  {} index {} using {}:{} with lines linewidth 2 linecolor {} title {}", gnuplot_string(data), i,
+                          kColumnTime, kColumnMeasured, i + 1, gnuplot_string(s.runs[i].controller));
+  }
+  const std::string ylabel = spec.quantity == MeasuredQuantity::velocity ? fmt::format("v{} (m/s)", axis_name(spec.axis))
+                                                                          : fmt::format("{} (m)", axis_name(spec.axis));
+  const double zoom = zoom_half_height(s);
+  return fmt::format(
+      "set multiplot layout 2, 1 title {title}\n"
+      "set grid\nset key outside right top\nset xlabel 't (s)'\nset ylabel '{ylabel}'\n{fault}"
+      "set autoscale y\nset title 'response'\nplot {curves}\n"
+      "set yrange [{lo}:{hi}]\nset title 'zoom on the band'\nplot {curves}\n"
+      "unset multiplot\n",
+      fmt::arg("title", gnuplot_string(s.title)), fmt::arg("ylabel", ylabel), fmt::arg("fault", fault_marker(spec)),
+      fmt::arg("curves", curves), fmt::arg("lo", format_fixed(spec.target_m - zoom, 6)),
+      fmt::arg("hi", format_fixed(spec.target_m + zoom, 6)));
+}
+
+std::string observer_body(const ScenarioReportInput& s, const std::string& data, const std::vector<std::size_t>& runs) {
+  std::string curves;
+  for (const std::size_t i : runs) {
+    if (!curves.empty()) curves += ", \\\n  ";
+    const std::string& name = s.runs[i].controller;
+    curves += fmt::format(
+        "{0} index {1} using {2}:{3} with lines linewidth 2 linecolor {4} title {5}, \\\n"
+        "  {0} index {1} using {2}:{6} with lines dashtype 2 linewidth 1.5 linecolor {4} title {7}",
+        gnuplot_string(data), i, kColumnTime, kColumnEstimate, i + 1, gnuplot_string(name + ": estimate w~"), kColumnTrue,
+        gnuplot_string(name + ": true w"));
+  }
+  return fmt::format(
+      "set title {}\nset grid\nset key outside right top\nset xlabel 't (s)'\nset ylabel 'disturbance on {} (m/s^2)'\n{}plot {}\n",
+      gnuplot_string(s.title + ": observer estimate vs true disturbance"), axis_name(s.spec.axis), fault_marker(s.spec), curves);
+}
+
+/// Runs one script producing <stem>.svg and <stem>.png; returns the note on failure.
+std::optional<std::string> draw(const std::filesystem::path& dir, const std::string& stem, const std::string& body,
+                                const std::string& gnuplot, std::vector<std::string>& images) {
+  const std::filesystem::path svg = dir / (stem + ".svg");
+  const std::filesystem::path png = dir / (stem + ".png");
+  const std::filesystem::path svg_tmp = temporary_path_for(svg);
+  const std::filesystem::path png_tmp = temporary_path_for(png);
+  const std::string script = fmt::format(
+      "# quadfault plot script: gnuplot {stem}.gp (from this directory) writes {stem}.svg and {stem}.png\n"
+      "set encoding utf8\n"
+      "set terminal svg size 1000,750 noenhanced font 'Sans,12' background rgb 'white'\nset output {svg}\n{body}"
+      "set terminal pngcairo size 1400,1050 noenhanced font 'Sans,13' background rgb 'white'\nset output {png}\n{body}"
+      "unset output\n",
+      fmt::arg("stem", stem), fmt::arg("svg", gnuplot_string(svg_tmp.filename().string())),
+      fmt::arg("png", gnuplot_string(png_tmp.filename().string())), fmt::arg("body", body));
+  // The script names the temporary outputs; the copy kept for readers names the final files.
+  const std::string script_name = stem + ".gp";
+  const std::string run_name = temporary_path_for(dir / script_name).filename().string();
+  write_file_atomically(dir / run_name, script);
+  std::optional<std::string> failure = run_gnuplot(gnuplot, dir, run_name);
+  std::error_code ignored;
+  std::filesystem::remove(dir / run_name, ignored);
+  std::string kept = script;
+  for (const auto& [tmp, final_name] : {std::pair{svg_tmp, svg}, std::pair{png_tmp, png}}) {
+    const std::string from = gnuplot_string(tmp.filename().string());
+    kept.replace(kept.find(from), from.size(), gnuplot_string(final_name.filename().string()));
+  }
+  write_file_atomically(dir / script_name, kept);
+  if (failure || !std::filesystem::exists(svg_tmp) || !std::filesystem::exists(png_tmp)) {
+    std::filesystem::remove(svg_tmp, ignored);
+    std::filesystem::remove(png_tmp, ignored);
+    return fmt::format("{}: {}", script_name, failure.value_or("gnuplot wrote no output"));
+  }
+  commit_file(svg_tmp, svg);
+  commit_file(png_tmp, png);
+  images.push_back(svg.filename().string());
+  images.push_back(png.filename().string());
+  return std::nullopt;
+}
+
+}  // namespace
+
+ScenarioPlots write_scenario_plots(const ScenarioReportInput& scenario, const std::filesystem::path& plot_dir,
+                                   const std::string& gnuplot_executable) {
+  ScenarioPlots out;
+  const std::string data = scenario.id + ".dat";
+  write_file_atomically(plot_dir / data, data_file(scenario));
+  const auto drawn = [&](std::optional<std::string> failure) {
+    if (!failure) return;
+    out.notes.push_back(*failure);
+    out.gnuplot_failed = true;
+  };
+  drawn(draw(plot_dir, scenario.id + "_response", response_body(scenario, data), gnuplot_executable, out.images));
+  std::vector<std::size_t> observed;
+  for (std::size_t i = 0; i < scenario.runs.size(); ++i) {
+    if (has_estimate(scenario.runs[i], scenario.spec.axis)) observed.push_back(i);
+  }
+  if (observed.empty()) {
+    out.notes.emplace_back("no observer plot: no controller in this scenario has a non-zero disturbance estimate");
+    return out;
+  }
+  drawn(draw(plot_dir, scenario.id + "_observer", observer_body(scenario, data, observed), gnuplot_executable, out.images));
+  return out;
+}
+
+}  // namespace quadfault::reports

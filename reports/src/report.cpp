@@ -1,0 +1,99 @@
+#include "quadfault/reports/report.hpp"
+
+#include <algorithm>
+
+#include "quadfault/reports/atomic_file.hpp"
+#include "quadfault/reports/gnuplot.hpp"
+#include "quadfault/reports/plots.hpp"
+#include "quadfault/reports/report_json.hpp"
+#include "quadfault/reports/report_tables.hpp"
+#include "report_pages.hpp"
+
+namespace quadfault::reports {
+namespace {
+
+/// Writes files relative to one directory and remembers their names.
+class ReportWriter {
+ public:
+  explicit ReportWriter(std::filesystem::path dir) : dir_(std::move(dir)) {}
+  void write(const std::string& name, std::string_view contents) {
+    write_file_atomically(dir_ / name, contents);
+    files_.push_back(name);
+  }
+  void record(const std::string& name) { files_.push_back(name); }
+  [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
+  [[nodiscard]] std::vector<std::string> sorted_files() const {
+    std::vector<std::string> out = files_;
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+ private:
+  std::filesystem::path dir_;
+  std::vector<std::string> files_;
+};
+
+/// Draws one scenario's plots and records the files; returns the scenario's file list and sets
+/// `failed` when a gnuplot script failed.
+ScenarioFiles plot_scenario(const ScenarioReportInput& scenario, const std::string& gnuplot, ReportWriter& writer,
+                            bool& failed) {
+  ScenarioFiles files{.page = "scenarios/" + scenario.id + ".md", .images = {}, .notes = {}};
+  const ScenarioPlots plots = write_scenario_plots(scenario, writer.dir() / "plots", gnuplot);
+  writer.record("plots/" + scenario.id + ".dat");
+  for (const std::string& stem : {scenario.id + "_response", scenario.id + "_observer"}) {
+    if (std::filesystem::exists(writer.dir() / "plots" / (stem + ".gp"))) writer.record("plots/" + stem + ".gp");
+  }
+  for (const std::string& image : plots.images) {
+    files.images.push_back("plots/" + image);
+    writer.record("plots/" + image);
+  }
+  files.notes = plots.notes;
+  failed = failed || plots.gnuplot_failed;
+  return files;
+}
+
+}  // namespace
+
+ReportResult write_report(const std::vector<ScenarioReportInput>& scenarios, const ReportOptions& options) {
+  validate_catalog(scenarios);
+  ReportResult result;
+  for (const ScenarioReportInput& s : scenarios) result.scenarios.push_back(compare(s));
+  result.claims = tally(result.scenarios);
+
+  std::optional<std::string> unavailable;
+  if (!options.plots) {
+    unavailable = "plots were switched off for this report";
+  } else {
+    unavailable = gnuplot_unavailable_reason(options.gnuplot_executable);
+  }
+  ReportWriter writer(options.output_dir);
+  std::vector<ScenarioFiles> files;
+  bool plot_failed = false;
+  for (const ScenarioReportInput& s : scenarios) {
+    if (unavailable) {
+      files.push_back({.page = "scenarios/" + s.id + ".md", .images = {}, .notes = {"no plots: " + *unavailable}});
+      continue;
+    }
+    files.push_back(plot_scenario(s, options.gnuplot_executable, writer, plot_failed));
+  }
+  result.plots_drawn = !unavailable && !plot_failed;
+  if (unavailable) {
+    result.plot_note = *unavailable;
+  } else if (plot_failed) {
+    result.plot_note = "gnuplot failed on some plots; the scenario pages say which and why";
+  }
+
+  result.summary_markdown = to_markdown(summary_markdown_table(result.scenarios));
+  for (std::size_t i = 0; i < scenarios.size(); ++i)
+    writer.write(files[i].page, detail::scenario_page(result.scenarios[i], files[i]));
+  writer.write("summary.md", result.summary_markdown);
+  writer.write("summary.csv", to_csv(summary_csv_table(result.scenarios)));
+  writer.write("claims.csv", to_csv(claims_csv_table(result.scenarios)));
+  writer.write("report.json",
+               report_json(options.title, result.scenarios, files, result.plots_drawn, result.plot_note).dump(2) + "\n");
+  writer.write("index.md", detail::index_page({options.title, result.scenarios, result.plot_note}));
+  result.files = writer.sorted_files();
+  return result;
+}
+
+}  // namespace quadfault::reports

@@ -1,0 +1,13 @@
+# expect: 12:18 faults[0].rotor_index
+# why: rotors are 0..3
+name: bad
+duration_s: 10
+seed: 1
+initial: {position_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 2], time_s: 0.5}
+metric: {axis: z, step_m: 1.0, window_from_s: 5, window_to_s: 10}
+faults:
+  - type: rotor_damage
+    onset_s: 3
+    rotor_index: 4
+    loss_fraction: 0.2

@@ -1,0 +1,12 @@
+# expect: 12:5 paper.results.pid
+# why: results name registered controllers
+name: bad
+duration_s: 10
+seed: 1
+initial: {position_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 2], time_s: 0.5}
+metric: {axis: z, step_m: 1.0, window_from_s: 5, window_to_s: 10}
+paper:
+  figure: Fig 7a
+  results:
+    pid: {text: "SSE 1 %"}

@@ -1,0 +1,97 @@
+// The scenario format: a complete file reads back field by field, errors have the promised form.
+#include <gtest/gtest.h>
+
+#include "quadfault/faults/scenario_parser.hpp"
+
+namespace quadfault::faults {
+namespace {
+
+constexpr const char* kFull = R"(name: full
+description: every section
+duration_s: 12
+seed: 42
+initial: {position_m: [0.5, 0, 1], yaw_rad: 0.1, on_ground: false}
+reference: {type: ramp, start_m: [0.5, 0, 1], target_m: [-0.25, 0, 1], start_s: 1, speed_mps: 0.25}
+rates: {physics_hz: 2000, link_delay_s: 0.06}
+faults:
+  - {type: payload_step, onset_s: 3, end_s: 8, mass_kg: 0.1, offset_m: [0, 0, -0.02]}
+  - {type: rotor_damage, onset_s: 2, rotor_index: 3, loss_fraction: 0.2, imbalance_N: 0.5}
+  - {type: rotor_damage, onset_s: 2, loss_fraction: 0.05}
+  - {type: fan_wind, onset_s: 0, ramp_up_s: 1.5}
+  - {type: drag_board, onset_s: 0, multiplier: 2}
+  - type: uniform_wind
+    onset_s: 3
+    wind_mps: [-4, 0, 0]
+    ramp_s: 0.5
+    turbulence: {intensity_mps: 0.3, length_scale_m: 2.5}
+  - {type: delay_jitter, onset_s: 0, mean_extra_s: 0.01, max_extra_s: 0.02, loss_probability: 0.01}
+  - {type: sensor_noise, onset_s: 0, position_std_m: 0.001}
+metric: {axis: x, step_m: 0.75, window_from_s: 7, window_to_s: 12, band_percent: 2, settle_from_s: 4}
+paper:
+  figure: Fig 14
+  section: "5.3.4"
+  results:
+    dob: {text: "SSE 2 %", sse_percent: 2, inside_band: true}
+    bs: {text: "SSE about 5 %"}
+)";
+
+TEST(ScenarioParser, ReadsEveryField) {
+  const Scenario s = parse_scenario_text(kFull, "full.yaml");
+  EXPECT_EQ(s.name, "full");
+  EXPECT_EQ(s.source_file, "full.yaml");
+  EXPECT_EQ(s.duration_s, 12.0);
+  EXPECT_EQ(s.seed, 42u);
+  EXPECT_EQ(s.initial.position_m, core::Vec3(0.5, 0.0, 1.0));
+  EXPECT_EQ(s.initial.yaw_rad, 0.1);
+  const auto& ramp = std::get<RampReferenceSpec>(s.reference);
+  EXPECT_EQ(ramp.target_m, core::Vec3(-0.25, 0.0, 1.0));
+  EXPECT_EQ(ramp.speed_mps, 0.25);
+  EXPECT_EQ(s.rates.physics_hz, 2000.0);
+  EXPECT_EQ(s.rates.link_delay_s, 0.06);
+  EXPECT_FALSE(s.rates.mocap_hz.has_value());
+  ASSERT_EQ(s.faults.size(), 8u);
+  const auto& payload = std::get<PayloadStepParams>(s.faults[0]);
+  EXPECT_EQ(payload.schedule.end_s, 8.0);
+  EXPECT_EQ(payload.offset_B_m, core::Vec3(0.0, 0.0, -0.02));
+  EXPECT_EQ(std::get<RotorDamageParams>(s.faults[1]).rotor_index, 3);
+  EXPECT_EQ(std::get<RotorDamageParams>(s.faults[1]).imbalance_N, 0.5);
+  EXPECT_FALSE(std::get<RotorDamageParams>(s.faults[2]).rotor_index.has_value());
+  EXPECT_EQ(std::get<FanWindParams>(s.faults[3]).ramp_up_s, 1.5);
+  EXPECT_EQ(std::get<FanWindParams>(s.faults[3]).c2_per_ms, 1.4);  // eq 40 default
+  const auto& wind = std::get<UniformWindParams>(s.faults[5]);
+  ASSERT_TRUE(wind.turbulence.has_value());
+  EXPECT_EQ(wind.turbulence->length_scale_m, 2.5);
+  EXPECT_EQ(wind.turbulence->min_advection_mps, 1.0);
+  EXPECT_EQ(std::get<DelayJitterParams>(s.faults[6]).loss_probability, 0.01);
+  EXPECT_EQ(std::get<SensorNoiseParams>(s.faults[7]).attitude_std_rad, 0.0);
+  EXPECT_EQ(s.metric.axis, 0);
+  EXPECT_EQ(s.metric.step_m, 0.75);
+  EXPECT_FALSE(s.metric.judges_velocity());
+  EXPECT_EQ(s.metric.settle_from_s, 4.0);
+  ASSERT_TRUE(s.paper.has_value());
+  EXPECT_EQ(s.paper->section, "5.3.4");
+  EXPECT_EQ(s.paper->results.at("dob").inside_band, true);
+  EXPECT_EQ(s.paper->results.at("bs").text, "SSE about 5 %");
+  EXPECT_FALSE(s.paper->results.at("bs").sse_percent.has_value());
+}
+
+TEST(ScenarioParser, ErrorNamesFileLineColumnKeyValueAndReason) {
+  std::string text = kFull;
+  text.replace(text.find("mass_kg: 0.1"), 12, "mass_kg: -0.1");
+  try {
+    (void)parse_scenario_text(text, "full.yaml");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    // Line 9 is the payload's flow mapping; its value "-0.1" starts at column 57.
+    EXPECT_STREQ(e.what(), "full.yaml:9:57: key 'faults[0].mass_kg': value '-0.1': must be in (0, 5] kg");
+    EXPECT_EQ(e.key(), "faults[0].mass_kg");
+    EXPECT_EQ(e.value(), "-0.1");
+  }
+}
+
+TEST(ScenarioParser, MissingFileIsAScenarioError) {
+  EXPECT_THROW((void)parse_scenario_file("/nonexistent/scenario.yaml"), ScenarioError);
+}
+
+}  // namespace
+}  // namespace quadfault::faults

@@ -1,0 +1,1 @@
+quadfault_add_test(matrix_test SOURCES matrix_test.cpp LIBS quadfault::matrix)

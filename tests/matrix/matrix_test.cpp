@@ -1,0 +1,206 @@
+// The fault matrix runner (issue 6): expansion and ids, determinism across thread counts, resume,
+// shards and merge, gates and exit-code inputs, isolation of a failing cell.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "quadfault/faults/scenario_error.hpp"
+#include "quadfault/matrix/aggregate.hpp"
+#include "quadfault/matrix/cell_runner.hpp"
+#include "quadfault/matrix/matrix_parser.hpp"
+#include "quadfault/matrix/merge.hpp"
+#include "quadfault/matrix/runner.hpp"
+
+namespace fs = std::filesystem;
+namespace qm = quadfault::matrix;
+
+namespace {
+
+const fs::path kData = fs::path(QUADFAULT_TEST_DATA_DIR) / "matrix";
+
+/// Every file below dir (relative path -> bytes).
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (!e.is_regular_file()) continue;
+    const std::string rel = fs::relative(e.path(), dir).string();
+    if (rel.starts_with("shard-")) continue;
+    std::ifstream in(e.path(), std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    files[rel] = s.str();
+  }
+  return files;
+}
+
+class MatrixRun : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("quadfault-matrix-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(root_);
+    spec_ = qm::parse_matrix_file(kData / "small.yaml", kData);
+    cells_ = qm::expand(spec_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+
+  /// Runs (a shard of) the matrix into root_/name and, for a whole run, writes the outputs.
+  fs::path run(const std::string& name, int threads, std::optional<qm::Shard> shard = std::nullopt) {
+    qm::RunOptions options;
+    options.out_dir = root_ / name;
+    options.threads = threads;
+    options.shard = shard;
+    (void)qm::run_cells(spec_, cells_, options);
+    if (!shard) (void)qm::write_outputs(spec_, cells_, qm::read_cell_results(spec_, cells_, options.out_dir), options.out_dir);
+    return options.out_dir;
+  }
+
+  fs::path root_;
+  qm::MatrixSpec spec_;
+  std::vector<qm::Cell> cells_;
+};
+
+}  // namespace
+
+TEST_F(MatrixRun, ExpandsToStableIds) {
+  // climb-payload: 2 sweep points x 2 seeds x 2 controllers = 8; hover-jitter: 1 x 2 x 2 = 4.
+  ASSERT_EQ(cells_.size(), 12u);
+  EXPECT_EQ(cells_[0].id, "climb-payload~dob~faults_0_.mass_kg=0.05~s1");
+  EXPECT_EQ(cells_[1].id, "climb-payload~bs-soft~faults_0_.mass_kg=0.05~s1");
+  EXPECT_EQ(cells_[11].id, "hover-jitter~bs-soft~s2");
+  EXPECT_EQ(cells_[0].variant_id, cells_[1].variant_id);
+  EXPECT_DOUBLE_EQ(std::get<quadfault::faults::PayloadStepParams>(cells_[6].flown.faults[0]).mass_kg, 0.2);
+  EXPECT_EQ(cells_[6].flown.seed, 2u);
+  EXPECT_DOUBLE_EQ(cells_[1].variant->resolved.position.c2_per_s, 4.0);
+  // The same file expands to the same ids.
+  const auto again = qm::expand(qm::parse_matrix_file(kData / "small.yaml", kData));
+  for (std::size_t i = 0; i < cells_.size(); ++i) EXPECT_EQ(again[i].id, cells_[i].id);
+}
+
+TEST_F(MatrixRun, OneAndTwoThreadsWriteIdenticalBytes) {
+  const auto one = snapshot(run("one", 1));
+  const auto two = snapshot(run("two", 2));
+  EXPECT_GT(one.size(), 12u);
+  EXPECT_EQ(one, two);
+}
+
+TEST_F(MatrixRun, ResumeAfterAnInterruptedRunGivesTheSameBytes) {
+  const auto full = snapshot(run("full", 2));
+  // An interrupted run: only some cells finished, one more left a half-written temporary file.
+  const fs::path partial = root_ / "partial";
+  qm::RunOptions options;
+  options.out_dir = partial;
+  options.threads = 1;
+  options.shard = qm::Shard{1, 3};
+  (void)qm::run_cells(spec_, cells_, options);
+  std::ofstream(qm::cells_dir(partial) / (cells_[1].id + ".json.tmp-123-0")) << "{\"id\": \"trunc";
+  fs::remove(partial / "shard-1-of-3.json");
+  options.shard.reset();
+  const qm::RunCounts counts = qm::run_cells(spec_, cells_, options);
+  EXPECT_EQ(counts.skipped, 4u);
+  EXPECT_EQ(counts.flown, 8u);
+  fs::remove(qm::cells_dir(partial) / (cells_[1].id + ".json.tmp-123-0"));
+  (void)qm::write_outputs(spec_, cells_, qm::read_cell_results(spec_, cells_, partial), partial);
+  EXPECT_EQ(snapshot(partial), full);
+}
+
+TEST_F(MatrixRun, MergedShardsEqualASingleRun) {
+  const auto single = snapshot(run("single", 2));
+  std::vector<fs::path> shards;
+  for (int k = 1; k <= 3; ++k) shards.push_back(run("shard" + std::to_string(k), 1, qm::Shard{k, 3}));
+  const fs::path merged = root_ / "merged";
+  qm::merge_shards(spec_, cells_, shards, merged);
+  (void)qm::write_outputs(spec_, cells_, qm::read_cell_results(spec_, cells_, merged), merged);
+  EXPECT_EQ(snapshot(merged), single);
+}
+
+TEST_F(MatrixRun, MergeRejectsMissingAndDuplicatedShards) {
+  std::vector<fs::path> shards;
+  for (int k = 1; k <= 2; ++k) shards.push_back(run("s" + std::to_string(k), 1, qm::Shard{k, 2}));
+  EXPECT_THROW(qm::merge_shards(spec_, cells_, {shards[0]}, root_ / "m1"), std::runtime_error);
+  EXPECT_THROW(qm::merge_shards(spec_, cells_, {shards[0], shards[0], shards[1]}, root_ / "m2"), std::runtime_error);
+  // A shard folder that also holds another shard's cell: the cell is in two shards.
+  fs::path doctored = run("s2b", 1, qm::Shard{2, 2});
+  {
+    std::ifstream in(shards[0] / "shard-1-of-2.json");
+    nlohmann::json doc = nlohmann::json::parse(in);
+    std::ifstream in2(doctored / "shard-2-of-2.json");
+    nlohmann::json doc2 = nlohmann::json::parse(in2);
+    doc2["cells"].push_back(doc["cells"][0]);
+    std::ofstream(doctored / "shard-2-of-2.json") << doc2.dump();
+  }
+  try {
+    qm::merge_shards(spec_, cells_, {shards[0], doctored}, root_ / "m3");
+    FAIL() << "a duplicated cell was merged";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("is in two shards"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(root_ / "m3"));  // nothing written
+}
+
+TEST_F(MatrixRun, GatesHoldOrFailWithTheOffendingCells) {
+  const fs::path out = run("gates", 2);
+  const auto summary = qm::write_outputs(spec_, cells_, qm::read_cell_results(spec_, cells_, out), out);
+  std::map<std::string, qm::GateResult> by_name;
+  for (const auto& g : summary.gates) by_name[g.name] = g;
+  EXPECT_TRUE(by_name["dob-sse"].holds);
+  EXPECT_EQ(by_name["dob-sse"].checked, 6);
+  EXPECT_TRUE(by_name["no-divergence"].holds);
+  EXPECT_EQ(by_name["dob-beats-bs"].checked, 4);  // the paper scenario's 4 variants
+  EXPECT_FALSE(by_name["impossible"].holds);
+  EXPECT_EQ(by_name["impossible"].failures.size(), 6u);
+  EXPECT_FALSE(summary.all_gates_hold);
+  std::ifstream junit(out / "junit.xml");
+  std::stringstream xml;
+  xml << junit.rdbuf();
+  EXPECT_NE(xml.str().find("<testcase classname=\"gates\" name=\"impossible\">"), std::string::npos);
+  EXPECT_NE(xml.str().find("<testcase classname=\"gates\" name=\"dob-sse\"/>"), std::string::npos);
+  EXPECT_NE(xml.str().find("tests=\"16\""), std::string::npos);  // 4 gates + 12 cells
+  EXPECT_TRUE(fs::exists(out / "robustness" / "breaking_points.md"));
+}
+
+TEST_F(MatrixRun, AFailingCellIsReportedAndIsolated) {
+  // A controller variant whose gains make the flight diverge: a huge velocity gain with a slow
+  // attitude loop. Its cells fail; the others are unaffected.
+  qm::MatrixSpec spec = spec_;
+  spec.controllers[1].resolved.position.c2_per_s = 400.0;
+  spec.controllers[1].resolved.attitude.kr = 0.5;
+  const auto cells = qm::expand(spec);
+  const qm::CellRun bad = qm::run_cell(cells[1], spec.digest);
+  EXPECT_NE(bad.result.outcome, "completed");
+  EXPECT_FALSE(bad.result.message.empty());
+  EXPECT_FALSE(bad.result.metrics.sse_abs_pct.ok());
+  const qm::CellRun good = qm::run_cell(cells[0], spec.digest);
+  EXPECT_EQ(good.result.outcome, "completed");
+  // A cell that throws during setup becomes an "error" row, not an exception.
+  auto broken = cells[2];
+  broken.flown.duration_s = -1.0;
+  const qm::CellRun error = qm::run_cell(broken, spec.digest);
+  EXPECT_EQ(error.result.outcome, "error");
+}
+
+TEST(MatrixParser, BadFilesNameFileLineAndKey) {
+  const fs::path dir = fs::temp_directory_path() / "quadfault-matrix-parser";
+  fs::create_directories(dir);
+  const auto message = [&](const std::string& yaml) -> std::string {
+    std::ofstream(dir / "m.yaml") << yaml;
+    try {
+      (void)qm::parse_matrix_file(dir / "m.yaml", kData);
+    } catch (const quadfault::faults::ScenarioError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  const std::string head = "name: t\nscenarios: [climb-payload]\n";
+  EXPECT_NE(message(head + "controllers: [dob]\nbogus: 1\n").find("m.yaml:4:1: key 'bogus'"), std::string::npos);
+  EXPECT_NE(message(head + "controllers: [pid]\n").find("key 'controllers[0]'"), std::string::npos);
+  EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {c9: 1}}]\n").find("key 'controllers[0].gains.c9'"),
+            std::string::npos);
+  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: faults[0].mass_kg, values: [-1]}]\n").find("sweeps[0]"),
+            std::string::npos);
+  EXPECT_NE(message(head + "controllers: [dob]\ngates: [{name: g, kind: threshold, metric: nope, max: 1}]\n").find("gates[0].metric"),
+            std::string::npos);
+  EXPECT_NE(message("name: t\nscenarios: [nowhere]\ncontrollers: [dob]\n").find("m.yaml:2:"), std::string::npos);
+  fs::remove_all(dir);
+}

@@ -1,0 +1,243 @@
+// The closed loop around the plant: link timing, outcomes, determinism, plant agreement, eq 18.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "fake_controllers.hpp"
+#include "flight_helpers.hpp"
+#include "quadfault/plant/plant_state.hpp"
+#include "quadfault/plant/rotor_model.hpp"
+#include "quadfault/plant/trace_csv.hpp"
+
+namespace quadfault::plant {
+namespace {
+
+using testing::ClockPositionController;
+using testing::fly_with;
+using testing::RecordingAttitudeController;
+using testing::step_flight;
+
+class ConstantExtraDelay final : public LinkPerturbation {
+ public:
+  explicit ConstantExtraDelay(double s) : s_(s) {}
+  double extra_delay_s(double, std::mt19937_64&) noexcept override { return s_; }
+
+ private:
+  double s_;
+};
+
+class LoseEveryThird final : public LinkPerturbation {
+ public:
+  double extra_delay_s(double, std::mt19937_64&) noexcept override { return 0.0; }
+  bool lost(double, std::mt19937_64&) noexcept override { return (n_++ % 3) == 1; }
+
+ private:
+  int n_ = 0;
+};
+
+/// A payload attached at t_on_s (a stand-in for the fault library's payload step).
+class PayloadFrom final : public VehiclePerturbation {
+ public:
+  PayloadFrom(double mass_kg, double t_on_s) : mass_kg_(mass_kg), t_on_s_(t_on_s) {}
+  void apply(const PerturbationContext& ctx, std::mt19937_64&, VehicleCondition& c) noexcept override {
+    if (ctx.t_s >= t_on_s_) c.attach(AttachedMass{mass_kg_, core::Vec3::Zero()});
+  }
+
+ private:
+  double mass_kg_, t_on_s_;
+};
+
+/// Gusts: wind drawn from the vehicle stream every step (tests that the stream is seeded).
+class RandomGust final : public VehiclePerturbation {
+ public:
+  void apply(const PerturbationContext&, std::mt19937_64& rng, VehicleCondition& c) noexcept override {
+    c.wind_W_mps.x() += gust_(rng);
+  }
+  void reset() noexcept override { gust_.reset(); }
+
+ private:
+  std::normal_distribution<double> gust_{0.0, 0.5};
+};
+
+FlightConfig hover_config(double duration_s) {
+  FlightConfig config = step_flight(core::Vec3::Zero(), duration_s);
+  config.trace_decimation = 1;
+  return config;
+}
+
+core::Vec4 trim_rpm(const FlightConfig& c) {
+  return core::Vec4::Constant(hover_speed_rpm(c.rotor, c.vehicle.mass_kg, c.vehicle.gravity_mps2));
+}
+
+/// The send time the vehicle should hold at attitude call n: the newest packet with
+/// send + delay <= t (packets every 20 ms), tagged send + 1; before the first arrival the initial
+/// hover command (tag 0).
+double expected_tag(int call, double delay_s) {
+  const double t = call * 0.002;
+  if (t + 1e-9 < delay_s) return 0.0;
+  return std::floor((t - delay_s + 1e-9) / 0.02) * 0.02 + 1.0;
+}
+
+TEST(FlightLoop, LinkDelaysCommandsByExactlyTheConfiguredTime) {
+  for (double extra_s : {0.0, 0.013}) {
+    FlightConfig config = hover_config(1.0);
+    if (extra_s > 0.0) config.link_perturbations.push_back(std::make_shared<ConstantExtraDelay>(extra_s));
+    ClockPositionController position(config.vehicle.mass_kg * config.vehicle.gravity_mps2);
+    RecordingAttitudeController attitude(trim_rpm(config));
+    const FlightResult r = fly(config, position, attitude);
+    ASSERT_EQ(r.outcome, FlightOutcome::completed) << r.message;
+    ASSERT_EQ(attitude.calls(), 501);  // t = 0, 0.002, ..., 1.0 at 500 Hz
+    const double delay_s = config.rates.link_delay_s + extra_s;
+    for (int n = 0; n < attitude.calls(); ++n)
+      ASSERT_NEAR(attitude.tag(n), expected_tag(n, delay_s), 1e-12) << "call " << n << " delay " << delay_s;
+    // The trace records the command the vehicle holds: the packet sent at 0.5 s arrives at 0.54 s.
+    EXPECT_NEAR(r.trace[540].command.roll_rad, 1.5 + (extra_s > 0.0 ? -0.02 : 0.0), 1e-12);
+  }
+}
+
+TEST(FlightLoop, LostPacketsLeaveTheOlderCommand) {
+  FlightConfig config = hover_config(0.2);
+  config.link_perturbations.push_back(std::make_shared<LoseEveryThird>());
+  ClockPositionController position(config.vehicle.mass_kg * config.vehicle.gravity_mps2);
+  RecordingAttitudeController attitude(trim_rpm(config));
+  ASSERT_EQ(fly(config, position, attitude).outcome, FlightOutcome::completed);
+  // Packets 1, 4, 7 ... (sent at 0.02, 0.08, ...) are lost: at t = 0.065 s (call 32.5 -> 33 at
+  // 0.066) the vehicle still holds the packet sent at 0.00, not the one sent at 0.02.
+  EXPECT_NEAR(attitude.tag(33), 1.00, 1e-12);
+  EXPECT_NEAR(attitude.tag(40), 1.04, 1e-12);  // t = 0.08: the packet sent at 0.04 arrived
+}
+
+TEST(FlightLoop, ControllerFailureEndsTheFlightWithAReason) {
+  FlightConfig config = hover_config(2.0);
+  ClockPositionController position(config.vehicle.mass_kg * config.vehicle.gravity_mps2, 0.5);
+  RecordingAttitudeController attitude(trim_rpm(config));
+  const FlightResult r = fly(config, position, attitude);
+  EXPECT_EQ(r.outcome, FlightOutcome::controller_failed);
+  EXPECT_NEAR(r.end_time_s, 0.5, 1e-9);
+  EXPECT_NE(r.message.find("clock"), std::string::npos) << r.message;
+  EXPECT_EQ(to_string(r.outcome), "controller_failed");
+}
+
+TEST(FlightLoop, RunawayAndFlipAreReportedAsDivergence) {
+  // Full throttle: 22.8 N against 5.37 N of weight, 31.9 m/s^2 up; drag caps the climb at
+  // sqrt(17.4 / 0.017) = 32 m/s, so the speed limit is lowered to 20 m/s to count it as runaway
+  // (reached after ~0.8 s: 20 m/s at ~25 m/s^2 mean, with the rotor lag).
+  FlightConfig config = hover_config(10.0);
+  config.divergence.max_speed_mps = 20.0;
+  ClockPositionController position(5.0);
+  RecordingAttitudeController full_throttle(core::Vec4::Constant(8000.0));
+  const FlightResult up = fly(config, position, full_throttle);
+  EXPECT_EQ(up.outcome, FlightOutcome::diverged);
+  EXPECT_NE(up.message.find("max_speed_mps"), std::string::npos) << up.message;
+  EXPECT_LT(up.end_time_s, 1.5);
+  EXPECT_GT(up.end_time_s, 0.6);
+
+  RecordingAttitudeController one_rotor(core::Vec4(8000.0, 1.0, 1.0, 1.0));
+  const FlightResult flip = fly(config, position, one_rotor);
+  EXPECT_EQ(flip.outcome, FlightOutcome::diverged);
+  EXPECT_NE(flip.message.find("flipped"), std::string::npos) << flip.message;
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  RecordingAttitudeController broken(core::Vec4(nan, nan, nan, nan));
+  const FlightResult bad = fly(config, position, broken);
+  EXPECT_EQ(bad.outcome, FlightOutcome::diverged);
+  EXPECT_NE(bad.message.find("non-finite"), std::string::npos) << bad.message;
+}
+
+FlightConfig noisy_gusty(std::uint64_t seed) {
+  FlightConfig config = step_flight(core::Vec3(1.0, 0.0, 0.5), 4.0);
+  config.seed = seed;
+  config.sensors.mocap_pos_noise_std_m = 1e-3;
+  config.sensors.mocap_att_noise_std_rad = 2e-3;
+  config.vehicle_perturbations.push_back(std::make_shared<RandomGust>());
+  return config;
+}
+
+std::string csv_of(const FlightResult& r) {
+  std::ostringstream out;
+  write_trace_csv(out, r);
+  return out.str();
+}
+
+TEST(FlightLoop, IdenticalSeedsGiveByteIdenticalTraces) {
+  const std::string a = csv_of(fly_with(noisy_gusty(42), "dob"));
+  const std::string b = csv_of(fly_with(noisy_gusty(42), "dob"));
+  const std::string c = csv_of(fly_with(noisy_gusty(43), "dob"));
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+}
+
+TEST(FlightLoop, BulletAndReferenceAgreeOverAWholeClosedLoopFlight) {
+  // The DOB controller flies a (1, 0, 0.5) m step for 10 s on each plant. The loop corrects
+  // the integrators' differences instead of letting them grow, so the traces stay within a few
+  // millimetres of each other even though the step saturates the tilt. Tolerance 1 cm in position,
+  // 10 mrad in attitude (measured: printed below).
+  FlightConfig config = step_flight(core::Vec3(1.0, 0.0, 0.5), 10.0);
+  const FlightResult bullet = fly_with(config, "dob");
+  config.plant = PlantKind::reference;
+  const FlightResult reference = fly_with(config, "dob");
+  ASSERT_EQ(bullet.outcome, FlightOutcome::completed);
+  ASSERT_EQ(reference.outcome, FlightOutcome::completed);
+  ASSERT_EQ(bullet.trace.size(), reference.trace.size());
+  double pos_m = 0.0, att_rad = 0.0;
+  for (std::size_t i = 0; i < bullet.trace.size(); ++i) {
+    pos_m = std::max(pos_m, (bullet.trace[i].pos_m - reference.trace[i].pos_m).norm());
+    att_rad = std::max(att_rad, (bullet.trace[i].euler_rad - reference.trace[i].euler_rad).cwiseAbs().maxCoeff());
+  }
+  std::printf("closed loop 10 s: max |d pos| %.3e m, max |d euler| %.3e rad\n", pos_m, att_rad);
+  EXPECT_LT(pos_m, 1e-2);
+  EXPECT_LT(att_rad, 1e-2);
+}
+
+TEST(FlightLoop, TrueDisturbanceOfAPayloadAndTheObserverThatTracksIt) {
+  // Hovering with 200 g more than the nominal model knows (Fig 7a): at equilibrium U1 = (m + 0.2) g,
+  // so w_z = a - F0 - U1 / m = 0 + g - (m + 0.2) g / m = -0.2 g / m = -3.587 m/s^2 (eq 18), within
+  // the observer's limit Mw = 5. The DOB estimate (1 rad/s low-pass of w) must track it.
+  FlightConfig config = step_flight(core::Vec3::Zero(), 12.0);
+  config.vehicle_perturbations.push_back(std::make_shared<PayloadFrom>(0.2, 1.0));
+  const FlightResult r = fly_with(config, "dob");
+  ASSERT_EQ(r.outcome, FlightOutcome::completed) << r.message;
+  const TraceSample& last = r.trace.back();
+  const double w_z = -0.2 * config.vehicle.gravity_mps2 / config.vehicle.mass_kg;
+  std::printf("payload: w_true %.4f, w_est %.4f (expected %.4f) m/s^2, z error %.4f m\n",
+              last.dist_true_mps2.z(), last.dist_est_mps2.z(), w_z, last.pos_m.z() - 1.0);
+  EXPECT_NEAR(last.dist_true_mps2.z(), w_z, 0.05);
+  EXPECT_NEAR(last.dist_est_mps2.z(), w_z, 0.05);
+  EXPECT_LT(std::abs(last.pos_m.z() - 1.0), 0.02);  // the paper's 2 % band (of a 1 m reference)
+  // Before the payload, in hover, w = 0 (tolerance 1e-6 m/s^2: the loop holds trim exactly).
+  EXPECT_LT(r.trace[90].dist_true_mps2.norm(), 1e-6);
+}
+
+TEST(FlightLoop, TakesOffFromTheGround) {
+  // Remark 2: the flight starts on the ground (rotors idle, zero-thrust command) and climbs to the
+  // reference; the observer's saturation keeps it from winding up while the ground holds it.
+  FlightConfig config;
+  config.duration_s = 10.0;
+  config.initial.on_ground = true;
+  config.reference = std::make_shared<core::StepReference>(core::Vec3::Zero(), core::Vec3(0.0, 0.0, 1.0), 1.0);
+  const FlightResult r = fly_with(config, "dob");
+  ASSERT_EQ(r.outcome, FlightOutcome::completed) << r.message;
+  EXPECT_NEAR(r.trace.front().pos_m.z(), kBodyHalfHeight_m, 1e-12);
+  EXPECT_LT(std::abs(r.trace.back().pos_m.z() - 1.0), 0.05);
+}
+
+TEST(FlightLoop, InvalidConfigIsASetupErrorNamingTheField) {
+  FlightConfig config = hover_config(1.0);
+  config.rates.attitude_hz = 300.0;  // does not divide 1000 Hz
+  ClockPositionController position(5.0);
+  RecordingAttitudeController attitude(trim_rpm(config));
+  try {
+    (void)fly(config, position, attitude);
+    FAIL() << "expected std::invalid_argument";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("attitude_hz"), std::string::npos) << e.what();
+  }
+  config = hover_config(1.0);
+  config.plant = PlantKind::reference;
+  config.initial.on_ground = true;
+  EXPECT_THROW((void)fly(config, position, attitude), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace quadfault::plant

@@ -1,0 +1,108 @@
+// Cross-check: Bullet (semi-implicit Euler, exact rotor lag) against the independent RK4 reference,
+// open loop. The reference's own error is negligible at these steps (4th order), so the difference
+// is Bullet's first-order integration error: it must be small and shrink in proportion to dt.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/Geometry>
+
+#include "plant_test_helpers.hpp"
+#include "quadfault/plant/bullet_plant.hpp"
+#include "quadfault/plant/reference_plant.hpp"
+
+namespace quadfault::plant {
+namespace {
+
+using testing::hover_rpm;
+using testing::spinning_at;
+
+struct Difference {
+  double pos_m = 0.0, att_rad = 0.0, omega_radps = 0.0, rotor_rpm = 0.0;
+};
+
+/// Flies both plants open loop for duration_s at physics_hz with a rotor command that excites every
+/// axis (roll, pitch and yaw differentials and a collective offset) and returns the largest differences.
+Difference fly_both(const VehicleCondition& condition, double duration_s, double physics_hz) {
+  PlantConfig config;
+  config.ground_enabled = false;
+  config.dt_s = 1.0 / physics_hz;
+  const double trim = hover_rpm(config);
+  BulletPlant bullet(config, spinning_at(core::Vec4::Constant(trim)));
+  ReferencePlant reference(config, spinning_at(core::Vec4::Constant(trim)));
+  Difference d;
+  const long n = std::lround(duration_s * physics_hz);
+  for (long k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * config.dt_s;
+    const double a = 60.0 * std::sin(7.0 * t), b = 45.0 * std::sin(5.0 * t + 1.0), y = 80.0 * std::cos(3.0 * t);
+    const core::Vec4 cmd(trim + 30.0 - b + y, trim + 30.0 - a - y, trim + 30.0 + b + y, trim + 30.0 + a - y);
+    bullet.step(cmd, condition);
+    reference.step(cmd, condition);
+    const PlantState& sb = bullet.state();
+    const PlantState& sr = reference.state();
+    d.pos_m = std::max(d.pos_m, (sb.pos_W_m - sr.pos_W_m).norm());
+    const Eigen::AngleAxisd rel(Mat3(sb.R_WB.transpose() * sr.R_WB));
+    d.att_rad = std::max(d.att_rad, std::abs(rel.angle()));
+    d.omega_radps = std::max(d.omega_radps, (sb.omega_B_radps - sr.omega_B_radps).norm());
+    d.rotor_rpm = std::max(d.rotor_rpm, (sb.rotor_speed_rpm - sr.rotor_speed_rpm).cwiseAbs().maxCoeff());
+  }
+  std::printf("%6.0f Hz, %.2f s: max |d pos| %.3e m, |d att| %.3e rad, |d omega| %.3e rad/s, |d rotor| %.3e RPM\n",
+              physics_hz, duration_s, d.pos_m, d.att_rad, d.omega_radps, d.rotor_rpm);
+  return d;
+}
+
+/// The command drives rates of ~0.7 rad/s and tilts of ~0.1 rad. Semi-implicit Euler advances
+/// the attitude with the end-of-step rate, ~omega dt / 2 = 0.35 mrad ahead per half cycle; the
+/// tilt error then turns the thrust (g * 1e-3 rad * t^2 / 2 ~ 5 mm over 1 s at worst).
+/// Tolerances at 1 kHz over 1 s: 5e-3 m (measured 2.2e-3), 2e-3 rad (measured 0.89e-3),
+/// 1e-3 rad/s (measured 1.3e-4), rotor 1e-5 RPM (the reference's RK4 error, measured 5.8e-6).
+TEST(PlantAgreement, NominalVehicleOpenLoopOneSecond) {
+  const Difference d = fly_both(VehicleCondition{}, 1.0, 1000.0);
+  EXPECT_LT(d.pos_m, 5e-3);
+  EXPECT_LT(d.att_rad, 2e-3);
+  EXPECT_LT(d.omega_radps, 1e-3);
+  EXPECT_LT(d.rotor_rpm, 1e-5);
+}
+
+TEST(PlantAgreement, DifferenceShrinksLinearlyWithTheStep) {
+  // First-order convergence of Bullet onto the reference: 4x smaller step, ~4x smaller difference
+  // (required: at least 3x). A difference that did not shrink would be a modelling mismatch.
+  const Difference coarse = fly_both(VehicleCondition{}, 1.0, 1000.0);
+  const Difference fine = fly_both(VehicleCondition{}, 1.0, 4000.0);
+  EXPECT_LT(fine.pos_m, coarse.pos_m / 3.0);
+  EXPECT_LT(fine.att_rad, coarse.att_rad / 3.0);
+}
+
+TEST(PlantAgreement, OffAxisPayloadWindAndDamageOpenLoop) {
+  // An off-axis payload (products of inertia: Bullet flies it on rotated principal axes, the
+  // reference with the full tensor), wind, a weak rotor and a board. The payload's CoM offset
+  // (1.2, 0.8, -0.6) cm tips the vehicle at ~17 rad/s^2, so 0.3 s (tilts of ~0.5 rad) is a short
+  // horizon; rates reach ~5 rad/s, so the attitude lead is ~omega dt / 2 = 2.5 mrad and more as it
+  // accumulates. Tolerances: 5e-3 m (measured 6.2e-4), 6e-3 rad (measured 3.9e-3), and first-order
+  // convergence (measured 4.0x).
+  VehicleCondition c;
+  c.attach(AttachedMass{0.1, core::Vec3(0.08, 0.05, -0.04)});
+  c.wind_W_mps = core::Vec3(-2.0, 1.0, 0.0);
+  c.rotor_efficiency = {0.9, 1.0, 1.0, 1.0};
+  c.drag_multiplier = 1.8;
+  const Difference coarse = fly_both(c, 0.3, 1000.0);
+  const Difference fine = fly_both(c, 0.3, 4000.0);
+  EXPECT_LT(coarse.pos_m, 5e-3);
+  EXPECT_LT(coarse.att_rad, 6e-3);
+  EXPECT_LT(fine.att_rad, coarse.att_rad / 3.0);
+}
+
+TEST(PlantAgreement, RotorImbalanceOpenLoop) {
+  // 0.5 N imbalance on rotor 1 turning at ~47 Hz: Bullet samples the turning force once per step,
+  // RK4 four times; the sampling difference averages out over each turn. Tolerances 5e-3 m
+  // (measured 5.9e-4), 5e-3 rad (measured 9.2e-4).
+  VehicleCondition c;
+  c.rotor_imbalance_N = {0.5, 0.0, 0.0, 0.0};
+  const Difference d = fly_both(c, 0.5, 1000.0);
+  EXPECT_LT(d.pos_m, 5e-3);
+  EXPECT_LT(d.att_rad, 5e-3);
+}
+
+}  // namespace
+}  // namespace quadfault::plant

@@ -1,0 +1,54 @@
+// write_trace_csv: header, one row per sample, fixed locale-independent numbers.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <clocale>
+#include <sstream>
+
+#include "quadfault/plant/trace_csv.hpp"
+
+namespace quadfault::plant {
+namespace {
+
+FlightResult two_samples() {
+  FlightResult r;
+  TraceSample a;
+  a.t_s = 0.0;
+  a.pos_m = core::Vec3(0.1, -2.5, 1e-7);
+  a.command.thrust_N = 5.36607;
+  TraceSample b = a;
+  b.t_s = 0.01;
+  b.rotor_speed_rpm = core::Vec4(2784.75, 1.0, 8000.0, 3000.5);
+  r.trace = {a, b};
+  return r;
+}
+
+TEST(TraceCsv, HeaderAndRowsWithShortestRoundTripNumbers) {
+  std::ostringstream out;
+  write_trace_csv(out, two_samples());
+  std::istringstream in(out.str());
+  std::string header, row0, row1, extra;
+  std::getline(in, header);
+  std::getline(in, row0);
+  std::getline(in, row1);
+  EXPECT_FALSE(std::getline(in, extra));
+  EXPECT_EQ(header.substr(0, 27), "t_s,ref_x_m,ref_y_m,ref_z_m");
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 26);  // 27 columns
+  EXPECT_EQ(std::count(row1.begin(), row1.end(), ','), 26);
+  EXPECT_EQ(row0.substr(0, 21), "0,0,0,0,0.1,-2.5,1e-0");
+  EXPECT_NE(row1.find(",2784.75,1,8000,3000.5,"), std::string::npos) << row1;
+  EXPECT_EQ(row1.substr(row1.size() - 8), ",5.36607");
+}
+
+TEST(TraceCsv, IgnoresTheGlobalLocale) {
+  std::ostringstream plain;
+  write_trace_csv(plain, two_samples());
+  if (std::setlocale(LC_ALL, "de_DE.UTF-8") == nullptr) GTEST_SKIP() << "de_DE locale not installed";
+  std::ostringstream german;
+  write_trace_csv(german, two_samples());
+  std::setlocale(LC_ALL, "C");
+  EXPECT_EQ(plain.str(), german.str());
+}
+
+}  // namespace
+}  // namespace quadfault::plant

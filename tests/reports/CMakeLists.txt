@@ -1,0 +1,15 @@
+quadfault_add_test(reports_metrics_test
+  SOURCES metrics_test.cpp
+  LIBS quadfault::reports)
+quadfault_add_test(reports_report_test
+  SOURCES report_test.cpp
+  LIBS quadfault::reports nlohmann_json::nlohmann_json)
+quadfault_add_test(reports_tables_test
+  SOURCES tables_test.cpp
+  LIBS quadfault::reports)
+quadfault_add_test(reports_velocity_metrics_test
+  SOURCES velocity_metrics_test.cpp
+  LIBS quadfault::reports)
+quadfault_add_test(reports_velocity_report_test
+  SOURCES velocity_report_test.cpp
+  LIBS quadfault::reports nlohmann_json::nlohmann_json)
