@@ -70,9 +70,15 @@ void measure_step(const AxisSeries& s, const MetricSpec& spec, FlightMetrics& m)
   const double step = spec.step_m();
   const double step_abs = std::abs(step);
 
-  const double window_start_s = std::max(s.t_s.back() - spec.final_window_s, spec.step_time_s);
-  const std::optional<double> mean_abs = detail::time_average(s.t_s, mapped(s.e, absolute), window_start_s);
-  const std::optional<double> mean_signed = detail::time_average(s.t_s, s.e, window_start_s);
+  const double window_start_s = spec.window_start(s.t_s.back());
+  // The window ends at the last sample at or before window_end (samples after it are dropped).
+  const auto window_n = static_cast<std::size_t>(
+      std::upper_bound(s.t_s.begin(), s.t_s.end(), spec.window_end(s.t_s.back())) - s.t_s.begin());
+  const std::vector<double> abs_e = mapped(s.e, absolute);
+  const std::optional<double> mean_abs =
+      detail::time_average(std::span(s.t_s).first(window_n), std::span(abs_e).first(window_n), window_start_s);
+  const std::optional<double> mean_signed =
+      detail::time_average(std::span(s.t_s).first(window_n), std::span(s.e).first(window_n), window_start_s);
   m.sse_abs_pct = mean_abs ? Metric::of(*mean_abs / step_abs * 100.0) : Metric::missing(MetricStatus::not_applicable);
   m.sse_signed_pct = mean_signed ? Metric::of(*mean_signed / step * 100.0) : Metric::missing(MetricStatus::not_applicable);
 

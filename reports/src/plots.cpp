@@ -56,10 +56,11 @@ double zoom_half_height(const ScenarioReportInput& s) {
   double half = 5.0 * s.spec.band_m();
   for (const ControllerRun& run : s.runs) {
     if (run.flight.trace.empty()) continue;
-    const double window_start_s = run.flight.trace.back().t_s - s.spec.final_window_s;
+    const double window_start_s = s.spec.window_start(run.flight.trace.back().t_s);
+    const double window_end_s = s.spec.window_end(run.flight.trace.back().t_s);
     for (const plant::TraceSample& t : run.flight.trace) {
       const double error = std::abs(s.spec.measured(t) - s.spec.target_m);
-      if (t.t_s >= window_start_s && std::isfinite(error)) half = std::max(half, 1.2 * error);
+      if (t.t_s >= window_start_s && t.t_s <= window_end_s && std::isfinite(error)) half = std::max(half, 1.2 * error);
     }
   }
   return half;

@@ -28,6 +28,8 @@ Json spec_json(const MetricSpec& spec) {
   // Only for velocity: version-1 files written before the key existed have none, so a reader takes
   // a missing key as "position" in any case (reports/SCHEMA.md).
   if (spec.quantity != MeasuredQuantity::position) j["quantity"] = to_string(spec.quantity);
+  // Likewise only when set: absent means the window ends with the flight.
+  if (spec.window_end_s) j["window_end_s"] = number(*spec.window_end_s);
   return j;
 }
 

@@ -37,7 +37,9 @@ std::string settings_table(const MetricSpec& spec) {
   t.add_row({"step", fmt::format("{} {} -> {} {} at {} s", format_fixed(spec.initial_m, 3), unit, format_fixed(spec.target_m, 3),
                                  unit, format_fixed(spec.step_time_s, 2))});
   t.add_row({"band", fmt::format("+-{} % of the step = +-{} {}", format_fixed(spec.band_pct(), 1), format_fixed(spec.band_m(), 4), unit)});
-  t.add_row({"final window (SSE)", fmt::format("{} s", format_fixed(spec.final_window_s, 2))});
+  t.add_row({"final window (SSE)", spec.window_end_s ? fmt::format("{} s ending at {} s", format_fixed(spec.final_window_s, 2),
+                                                                   format_fixed(*spec.window_end_s, 2))
+                                                     : fmt::format("{} s", format_fixed(spec.final_window_s, 2))});
   t.add_row({"fault onset", spec.fault_onset_s ? fmt::format("{} s", format_fixed(*spec.fault_onset_s, 2)) : "none"});
   return to_markdown(t);
 }

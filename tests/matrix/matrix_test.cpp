@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "quadfault/faults/scenario_error.hpp"
+#include "quadfault/faults/scenario_parameters.hpp"
 #include "quadfault/matrix/aggregate.hpp"
 #include "quadfault/matrix/cell_runner.hpp"
 #include "quadfault/matrix/matrix_parser.hpp"
@@ -161,12 +162,15 @@ TEST_F(MatrixRun, GatesHoldOrFailWithTheOffendingCells) {
 }
 
 TEST_F(MatrixRun, AFailingCellIsReportedAndIsolated) {
-  // A controller variant whose gains make the flight diverge: a huge velocity gain with a slow
-  // attitude loop. Its cells fail; the others are unaffected.
+  // A controller variant whose attitude gains make the 500 Hz loop unstable (ka = kr = 300: the
+  // continuous loop of about 20 rad/s becomes ~1000 rad/s, far past the sampling limit): the
+  // vehicle flips (measured: at t = 0.83 s) and the flight diverges. A lateral component of the
+  // step is needed to excite the attitude loop at all. Its cells fail; the others are unaffected.
   qm::MatrixSpec spec = spec_;
-  spec.controllers[1].resolved.position.c2_per_s = 400.0;
-  spec.controllers[1].resolved.attitude.kr = 0.5;
-  const auto cells = qm::expand(spec);
+  spec.controllers[1].resolved.attitude.ka_per_s = 300.0;
+  spec.controllers[1].resolved.attitude.kr = 300.0;
+  auto cells = qm::expand(spec);
+  for (auto& cell : cells) quadfault::faults::set_parameter(cell.flown, "reference.target_m[0]", 1.0);
   const qm::CellRun bad = qm::run_cell(cells[1], spec.digest);
   EXPECT_NE(bad.result.outcome, "completed");
   EXPECT_FALSE(bad.result.message.empty());
@@ -197,7 +201,7 @@ TEST(MatrixParser, BadFilesNameFileLineAndKey) {
   EXPECT_NE(message(head + "controllers: [pid]\n").find("key 'controllers[0]'"), std::string::npos);
   EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {c9: 1}}]\n").find("key 'controllers[0].gains.c9'"),
             std::string::npos);
-  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: faults[0].mass_kg, values: [-1]}]\n").find("sweeps[0]"),
+  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [-1]}]\n").find("sweeps[0]"),
             std::string::npos);
   EXPECT_NE(message(head + "controllers: [dob]\ngates: [{name: g, kind: threshold, metric: nope, max: 1}]\n").find("gates[0].metric"),
             std::string::npos);

@@ -11,12 +11,12 @@ namespace quadfault::matrix {
 
 namespace {
 
-/// The first onset among the scenario's faults (every FaultSpec alternative has a schedule).
-std::optional<double> first_fault_onset(const faults::Scenario& s) {
+/// The first fault onset after after_s (every FaultSpec alternative has a schedule).
+std::optional<double> first_fault_onset_after(const faults::Scenario& s, double after_s) {
   std::optional<double> onset;
   for (const auto& fault : s.faults) {
     const double t = std::visit([](const auto& f) { return f.schedule.onset_s; }, fault);
-    onset = onset ? std::min(*onset, t) : t;
+    if (t > after_s) onset = onset ? std::min(*onset, t) : t;
   }
   return onset;
 }
@@ -56,13 +56,19 @@ reports::MetricSpec report_metric_spec(const faults::Scenario& scenario) {
   const StepOnAxis step = step_of(scenario.reference, m.axis);
   reports::MetricSpec spec;
   spec.axis = m.axis;
+  spec.quantity = m.judges_velocity() ? reports::MeasuredQuantity::velocity : reports::MeasuredQuantity::position;
   spec.step_time_s = step.time_s;
   spec.target_m = step.target;
   // The metric's own step (a hold, or a study that judges against a stated step) wins.
-  spec.initial_m = m.step_m ? step.target - *m.step_m : step.initial;
-  spec.fault_onset_s = m.settle_from_s ? m.settle_from_s : first_fault_onset(scenario);
+  spec.initial_m = step.target - m.step();
+  // Recovery is measured from the disturbance: the scenario's settle_from_s when it comes after the
+  // step (a fault present from the start is part of the plant, not an event), else the first onset
+  // after the step.
+  if (m.settle_from_s && *m.settle_from_s > step.time_s) spec.fault_onset_s = m.settle_from_s;
+  else spec.fault_onset_s = first_fault_onset_after(scenario, step.time_s);
   spec.band_fraction = m.band_percent / 100.0;
   spec.final_window_s = m.window_to_s - m.window_from_s;
+  spec.window_end_s = m.window_to_s;
   return spec;
 }
 

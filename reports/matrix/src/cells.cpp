@@ -38,7 +38,7 @@ std::string file_safe(const std::string& text) {
   std::string out = text;
   for (char& c : out) {
     const auto u = static_cast<unsigned char>(c);
-    if (!(std::isalnum(u) || c == '.' || c == '_' || c == '=' || c == '-')) c = '_';
+    if (!(std::isalnum(u) || c == '.' || c == '_' || c == '=' || c == '-' || c == '~')) c = '_';
   }
   return out;
 }
@@ -53,7 +53,9 @@ std::vector<Cell> expand(const MatrixSpec& spec) {
       for (std::uint64_t seed : seeds) {
         std::string variant_id = scenario.name;
         if (point.parameter) variant_id += "~" + *point.parameter + "=" + faults::number_text(point.value);
-        variant_id = file_safe(variant_id + "~s" + std::to_string(seed));
+        // The seed is part of the id only when the matrix sweeps seeds.
+        if (!spec.seeds.empty()) variant_id += "~s" + std::to_string(seed);
+        variant_id = file_safe(variant_id);
         for (const ControllerVariant& controller : spec.controllers) {
           Cell cell;
           cell.index = cells.size();

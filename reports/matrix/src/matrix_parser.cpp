@@ -89,7 +89,7 @@ void read_scenarios(Context& ctx, MapReader& top, const fs::path& base_dir, cons
 ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const std::string& key) {
   ControllerVariant v;
   const auto registered = core::controller_names();
-  YAML::Node gains;
+  std::optional<YAML::Node> gains;
   if (node.IsScalar()) {
     v.name = v.base = node.Scalar();
   } else {
@@ -98,15 +98,15 @@ ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const st
     map.text("name", v.name, Need::required);
     v.base = v.name;
     map.text("base", v.base, Need::optional);
-    if (const auto g = map.get("gains", Need::optional)) gains = *g;
+    gains = map.get("gains", Need::optional);
   }
   if (std::find(registered.begin(), registered.end(), v.base) == registered.end())
     ctx.fail(node, key, fmt::format("unknown controller '{}' (known: {})", v.base, fmt::join(registered, ", ")));
   v.resolved = core::default_gains(v.base);
-  if (gains.IsDefined()) {
-    MapReader map(ctx, gains, key + ".gains");
+  if (gains) {
+    MapReader map(ctx, *gains, key + ".gains");
     map.check_keys(core::gain_names());
-    for (auto it = gains.begin(); it != gains.end(); ++it) {
+    for (auto it = gains->begin(); it != gains->end(); ++it) {
       const std::string gain = it->first.Scalar();
       const double value = ctx.number(it->second, map.path(gain));
       v.gains.emplace_back(gain, value);

@@ -2,6 +2,7 @@
 // What to measure in a flight: the axis, the quantity (position or velocity), the reference step
 // and the fault onset. Reports know nothing of scenario files; the caller (the CLI's adapter from
 // faults::Scenario) fills this in.
+#include <algorithm>
 #include <optional>
 #include <string_view>
 
@@ -30,9 +31,20 @@ struct MetricSpec {
   std::optional<double> fault_onset_s;         ///< first time a fault acts; none for a fault-free flight
   double band_fraction = 0.02;                 ///< half-width of the settling band as a fraction of |step_m|
   double final_window_s = 2.0;                 ///< length of the final window of the steady-state error
+  /// End of that window (s); none: the end of the flight. A scenario that judges the steady state
+  /// before a later event (a payload removed at 14 s) ends the window there.
+  std::optional<double> window_end_s;
   MeasuredQuantity quantity = MeasuredQuantity::position;  ///< the signal judged on `axis`
 
   [[nodiscard]] double step_m() const noexcept { return target_m - initial_m; }
+  /// The steady-state window [start, end] of a flight whose last sample is at t_end_s:
+  /// end = min(window_end_s, t_end_s) (t_end_s without window_end_s), start = max(end - final_window_s, step_time_s).
+  [[nodiscard]] double window_end(double t_end_s) const noexcept {
+    return window_end_s ? std::min(*window_end_s, t_end_s) : t_end_s;
+  }
+  [[nodiscard]] double window_start(double t_end_s) const noexcept {
+    return std::max(window_end(t_end_s) - final_window_s, step_time_s);
+  }
   /// Half-width of the settling band (m; m/s for velocity).
   [[nodiscard]] double band_m() const noexcept;
   /// Half-width of the settling band in % of the step (band_fraction * 100).

@@ -81,7 +81,8 @@ struct FlightMetrics {
   /// not_applicable without a fault onset (or without post-fault samples).
   Metric recovery_time_s;
   /// Steady-state error (% of |S|): the time average of |e| over the final window
-  /// [max(t_end - final_window_s, step_time_s), t_end] (trapezoid rule on the samples, the window's
+  /// [MetricSpec::window_start(t_end), MetricSpec::window_end(t_end)], i.e. the final_window_s
+  /// ending at window_end_s (or t_end), never before the step (trapezoid rule on the samples, the window's
   /// start interpolated), divided by |S|, times 100. not_applicable if the window is empty.
   Metric sse_abs_pct;
   /// Signed steady-state error (% of S): the time average of e over the same window divided by S

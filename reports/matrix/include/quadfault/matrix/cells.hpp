@@ -13,7 +13,7 @@ namespace quadfault::matrix {
 /// One flight of the matrix: a scenario (patched at a sweep point), a controller variant, a seed.
 struct Cell {
   std::size_t index = 0;        ///< position in expansion order
-  std::string id;               ///< stable, file-name safe: "<scenario>~<controller>[~<parameter>=<value>]~s<seed>"
+  std::string id;               ///< stable, file-name safe: "<scenario>~<controller>[~<parameter>=<value>][~s<seed>]" (the seed when the matrix lists seeds)
   std::string variant_id;       ///< the id without the controller part: cells of one variant are compared
   std::string scenario;         ///< scenario name
   std::string controller;       ///< variant name
@@ -30,7 +30,7 @@ struct Cell {
 /// sweep names a parameter a scenario lacks or a value the scenario rejects.
 [[nodiscard]] std::vector<Cell> expand(const MatrixSpec& spec);
 
-/// "faults[0].mass_kg" -> "faults_0_.mass_kg": every character outside [A-Za-z0-9._=-] becomes '_'.
+/// "faults[0].mass_kg" -> "faults_0_.mass_kg": every character outside [A-Za-z0-9._=~-] becomes '_'.
 [[nodiscard]] std::string file_safe(const std::string& text);
 
 }  // namespace quadfault::matrix
