@@ -42,6 +42,8 @@ Reference VelocityReference::at(double t_s) const noexcept {
   r.yaw_rad = yaw_rad_;
   const double tau_s = std::max(0.0, t_s - t_start_s_);
   r.pos_m = start_m_ + tau_s * vel_mps_;
+  for (int i = 0; i < 3; ++i)
+    if (vel_mps_[i] != 0.0) r.position_loop[i] = 0.0;
   if (t_s >= t_start_s_) r.vel_mps = vel_mps_;
   return r;
 }

@@ -145,3 +145,27 @@ TEST(PaperClaim, PlainBacksteppingLeavesSteadyStateErrorTheObserverRemoves) {
   EXPECT_LT(dob_sse, 0.02);
   EXPECT_LT(dob_sse, 0.2 * bs_sse);
 }
+
+TEST(PaperClaim, SpeedControlLeavesWOverC2ForPlainBackstepping) {
+  // Fig 8: 1 m/s along X from t = 1 s, then a constant w = -0.5 m/s^2 along X from t = 3 s (a
+  // head wind). The X axis is speed-controlled (VelocityReference opens its position loop), so eq 30
+  // holds alone: z2' = -c2 z2 + w - w~. Plain BS: z2 -> w / c2 = -0.1 m/s, a 10 % speed error
+  // (the paper: 8 %). DOB: w~ -> w with tau = 1 s, so 5-7 s after the onset the error is
+  // |w| e^{-5} / c2 < 0.001 m/s. Window [8, 10] s; tolerances 0.005 m/s (BS) and 0.005 m/s (DOB).
+  const PointMassLoop loop = constant_disturbance(qc::Vec3(-0.5, 0, 0), 3.0);
+  const qc::VelocityReference cruise(qc::Vec3(0, 0, 1), qc::Vec3(1, 0, 0), 1.0);
+  EXPECT_EQ(cruise.at(0.0).position_loop, qc::Vec3(0, 1, 1));
+  const auto speed_error = [&](const std::string& name) {
+    auto ctl = qc::make_controller(name, qc::default_gains(name), loop.vehicle);
+    double sum = 0.0;
+    int n = 0;
+    for (const auto& s : loop.run(*ctl.position, cruise, 10.0, qc::Vec3(0, 0, 1)))
+      if (s.t_s >= 8.0) {
+        sum += s.vel_mps.x() - 1.0;
+        ++n;
+      }
+    return sum / n;
+  };
+  EXPECT_NEAR(speed_error("bs"), -0.1, 0.005);
+  EXPECT_NEAR(speed_error("dob"), 0.0, 0.005);
+}

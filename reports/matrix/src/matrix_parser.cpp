@@ -245,7 +245,7 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
   Context ctx(file.string());
   MatrixSpec spec;
   spec.source_file = file.string();
-  std::vector<std::string> texts = {text};
+  std::vector<std::string> texts = {QUADFAULT_VERSION, QUADFAULT_GIT_COMMIT, text};
   try {
     const YAML::Node root = YAML::Load(text);
     MapReader top(ctx, root, "");

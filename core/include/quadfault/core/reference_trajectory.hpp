@@ -35,7 +35,10 @@ class RampReference final : public ReferenceTrajectory {
   double t_start_s_, speed_mps_, duration_s_, yaw_rad_;
 };
 
-/// Holds start_m until t_start_s, then flies at constant velocity (Fig 8's speed control).
+/// Holds start_m until t_start_s, then flies at constant velocity (Fig 8's speed control). The axes
+/// with a non-zero velocity are speed-controlled (Reference::position_loop = 0 on them, from the
+/// start): the paper's speed study closes only the velocity loop of eq 21 there, so a constant
+/// disturbance leaves the speed error eq 30 predicts, w / c2, for plain backstepping.
 class VelocityReference final : public ReferenceTrajectory {
  public:
   VelocityReference(const Vec3& start_m, const Vec3& vel_mps, double t_start_s, double yaw_rad = 0.0)

@@ -13,6 +13,9 @@ struct Reference {
   Vec3 vel_mps = Vec3::Zero();      ///< y_r'
   Vec3 acc_mps2 = Vec3::Zero();     ///< y_r''
   double yaw_rad = 0.0;             ///< desired heading psi_d
+  /// Per axis, 1 closes the PI position loop of eq 15; 0 opens it for speed control (Fig 8):
+  /// then alpha1 = y_r' and alpha1' = y_r'' on that axis, and z1 is not integrated.
+  Vec3 position_loop = Vec3::Ones();
 };
 
 /// What the ground station knows of the vehicle (motion capture), world frame.
