@@ -40,6 +40,42 @@ TEST(TraceCsv, HeaderAndRowsWithShortestRoundTripNumbers) {
   EXPECT_EQ(row1.substr(row1.size() - 8), ",5.36607");
 }
 
+TEST(TraceCsv, ReadBackGivesTheSameDoublesAndBytes) {
+  // Shortest round-trip text reads back to the identical double, so read(write(t)) == t exactly and
+  // writing it again gives the same bytes.
+  FlightResult r = two_samples();
+  r.trace[1].dist_est_mps2 = core::Vec3(1.0 / 3.0, -2e-300, 7.25);
+  r.trace[1].euler_rad = core::Vec3(0.1 + 0.2, -1e-17, 3.14159265358979);
+  std::ostringstream first;
+  write_trace_csv(first, r);
+  std::istringstream in(first.str());
+  const FlightResult back = read_trace_csv(in, "mem");
+  ASSERT_EQ(back.trace.size(), 2u);
+  EXPECT_EQ(back.trace[1].dist_est_mps2, r.trace[1].dist_est_mps2);
+  EXPECT_EQ(back.trace[1].euler_rad, r.trace[1].euler_rad);
+  EXPECT_EQ(back.trace[1].command.thrust_N, r.trace[1].command.thrust_N);
+  EXPECT_DOUBLE_EQ(back.end_time_s, 0.01);
+  std::ostringstream second;
+  write_trace_csv(second, back);
+  EXPECT_EQ(second.str(), first.str());
+}
+
+TEST(TraceCsv, ReadRejectsMalformedRowsNamingTheLine) {
+  std::ostringstream out;
+  write_trace_csv(out, two_samples());
+  std::string text = out.str();
+  text.replace(text.rfind(",5.36607"), 8, ",x");
+  std::istringstream in(text);
+  try {
+    (void)read_trace_csv(in, "t.csv");
+    FAIL() << "a malformed row was read";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "t.csv:3: column 27: not a number or wrong column count");
+  }
+  std::istringstream not_a_trace("a,b\n1,2\n");
+  EXPECT_THROW((void)read_trace_csv(not_a_trace, "x.csv"), std::runtime_error);
+}
+
 TEST(TraceCsv, IgnoresTheGlobalLocale) {
   std::ostringstream plain;
   write_trace_csv(plain, two_samples());

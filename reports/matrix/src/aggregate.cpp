@@ -13,6 +13,8 @@
 #include "quadfault/matrix/runner.hpp"
 #include "quadfault/reports/atomic_file.hpp"
 #include "quadfault/reports/metric_columns.hpp"
+#include "quadfault/plant/trace_csv.hpp"
+#include "quadfault/reports/report.hpp"
 #include "quadfault/reports/report_tables.hpp"
 
 namespace quadfault::matrix {
@@ -142,6 +144,42 @@ std::vector<reports::ScenarioComparison> paper_comparisons(const MatrixSpec& spe
   return out;
 }
 
+plant::FlightOutcome outcome_of(const std::string& text) {
+  for (auto o : {plant::FlightOutcome::completed, plant::FlightOutcome::diverged, plant::FlightOutcome::controller_failed})
+    if (plant::to_string(o) == text) return o;
+  return plant::FlightOutcome::controller_failed;  // "error": the cell failed before or while flying
+}
+
+/// The comparison report with plots (reports::write_report) for the paper variants, from the
+/// stored traces. Returns the index line, or a note on why there is none.
+std::string paper_report(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir) {
+  if (!spec.store_traces) return "- Response plots: none (the matrix sets store_traces: false)\n";
+  std::map<std::string, const faults::Scenario*> by_name;
+  for (const auto& s : spec.scenarios) by_name[s.name] = &s;
+  std::vector<reports::ScenarioReportInput> inputs;
+  std::map<std::string, std::size_t> index;
+  for (const CellResult& r : results) {
+    if (!r.has_paper) continue;
+    const auto [it, fresh] = index.try_emplace(r.variant_id, inputs.size());
+    if (fresh) {
+      const faults::Scenario& s = *by_name.at(r.scenario);
+      inputs.push_back({r.variant_id, s.paper->figure + ": " + s.description, report_metric_spec(s), claims_of(s), {}});
+    }
+    std::ifstream in(cell_trace_path(out_dir, r.id), std::ios::binary);
+    plant::FlightResult flight = plant::read_trace_csv(in, cell_trace_path(out_dir, r.id).string());
+    flight.outcome = outcome_of(r.outcome);
+    flight.message = r.message;
+    inputs[it->second].runs.push_back({r.controller, std::move(flight)});
+  }
+  if (inputs.empty()) return "";
+  reports::ReportOptions options;
+  options.output_dir = out_dir / "report";
+  options.title = "quadfault matrix " + spec.name + ": comparison against the paper";
+  const reports::ReportResult report = reports::write_report(inputs, options);
+  return "- [Comparison report with plots](report/index.md)" +
+         (report.plots_drawn ? std::string() : " (no plots: " + report.plot_note + ")") + "\n";
+}
+
 std::string gates_markdown(const std::vector<GateResult>& gates) {
   reports::Table t;
   t.header = {"Gate", "Holds", "Checked", "What", "Failures"};
@@ -200,13 +238,14 @@ AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& 
   reports::write_file_atomically(out_dir / "gates.md", "# " + spec.name + ": gates\n\n" + gates_markdown(summary.gates));
   reports::write_file_atomically(out_dir / "junit.xml", junit_xml(spec.name, summary.gates, results));
   const std::string robustness_index = robustness_outputs(spec, results, out_dir);
+  const std::string report_index = paper_report(spec, results, out_dir);
 
   std::string index = fmt::format("# Fault matrix {}\n\n{} cells ({} scenarios, {} controllers). Gates: {}.\n\n",
                                   spec.name, cells.size(), spec.scenarios.size(), spec.controllers.size(),
                                   summary.all_gates_hold ? "all hold" : "SOME FAIL");
   index += "- [Gates](gates.md), [JUnit XML](junit.xml)\n- [Summary against the paper](summary.md) ([CSV](summary.csv))\n"
            "- [The paper's claims](claims.md) ([CSV](claims.csv))\n- [Every cell](results.md) ([CSV](results.csv), "
-           "[JSON](results.json))\n";
+           "[JSON](results.json))\n" + report_index;
   if (!robustness_index.empty()) index += "\n## Robustness curves\n\n" + robustness_index;
   reports::write_file_atomically(out_dir / "index.md", index);
   return summary;
