@@ -77,4 +77,52 @@ std::optional<std::string> run_gnuplot(const std::string& executable, const std:
   return run_and_clean({executable, script_name}, directory);
 }
 
+std::string gnuplot_string(std::string_view text) {
+  std::string out = "'";
+  for (const char c : text) {
+    out += c;
+    if (c == '\'') out += '\'';
+  }
+  return out + "'";
+}
+
+std::optional<std::string> draw_svg_png(const std::filesystem::path& dir, const std::string& stem, const std::string& body,
+                                const std::string& gnuplot, std::vector<std::string>& images) {
+  const std::filesystem::path svg = dir / (stem + ".svg");
+  const std::filesystem::path png = dir / (stem + ".png");
+  const std::filesystem::path svg_tmp = temporary_path_for(svg);
+  const std::filesystem::path png_tmp = temporary_path_for(png);
+  const std::string script = fmt::format(
+      "# quadfault plot script: gnuplot {stem}.gp (from this directory) writes {stem}.svg and {stem}.png\n"
+      "set encoding utf8\n"
+      "set terminal svg size 1000,750 noenhanced font 'Sans,12' background rgb 'white'\nset output {svg}\n{body}"
+      "set terminal pngcairo size 1400,1050 noenhanced font 'Sans,13' background rgb 'white'\nset output {png}\n{body}"
+      "unset output\n",
+      fmt::arg("stem", stem), fmt::arg("svg", gnuplot_string(svg_tmp.filename().string())),
+      fmt::arg("png", gnuplot_string(png_tmp.filename().string())), fmt::arg("body", body));
+  // The script names the temporary outputs; the copy kept for readers names the final files.
+  const std::string script_name = stem + ".gp";
+  const std::string run_name = temporary_path_for(dir / script_name).filename().string();
+  write_file_atomically(dir / run_name, script);
+  std::optional<std::string> failure = run_gnuplot(gnuplot, dir, run_name);
+  std::error_code ignored;
+  std::filesystem::remove(dir / run_name, ignored);
+  std::string kept = script;
+  for (const auto& [tmp, final_name] : {std::pair{svg_tmp, svg}, std::pair{png_tmp, png}}) {
+    const std::string from = gnuplot_string(tmp.filename().string());
+    kept.replace(kept.find(from), from.size(), gnuplot_string(final_name.filename().string()));
+  }
+  write_file_atomically(dir / script_name, kept);
+  if (failure || !std::filesystem::exists(svg_tmp) || !std::filesystem::exists(png_tmp)) {
+    std::filesystem::remove(svg_tmp, ignored);
+    std::filesystem::remove(png_tmp, ignored);
+    return fmt::format("{}: {}", script_name, failure.value_or("gnuplot wrote no output"));
+  }
+  commit_file(svg_tmp, svg);
+  commit_file(png_tmp, png);
+  images.push_back(svg.filename().string());
+  images.push_back(png.filename().string());
+  return std::nullopt;
+}
+
 }  // namespace quadfault::reports

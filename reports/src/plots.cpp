@@ -16,16 +16,6 @@ namespace {
 /// (MetricSpec::measured), the reference column ref_pos_m or the velocity step (MetricSpec::reference).
 constexpr int kColumnTime = 1, kColumnMeasured = 2, kColumnReference = 3, kColumnEstimate = 4, kColumnTrue = 5;
 
-/// A gnuplot single-quoted string ('' stands for ').
-std::string gnuplot_string(std::string_view text) {
-  std::string out = "'";
-  for (const char c : text) {
-    out += c;
-    if (c == '\'') out += '\'';
-  }
-  return out + "'";
-}
-
 std::string data_file(const ScenarioReportInput& s) {
   const auto axis = static_cast<Eigen::Index>(s.spec.axis);
   const bool velocity = s.spec.quantity == MeasuredQuantity::velocity;
@@ -119,46 +109,6 @@ std::string observer_body(const ScenarioReportInput& s, const std::string& data,
       gnuplot_string(s.title + ": observer estimate vs true disturbance"), axis_name(s.spec.axis), fault_marker(s.spec), curves);
 }
 
-/// Runs one script producing <stem>.svg and <stem>.png; returns the note on failure.
-std::optional<std::string> draw(const std::filesystem::path& dir, const std::string& stem, const std::string& body,
-                                const std::string& gnuplot, std::vector<std::string>& images) {
-  const std::filesystem::path svg = dir / (stem + ".svg");
-  const std::filesystem::path png = dir / (stem + ".png");
-  const std::filesystem::path svg_tmp = temporary_path_for(svg);
-  const std::filesystem::path png_tmp = temporary_path_for(png);
-  const std::string script = fmt::format(
-      "# quadfault plot script: gnuplot {stem}.gp (from this directory) writes {stem}.svg and {stem}.png\n"
-      "set encoding utf8\n"
-      "set terminal svg size 1000,750 noenhanced font 'Sans,12' background rgb 'white'\nset output {svg}\n{body}"
-      "set terminal pngcairo size 1400,1050 noenhanced font 'Sans,13' background rgb 'white'\nset output {png}\n{body}"
-      "unset output\n",
-      fmt::arg("stem", stem), fmt::arg("svg", gnuplot_string(svg_tmp.filename().string())),
-      fmt::arg("png", gnuplot_string(png_tmp.filename().string())), fmt::arg("body", body));
-  // The script names the temporary outputs; the copy kept for readers names the final files.
-  const std::string script_name = stem + ".gp";
-  const std::string run_name = temporary_path_for(dir / script_name).filename().string();
-  write_file_atomically(dir / run_name, script);
-  std::optional<std::string> failure = run_gnuplot(gnuplot, dir, run_name);
-  std::error_code ignored;
-  std::filesystem::remove(dir / run_name, ignored);
-  std::string kept = script;
-  for (const auto& [tmp, final_name] : {std::pair{svg_tmp, svg}, std::pair{png_tmp, png}}) {
-    const std::string from = gnuplot_string(tmp.filename().string());
-    kept.replace(kept.find(from), from.size(), gnuplot_string(final_name.filename().string()));
-  }
-  write_file_atomically(dir / script_name, kept);
-  if (failure || !std::filesystem::exists(svg_tmp) || !std::filesystem::exists(png_tmp)) {
-    std::filesystem::remove(svg_tmp, ignored);
-    std::filesystem::remove(png_tmp, ignored);
-    return fmt::format("{}: {}", script_name, failure.value_or("gnuplot wrote no output"));
-  }
-  commit_file(svg_tmp, svg);
-  commit_file(png_tmp, png);
-  images.push_back(svg.filename().string());
-  images.push_back(png.filename().string());
-  return std::nullopt;
-}
-
 }  // namespace
 
 ScenarioPlots write_scenario_plots(const ScenarioReportInput& scenario, const std::filesystem::path& plot_dir,
@@ -171,7 +121,7 @@ ScenarioPlots write_scenario_plots(const ScenarioReportInput& scenario, const st
     out.notes.push_back(*failure);
     out.gnuplot_failed = true;
   };
-  drawn(draw(plot_dir, scenario.id + "_response", response_body(scenario, data), gnuplot_executable, out.images));
+  drawn(draw_svg_png(plot_dir, scenario.id + "_response", response_body(scenario, data), gnuplot_executable, out.images));
   std::vector<std::size_t> observed;
   for (std::size_t i = 0; i < scenario.runs.size(); ++i) {
     if (has_estimate(scenario.runs[i], scenario.spec.axis)) observed.push_back(i);
@@ -180,7 +130,7 @@ ScenarioPlots write_scenario_plots(const ScenarioReportInput& scenario, const st
     out.notes.emplace_back("no observer plot: no controller in this scenario has a non-zero disturbance estimate");
     return out;
   }
-  drawn(draw(plot_dir, scenario.id + "_observer", observer_body(scenario, data, observed), gnuplot_executable, out.images));
+  drawn(draw_svg_png(plot_dir, scenario.id + "_observer", observer_body(scenario, data, observed), gnuplot_executable, out.images));
   return out;
 }
 

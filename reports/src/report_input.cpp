@@ -10,14 +10,14 @@ namespace {
 
 bool file_name_safe(const std::string& id) {
   if (id.empty() || id.front() == '.') return false;
-  return id.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.-") == std::string::npos;
+  return id.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789_.=~-") == std::string::npos;
 }
 
 }  // namespace
 
 void validate(const ScenarioReportInput& scenario) {
   if (!file_name_safe(scenario.id))
-    throw std::invalid_argument(fmt::format("scenario id '{}': must match [A-Za-z0-9_.-]+ and not start with '.'", scenario.id));
+    throw std::invalid_argument(fmt::format("scenario id '{}': must match [A-Za-z0-9_.=~-]+ and not start with '.'", scenario.id));
   try {
     scenario.spec.validate();
   } catch (const std::invalid_argument& e) {

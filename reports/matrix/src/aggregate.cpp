@@ -12,6 +12,7 @@
 #include "quadfault/matrix/robustness.hpp"
 #include "quadfault/matrix/runner.hpp"
 #include "quadfault/reports/atomic_file.hpp"
+#include "quadfault/reports/gnuplot.hpp"
 #include "quadfault/reports/metric_columns.hpp"
 #include "quadfault/plant/trace_csv.hpp"
 #include "quadfault/reports/report.hpp"
@@ -189,8 +190,34 @@ std::string gates_markdown(const std::vector<GateResult>& gates) {
   return reports::to_markdown(t);
 }
 
+/// The curve's SSE against severity, one gnuplot index block per controller (aborted cells left out),
+/// and the plot body with the band.
+std::pair<std::string, std::string> curve_plot(const MatrixSpec& spec, const RobustnessCurve& curve,
+                                               const std::vector<CellResult>& results, const std::string& data_name) {
+  std::string data, plots;
+  int block = 0;
+  for (const ControllerVariant& controller : spec.controllers) {
+    data += fmt::format("# {}\n", controller.name);
+    for (const CellResult& r : results)
+      if (r.scenario == curve.scenario && r.controller == controller.name && r.parameter == curve.parameter &&
+          r.metrics.sse_abs_pct.ok())
+        data += fmt::format("{} {}\n", faults::number_text(r.value), *r.metrics.sse_abs_pct.value());
+    data += "\n\n";
+    plots += fmt::format("{}{} index {} using 1:2 with linespoints linewidth 2 pointtype 7 title {}", block ? ", \\\n  " : "",
+                         reports::gnuplot_string(data_name), block, reports::gnuplot_string(controller.name));
+    ++block;
+  }
+  const std::string body = fmt::format(
+      "set title {}\nset grid\nset key outside right top\nset xlabel {}\nset ylabel 'steady-state error (% of step)'\n"
+      "set logscale y\nplot {}, \\\n  {} with lines dashtype 2 linecolor rgb 'black' title {}\n",
+      reports::gnuplot_string(curve.scenario + ": robustness to " + curve.parameter), reports::gnuplot_string(curve.parameter),
+      plots, curve.band_pct, reports::gnuplot_string(fmt::format("{} % band", curve.band_pct)));
+  return {data, body};
+}
+
 std::string robustness_outputs(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir) {
   std::string index;
+  const std::optional<std::string> no_gnuplot = reports::gnuplot_unavailable_reason("gnuplot");
   reports::Table breaking;
   breaking.header = {"Scenario", "Parameter", "Controller", "Breaking point", "Why"};
   for (const RobustnessCurve& curve : robustness_curves(spec, results)) {
@@ -199,8 +226,18 @@ std::string robustness_outputs(const MatrixSpec& spec, const std::vector<CellRes
     reports::write_file_atomically(out_dir / "robustness" / (stem + ".md"),
                                    fmt::format("# {}: {} sweep\n\n", curve.scenario, curve.parameter) +
                                        reports::to_markdown(curve.table));
-    index += fmt::format("- [{} / {}](robustness/{}.md) ([CSV](robustness/{}.csv))\n", curve.scenario,
-                         curve.parameter, stem, stem);
+    std::string plot_link;
+    if (no_gnuplot) {
+      plot_link = " (no plot: " + *no_gnuplot + ")";
+    } else {
+      const auto [data, body] = curve_plot(spec, curve, results, stem + ".dat");
+      reports::write_file_atomically(out_dir / "robustness" / (stem + ".dat"), data);
+      std::vector<std::string> images;
+      const auto failure = reports::draw_svg_png(out_dir / "robustness", stem, body, "gnuplot", images);
+      plot_link = failure ? " (no plot: " + *failure + ")" : fmt::format(" ([plot](robustness/{}.svg))", stem);
+    }
+    index += fmt::format("- [{} / {}](robustness/{}.md) ([CSV](robustness/{}.csv)){}\n", curve.scenario,
+                         curve.parameter, stem, stem, plot_link);
     for (const BreakingPoint& bp : curve.breaking_points)
       breaking.add_row({bp.scenario, bp.parameter, bp.controller,
                         bp.value ? faults::number_text(*bp.value) : "none (held the band)", bp.why});

@@ -3,6 +3,8 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace quadfault::reports {
 
@@ -16,5 +18,15 @@ namespace quadfault::reports {
 /// with the status and the start of gnuplot's stderr. Never throws for a failing gnuplot.
 [[nodiscard]] std::optional<std::string> run_gnuplot(const std::string& executable, const std::filesystem::path& directory,
                                                      const std::string& script_name);
+
+/// A gnuplot single-quoted string ('' stands for ').
+[[nodiscard]] std::string gnuplot_string(std::string_view text);
+
+/// Runs one plot `body` (gnuplot commands, data files relative to dir) to <stem>.svg and <stem>.png
+/// in dir, through temporary outputs renamed into place, and keeps the script as <stem>.gp. Appends
+/// the two image names to `images`; returns the note on failure (nothing renamed into place).
+[[nodiscard]] std::optional<std::string> draw_svg_png(const std::filesystem::path& dir, const std::string& stem,
+                                                      const std::string& body, const std::string& gnuplot,
+                                                      std::vector<std::string>& images);
 
 }  // namespace quadfault::reports

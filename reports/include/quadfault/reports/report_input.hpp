@@ -17,7 +17,7 @@ struct ControllerRun {
 };
 
 struct ScenarioReportInput {
-  std::string id;             ///< file-name safe, unique in the report: [A-Za-z0-9_.-]+, e.g. "fig7a-payload"
+  std::string id;             ///< file-name safe, unique in the report: [A-Za-z0-9_.=~-]+, e.g. "fig7a-payload" or "fig7a~faults_0_.mass_kg=0.1" (matrix variants)
   std::string title;          ///< human title, e.g. "Fig 7a: 200 g payload attached at 3 s"
   MetricSpec spec;
   std::vector<PaperClaim> claims;
