@@ -1,10 +1,14 @@
 // `quadfault paper`: the main job: the paper's catalog with DOB, BS and high-integral BS, the
 // comparison report against the paper's figures, and the paper matrix's gates.
+#include <filesystem>
+#include <fstream>
 #include <memory>
+#include <sstream>
 
 #include "commands.hpp"
 #include "matrix_flow.hpp"
 #include "quadfault/matrix/progress.hpp"
+#include "quadfault/reports/atomic_file.hpp"
 
 namespace quadfault::cli {
 
@@ -14,6 +18,15 @@ struct PaperOptions {
   int threads = 0;
   bool no_resume = false;
 };
+/// The benchmark table (scripts/setup.sh bench writes OUT/bench/bench.md) joins the report's index.
+void link_benchmarks(const std::filesystem::path& out) {
+  if (!std::filesystem::exists(out / "bench" / "bench.md")) return;
+  std::ifstream in(out / "index.md", std::ios::binary);
+  std::ostringstream index;
+  index << in.rdbuf();
+  reports::write_file_atomically(out / "index.md", index.str() + "\n## Benchmarks\n\n- [Controller and plant step costs](bench/bench.md)\n");
+}
+
 }  // namespace
 
 const char* default_catalog_dir() noexcept { return QUADFAULT_CATALOG_DIR; }
@@ -31,7 +44,9 @@ Action add_paper_command(CLI::App& app) {
     request.options.threads = opt->threads;
     request.options.resume = !opt->no_resume;
     request.options.progress_bar = matrix::Progress::stderr_is_terminal();
-    return run_matrix(request);
+    const int code = run_matrix(request);
+    link_benchmarks(opt->out);
+    return code;
   };
 }
 
