@@ -22,6 +22,12 @@ if(TARGET quadfault::plant)
   quadfault_add_bench(plant_bench SOURCES plant_bench.cpp bench_inputs.cpp heap_counter.cpp
                       LIBS quadfault::plant quadfault::core quadfault::bullet)
 endif()
+if(TARGET quadfault::matrix)
+  quadfault_add_bench(matrix_bench SOURCES matrix_bench.cpp LIBS quadfault::matrix)
+  target_compile_definitions(matrix_bench PRIVATE
+    QUADFAULT_PAPER_MATRIX="${PROJECT_SOURCE_DIR}/reports/matrices/paper.yaml"
+    QUADFAULT_CATALOG_DIR="${PROJECT_SOURCE_DIR}/faults/catalog")
+endif()
 
 # The Markdown table of medians against the targets (run.sh calls it).
 add_executable(bench_table bench_table.cpp)
