@@ -1,6 +1,15 @@
 #pragma once
-// The exit codes of every quadfault command.
+// The exit codes of every quadfault command, and the error type of a bad command line.
+#include <stdexcept>
+
 namespace quadfault::cli {
+
+/// A bad command-line value (gain override, shard list): exit code 2. Scenario and matrix files
+/// raise faults::ScenarioError, shard sets matrix::MergeError; every other exception is internal (3).
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 inline constexpr int kExitOk = 0;             ///< done; every gate held
 inline constexpr int kExitGateFailed = 1;     ///< done, but a gate of the matrix failed

@@ -53,12 +53,13 @@ int fly(const FlyOptions& opt) {
   std::ostringstream csv;
   plant::write_trace_csv(csv, result);
   reports::write_file_atomically(opt.out, csv.str());
-  const auto& last = result.trace.back();
-  std::cout << fmt::format("{}: {} at t = {:.3f} s{}; final position ({:.4f}, {:.4f}, {:.4f}) m; "
-                           "{} samples -> {}\n",
-                           opt.controller, plant::to_string(result.outcome), result.end_time_s,
-                           result.message.empty() ? "" : " (" + result.message + ")", last.pos_m.x(),
-                           last.pos_m.y(), last.pos_m.z(), result.trace.size(), opt.out);
+  std::cout << fmt::format("{}: {} at t = {:.3f} s{}", opt.controller, plant::to_string(result.outcome),
+                           result.end_time_s, result.message.empty() ? "" : " (" + result.message + ")");
+  if (!result.trace.empty()) {
+    const core::Vec3& last = result.trace.back().pos_m;
+    std::cout << fmt::format("; final position ({:.4f}, {:.4f}, {:.4f}) m", last.x(), last.y(), last.z());
+  }
+  std::cout << fmt::format("; {} samples -> {}\n", result.trace.size(), opt.out);
   return kExitOk;
 }
 
@@ -70,6 +71,7 @@ Action add_fly_command(CLI::App& app) {
   cmd->add_option("scenario", opt->scenario_file, "Scenario YAML file (faults/catalog/*.yaml); omitted: the built-in step")
       ->check(CLI::ExistingFile);
   cmd->add_option("-c,--controller", opt->controller, "Registered controller: dob, bs, bs-hi")
+      ->check(CLI::IsMember(core::controller_names()))
       ->capture_default_str();
   cmd->add_option("-g,--gain", opt->gains, "Gain override KEY=VALUE (repeatable), e.g. c1i_per_s2=0.5");
   cmd->add_option("--seed", opt->seed, "Override the scenario's seed");

@@ -7,8 +7,8 @@
 
 namespace quadfault::cli {
 
-/// The registered controller's default gains with every "key=value" applied; throws
-/// std::invalid_argument naming the option, the key and the value when one is malformed or unknown.
+/// The registered controller's default gains with every "key=value" applied; throws UsageError
+/// naming the option, the key and the value when one is malformed, unknown or out of range.
 [[nodiscard]] core::ControllerGains gains_with_overrides(const std::string& controller,
                                                          const std::vector<std::string>& overrides);
 

@@ -1,7 +1,6 @@
 // quadfault: fly scenarios, run fault matrices, write reports. Exit codes: exit_codes.hpp.
 #include <exception>
 #include <iostream>
-#include <stdexcept>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -29,7 +28,7 @@ int main(int argc, char** argv) {
   } catch (const quadfault::faults::ScenarioError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
-  } catch (const std::invalid_argument& e) {
+  } catch (const UsageError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {

@@ -34,7 +34,13 @@ int run(const MatrixOptions& opt) {
   request.options.threads = opt.threads;
   request.options.resume = !opt.no_resume;
   request.options.progress_bar = matrix::Progress::stderr_is_terminal();
-  if (!opt.shard.empty()) request.options.shard = matrix::parse_shard(opt.shard);
+  if (!opt.shard.empty()) {
+    try {
+      request.options.shard = matrix::parse_shard(opt.shard);
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }
   return run_matrix(request);
 }
 
@@ -44,7 +50,7 @@ int merge(const MatrixOptions& opt) {
   std::vector<std::filesystem::path> dirs(opt.shard_dirs.begin(), opt.shard_dirs.end());
   try {
     matrix::merge_shards(spec, cells, dirs, opt.out);
-  } catch (const std::runtime_error& e) {
+  } catch (const matrix::MergeError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
   }

@@ -14,15 +14,16 @@ add_library(quadfault_matrix
   src/runner.cpp
 )
 add_library(quadfault::matrix ALIAS quadfault_matrix)
-# The commit the binary is built from enters the matrix digest, so a resumed run never reuses cells
-# flown by other code (configure-time value; a dirty tree keeps the commit's).
-execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE QUADFAULT_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT QUADFAULT_GIT_COMMIT)
-  set(QUADFAULT_GIT_COMMIT "unknown")
-endif()
-set_source_files_properties(src/matrix_parser.cpp PROPERTIES COMPILE_DEFINITIONS
-                            "QUADFAULT_GIT_COMMIT=\"${QUADFAULT_GIT_COMMIT}\";QUADFAULT_VERSION=\"${PROJECT_VERSION}\"")
+# A digest of the sources the binary is built from enters the matrix digest, so a resumed run never
+# reuses cells flown by other code; recomputed at every build (hashing ~200 files takes milliseconds).
+set(digest_header ${CMAKE_CURRENT_BINARY_DIR}/generated/quadfault/matrix/source_digest.hpp)
+add_custom_target(quadfault_source_digest
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${digest_header} -P ${PROJECT_SOURCE_DIR}/cmake/SourceDigest.cmake
+  BYPRODUCTS ${digest_header}
+  COMMENT "Hashing the library sources for the matrix digest")
+add_dependencies(quadfault_matrix quadfault_source_digest)
+target_include_directories(quadfault_matrix PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set_source_files_properties(src/matrix_parser.cpp PROPERTIES COMPILE_DEFINITIONS "QUADFAULT_VERSION=\"${PROJECT_VERSION}\"")
 target_include_directories(quadfault_matrix PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(quadfault_matrix
   PUBLIC quadfault::reports quadfault::faults quadfault::plant nlohmann_json::nlohmann_json

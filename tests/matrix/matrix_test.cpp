@@ -101,7 +101,7 @@ TEST_F(MatrixRun, ResumeAfterAnInterruptedRunGivesTheSameBytes) {
   const qm::RunCounts counts = qm::run_cells(spec_, cells_, options);
   EXPECT_EQ(counts.skipped, 4u);
   EXPECT_EQ(counts.flown, 8u);
-  fs::remove(qm::cells_dir(partial) / (cells_[1].id + ".json.tmp-123-0"));
+  EXPECT_FALSE(fs::exists(qm::cells_dir(partial) / (cells_[1].id + ".json.tmp-123-0")));  // cleaned up
   (void)qm::write_outputs(spec_, cells_, qm::read_cell_results(spec_, cells_, partial), partial);
   EXPECT_EQ(snapshot(partial), full);
 }
@@ -138,6 +138,9 @@ TEST_F(MatrixRun, MergeRejectsMissingAndDuplicatedShards) {
     EXPECT_NE(std::string(e.what()).find("is in two shards"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(root_ / "m3"));  // nothing written
+  // A manifest with a wrong type is bad input (MergeError), not an internal JSON error.
+  std::ofstream(doctored / "shard-2-of-2.json") << R"({"digest": 5, "shard": "2/2", "cells": []})";
+  EXPECT_THROW(qm::merge_shards(spec_, cells_, {shards[0], doctored}, root_ / "m4"), qm::MergeError);
 }
 
 TEST_F(MatrixRun, GatesHoldOrFailWithTheOffendingCells) {
@@ -206,5 +209,18 @@ TEST(MatrixParser, BadFilesNameFileLineAndKey) {
   EXPECT_NE(message(head + "controllers: [dob]\ngates: [{name: g, kind: threshold, metric: nope, max: 1}]\n").find("gates[0].metric"),
             std::string::npos);
   EXPECT_NE(message("name: t\nscenarios: [nowhere]\ncontrollers: [dob]\n").find("m.yaml:2:"), std::string::npos);
+  // A gain out of range is reported at the gain, with its value.
+  EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {c1p_per_s: -1}}]\n")
+                .find("m.yaml:3:55: key 'controllers[0].gains.c1p_per_s': value '-1'"),
+            std::string::npos);
+  // Repeated seeds or sweep values would give two cells one id.
+  EXPECT_NE(message(head + "controllers: [dob]\nseeds: [1, 1]\n").find("key 'seeds[1]'"), std::string::npos);
+  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [0.1, 0.1]}]\n")
+                .find("key 'sweeps[0].values[1]'"),
+            std::string::npos);
+  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [0.1]},\n"
+                           "  {parameter: \"faults[0].mass_kg\", values: [0.1]}]\n")
+                .find("two sweeps give the same cell"),
+            std::string::npos);
   fs::remove_all(dir);
 }

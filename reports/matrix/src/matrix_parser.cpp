@@ -1,5 +1,8 @@
 #include "quadfault/matrix/matrix_parser.hpp"
 
+#include "quadfault/matrix/cells.hpp"
+#include "quadfault/matrix/source_digest.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -111,6 +114,11 @@ ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const st
       const double value = ctx.number(it->second, map.path(gain));
       v.gains.emplace_back(gain, value);
       core::set_gain(v.resolved, gain, value);
+      try {
+        v.resolved.validate();
+      } catch (const core::InvalidParameter& e) {
+        ctx.fail(it->second, map.path(gain), e.what());
+      }
     }
   }
   try {
@@ -141,7 +149,11 @@ std::vector<double> sweep_values(Context& ctx, MapReader& map) {
     ctx.fail(list ? *list : *map.get("parameter", Need::required), map.path("values"), "give exactly one of values or range");
   if (list) {
     if (!list->IsSequence() || list->size() == 0) ctx.fail(*list, map.path("values"), "expected a non-empty sequence of numbers");
-    for (std::size_t i = 0; i < list->size(); ++i) values.push_back(ctx.number((*list)[i], fmt::format("{}[{}]", map.path("values"), i)));
+    for (std::size_t i = 0; i < list->size(); ++i) {
+      const std::string key = fmt::format("{}[{}]", map.path("values"), i);
+      values.push_back(ctx.number((*list)[i], key));
+      if (std::count(values.begin(), values.end(), values.back()) > 1) ctx.fail((*list)[i], key, "value listed twice");
+    }
     return values;
   }
   MapReader r(ctx, *range, map.path("range"));
@@ -153,7 +165,8 @@ std::vector<double> sweep_values(Context& ctx, MapReader& map) {
   if (!(step > 0.0) || to < from) ctx.fail(*range, map.path("range"), "need step > 0 and to >= from");
   const auto n = static_cast<long>(std::floor((to - from) / step + 1e-9));
   if (n > 10000) ctx.fail(*range, map.path("range"), "more than 10000 values");
-  for (long k = 0; k <= n; ++k) values.push_back(from + static_cast<double>(k) * step);
+  // 12 significant digits: 0.1 * 3 is 0.3, not 0.30000000000000004, in ids and tables.
+  for (long k = 0; k <= n; ++k) values.push_back(std::stod(fmt::format("{:.12g}", from + static_cast<double>(k) * step)));
   return values;
 }
 
@@ -245,7 +258,7 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
   Context ctx(file.string());
   MatrixSpec spec;
   spec.source_file = file.string();
-  std::vector<std::string> texts = {QUADFAULT_VERSION, QUADFAULT_GIT_COMMIT, text};
+  std::vector<std::string> texts = {QUADFAULT_VERSION, QUADFAULT_SOURCE_DIGEST, text};
   try {
     const YAML::Node root = YAML::Load(text);
     MapReader top(ctx, root, "");
@@ -260,14 +273,22 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
     read_controllers(ctx, top, spec);
     read_sweeps(ctx, top, spec);
     const YAML::Node seeds = sequence(ctx, top, "seeds", Need::optional);
-    for (std::size_t i = 0; i < seeds.size(); ++i)
-      spec.seeds.push_back(ctx.integer<std::uint64_t>(seeds[i], fmt::format("seeds[{}]", i)));
+    for (std::size_t i = 0; i < seeds.size(); ++i) {
+      const std::string key = fmt::format("seeds[{}]", i);
+      spec.seeds.push_back(ctx.integer<std::uint64_t>(seeds[i], key));
+      if (std::count(spec.seeds.begin(), spec.seeds.end(), spec.seeds.back()) > 1) ctx.fail(seeds[i], key, "seed listed twice");
+    }
     top.flag("store_traces", spec.store_traces, Need::optional);
     read_gates(ctx, top, spec);
   } catch (const YAML::Exception& e) {
     throw faults::ScenarioError(file.string(), faults::yaml::position_of(e.mark), "", "", fmt::format("YAML: {}", e.msg));
   }
   spec.digest = digest_of(texts);
+  // Two sweeps over one parameter with a common value would give two cells one id (one file).
+  std::set<std::string> ids;
+  for (const Cell& cell : expand(spec))
+    if (!ids.insert(cell.id).second)
+      throw faults::ScenarioError(file.string(), std::nullopt, "sweeps", cell.id, "two sweeps give the same cell; drop the repeated value");
   return spec;
 }
 

@@ -1,5 +1,6 @@
 #include "quadfault/matrix/merge.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <set>
@@ -19,7 +20,7 @@ namespace {
 
 std::string read_text(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("cannot read " + path.string());
+  if (!in) throw MergeError("cannot read " + path.string());
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
@@ -37,14 +38,21 @@ Manifest read_manifest(const MatrixSpec& spec, const fs::path& dir) {
       if (entry.path().filename().string().starts_with("shard-") && entry.path().extension() == ".json")
         found.push_back(entry.path());
   if (found.size() != 1)
-    throw std::runtime_error(fmt::format("{}: expected one shard-K-of-N.json, found {}", dir.string(), found.size()));
+    throw MergeError(fmt::format("{}: expected one shard-K-of-N.json, found {}", dir.string(), found.size()));
   const auto doc = nlohmann::json::parse(read_text(found[0]), nullptr, false);
-  if (doc.is_discarded() || !doc.contains("digest") || !doc.contains("shard") || !doc.contains("cells"))
-    throw std::runtime_error(found[0].string() + ": not a shard manifest");
+  const auto is_text_list = [](const nlohmann::json& list) {
+    return list.is_array() && std::all_of(list.begin(), list.end(), [](const auto& x) { return x.is_string(); });
+  };
+  if (doc.is_discarded() || !doc.is_object() || !doc.contains("digest") || !doc["digest"].is_string() ||
+      !doc.contains("shard") || !doc["shard"].is_string() || !doc.contains("cells") || !is_text_list(doc["cells"]))
+    throw MergeError(found[0].string() + ": not a shard manifest (needs string digest and shard, a list of cell ids)");
   if (doc["digest"].get<std::string>() != spec.digest)
-    throw std::runtime_error(found[0].string() + ": written for another version of the matrix (digest differs)");
-  Manifest m{dir, parse_shard(doc["shard"].get<std::string>()), doc["cells"].get<std::vector<std::string>>()};
-  return m;
+    throw MergeError(found[0].string() + ": written for another version of the matrix (digest differs)");
+  try {
+    return Manifest{dir, parse_shard(doc["shard"].get<std::string>()), doc["cells"].get<std::vector<std::string>>()};
+  } catch (const std::invalid_argument& e) {
+    throw MergeError(found[0].string() + ": " + e.what());
+  }
 }
 
 }  // namespace
@@ -53,41 +61,41 @@ void merge_shards(const MatrixSpec& spec, const std::vector<Cell>& cells, const 
                   const fs::path& out_dir) {
   std::vector<Manifest> manifests;
   for (const auto& dir : shard_dirs) manifests.push_back(read_manifest(spec, dir));
-  if (manifests.empty()) throw std::runtime_error("merge: no shard folders given");
+  if (manifests.empty()) throw MergeError("merge: no shard folders given");
   const int count = manifests.front().shard.count;
   std::map<int, fs::path> shards;
   for (const Manifest& m : manifests) {
     if (m.shard.count != count)
-      throw std::runtime_error(fmt::format("{} is shard {}/{}, but {} is of {} shards", m.dir.string(), m.shard.index,
+      throw MergeError(fmt::format("{} is shard {}/{}, but {} is of {} shards", m.dir.string(), m.shard.index,
                                            m.shard.count, manifests.front().dir.string(), count));
     if (const auto [it, fresh] = shards.emplace(m.shard.index, m.dir); !fresh)
-      throw std::runtime_error(fmt::format("shard {}/{} given twice: {} and {}", m.shard.index, count,
+      throw MergeError(fmt::format("shard {}/{} given twice: {} and {}", m.shard.index, count,
                                            it->second.string(), m.dir.string()));
   }
   for (int k = 1; k <= count; ++k)
-    if (!shards.count(k)) throw std::runtime_error(fmt::format("shard {}/{} is missing", k, count));
+    if (!shards.count(k)) throw MergeError(fmt::format("shard {}/{} is missing", k, count));
 
   std::map<std::string, fs::path> holder;
   for (const Manifest& m : manifests)
     for (const auto& id : m.cells)
       if (const auto [it, fresh] = holder.emplace(id, m.dir); !fresh)
-        throw std::runtime_error(fmt::format("cell {} is in two shards: {} and {}", id, it->second.string(), m.dir.string()));
+        throw MergeError(fmt::format("cell {} is in two shards: {} and {}", id, it->second.string(), m.dir.string()));
   // Every check before the first copy: a failed merge writes nothing.
   std::set<std::string> expected;
   std::vector<std::pair<fs::path, fs::path>> copies;  // from, to
   for (const Cell& c : cells) {
     expected.insert(c.id);
     const auto it = holder.find(c.id);
-    if (it == holder.end()) throw std::runtime_error("cell " + c.id + " is in no shard");
+    if (it == holder.end()) throw MergeError("cell " + c.id + " is in no shard");
     std::vector<fs::path> files = {cell_json_path(it->second, c.id)};
     if (spec.store_traces) files.insert(files.begin(), cell_trace_path(it->second, c.id));
     for (const fs::path& file : files) {
-      if (!fs::exists(file)) throw std::runtime_error("cell " + c.id + ": " + file.string() + " is missing (unfinished shard?)");
+      if (!fs::exists(file)) throw MergeError("cell " + c.id + ": " + file.string() + " is missing (unfinished shard?)");
       copies.emplace_back(file, cells_dir(out_dir) / file.filename());
     }
   }
   for (const auto& [id, dir] : holder)
-    if (!expected.count(id)) throw std::runtime_error("cell " + id + " in " + dir.string() + " is not in this matrix");
+    if (!expected.count(id)) throw MergeError("cell " + id + " in " + dir.string() + " is not in this matrix");
   for (const auto& [from, to] : copies) reports::write_file_atomically(to, read_text(from));
 }
 

@@ -98,6 +98,9 @@ RunCounts run_cells(const MatrixSpec& spec, const std::vector<Cell>& cells, cons
     else pending.push_back(c);
   }
   fs::create_directories(cells_dir(options.out_dir));
+  // Temporary files an interrupted run left behind (write_file_atomically's "<file>.tmp-<pid>-<n>").
+  for (const auto& entry : fs::directory_iterator(cells_dir(options.out_dir)))
+    if (entry.path().filename().string().find(".tmp-") != std::string::npos) fs::remove(entry.path());
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const auto threads = static_cast<std::size_t>(options.threads > 0 ? options.threads : static_cast<int>(hw));
   Progress progress(pending.size(), options.progress_bar);

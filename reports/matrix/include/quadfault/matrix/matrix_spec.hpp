@@ -59,7 +59,7 @@ struct MatrixSpec {
   std::vector<std::uint64_t> seeds;          ///< empty: each scenario's own seed
   std::vector<Gate> gates;
   bool store_traces = true;                  ///< write each cell's trace CSV (needed for response plots)
-  std::string digest;                        ///< hash of the matrix and scenario files and of the quadfault version and commit: resume only reuses cells of the same digest
+  std::string digest;                        ///< hash of the matrix and scenario files and of the library sources: resume only reuses cells of the same digest
 };
 
 }  // namespace quadfault::matrix
