@@ -102,6 +102,10 @@ ControllerPair make_controller(std::string_view name, const ControllerGains& gai
                                const VehicleParams& nominal) {
   const Registration& reg = find(name);
   gains.validate();
+  // The name says which law runs: gains may tune it but not switch the observer on or off.
+  if (gains.position.use_observer != reg.defaults().position.use_observer)
+    throw std::invalid_argument("controller '" + reg.name + "': gains.position.use_observer = " +
+                                (gains.position.use_observer ? "true" : "false") + " contradicts the registration");
   ControllerPair pair;
   pair.position = std::make_unique<BacksteppingPositionController>(reg.name, nominal, gains.position);
   pair.attitude = std::make_unique<AttitudeBacksteppingController>(gains.attitude);

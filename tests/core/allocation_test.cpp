@@ -1,9 +1,11 @@
-// The controller steps allocate nothing: this binary counts every global operator new.
+// The controller steps allocate nothing: this binary interposes the C allocator (malloc, calloc,
+// realloc, aligned_alloc, posix_memalign), under every operator new and Eigen's dynamic-size
+// storage alike, and counts the calls.
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cerrno>
 #include <cstdlib>
-#include <new>
 
 #include "quadfault/core/controller_registry.hpp"
 
@@ -11,22 +13,48 @@ namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
-void* operator new(std::size_t n) {
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+
+void* malloc(std::size_t n) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n == 0 ? 1 : n)) return p;
-  throw std::bad_alloc();
+  return __libc_malloc(n);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void* calloc(std::size_t n, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(alignment, n);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  *out = __libc_memalign(alignment, n);
+  return *out ? 0 : ENOMEM;
+}
+}
 
 namespace qc = quadfault::core;
 
 TEST(Allocation, CounterSeesAllocations) {
-  // The counter itself must work, or the test below proves nothing.
+  // The counter itself must work, or the test below proves nothing: operator new and a
+  // dynamic-size Eigen vector both reach the interposed allocator.
   const long before = g_allocations.load();
   void* volatile p = ::operator new(16);
   ::operator delete(p);
   EXPECT_EQ(g_allocations.load() - before, 1);
+  const long before_eigen = g_allocations.load();
+  Eigen::VectorXd v = Eigen::VectorXd::Ones(8);
+  EXPECT_DOUBLE_EQ(v.sum(), 8.0);
+  EXPECT_GE(g_allocations.load() - before_eigen, 1);
 }
 
 TEST(Allocation, StepsOfEveryRegisteredControllerAllocateNothing) {

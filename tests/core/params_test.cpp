@@ -50,6 +50,7 @@ TEST(Registry, PaperVariants) {
   qc::set_gain(g, "observer_limit_mps2", 3.0);
   EXPECT_DOUBLE_EQ(g.position.observer_limit_mps2, 3.0);
   EXPECT_THROW(qc::set_gain(g, "c3", 1.0), std::invalid_argument);
+  EXPECT_THROW((void)qc::make_controller("bs", qc::default_gains("dob"), qc::VehicleParams{}), std::invalid_argument);
   g.position.c1p_per_s = -1.0;
   EXPECT_THROW((void)qc::make_controller("dob", g, qc::VehicleParams{}), qc::InvalidParameter);
 }

@@ -34,7 +34,8 @@ struct ControllerPair {
 void set_gain(ControllerGains& gains, std::string_view key, double value);
 /// The names set_gain accepts.
 [[nodiscard]] std::vector<std::string> gain_names();
-/// Builds a registered controller with the given gains (validated) for the nominal vehicle.
+/// Builds a registered controller with the given gains (validated) for the nominal vehicle; throws
+/// std::invalid_argument if the gains switch the registered law's observer on or off.
 [[nodiscard]] ControllerPair make_controller(std::string_view name, const ControllerGains& gains,
                                              const VehicleParams& nominal);
 
