@@ -39,6 +39,7 @@ BacksteppingPositionController::BacksteppingPositionController(std::string name,
                                                                const BacksteppingParams& params)
     : name_(std::move(name)),
       nominal_((nominal.validate(), nominal)),
+      inverse_mass_per_kg_(1.0 / nominal.mass_kg),
       params_((params.validate(), params)),
       observer_(params.observer_bandwidth_radps, params.observer_limit_mps2) {}
 
@@ -66,7 +67,7 @@ bool BacksteppingPositionController::step(const PositionMeasurement& meas, const
   const Vec3 alpha1 = (loop * (-c1p * z1 - c1i * pos_error_integral_ms_).array()).matrix() + ref.vel_mps;  // eq 15
   const Vec3 z2 = x2 - alpha1;                                                                         // eq 13
   const Vec3 alpha1_dot = (loop * (-c1p * (x2 - ref.vel_mps) - c1i * z1).array()).matrix() + ref.acc_mps2;  // eq 16
-  const Vec3 drift = nominal_drift_mps2(nominal_, x2);                          // F0, eq 10
+  const Vec3 drift = nominal_drift_mps2(nominal_, inverse_mass_per_kg_, x2);    // F0, eq 10
   const Vec3 estimate = params_.use_observer ? observer_.estimate(x2) : Vec3::Zero();  // eq 19, 22
   const Vec3 thrust_acc = -params_.c2_per_s * z2 + alpha1_dot - drift - estimate;      // eq 21
 

@@ -31,8 +31,9 @@
 namespace quadfault::plant {
 namespace {
 
-/// Packets the link can hold in flight: 5 s of packets at 50 Hz.
-constexpr std::size_t kLinkCapacity = 256;
+/// Packets the link can hold in flight: 1.28 s of delay at 50 Hz, 30 times the nominal 0.04 s and
+/// 10 times the largest delay of the catalog and matrices (0.1 s); a packet beyond it is dropped.
+constexpr std::size_t kLinkCapacity = 64;
 
 std::uint64_t splitmix64(std::uint64_t& state) noexcept {
   std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);

@@ -28,7 +28,7 @@ struct FlyOptions {
   std::vector<std::string> gains;
   std::optional<std::uint64_t> seed;
   std::string plant = "bullet";
-  int decimation = 10;
+  std::optional<int> decimation;
   std::string out = "trace.csv";
 };
 
@@ -46,7 +46,7 @@ int fly(const FlyOptions& opt) {
       opt.scenario_file.empty() ? builtin_step() : faults::make_flight_config(faults::parse_scenario_file(opt.scenario_file));
   if (opt.seed) config.seed = *opt.seed;
   config.plant = opt.plant == "reference" ? plant::PlantKind::reference : plant::PlantKind::bullet;
-  config.trace_decimation = opt.decimation;
+  if (opt.decimation) config.trace_decimation = *opt.decimation;
   config.validate();
   auto controller = core::make_controller(opt.controller, gains_with_overrides(opt.controller, opt.gains), config.vehicle);
   const plant::FlightResult result = plant::fly(config, *controller.position, *controller.attitude);
@@ -78,9 +78,9 @@ Action add_fly_command(CLI::App& app) {
   cmd->add_option("--plant", opt->plant, "bullet (the simulation) or reference (independent RK4)")
       ->check(CLI::IsMember({"bullet", "reference"}))
       ->capture_default_str();
-  cmd->add_option("--decimation", opt->decimation, "Record one sample every N physics steps")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  cmd->add_option("--decimation", opt->decimation,
+                  "Record one sample every N physics steps (default: the plant's, 20 = 50 Hz at 1 kHz)")
+      ->check(CLI::PositiveNumber);
   cmd->add_option("-o,--out", opt->out, "Trace CSV to write")->capture_default_str();
   return [opt] { return fly(*opt); };
 }

@@ -97,6 +97,10 @@ RunCounts run_cells(const MatrixSpec& spec, const std::vector<Cell>& cells, cons
     if (options.resume && finished(spec, options.out_dir, *c)) ++counts.skipped;
     else pending.push_back(c);
   }
+  // Longest flights first, so that no worker is left alone with a long cell at the end (the outputs
+  // do not depend on the order in which cells are flown).
+  std::stable_sort(pending.begin(), pending.end(),
+                   [](const Cell* a, const Cell* b) { return a->flown.duration_s > b->flown.duration_s; });
   fs::create_directories(cells_dir(options.out_dir));
   // Temporary files an interrupted run left behind (write_file_atomically's "<file>.tmp-<pid>-<n>").
   for (const auto& entry : fs::directory_iterator(cells_dir(options.out_dir)))

@@ -28,6 +28,7 @@ class BacksteppingPositionController final : public PositionController {
  private:
   std::string name_;
   VehicleParams nominal_;
+  double inverse_mass_per_kg_;  ///< 1 / nominal_.mass_kg: a product instead of a division in the step
   BacksteppingParams params_;
   DisturbanceObserver observer_;
   Vec3 pos_error_integral_ms_ = Vec3::Zero();  ///< int(z1) dt of eq 15

@@ -65,7 +65,10 @@ struct FlightConfig {
   InitialState initial;
   double duration_s = 10.0;
   std::uint64_t seed = 1;
-  int trace_decimation = 10;              ///< record one sample every N physics steps
+  /// Record one sample every N physics steps. 20: 50 Hz at the default physics_hz, the rate of the
+  /// ground-station loop (every command the position controller sends is in the trace), and a
+  /// 20 s flight's trace is 1001 samples of 224 B (219 KiB).
+  int trace_decimation = 20;
   bool ground_enabled = true;             ///< a finite static ground box at z = 0 (Bullet plant only)
   PlantKind plant = PlantKind::bullet;    ///< the reference plant has no ground: initial.on_ground is invalid
   DivergenceLimits divergence;

@@ -15,7 +15,9 @@ struct TraceSample {
   core::Vec3 pos_m = core::Vec3::Zero();            ///< true position of the centre of mass
   core::Vec3 vel_mps = core::Vec3::Zero();          ///< true velocity
   core::Vec3 euler_rad = core::Vec3::Zero();        ///< true (phi, theta, psi)
-  core::Vec4 rotor_speed_rpm = core::Vec4::Zero();  ///< actual rotor speeds (after the lag)
+  /// Actual rotor speeds (after the lag). Unaligned: an aligned Vec4 would make the sample 16-byte
+  /// aligned and pad it from 216 to 224 bytes, 8 KB per 1000 samples of every trace.
+  Eigen::Matrix<double, 4, 1, Eigen::DontAlign> rotor_speed_rpm = core::Vec4::Zero();
   core::Vec3 dist_est_mps2 = core::Vec3::Zero();    ///< the observer's w~ (zero without observer)
   core::Vec3 dist_true_mps2 = core::Vec3::Zero();   ///< w of eq 18 as the plant knows it
   core::AttitudeCommand command;                    ///< last command the vehicle received
