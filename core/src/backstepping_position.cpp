@@ -45,7 +45,7 @@ BacksteppingPositionController::BacksteppingPositionController(std::string name,
 
 void BacksteppingPositionController::reset(const PositionMeasurement& initial) noexcept {
   observer_.reset(initial.vel_mps);
-  pos_error_integral_ms_.setZero();
+  pos_error_integral_m_s_.setZero();
   z2_mps_.setZero();
 }
 
@@ -64,7 +64,7 @@ bool BacksteppingPositionController::step(const PositionMeasurement& meas, const
   // On a speed-controlled axis (position_loop = 0) the PI terms drop out: alpha1 = y_r'.
   const auto loop = ref.position_loop.array();
   const Vec3 z1 = x1 - ref.pos_m;                                                                      // eq 13
-  const Vec3 alpha1 = (loop * (-c1p * z1 - c1i * pos_error_integral_ms_).array()).matrix() + ref.vel_mps;  // eq 15
+  const Vec3 alpha1 = (loop * (-c1p * z1 - c1i * pos_error_integral_m_s_).array()).matrix() + ref.vel_mps;  // eq 15
   const Vec3 z2 = x2 - alpha1;                                                                         // eq 13
   const Vec3 alpha1_dot = (loop * (-c1p * (x2 - ref.vel_mps) - c1i * z1).array()).matrix() + ref.acc_mps2;  // eq 16
   const Vec3 drift = nominal_drift_mps2(nominal_, inverse_mass_per_kg_, x2);    // F0, eq 10
@@ -78,7 +78,7 @@ bool BacksteppingPositionController::step(const PositionMeasurement& meas, const
       invert_nominal(nominal_, params_.limits, thrust_acc, yaw.sin, yaw.cos, cos_tilt, ref.yaw_rad);
   // The observer integrates the input actually applied (after the limits), model.md section 4.
   if (params_.use_observer) observer_.propagate(drift + inverse.applied_acc_mps2, dt_s);
-  pos_error_integral_ms_ += dt_s * (loop * z1.array()).matrix();
+  pos_error_integral_m_s_ += dt_s * (loop * z1.array()).matrix();
   z2_mps_ = z2;
   cmd = inverse.command;
   return true;

@@ -12,7 +12,8 @@
 //   4. every trace_decimation steps: a TraceSample of the state at t;
 //   5. the VehicleCondition is reset to nominal, every VehiclePerturbation adds to it, the plant steps.
 // Randomness: three std::mt19937_64 streams (sensors, link, vehicle) seeded with successive
-// splitmix64 outputs of config.seed, so adding noise to one never shifts another.
+// splitmix64 outputs of config.seed, so adding noise to one kind never shifts another kind's draws
+// (within the sensors stream, motion-capture noise and every SensorPerturbation share the stream).
 #include <cmath>
 #include <fmt/format.h>
 #include <optional>

@@ -31,7 +31,7 @@ class BacksteppingPositionController final : public PositionController {
   double inverse_mass_per_kg_;  ///< 1 / nominal_.mass_kg: a product instead of a division in the step
   BacksteppingParams params_;
   DisturbanceObserver observer_;
-  Vec3 pos_error_integral_ms_ = Vec3::Zero();  ///< int(z1) dt of eq 15
+  Vec3 pos_error_integral_m_s_ = Vec3::Zero();  ///< int(z1) dt of eq 15 (m s)
   Vec3 z2_mps_ = Vec3::Zero();
 };
 

@@ -19,7 +19,10 @@ struct TraceSample {
   /// aligned and pad it from 216 to 224 bytes, 8 KB per 1000 samples of every trace.
   Eigen::Matrix<double, 4, 1, Eigen::DontAlign> rotor_speed_rpm = core::Vec4::Zero();
   core::Vec3 dist_est_mps2 = core::Vec3::Zero();    ///< the observer's w~ (zero without observer)
-  core::Vec3 dist_true_mps2 = core::Vec3::Zero();   ///< w of eq 18 as the plant knows it
+  /// The lumped disturbance as the plant knows it: the true acceleration minus F0(v) minus the
+  /// commanded thrust U1/m along the commanded body axis (exact rotation). Eq 18's w also holds the
+  /// small-angle error of G0 (eq 9), which this leaves out: about 0.2 m/s^2 laterally at 0.5 rad.
+  core::Vec3 dist_true_mps2 = core::Vec3::Zero();
   core::AttitudeCommand command;                    ///< last command the vehicle received
 };
 
