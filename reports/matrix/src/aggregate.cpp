@@ -145,12 +145,6 @@ std::vector<reports::ScenarioComparison> paper_comparisons(const MatrixSpec& spe
   return out;
 }
 
-plant::FlightOutcome outcome_of(const std::string& text) {
-  for (auto o : {plant::FlightOutcome::completed, plant::FlightOutcome::diverged, plant::FlightOutcome::controller_failed})
-    if (plant::to_string(o) == text) return o;
-  return plant::FlightOutcome::controller_failed;  // "error": the cell failed before or while flying
-}
-
 /// The comparison report with plots (reports::write_report) for the paper variants, from the
 /// stored traces. Returns the index line, or a note on why there is none.
 std::string paper_report(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir) {
@@ -168,7 +162,7 @@ std::string paper_report(const MatrixSpec& spec, const std::vector<CellResult>& 
     }
     std::ifstream in(cell_trace_path(out_dir, r.id), std::ios::binary);
     plant::FlightResult flight = plant::read_trace_csv(in, cell_trace_path(out_dir, r.id).string());
-    flight.outcome = outcome_of(r.outcome);
+    flight.outcome = flight_outcome(r.outcome);
     flight.message = r.message;
     inputs[it->second].runs.push_back({r.controller, std::move(flight)});
   }

@@ -30,14 +30,14 @@ reports::Metric metric_from(const nlohmann::json& j) {
   return reports::Metric::missing(status);
 }
 
-plant::FlightOutcome outcome_from(const std::string& text) {
+}  // namespace
+
+plant::FlightOutcome flight_outcome(const std::string& outcome) noexcept {
   using O = plant::FlightOutcome;
   for (O o : {O::completed, O::diverged, O::controller_failed})
-    if (plant::to_string(o) == text) return o;
-  return O::controller_failed;  // "error": the metrics say flight_aborted
+    if (plant::to_string(o) == outcome) return o;
+  return O::controller_failed;
 }
-
-}  // namespace
 
 CellResult identity_of(const Cell& cell, const std::string& digest) {
   CellResult r;
@@ -88,7 +88,7 @@ CellResult cell_result_from_json(const nlohmann::json& j) {
     r.has_paper = j.at("has_paper").get<bool>();
     r.outcome = j.at("outcome").get<std::string>();
     r.message = j.at("message").get<std::string>();
-    r.metrics.outcome = outcome_from(r.outcome);
+    r.metrics.outcome = flight_outcome(r.outcome);
     r.metrics.message = r.message;
     r.metrics.end_time_s = j.at("end_time_s").get<double>();
     r.metrics.sample_count = j.at("sample_count").get<int>();

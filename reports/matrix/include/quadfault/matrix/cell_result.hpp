@@ -25,6 +25,10 @@ struct CellResult {
   std::string digest;              ///< MatrixSpec::digest of the run that wrote it
 };
 
+/// The flight outcome a stored outcome string names; "error" (the cell threw) counts as
+/// controller_failed.
+[[nodiscard]] plant::FlightOutcome flight_outcome(const std::string& outcome) noexcept;
+
 /// The result's identity fields from the cell (outcome and metrics left empty).
 [[nodiscard]] CellResult identity_of(const Cell& cell, const std::string& digest);
 
