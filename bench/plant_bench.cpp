@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <optional>
 
 #include "bench_inputs.hpp"
 #include "heap_counter.hpp"
@@ -80,24 +81,34 @@ struct BareWorld {
 };
 
 constexpr double kPhysicsDt_s = 0.001;
+/// Both worlds start again from hover every this many steps (8.2 simulated seconds, outside the
+/// timing), so that open loop neither drifts off the ground box nor falls: every timed step is a
+/// step of a vehicle in the air near its start, in the bare world and in the plant alike.
+constexpr std::size_t kRestartSteps = 8192;
 
 void BM_BareWorldStep(benchmark::State& state) {
   const qp::PlantConfig config;
   const qc::VehicleParams& v = config.vehicle;
-  BareWorld w(v);
+  std::optional<BareWorld> world(std::in_place, v);
   const double hover = hover_rpm(config);
   const auto cmds = qb::rotor_commands_rpm(hover);
   std::size_t i = 0;
   for (auto _ : state) {
+    if (++i % kRestartSteps == 0) {
+      state.PauseTiming();
+      world.emplace(v);
+      state.ResumeTiming();
+    }
+    BareWorld& w = *world;
     // The weight and a small torque that changes every step, as the rotor commands would give
     // (1 RPM of difference is about 1e-4 N m at 0.2 m arms).
-    const qc::Vec4& c = cmds[i++ & (qb::kInputCount - 1)];
+    const qc::Vec4& c = cmds[i & (qb::kInputCount - 1)];
     w.body.applyCentralForce(btVector3(0.0, 0.0, v.mass_kg * v.gravity_mps2));
     w.body.applyTorque(btVector3(1e-4 * (c[3] - c[1]), 1e-4 * (c[2] - c[0]), 0.0));
     w.world.stepSimulation(kPhysicsDt_s, 1, kPhysicsDt_s);
     benchmark::DoNotOptimize(w.body.getCenterOfMassPosition());
   }
-  state.counters["final_z_m"] = w.body.getCenterOfMassPosition().z();
+  state.counters["final_z_m"] = world->body.getCenterOfMassPosition().z();
   state.SetItemsProcessed(state.iterations());
 }
 
@@ -105,16 +116,21 @@ template <typename Plant>
 void plant_step(benchmark::State& state) {
   qp::PlantConfig config;
   config.dt_s = kPhysicsDt_s;
-  Plant plant(config, hover_start(config));
+  std::optional<Plant> plant(std::in_place, config, hover_start(config));
   const auto cmds = qb::rotor_commands_rpm(hover_rpm(config));
   std::size_t i = 0;
   for (auto _ : state) {
-    plant.step(cmds[i++ & (qb::kInputCount - 1)]);
-    benchmark::DoNotOptimize(plant.state());
+    if (++i % kRestartSteps == 0) {
+      state.PauseTiming();
+      plant.emplace(config, hover_start(config));
+      state.ResumeTiming();
+    }
+    plant->step(cmds[i & (qb::kInputCount - 1)]);
+    benchmark::DoNotOptimize(plant->state());
   }
   // Where the hovering vehicle ended: a fall onto the ground would change what a step costs.
-  state.counters["final_z_m"] = plant.state().pos_W_m.z();
-  state.counters["final_tilt"] = 1.0 - plant.state().R_WB(2, 2);
+  state.counters["final_z_m"] = plant->state().pos_W_m.z();
+  state.counters["final_tilt"] = 1.0 - plant->state().R_WB(2, 2);
   state.SetItemsProcessed(state.iterations());
 }
 
