@@ -27,6 +27,5 @@ target_link_libraries(quadfault_reports
   PUBLIC quadfault::plant quadfault::core Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt quadfault::warnings)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
-  add_subdirectory(cli)
-endif()
+add_subdirectory(matrix)
+add_subdirectory(cli)

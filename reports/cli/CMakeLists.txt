@@ -1,5 +1,3 @@
-add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../matrix ${CMAKE_CURRENT_BINARY_DIR}/../matrix)
-
 add_executable(quadfault
   main.cpp
   fly_command.cpp

@@ -1,9 +1,7 @@
 // `quadfault paper`: the main job: the paper's catalog with DOB, BS and high-integral BS, the
 // comparison report against the paper's figures, and the paper matrix's gates.
 #include <filesystem>
-#include <fstream>
 #include <memory>
-#include <sstream>
 
 #include "commands.hpp"
 #include "matrix_flow.hpp"
@@ -21,10 +19,8 @@ struct PaperOptions {
 /// The benchmark table (scripts/setup.sh bench writes OUT/bench/bench.md) joins the report's index.
 void link_benchmarks(const std::filesystem::path& out) {
   if (!std::filesystem::exists(out / "bench" / "bench.md")) return;
-  std::ifstream in(out / "index.md", std::ios::binary);
-  std::ostringstream index;
-  index << in.rdbuf();
-  reports::write_file_atomically(out / "index.md", index.str() + "\n## Benchmarks\n\n- [Controller and plant step costs](bench/bench.md)\n");
+  const std::string index = reports::read_file(out / "index.md").value_or("");
+  reports::write_file_atomically(out / "index.md", index + "\n## Benchmarks\n\n- [Controller and plant step costs](bench/bench.md)\n");
 }
 
 }  // namespace

@@ -6,6 +6,8 @@
 
 #include <atomic>
 #include <cerrno>
+#include <fstream>
+#include <iterator>
 #include <cstring>
 #include <stdexcept>
 #include <system_error>
@@ -67,6 +69,12 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     fail("cannot write", temporary, write_error != 0 ? write_error : close_error);
   }
   commit_file(temporary, path);
+}
+
+std::optional<std::string> read_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 }  // namespace quadfault::reports

@@ -27,13 +27,8 @@ std::vector<CellResult> read_cell_results(const MatrixSpec& spec, const std::vec
   std::vector<CellResult> results;
   std::vector<std::string> missing;
   for (const Cell& cell : cells) {
-    std::ifstream in(cell_json_path(out_dir, cell.id));
-    const auto doc = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
-    if (!in || doc.is_discarded() || !doc.is_object() || doc.value("digest", "") != spec.digest) {
-      missing.push_back(cell.id);
-      continue;
-    }
-    results.push_back(cell_result_from_json(doc));
+    if (const auto doc = current_cell_json(spec, out_dir, cell.id)) results.push_back(cell_result_from_json(*doc));
+    else missing.push_back(cell.id);
   }
   if (!missing.empty())
     throw std::runtime_error(fmt::format("{} of {} cells missing or from another matrix version in {}: {}{}",

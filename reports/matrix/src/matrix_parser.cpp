@@ -18,6 +18,7 @@
 #include "quadfault/faults/scenario_parameters.hpp"
 #include "quadfault/faults/scenario_parser.hpp"
 #include "quadfault/faults/yaml_reader.hpp"
+#include "quadfault/reports/atomic_file.hpp"
 #include "quadfault/reports/metric_columns.hpp"
 
 namespace quadfault::matrix {
@@ -30,11 +31,9 @@ using faults::yaml::MapReader;
 namespace {
 
 std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw faults::ScenarioError(path.string(), std::nullopt, "", "", "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  auto text = reports::read_file(path);
+  if (!text) throw faults::ScenarioError(path.string(), std::nullopt, "", "", "cannot open the file");
+  return std::move(*text);
 }
 
 /// FNV-1a 64 over the texts: the digest that tells a resumed run whether a cell file is current.

@@ -19,9 +19,9 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw MergeError("cannot read " + path.string());
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  auto text = reports::read_file(path);
+  if (!text) throw MergeError("cannot read " + path.string());
+  return std::move(*text);
 }
 
 struct Manifest {

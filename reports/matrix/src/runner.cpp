@@ -54,15 +54,20 @@ std::vector<const Cell*> select_shard(const std::vector<Cell>& cells, const std:
   return out;
 }
 
+std::optional<nlohmann::json> current_cell_json(const MatrixSpec& spec, const fs::path& out_dir, const std::string& id) {
+  std::ifstream in(cell_json_path(out_dir, id));
+  if (!in) return std::nullopt;
+  auto doc = nlohmann::json::parse(in, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object() || doc.value("digest", "") != spec.digest) return std::nullopt;
+  return doc;
+}
+
 namespace {
 
-/// A cell counts as finished when its JSON (written last) parses and carries this run's digest.
+/// A cell counts as finished when its JSON (written last) is current and its trace is there.
 bool finished(const MatrixSpec& spec, const fs::path& out_dir, const Cell& cell) {
-  std::ifstream in(cell_json_path(out_dir, cell.id));
-  if (!in) return false;
-  const auto doc = nlohmann::json::parse(in, nullptr, false);
-  if (doc.is_discarded() || !doc.is_object() || doc.value("digest", "") != spec.digest) return false;
-  return !spec.store_traces || fs::exists(cell_trace_path(out_dir, cell.id));
+  return current_cell_json(spec, out_dir, cell.id) &&
+         (!spec.store_traces || fs::exists(cell_trace_path(out_dir, cell.id)));
 }
 
 void write_cell(const MatrixSpec& spec, const fs::path& out_dir, const CellRun& run) {

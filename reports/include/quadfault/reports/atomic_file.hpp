@@ -1,6 +1,7 @@
 #pragma once
 // Writing output files so that a reader (or a resumed run) never sees half a file.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -11,6 +12,9 @@ namespace quadfault::reports {
 /// flushes it to disk (fsync) and renames it over `path`. On failure removes the temporary file and
 /// throws std::runtime_error naming the path and the system error.
 void write_file_atomically(const std::filesystem::path& path, std::string_view contents);
+
+/// The whole file as bytes, or nothing when it cannot be opened (the caller says what that means).
+[[nodiscard]] std::optional<std::string> read_file(const std::filesystem::path& path);
 
 /// A temporary name beside `path` for the same purpose ("<path>.tmp-<pid>-<n>"), for outputs that
 /// another program writes (gnuplot) before the caller renames them with commit_file.

@@ -6,6 +6,8 @@
 #include <optional>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "quadfault/matrix/cells.hpp"
 
 namespace quadfault::matrix {
@@ -44,6 +46,9 @@ RunCounts run_cells(const MatrixSpec& spec, const std::vector<Cell>& cells, cons
 [[nodiscard]] std::filesystem::path cells_dir(const std::filesystem::path& out_dir);
 [[nodiscard]] std::filesystem::path cell_json_path(const std::filesystem::path& out_dir, const std::string& id);
 [[nodiscard]] std::filesystem::path cell_trace_path(const std::filesystem::path& out_dir, const std::string& id);
+/// The cell's JSON when it is on disk, parses and carries spec's digest (a finished, current cell).
+[[nodiscard]] std::optional<nlohmann::json> current_cell_json(const MatrixSpec& spec, const std::filesystem::path& out_dir,
+                                                              const std::string& id);
 /// The shard manifest's file name: "shard-K-of-N.json".
 [[nodiscard]] std::string shard_manifest_name(const Shard& shard);
 
