@@ -7,6 +7,10 @@ add_library(quadfault_core
   src/attitude_backstepping.cpp
   src/controller_registry.cpp
   src/reference_trajectory.cpp
+  src/baselines/px4_position_control.cpp
+  src/baselines/px4_attitude_control.cpp
+  src/baselines/se3_geometric.cpp
+  src/baselines/indi_attitude.cpp
 )
 add_library(quadfault::core ALIAS quadfault_core)
 target_include_directories(quadfault_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

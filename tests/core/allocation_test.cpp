@@ -7,6 +7,10 @@
 #include <cerrno>
 #include <cstdlib>
 
+#include "quadfault/core/baselines/indi_attitude.hpp"
+#include "quadfault/core/baselines/px4_attitude_control.hpp"
+#include "quadfault/core/baselines/px4_position_control.hpp"
+#include "quadfault/core/baselines/se3_geometric.hpp"
 #include "quadfault/core/controller_registry.hpp"
 
 namespace {
@@ -80,4 +84,46 @@ TEST(Allocation, StepsOfEveryRegisteredControllerAllocateNothing) {
     EXPECT_FALSE(ctl.position->step(pm, ref, 0.02, cmd));
     EXPECT_EQ(g_allocations.load() - before, 0) << name;
   }
+}
+
+TEST(Allocation, StepsOfTheBaselineLawsAllocateNothing) {
+  namespace qb = quadfault::core::baselines;
+  const qc::VehicleParams vehicle;
+  const qc::RotorCurve rotor;
+  qb::Px4PositionControl pid_pos(qb::Px4PositionGains{}, vehicle.mass_kg, 4.0 * rotor.thrust_N(rotor.max_speed_rpm),
+                                 vehicle.gravity_mps2);
+  qb::Px4AttitudeControl pid_att(qb::Px4AttitudeGains{}, qb::px4_torque_scale_Nm(vehicle, rotor), 0.002);
+  const qb::Se3Position se3_pos(qb::Se3Gains{}, vehicle.mass_kg, vehicle.gravity_mps2);
+  const qb::Se3Attitude se3_att(qb::Se3Gains{}, vehicle.inertia_kgm2);
+  qb::IndiAttitude indi(qb::IndiGains{}, vehicle, rotor, 0.002);
+  qb::Px4PositionInput pin;
+  pin.pos_sp_m = qc::Vec3(1, -1, 1);
+  pin.vel_mps = qc::Vec3(0.2, 0.1, 0.0);
+  qb::Se3PositionInput se3_in;
+  se3_in.pos_d_m = pin.pos_sp_m;
+  se3_in.jerk_d_mps3 = qc::Vec3(0.1, 0.2, 0.0);
+  qb::Px4PositionOutput pout;
+  qb::Px4AttitudeOutput aout;
+  qb::Se3PositionOutput sout;
+  qb::Se3AttitudeOutput satt;
+  qb::IndiOutput iout;
+  const long before = g_allocations.load();
+  for (int i = 0; i < 100; ++i) {
+    ASSERT_TRUE(pid_pos.update(pin, 0.02, pout));
+    qb::Px4AttitudeInput ain;
+    ain.q_sp_WB = pout.q_sp_WB;
+    ain.gyro_B_radps = qc::Vec3(0.01 * i, 0.0, 0.1);
+    ASSERT_TRUE(pid_att.update(ain, 0.002, aout));
+    ASSERT_TRUE(se3_pos.update(se3_in, sout));
+    qb::Se3AttitudeInput sai;
+    sai.q_d_WB = sout.q_d_WB;
+    sai.thrust_N = sout.thrust_N;
+    ASSERT_TRUE(se3_att.update(sai, satt));
+    qb::IndiInput iin;
+    iin.q_d_WB = sout.q_d_WB;
+    iin.thrust_N = sout.thrust_N;
+    iin.rotor_speed_rpm.setConstant(2800.0 + i);
+    ASSERT_TRUE(indi.update(iin, 0.002, iout));
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
 }

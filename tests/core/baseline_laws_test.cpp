@@ -1,0 +1,420 @@
+// The three baseline laws (core/include/quadfault/core/baselines/) against values derived by hand
+// for the paper's vehicle: m = 0.547 kg, J = diag(0.0033, 0.0033, 0.0058) kg m^2, L = 0.2 m,
+// eq 34: F = 2.56e-5 Omega^1.37 (RPM), so F(8000) = 5.6947 N, T_max = 4 F(8000) = 22.7789 N,
+// hover 2784.75 RPM, PX4 hover thrust fraction th = m g / T_max = 0.235572.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "quadfault/core/baselines/butterworth2.hpp"
+#include "quadfault/core/baselines/indi_attitude.hpp"
+#include "quadfault/core/baselines/px4_attitude_control.hpp"
+#include "quadfault/core/baselines/px4_position_control.hpp"
+#include "quadfault/core/baselines/se3_geometric.hpp"
+#include "quadfault/core/validation.hpp"
+
+namespace qc = quadfault::core;
+namespace qb = quadfault::core::baselines;
+using Quat = Eigen::Quaterniond;
+
+namespace {
+constexpr double kMass = 0.547, kG = 9.81;
+const qc::RotorCurve kRotor{};
+double max_thrust_N() { return 4.0 * kRotor.thrust_N(kRotor.max_speed_rpm); }
+Quat about(const qc::Vec3& axis, double angle_rad) { return Quat(Eigen::AngleAxisd(angle_rad, axis.normalized())); }
+}  // namespace
+
+// ---------------------------------------------------------------- second-order Butterworth
+TEST(Butterworth2, UnitDcGainAndMinus3dBAtTheCutoff) {
+  // A Butterworth low-pass has |H(j w_c)|^2 = 1/2; with the pre-warped bilinear transform the
+  // discrete filter keeps that exactly at fc. Steady-state amplitude of a sine at fc = 20 Hz,
+  // sampled at 500 Hz, after 2 s of transient (poles at |z| = 0.84, gone to 1e-150).
+  const double dt = 0.002, fc = 20.0;
+  qb::Butterworth2<1> f(qb::Butterworth2Coeffs::low_pass(fc, dt));
+  f.reset(Eigen::Matrix<double, 1, 1>::Constant(0.0));
+  double peak = 0.0;
+  for (int k = 0; k < 2000; ++k) {
+    const double y = f.update(Eigen::Matrix<double, 1, 1>::Constant(std::sin(2.0 * std::numbers::pi * fc * k * dt)))(0);
+    if (k >= 1000) peak = std::max(peak, std::abs(y));
+  }
+  // Sampling at 25 points per period finds the peak within 1 - cos(pi/25) = 0.8 %.
+  EXPECT_NEAR(peak, std::sqrt(0.5), 0.008 * std::sqrt(0.5));
+  EXPECT_LE(peak, std::sqrt(0.5) + 1e-9);
+  // DC: reset on a value holds it exactly; a step settles to it.
+  f.reset(Eigen::Matrix<double, 1, 1>::Constant(3.0));
+  EXPECT_NEAR(f.update(Eigen::Matrix<double, 1, 1>::Constant(3.0))(0), 3.0, 1e-14);
+  f.reset(Eigen::Matrix<double, 1, 1>::Constant(0.0));
+  double y = 0.0;
+  for (int k = 0; k < 1000; ++k) y = f.update(Eigen::Matrix<double, 1, 1>::Constant(1.0))(0);
+  EXPECT_NEAR(y, 1.0, 1e-12);
+}
+
+// ---------------------------------------------------------------- PX4 position control
+TEST(Px4Position, HoverAtTheSetPointIsExactlyMgLevel) {
+  qb::Px4PositionControl pc(qb::Px4PositionGains{}, kMass, max_thrust_N(), kG);
+  EXPECT_NEAR(pc.hover_thrust(), 0.2355717, 1e-7);
+  qb::Px4PositionInput in;
+  in.pos_m = in.pos_sp_m = qc::Vec3(1, 2, 3);
+  qb::Px4PositionOutput out;
+  ASSERT_TRUE(pc.update(in, 0.02, out));
+  // (P3): a_sp = 0, z_B = e_z, t = th, thrust = th T_max = m g.
+  EXPECT_NEAR(out.thrust_N, kMass * kG, 1e-12);
+  EXPECT_NEAR(out.q_sp_WB.angularDistance(Quat::Identity()), 0.0, 1e-12);
+}
+
+TEST(Px4Position, OneStepOfOneMetreAlongXMatchesHandValues) {
+  qb::Px4PositionControl pc(qb::Px4PositionGains{}, kMass, max_thrust_N(), kG);
+  qb::Px4PositionInput in;
+  in.pos_sp_m = qc::Vec3(1, 0, 0);
+  qb::Px4PositionOutput out;
+  ASSERT_TRUE(pc.update(in, 0.02, out));
+  // (P1) v_sp,x = 0.95; (P2) a_sp,x = 1.8 * 0.95 = 1.71 (no derivative on the first step);
+  // (P3) tilt = atan(1.71 / 9.81) = 0.172578 rad about +y (Z up: +x acceleration pitches the
+  // thrust axis towards +x), thrust = m sqrt(9.81^2 + 1.71^2) = 5.446983 N.
+  EXPECT_NEAR(out.acc_sp_mps2.x(), 1.71, 1e-12);
+  EXPECT_NEAR(out.thrust_N, 5.446983044016, 1e-9);
+  EXPECT_NEAR(out.q_sp_WB.angularDistance(about(qc::Vec3::UnitY(), 0.172577961232)), 0.0, 1e-9);
+  // (P6) i_v,x = 0.4 * 0.95 * 0.02 = 0.0076 (no saturation, so (P5) removes nothing).
+  EXPECT_NEAR(pc.velocity_integral_mps2().x(), 0.0076, 1e-15);
+  EXPECT_EQ(pc.velocity_integral_mps2().z(), 0.0);
+}
+
+TEST(Px4Position, TiltLimitAndHorizontalTrackingAntiWindup) {
+  qb::Px4PositionControl pc(qb::Px4PositionGains{}, kMass, max_thrust_N(), kG);
+  qb::Px4PositionInput in;
+  in.pos_sp_m = qc::Vec3(10, 0, 0);
+  qb::Px4PositionOutput out;
+  ASSERT_TRUE(pc.update(in, 0.02, out));
+  // v_sp = 9.5 (< 12 m/s), a_sp,x = 17.1: atan(17.1 / 9.81) = 60.2 deg, limited to 45 deg, so
+  // t_sp = th (1, 0, 1) and the limited acceleration is th g / th = 9.81. (P5):
+  // e_v,x = 9.5 - (2 / 1.8)(17.1 - 9.81) = 1.4, i_v,x = 0.4 * 1.4 * 0.02 = 0.0112.
+  EXPECT_NEAR(out.q_sp_WB.angularDistance(about(qc::Vec3::UnitY(), std::numbers::pi / 4)), 0.0, 1e-12);
+  EXPECT_NEAR(out.thrust_N, kMass * kG * std::numbers::sqrt2, 1e-12);
+  EXPECT_NEAR(pc.velocity_integral_mps2().x(), 0.0112, 1e-15);
+}
+
+TEST(Px4Position, VerticalAntiWindupAtMinimumThrust) {
+  qb::Px4PositionControl pc(qb::Px4PositionGains{}, kMass, max_thrust_N(), kG);
+  qb::Px4PositionInput in;
+  in.pos_sp_m = qc::Vec3(0, 0, -100);
+  qb::Px4PositionOutput out;
+  ASSERT_TRUE(pc.update(in, 0.02, out));
+  // v_sp,z = -1.5 (MPC_Z_VEL_MAX_DN), a_z = -6, t = 3.81 / 9.81 th = 0.0915 < 0.12 = t_min with
+  // e_v,z < 0: (P4) freezes the integral and the thrust is t_min T_max = 2.733471 N.
+  EXPECT_EQ(pc.velocity_integral_mps2().z(), 0.0);
+  EXPECT_NEAR(out.thrust_N, 0.12 * max_thrust_N(), 1e-12);
+}
+
+TEST(Px4Position, RejectsNonFiniteInputLeavingStateAndOutput) {
+  qb::Px4PositionControl pc(qb::Px4PositionGains{}, kMass, max_thrust_N(), kG);
+  qb::Px4PositionInput in;
+  in.pos_sp_m = qc::Vec3(1, 0, 0);
+  qb::Px4PositionOutput out;
+  ASSERT_TRUE(pc.update(in, 0.02, out));
+  const qc::Vec3 integral = pc.velocity_integral_mps2();
+  const double thrust = out.thrust_N;
+  for (double* field : {&in.pos_m.x(), &in.vel_mps.y(), &in.pos_sp_m.z(), &in.vel_ff_mps.x(), &in.acc_ff_mps2.y(),
+                        &in.yaw_sp_rad, &in.yawspeed_ff_radps}) {
+    const double saved = *field;
+    *field = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_FALSE(pc.update(in, 0.02, out));
+    *field = saved;
+  }
+  EXPECT_FALSE(pc.update(in, 0.0, out));
+  EXPECT_EQ(pc.velocity_integral_mps2(), integral);
+  EXPECT_EQ(out.thrust_N, thrust);
+}
+
+// ---------------------------------------------------------------- PX4 attitude and rate control
+TEST(Px4Attitude, TorqueScaleFromTheRotorCurves) {
+  // L F(8000) = 0.2 * 5.69473 = 1.138946 N m; 2 M(8000) = 2 * 1.2e-6 * 8000^1.25 = 0.181582 N m.
+  const qc::Vec3 s = qb::px4_torque_scale_Nm(qc::VehicleParams{}, kRotor);
+  EXPECT_NEAR(s.x(), 1.1389462870847, 1e-12);
+  EXPECT_NEAR(s.y(), s.x(), 0.0);
+  EXPECT_NEAR(s.z(), 0.1815823889286, 1e-12);
+}
+
+TEST(Px4Attitude, RollStepMatchesHandValues) {
+  const qc::Vec3 scale = qb::px4_torque_scale_Nm(qc::VehicleParams{}, kRotor);
+  qb::Px4AttitudeControl ac(qb::Px4AttitudeGains{}, scale, 0.002);
+  qb::Px4AttitudeInput in;
+  in.q_sp_WB = about(qc::Vec3::UnitX(), 0.1);
+  qb::Px4AttitudeOutput out;
+  ASSERT_TRUE(ac.update(in, 0.002, out));
+  // (A1)-(A3): q_red is the 0.1 rad roll itself, no yaw left; e_q = 2 sin(0.05) = 0.0999583,
+  // Omega_sp,x = 6.5 e_q = 0.649729. (R1): tau = 0.15 * 0.649729 = 0.0974594 (no derivative
+  // on the first step, no integral yet), 0.0974594 * 1.138946 N m.
+  EXPECT_NEAR(out.rate_sp_B_radps.x(), 6.5 * 2.0 * std::sin(0.05), 1e-12);
+  EXPECT_NEAR(out.rate_sp_B_radps.tail<2>().norm(), 0.0, 1e-12);
+  EXPECT_NEAR(out.torque_normalised.x(), 0.15 * 6.5 * 2.0 * std::sin(0.05), 1e-12);
+  EXPECT_NEAR(out.torque_B_Nm.x(), out.torque_normalised.x() * scale.x(), 1e-15);
+  // (R2): f = 1 - (0.649729 / 6.981317)^2 = 0.991338, i = 0.2 f 0.649729 * 0.002 = 2.576406e-4.
+  const double e = 6.5 * 2.0 * std::sin(0.05);
+  const double f = 1.0 - std::pow(e / (400.0 * std::numbers::pi / 180.0), 2);
+  EXPECT_NEAR(ac.rate_integral().x(), 0.2 * f * e * 0.002, 1e-15);
+  EXPECT_NEAR(ac.rate_integral().x(), 2.576406e-4, 1e-10);
+}
+
+TEST(Px4Attitude, YawWeightAndRateLimit) {
+  qb::Px4AttitudeControl ac(qb::Px4AttitudeGains{}, qc::Vec3::Ones(), 0.002);
+  // A pure 0.2 rad yaw error: q_red = 1, q_mix = (cos 0.1, 0, 0, sin 0.1), weighted to half angle
+  // 0.4 * 0.1 = 0.04: e_q,z = 2 sin(0.04) = 0.0799787; K_z = 2.8 / 0.4 = 7: Omega_sp,z = 0.559851
+  // (about MC_YAW_P times the error, 0.56: what setProportionalGain's compensation is for).
+  const qc::Vec3 yaw = ac.rate_setpoint(Quat::Identity(), about(qc::Vec3::UnitZ(), 0.2), 0.0);
+  EXPECT_NEAR(yaw.z(), 7.0 * 2.0 * std::sin(0.04), 1e-12);
+  EXPECT_NEAR(yaw.head<2>().norm(), 0.0, 1e-12);
+  // 1 rad roll: 6.5 * 2 sin(0.5) = 6.23 rad/s, limited to MC_ROLLRATE_MAX 220 deg/s = 3.839724.
+  const qc::Vec3 roll = ac.rate_setpoint(Quat::Identity(), about(qc::Vec3::UnitX(), 1.0), 0.0);
+  EXPECT_NEAR(roll.x(), 220.0 * std::numbers::pi / 180.0, 1e-12);
+  // The yaw-rate feed-forward is about the world z axis, in body axes: level, it is body z.
+  const qc::Vec3 ff = ac.rate_setpoint(Quat::Identity(), Quat::Identity(), 0.5);
+  EXPECT_NEAR((ff - qc::Vec3(0, 0, 0.5)).norm(), 0.0, 1e-12);
+}
+
+TEST(Px4Attitude, SaturationStopsTheIntegralAndTheLimitHoldsIt) {
+  qb::Px4AttitudeControl ac(qb::Px4AttitudeGains{}, qc::Vec3::Ones(), 0.002);
+  qb::Px4AttitudeInput in;
+  in.q_sp_WB = about(qc::Vec3::UnitX(), 0.1);
+  in.saturated_positive[0] = true;
+  qb::Px4AttitudeOutput out;
+  ASSERT_TRUE(ac.update(in, 0.002, out));
+  EXPECT_EQ(ac.rate_integral().x(), 0.0);  // positive error, positive saturation: clipped to 0
+  in.saturated_positive[0] = false;
+  for (int k = 0; k < 100000; ++k) ASSERT_TRUE(ac.update(in, 0.002, out));
+  EXPECT_NEAR(ac.rate_integral().x(), 0.3, 1e-15);  // MC_RR_INT_LIM
+}
+
+TEST(Px4Attitude, RejectsNonFiniteInputLeavingState) {
+  qb::Px4AttitudeControl ac(qb::Px4AttitudeGains{}, qc::Vec3::Ones(), 0.002);
+  qb::Px4AttitudeInput in;
+  in.q_sp_WB = about(qc::Vec3::UnitX(), 0.1);
+  qb::Px4AttitudeOutput out;
+  ASSERT_TRUE(ac.update(in, 0.002, out));
+  const qc::Vec3 integral = ac.rate_integral();
+  const qc::Vec3 torque = out.torque_B_Nm;
+  in.gyro_B_radps.y() = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(ac.update(in, 0.002, out));
+  in.gyro_B_radps.y() = 0.0;
+  in.q_WB.x() = std::nan("");
+  EXPECT_FALSE(ac.update(in, 0.002, out));
+  in.q_WB = Quat::Identity();
+  in.yawspeed_ff_radps = std::nan("");
+  EXPECT_FALSE(ac.update(in, 0.002, out));
+  EXPECT_EQ(ac.rate_integral(), integral);
+  EXPECT_EQ(out.torque_B_Nm, torque);
+}
+
+// ---------------------------------------------------------------- Lee SE(3)
+TEST(Se3, HoverIsExactlyMgWithNoTorque) {
+  const qb::Se3Position pos(qb::Se3Gains{}, kMass, kG);
+  const qb::Se3Attitude att(qb::Se3Gains{}, qc::VehicleParams{}.inertia_kgm2);
+  qb::Se3PositionInput in;
+  in.pos_m = in.pos_d_m = qc::Vec3(0, 0, 1);
+  qb::Se3PositionOutput cmd;
+  ASSERT_TRUE(pos.update(in, cmd));
+  EXPECT_NEAR(cmd.thrust_N, kMass * kG, 1e-12);
+  qb::Se3AttitudeInput ai;
+  ai.q_d_WB = cmd.q_d_WB;
+  ai.thrust_N = cmd.thrust_N;
+  qb::Se3AttitudeOutput out;
+  ASSERT_TRUE(att.update(ai, out));
+  EXPECT_NEAR(out.thrust_N, kMass * kG, 1e-12);
+  EXPECT_NEAR(out.torque_B_Nm.norm(), 0.0, 1e-15);
+}
+
+TEST(Se3, OneMetreStepAlongXMatchesHandValues) {
+  const qb::Se3Position pos(qb::Se3Gains{}, kMass, kG);
+  const qb::Se3Attitude att(qb::Se3Gains{}, qc::VehicleParams{}.inertia_kgm2);
+  qb::Se3PositionInput in;
+  in.pos_d_m = qc::Vec3(1, 0, 0);
+  qb::Se3PositionOutput cmd;
+  ASSERT_TRUE(pos.update(in, cmd));
+  // (15): F_d / m = (6.5, 0, 9.81), |.| = 11.768012, F = 6.437102 N; (18)-(19) with psi = 0:
+  // b2d = (0, 1, 0), R_d = R_y(theta), theta = atan2(6.5, 9.81) = 0.585034 rad.
+  EXPECT_NEAR(cmd.thrust_N, 6.437102414511, 1e-9);
+  EXPECT_NEAR(cmd.q_d_WB.angularDistance(about(qc::Vec3::UnitY(), std::atan2(6.5, 9.81))), 0.0, 1e-12);
+  qb::Se3AttitudeInput ai;
+  ai.q_d_WB = cmd.q_d_WB;
+  ai.thrust_N = cmd.thrust_N;
+  qb::Se3AttitudeOutput out;
+  ASSERT_TRUE(att.update(ai, out));
+  // (21): R = I, e_R = 1/2 (R_d^T - R_d)^vee = (0, -sin theta, 0); (16): M_y = Jy 544 sin theta =
+  // 0.0033 * 544 * 6.5 / 11.768012 = 0.991569 N m; (17): f = F cos theta = m 9.81 = 5.366070 N.
+  EXPECT_NEAR(out.e_R.y(), -6.5 / 11.768011726711, 1e-12);
+  EXPECT_NEAR(out.torque_B_Nm.y(), 0.991569372209, 1e-9);
+  EXPECT_NEAR(out.torque_B_Nm.x(), 0.0, 1e-15);
+  EXPECT_NEAR(out.thrust_N, kMass * kG, 1e-12);
+}
+
+TEST(Se3, GyroscopicTermAndRateDamping) {
+  const qb::Se3Attitude att(qb::Se3Gains{}, qc::VehicleParams{}.inertia_kgm2);
+  qb::Se3AttitudeInput ai;
+  ai.gyro_B_radps = qc::Vec3(1, 0, 2);
+  qb::Se3AttitudeOutput out;
+  ASSERT_TRUE(att.update(ai, out));
+  // J Omega = (0.0033, 0, 0.0116); Omega x J Omega = (0, 2 * 0.0033 - 0.0116, 0) = (0, -0.005, 0);
+  // -J k_Omega Omega = (-0.0033 * 46.64, 0, -0.0058 * 2 * 46.64) = (-0.153912, 0, -0.541024).
+  EXPECT_NEAR(out.torque_B_Nm.x(), -0.153912, 1e-12);
+  EXPECT_NEAR(out.torque_B_Nm.y(), -0.005, 1e-12);
+  EXPECT_NEAR(out.torque_B_Nm.z(), -0.541024, 1e-12);
+}
+
+TEST(Se3, FlatnessRatesMatchTheNumericalDerivativeOfTheDesiredAttitude) {
+  // (20) against an independent derivation: on a perfectly tracked circle of radius 1 m at
+  // 1.5 rad/s (x_d = (cos wt, sin wt, 1)), R_d(t) of (18)-(19) differentiated by central
+  // differences gives Omega_d = (R_d^T R_d')^vee; the flatness formula must agree (and its
+  // Omega_d' with the difference of Omega_d). Step h = 1e-4 s: truncation ~ h^2 |R'''| ~ 1e-8.
+  const qb::Se3Position pos(qb::Se3Gains{}, kMass, kG);
+  const double w = 1.5, yaw_rate = 0.3;
+  auto command_at = [&](double t) {
+    qb::Se3PositionInput in;
+    const double c = std::cos(w * t), s = std::sin(w * t);
+    in.pos_d_m = qc::Vec3(c, s, 1.0);
+    in.vel_d_mps = qc::Vec3(-w * s, w * c, 0.0);
+    in.acc_d_mps2 = qc::Vec3(-w * w * c, -w * w * s, 0.0);
+    in.jerk_d_mps3 = qc::Vec3(w * w * w * s, -w * w * w * c, 0.0);
+    in.snap_d_mps4 = qc::Vec3(w * w * w * w * c, w * w * w * w * s, 0.0);
+    in.yaw_d_rad = yaw_rate * t;
+    in.yaw_rate_d_radps = yaw_rate;
+    in.pos_m = in.pos_d_m;
+    in.vel_mps = in.vel_d_mps;
+    qb::Se3PositionOutput out;
+    EXPECT_TRUE(pos.update(in, out));
+    return out;
+  };
+  const double t = 0.7, h = 1e-4;
+  const auto now = command_at(t);
+  const Eigen::Matrix3d r = now.q_d_WB.toRotationMatrix();
+  const Eigen::Matrix3d r_dot =
+      (command_at(t + h).q_d_WB.toRotationMatrix() - command_at(t - h).q_d_WB.toRotationMatrix()) / (2 * h);
+  const Eigen::Matrix3d s = r.transpose() * r_dot;
+  const qc::Vec3 omega_numeric(s(2, 1), s(0, 2), s(1, 0));
+  EXPECT_NEAR((now.omega_d_B_radps - omega_numeric).norm(), 0.0, 1e-7) << omega_numeric.transpose();
+  const qc::Vec3 alpha_numeric =
+      (command_at(t + h).omega_d_B_radps - command_at(t - h).omega_d_B_radps) / (2 * h);
+  EXPECT_NEAR((now.omega_dot_d_B_radps2 - alpha_numeric).norm(), 0.0, 1e-6) << alpha_numeric.transpose();
+  // The case matters: the rates are not small.
+  EXPECT_GT(now.omega_d_B_radps.norm(), 0.2);
+  EXPECT_GT(now.omega_dot_d_B_radps2.norm(), 0.2);
+}
+
+TEST(Se3, RejectsNonFiniteInput) {
+  const qb::Se3Position pos(qb::Se3Gains{}, kMass, kG);
+  const qb::Se3Attitude att(qb::Se3Gains{}, qc::VehicleParams{}.inertia_kgm2);
+  qb::Se3PositionInput in;
+  qb::Se3PositionOutput cmd;
+  cmd.thrust_N = 7.0;
+  in.jerk_d_mps3.x() = std::nan("");
+  EXPECT_FALSE(pos.update(in, cmd));
+  in.jerk_d_mps3.x() = 0.0;
+  in.pos_m.z() = kG / 15.0;  // F_d = m (0, 0, 9.81 - 15 * 0.654) = 0: no thrust direction
+  EXPECT_FALSE(pos.update(in, cmd));
+  EXPECT_EQ(cmd.thrust_N, 7.0);
+  qb::Se3AttitudeInput ai;
+  qb::Se3AttitudeOutput out;
+  out.thrust_N = 3.0;
+  ai.gyro_B_radps.z() = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(att.update(ai, out));
+  EXPECT_EQ(out.thrust_N, 3.0);
+}
+
+// ---------------------------------------------------------------- INDI
+TEST(Indi, HoverAtHoverSpeedsCommandsTheSameSpeeds) {
+  qb::IndiAttitude indi(qb::IndiGains{}, qc::VehicleParams{}, kRotor, 0.002);
+  qb::IndiInput in;
+  const double hover_rpm = kRotor.speed_for_thrust_rpm(kMass * kG / 4.0);  // 2784.7466 RPM
+  in.rotor_speed_rpm.setConstant(hover_rpm);
+  in.thrust_N = kMass * kG;
+  qb::IndiOutput out;
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(indi.update(in, 0.002, out));
+  // nu = 0, Omega'_f = 0, T_c = sum F(u_f): no increment.
+  EXPECT_NEAR((out.rotor_speed_rpm - in.rotor_speed_rpm).norm(), 0.0, 1e-9);
+}
+
+TEST(Indi, RollErrorGivesTheHandDerivedSpeedIncrement) {
+  qb::IndiAttitude indi(qb::IndiGains{}, qc::VehicleParams{}, kRotor, 0.002);
+  qb::IndiInput in;
+  const double hover_rpm = kRotor.speed_for_thrust_rpm(kMass * kG / 4.0);
+  in.rotor_speed_rpm.setConstant(hover_rpm);
+  in.thrust_N = kMass * kG;
+  in.q_d_WB = about(qc::Vec3::UnitX(), 0.01);
+  qb::IndiOutput out;
+  ASSERT_TRUE(indi.update(in, 0.002, out));
+  // (19): nu_x = 544 * 2 sin(0.005) = 5.439977 rad/s^2. Eq 34 slope at hover:
+  // dF/dOmega = 1.37 * 2.56e-5 * 2784.75^0.37 = 6.59981e-4 N/RPM; roll row L/Jx (dF4 - dF2):
+  // by symmetry dOmega4 = -dOmega2 = nu / (2 (0.2 / 0.0033) 6.59981e-4) = 68.0017 RPM, rotors 1, 3
+  // unchanged (pitch, yaw and thrust rows need no increment to first order).
+  EXPECT_NEAR(out.nu_radps2.x(), 544.0 * 2.0 * std::sin(0.005), 1e-12);
+  EXPECT_NEAR(out.rotor_speed_rpm[3] - hover_rpm, 68.0017056, 1e-6);
+  EXPECT_NEAR(out.rotor_speed_rpm[1] - hover_rpm, -68.0017056, 1e-6);
+  EXPECT_NEAR(out.rotor_speed_rpm[0] - hover_rpm, 0.0, 1e-9);
+  EXPECT_NEAR(out.rotor_speed_rpm[2] - hover_rpm, 0.0, 1e-9);
+}
+
+TEST(Indi, IncrementCancelsAMeasuredAngularAcceleration) {
+  // A constant unmodelled moment makes the gyro ramp (Omega' = d) while the rotors are at hover:
+  // after the filter's transient Omega'_f = d, and the increment asks the rotors for -d in the
+  // roll row: dOmega4 = -d / (2 * 60.606 * 6.59981e-4). With d = 2 rad/s^2: -12.5006 RPM.
+  qb::IndiAttitude indi(qb::IndiGains{}, qc::VehicleParams{}, kRotor, 0.002);
+  qb::IndiInput in;
+  const double hover_rpm = kRotor.speed_for_thrust_rpm(kMass * kG / 4.0);
+  in.rotor_speed_rpm.setConstant(hover_rpm);
+  in.thrust_N = kMass * kG;
+  qb::IndiOutput out;
+  const double d = 2.0;
+  for (int k = 0; k < 500; ++k) {
+    in.gyro_B_radps.x() = d * 0.002 * k;
+    in.omega_ff_B_radps.x() = in.gyro_B_radps.x();  // rate damping off for this check
+    ASSERT_TRUE(indi.update(in, 0.002, out));
+  }
+  EXPECT_NEAR(out.angular_accel_f_radps2.x(), d, 1e-9);
+  const double expected = -d / (2.0 * (0.2 / 0.0033) * 6.599806959168e-4);
+  EXPECT_NEAR(out.rotor_speed_rpm[3] - hover_rpm, expected, 1e-6);
+  EXPECT_NEAR(out.rotor_speed_rpm[1] - hover_rpm, -expected, 1e-6);
+}
+
+TEST(Indi, RejectsNonFiniteInputLeavingState) {
+  qb::IndiAttitude indi(qb::IndiGains{}, qc::VehicleParams{}, kRotor, 0.002);
+  qb::IndiInput in;
+  in.rotor_speed_rpm.setConstant(2784.0);
+  in.thrust_N = kMass * kG;
+  qb::IndiOutput out;
+  ASSERT_TRUE(indi.update(in, 0.002, out));
+  const qb::IndiAttitude before = indi;
+  const qc::Vec4 speeds = out.rotor_speed_rpm;
+  in.rotor_speed_rpm[2] = std::nan("");
+  EXPECT_FALSE(indi.update(in, 0.002, out));
+  in.rotor_speed_rpm[2] = 2784.0;
+  in.thrust_N = std::numeric_limits<double>::infinity();
+  EXPECT_FALSE(indi.update(in, 0.002, out));
+  in.thrust_N = kMass * kG;
+  EXPECT_FALSE(indi.update(in, -0.002, out));
+  EXPECT_EQ(out.rotor_speed_rpm, speeds);
+  // Same state: the next valid step gives what a copy taken before the bad inputs gives.
+  qb::IndiAttitude copy = before;
+  qb::IndiOutput a, b;
+  in.q_d_WB = about(qc::Vec3::UnitY(), 0.05);
+  ASSERT_TRUE(indi.update(in, 0.002, a));
+  ASSERT_TRUE(copy.update(in, 0.002, b));
+  EXPECT_EQ(a.rotor_speed_rpm, b.rotor_speed_rpm);
+}
+
+TEST(BaselineGains, ValidationNamesTheLawAndTheField) {
+  qb::Px4PositionGains pg;
+  pg.vel_p_per_s.y() = -1.0;
+  try {
+    pg.validate();
+    FAIL() << "negative gain accepted";
+  } catch (const qc::InvalidParameter& e) {
+    EXPECT_NE(std::string(e.what()).find("pid"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("vel_p_per_s"), std::string::npos) << e.what();
+  }
+  qb::Se3Gains sg;
+  sg.kr_per_s2 = 0.0;
+  EXPECT_THROW(sg.validate(), qc::InvalidParameter);
+  qb::IndiGains ig;
+  ig.filter_cutoff_hz = 300.0;  // above 250 Hz Nyquist of 500 Hz
+  EXPECT_THROW(qb::IndiAttitude(ig, qc::VehicleParams{}, kRotor, 0.002), qc::InvalidParameter);
+}
