@@ -9,8 +9,17 @@
 namespace quadfault::plant {
 namespace {
 
-// Layout of the state vector.
-constexpr int kPos = 0, kVel = 3, kQuat = 6, kOmega = 10, kSpeed = 14, kPhase = 18;
+// Layout of the state vector: each block starts where the previous one ends, and together they
+// fill StateVector exactly (p 3, v 3, q 4, omega_B 3, Omega 4, phase 4 = 21).
+constexpr int kPos = 0;
+constexpr int kVel = kPos + 3;
+constexpr int kQuat = kVel + 3;
+constexpr int kOmega = kQuat + 4;
+constexpr int kSpeed = kOmega + 3;
+constexpr int kPhase = kSpeed + kRotorCount;
+constexpr int kStateSize = kPhase + kRotorCount;
+static_assert(kStateSize == ReferencePlant::StateVector::RowsAtCompileTime,
+              "the state layout must fill the state vector exactly");
 
 /// The rotation of q / |q| without normalising first: R = 1 + s (w [v]x + [v]x^2), s = 2 / |q|^2.
 Mat3 rotation_of(const ReferencePlant::StateVector& x) noexcept {

@@ -104,5 +104,19 @@ TEST(PlantAgreement, RotorImbalanceOpenLoop) {
   EXPECT_LT(d.att_rad, 5e-3);
 }
 
+TEST(PlantAgreement, RotorImbalanceOnEveryRotorOpenLoop) {
+  // The same 0.5 N imbalance on each rotor in turn: every rotor's phase has its own slot in the
+  // reference's state vector (issue 11: the last rotor's phase once lay past its end, so rotor 4
+  // turned a force read from outside the state). Same tolerances as rotor 1 above.
+  for (std::size_t rotor = 0; rotor < 4; ++rotor) {
+    SCOPED_TRACE(rotor + 1);
+    VehicleCondition c;
+    c.rotor_imbalance_N[rotor] = 0.5;
+    const Difference d = fly_both(c, 0.5, 1000.0);
+    EXPECT_LT(d.pos_m, 5e-3);
+    EXPECT_LT(d.att_rad, 5e-3);
+  }
+}
+
 }  // namespace
 }  // namespace quadfault::plant
