@@ -14,5 +14,6 @@ add_library(quadfault_plant
 )
 add_library(quadfault::plant ALIAS quadfault_plant)
 target_include_directories(quadfault_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-# Bullet is PUBLIC: bullet_plant.hpp exposes Bullet types (std::unique_ptr members) to bench/.
-target_link_libraries(quadfault_plant PUBLIC quadfault::core quadfault::bullet PRIVATE fmt::fmt quadfault::warnings)
+# Bullet is PRIVATE: BulletPlant keeps its world behind a pointer to an incomplete type (pimpl), so
+# no public header includes Bullet; code that uses Bullet itself (bench/, a plant test) links it.
+target_link_libraries(quadfault_plant PUBLIC quadfault::core PRIVATE quadfault::bullet fmt::fmt quadfault::warnings)

@@ -15,7 +15,7 @@ build_dir=${QUADFAULT_BUILD_DIR:-$root/build}
 jobs=$(nproc)
 
 packages=(build-essential cmake g++ libeigen3-dev libbullet-dev libyaml-cpp-dev nlohmann-json3-dev
-          libcli11-dev libfmt-dev libgtest-dev googletest libbenchmark-dev gnuplot-nox)
+          libcli11-dev libfmt-dev libgtest-dev googletest libbenchmark-dev gnuplot-nox locales)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -25,6 +25,14 @@ if ((${#missing[@]})); then
   export DEBIAN_FRONTEND=noninteractive
   apt-get update -qq >/dev/null
   apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+# TraceCsv.IgnoresTheGlobalLocale writes numbers under a German locale (decimal comma).
+if ! locale -a 2>/dev/null | grep -qix 'de_DE.utf8'; then
+  echo "setup: generating the de_DE.UTF-8 locale"
+  sed -i 's/^# *de_DE\.UTF-8 UTF-8$/de_DE.UTF-8 UTF-8/' /etc/locale.gen
+  grep -q '^de_DE\.UTF-8 UTF-8$' /etc/locale.gen || echo 'de_DE.UTF-8 UTF-8' >>/etc/locale.gen
+  locale-gen >/dev/null
 fi
 
 werror=OFF

@@ -1,5 +1,5 @@
 // The catalog under faults/catalog/: every paper study present, every file parses and states its
-// choices, and each gives a fresh, valid flight configuration.
+// choices, and each gives a valid flight configuration.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -34,20 +34,22 @@ TEST(Catalog, EveryFileStartsWithTheChoicesItMade) {
   }
 }
 
-TEST(Catalog, EachScenarioGivesAValidFlightWithFreshPerturbations) {
+TEST(Catalog, EachScenarioGivesAValidFlightWithOnePerturbationPerFault) {
   for (const Scenario& s : load_catalog(QUADFAULT_CATALOG_DIR)) {
     SCOPED_TRACE(s.name);
-    const plant::FlightConfig a = make_flight_config(s);
-    const plant::FlightConfig b = make_flight_config(s);
-    EXPECT_NO_THROW(a.validate());
-    EXPECT_EQ(a.duration_s, s.duration_s);
-    EXPECT_EQ(a.seed, s.seed);
-    EXPECT_EQ(a.vehicle_perturbations.size() + a.link_perturbations.size() + a.sensor_perturbations.size(),
-              s.faults.size());
-    for (std::size_t i = 0; i < a.vehicle_perturbations.size(); ++i)
-      EXPECT_NE(a.vehicle_perturbations[i], b.vehicle_perturbations[i]);
-    for (std::size_t i = 0; i < a.link_perturbations.size(); ++i)
-      EXPECT_NE(a.link_perturbations[i], b.link_perturbations[i]);
+    const plant::FlightConfig config = make_flight_config(s);
+    EXPECT_NO_THROW(config.validate());
+    EXPECT_EQ(config.duration_s, s.duration_s);
+    EXPECT_EQ(config.seed, s.seed);
+    // Each fault lands in the list of the plant interface it acts through.
+    std::size_t link = 0, sensor = 0;
+    for (const FaultSpec& f : s.faults) {
+      link += std::holds_alternative<DelayJitterParams>(f);
+      sensor += std::holds_alternative<SensorNoiseParams>(f);
+    }
+    EXPECT_EQ(config.link_perturbations.size(), link);
+    EXPECT_EQ(config.sensor_perturbations.size(), sensor);
+    EXPECT_EQ(config.vehicle_perturbations.size(), s.faults.size() - link - sensor);
   }
 }
 

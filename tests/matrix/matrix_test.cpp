@@ -175,7 +175,7 @@ TEST_F(MatrixRun, AFailingCellIsReportedAndIsolated) {
   auto cells = qm::expand(spec);
   for (auto& cell : cells) quadfault::faults::set_parameter(cell.flown, "reference.target_m[0]", 1.0);
   const qm::CellRun bad = qm::run_cell(cells[1], spec.digest);
-  EXPECT_NE(bad.result.outcome, "completed");
+  EXPECT_EQ(bad.result.outcome, "diverged");
   EXPECT_FALSE(bad.result.message.empty());
   EXPECT_FALSE(bad.result.metrics.sse_abs_pct.ok());
   const qm::CellRun good = qm::run_cell(cells[0], spec.digest);

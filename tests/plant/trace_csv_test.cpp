@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <clocale>
+#include <cstdio>
+#include <locale>
 #include <sstream>
 
 #include "quadfault/plant/trace_csv.hpp"
@@ -77,12 +79,23 @@ TEST(TraceCsv, ReadRejectsMalformedRowsNamingTheLine) {
 }
 
 TEST(TraceCsv, IgnoresTheGlobalLocale) {
+  // Under de_DE both the C locale (printf) and the C++ global locale (new streams) write 0.5 as
+  // "0,5"; the trace must not change. scripts/setup.sh generates the locale.
   std::ostringstream plain;
   write_trace_csv(plain, two_samples());
-  if (std::setlocale(LC_ALL, "de_DE.UTF-8") == nullptr) GTEST_SKIP() << "de_DE locale not installed";
+  ASSERT_NE(std::setlocale(LC_ALL, "de_DE.UTF-8"), nullptr)
+      << "the de_DE.UTF-8 locale is missing: run scripts/setup.sh (it generates it)";
+  const std::locale previous = std::locale::global(std::locale("de_DE.UTF-8"));
+  std::ostringstream probe;
+  probe << 0.5;
+  char printed[16];
+  std::snprintf(printed, sizeof printed, "%.1f", 0.5);
   std::ostringstream german;
   write_trace_csv(german, two_samples());
+  std::locale::global(previous);
   std::setlocale(LC_ALL, "C");
+  EXPECT_EQ(probe.str(), "0,5");
+  EXPECT_STREQ(printed, "0,5");
   EXPECT_EQ(plain.str(), german.str());
 }
 

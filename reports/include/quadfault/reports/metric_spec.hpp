@@ -1,7 +1,7 @@
 #pragma once
 // What to measure in a flight: the axis, the quantity (position or velocity), the reference step
-// and the fault onset. Reports know nothing of scenario files; the caller (the CLI's adapter from
-// faults::Scenario) fills this in.
+// and the fault onset. Reports know nothing of scenario files; matrix::report_metric_spec
+// (reports/matrix/cell_runner.hpp) makes one from a faults::Scenario.
 #include <algorithm>
 #include <optional>
 #include <string_view>
