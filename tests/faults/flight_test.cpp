@@ -24,18 +24,27 @@ plant::FlightResult fly_scenario(const Scenario& s, std::string_view controller)
   return plant::fly(config, *pair.position, *pair.attitude);
 }
 
-TEST(CatalogFlight, EveryScenarioFliesWithDobAndPlainBackstepping) {
+TEST(CatalogFlight, EveryScenarioFliesAndDobKeepsItsErrorBelowPlainBacksteppings) {
+  // Every study completes with both controllers, and the judgement of its metric section shows the
+  // paper's ordering: DOB's steady-state error is at most 2.5 % of the step (the bound of the CI
+  // gate dob-payload-near-band; worst measured fig10c 2.38 %) and below plain backstepping's
+  // (closest measured: no-payload, DOB 1.55 % against BS 1.63 %). Both are deterministic flights.
   for (const Scenario& s : load_catalog(QUADFAULT_CATALOG_DIR)) {
-    for (const char* controller : {"dob", "bs"}) {
-      SCOPED_TRACE(s.name + " " + controller);
+    SCOPED_TRACE(s.name);
+    Judgement j[2];
+    for (int c = 0; c < 2; ++c) {
+      const char* controller = c == 0 ? "dob" : "bs";
       const plant::FlightResult r = fly_scenario(s, controller);
-      ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
+      ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << controller << ": " << r.message;
       EXPECT_NEAR(r.end_time_s, s.duration_s, 0.02);
       for (const plant::TraceSample& t : r.trace) ASSERT_TRUE(t.pos_m.allFinite() && t.vel_mps.allFinite());
-      const Judgement j = testing::judge(s, r, *make_flight_config(s).reference);
+      j[c] = testing::judge(s, r, *make_flight_config(s).reference);
       std::printf("%-10s %-3s SSE %6.2f %%  max |error| %6.2f %% of the step over [%g, %g] s\n", s.name.c_str(),
-                  controller, j.sse_percent, j.max_error_percent, s.metric.window_from_s, s.metric.window_to_s);
+                  controller, j[c].sse_percent, j[c].max_error_percent, s.metric.window_from_s, s.metric.window_to_s);
     }
+    ASSERT_GT(j[0].samples, 0);
+    EXPECT_LE(j[0].sse_percent, 2.5);
+    EXPECT_LT(j[0].sse_percent, j[1].sse_percent);
   }
 }
 
