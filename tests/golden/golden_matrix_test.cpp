@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace fs = std::filesystem;
@@ -78,7 +79,8 @@ std::string number_text(const std::string& golden) {
 }
 
 void expect_matches_golden(const std::string& matrix) {
-  const fs::path out = fs::temp_directory_path() / ("quadfault-golden-" + matrix);
+  // The process id keeps concurrent runs (other build trees) out of each other's files.
+  const fs::path out = fs::temp_directory_path() / ("quadfault-golden-" + matrix + "-" + std::to_string(::getpid()));
   fs::remove_all(out);
   const std::string command = std::string("\"") + QUADFAULT_CLI + "\" matrix run \"" + QUADFAULT_SOURCE_DIR +
                               "/reports/matrices/" + matrix + ".yaml\" --out \"" + out.string() +

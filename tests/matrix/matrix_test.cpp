@@ -5,6 +5,8 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string>
+#include <unistd.h>
 
 #include "quadfault/faults/scenario_error.hpp"
 #include "quadfault/faults/scenario_parameters.hpp"
@@ -39,7 +41,9 @@ std::map<std::string, std::string> snapshot(const fs::path& dir) {
 class MatrixRun : public ::testing::Test {
  protected:
   void SetUp() override {
-    root_ = fs::temp_directory_path() / ("quadfault-matrix-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    // The process id keeps concurrent runs (other build trees, ctest -j) out of each other's files.
+    root_ = fs::temp_directory_path() / ("quadfault-matrix-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                         "-" + std::to_string(::getpid()));
     fs::remove_all(root_);
     spec_ = qm::parse_matrix_file(kData / "small.yaml", kData);
     cells_ = qm::expand(spec_);
@@ -188,7 +192,7 @@ TEST_F(MatrixRun, AFailingCellIsReportedAndIsolated) {
 }
 
 TEST(MatrixParser, BadFilesNameFileLineAndKey) {
-  const fs::path dir = fs::temp_directory_path() / "quadfault-matrix-parser";
+  const fs::path dir = fs::temp_directory_path() / ("quadfault-matrix-parser-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   const auto message = [&](const std::string& yaml) -> std::string {
     std::ofstream(dir / "m.yaml") << yaml;

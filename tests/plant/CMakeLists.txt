@@ -4,4 +4,4 @@ quadfault_add_test(plant_loop_test SOURCES command_link_test.cpp motion_capture_
                    kinematics_test.cpp trace_csv_test.cpp LIBS quadfault::plant)
 quadfault_add_test(plant_flight_test SOURCES flight_test.cpp flight_loop_test.cpp LIBS quadfault::plant)
 # Its own executable: it replaces the global operator new to count allocations.
-quadfault_add_test(plant_alloc_test SOURCES allocation_test.cpp LIBS quadfault::plant)
+quadfault_add_test(plant_alloc_test SOURCES allocation_test.cpp LIBS quadfault::plant quadfault::bullet)
