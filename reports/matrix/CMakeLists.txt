@@ -10,6 +10,7 @@ add_library(quadfault_matrix
   src/matrix_parser.cpp
   src/merge.cpp
   src/progress.cpp
+  src/ranking.cpp
   src/robustness.cpp
   src/runner.cpp
 )

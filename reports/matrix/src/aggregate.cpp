@@ -9,6 +9,7 @@
 #include "quadfault/faults/invalid_field.hpp"
 #include "quadfault/matrix/cell_runner.hpp"
 #include "quadfault/matrix/junit.hpp"
+#include "quadfault/matrix/ranking.hpp"
 #include "quadfault/matrix/robustness.hpp"
 #include "quadfault/matrix/runner.hpp"
 #include "quadfault/reports/atomic_file.hpp"
@@ -265,13 +266,18 @@ AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& 
   reports::write_file_atomically(out_dir / "junit.xml", junit_xml(spec.name, summary.gates, results));
   const std::string robustness_index = robustness_outputs(spec, results, out_dir);
   const std::string report_index = paper_report(spec, results, out_dir);
+  const std::vector<Ranking> rankings = rank_controllers(cells, results);
+  reports::write_file_atomically(out_dir / "ranking.md", "# " + spec.name + ": controllers ranked per metric and fault family\n\n" +
+                                                             ranking_markdown(rankings));
+  reports::write_file_atomically(out_dir / "ranking.csv", reports::to_csv(ranking_csv(rankings)));
 
   std::string index = fmt::format("# Fault matrix {}\n\n{} cells ({} scenarios, {} controllers). Gates: {}.\n\n",
                                   spec.name, cells.size(), spec.scenarios.size(), spec.controllers.size(),
                                   summary.all_gates_hold ? "all hold" : "SOME FAIL");
   index += "- [Gates](gates.md), [JUnit XML](junit.xml)\n- [Summary against the paper](summary.md) ([CSV](summary.csv))\n"
            "- [The paper's claims](claims.md) ([CSV](claims.csv))\n- [Every cell](results.md) ([CSV](results.csv), "
-           "[JSON](results.json))\n" + report_index;
+           "[JSON](results.json))\n- [Controllers ranked per metric and fault family](ranking.md) ([CSV](ranking.csv))\n" +
+           report_index;
   if (!robustness_index.empty()) index += "\n## Robustness curves\n\n" + robustness_index;
   reports::write_file_atomically(out_dir / "index.md", index);
   return summary;
