@@ -11,6 +11,9 @@ add_library(quadfault_core
   src/baselines/px4_attitude_control.cpp
   src/baselines/se3_geometric.cpp
   src/baselines/indi_attitude.cpp
+  src/baselines/vehicle_frames.cpp
+  src/baselines/torque_allocation.cpp
+  src/baselines/baseline_controllers.cpp
 )
 add_library(quadfault::core ALIAS quadfault_core)
 target_include_directories(quadfault_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

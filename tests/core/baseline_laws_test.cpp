@@ -418,3 +418,47 @@ TEST(BaselineGains, ValidationNamesTheLawAndTheField) {
   ig.filter_cutoff_hz = 300.0;  // above 250 Hz Nyquist of 500 Hz
   EXPECT_THROW(qb::IndiAttitude(ig, qc::VehicleParams{}, kRotor, 0.002), qc::InvalidParameter);
 }
+
+// ---------------------------------------------------------------- allocation and frames
+#include "quadfault/core/baselines/torque_allocation.hpp"
+#include "quadfault/core/baselines/vehicle_frames.hpp"
+
+namespace {
+/// Eq 1 forward: thrust and torques of four rotor speeds through eq 34-35.
+std::pair<double, qc::Vec3> forward_eq1(const qc::Vec4& w) {
+  qc::Vec4 f, m;
+  for (int i = 0; i < 4; ++i) f[i] = kRotor.thrust_N(w[i]), m[i] = kRotor.torque_Nm(w[i]);
+  return {f.sum(), qc::Vec3(0.2 * (f[3] - f[1]), 0.2 * (f[2] - f[0]), m[0] - m[1] + m[2] - m[3])};
+}
+}  // namespace
+
+TEST(TorqueAllocation, InvertsEq1AndEq34) {
+  const qb::TorqueAllocation alloc(qc::VehicleParams{}, kRotor);
+  // Hover: four times m g / 4 -> 2784.7466 RPM each, no torque.
+  const qb::AllocationResult hover = alloc.allocate(kMass * kG, qc::Vec3::Zero());
+  EXPECT_NEAR((hover.speed_rpm.array() - kRotor.speed_for_thrust_rpm(kMass * kG / 4)).abs().maxCoeff(), 0.0, 1e-9);
+  // Roll and pitch torques are exact through the forward model; yaw to first order through
+  // kappa = dM/dF at hover ((1.25 M) / (1.37 F) at 2784.7 RPM): 1 % tolerance for 0.01 N m.
+  const qc::Vec3 tau(0.05, -0.03, 0.01);
+  const auto [thrust, torque] = forward_eq1(alloc.allocate(kMass * kG, tau).speed_rpm);
+  EXPECT_NEAR(thrust, kMass * kG, 1e-12);
+  EXPECT_NEAR(torque.x(), 0.05, 1e-12);
+  EXPECT_NEAR(torque.y(), -0.03, 1e-12);
+  EXPECT_NEAR(torque.z(), 0.01, 0.01 * 0.01);
+  EXPECT_FALSE(hover.saturated_positive.any() || hover.saturated_negative.any());
+  // A roll torque of 2 N m stops rotor 2 (index 1) and saturates rotor 4: +roll is saturated.
+  const qb::AllocationResult big = alloc.allocate(kMass * kG, qc::Vec3(2.0, 0, 0));
+  EXPECT_TRUE(big.saturated_positive.x());
+  EXPECT_FALSE(big.saturated_negative.x());
+  EXPECT_EQ(big.speed_rpm[1], kRotor.min_speed_rpm);
+}
+
+TEST(VehicleFrames, EulerQuaternionRoundTripAndBodyRates) {
+  const qc::Vec3 e(0.3, -0.2, 2.5);
+  EXPECT_NEAR((qb::euler_from_quaternion(qb::quaternion_from_euler(e)) - e).norm(), 0.0, 1e-14);
+  // R = Rz Ry Rx: a pure roll is a rotation about X.
+  EXPECT_NEAR(qb::quaternion_from_euler(qc::Vec3(0.1, 0, 0)).angularDistance(about(qc::Vec3::UnitX(), 0.1)), 0.0, 1e-15);
+  // A pure yaw rate 1 rad/s at roll 0.3, pitch -0.2: omega_B = (-sin(-0.2), sin 0.3 cos 0.2, cos 0.3 cos 0.2).
+  const qc::Vec3 w = qb::body_rates_from_euler_rates(e, qc::Vec3(0, 0, 1));
+  EXPECT_NEAR((w - qc::Vec3(std::sin(0.2), std::sin(0.3) * std::cos(0.2), std::cos(0.3) * std::cos(0.2))).norm(), 0.0, 1e-15);
+}

@@ -1,0 +1,96 @@
+#pragma once
+// The baseline laws behind the suite's controller interface (controller.hpp), split as the vehicle
+// flies them: the position part at the ground station over the radio link, the attitude part on
+// board. Until the interface carries quaternions and body rates, each adapter converts the Euler
+// command and measurement (vehicle_frames.hpp); the torque laws allocate through
+// torque_allocation.hpp.
+#include <memory>
+
+#include "quadfault/core/baselines/indi_attitude.hpp"
+#include "quadfault/core/baselines/px4_attitude_control.hpp"
+#include "quadfault/core/baselines/px4_position_control.hpp"
+#include "quadfault/core/baselines/se3_geometric.hpp"
+#include "quadfault/core/baselines/torque_allocation.hpp"
+#include "quadfault/core/controller.hpp"
+
+namespace quadfault::core::baselines {
+
+/// On-board period the attitude parts' filters are designed for (section 5.3.1: 500 Hz).
+inline constexpr double kOnBoardPeriod_s = 0.002;
+
+class PidPositionController final : public PositionController {
+ public:
+  PidPositionController(const Px4PositionGains& gains, const VehicleParams& nominal, const RotorCurve& rotor);
+  [[nodiscard]] std::string_view name() const noexcept override { return "pid"; }
+  void reset(const PositionMeasurement&) noexcept override { law_.reset(); }
+  [[nodiscard]] bool step(const PositionMeasurement& meas, const Reference& ref, double dt_s,
+                          AttitudeCommand& cmd) noexcept override;
+  [[nodiscard]] Vec3 disturbance_estimate_mps2() const noexcept override { return Vec3::Zero(); }
+
+ private:
+  Px4PositionControl law_;
+};
+
+class PidAttitudeController final : public AttitudeController {
+ public:
+  PidAttitudeController(const Px4AttitudeGains& gains, const VehicleParams& nominal, const RotorCurve& rotor);
+  [[nodiscard]] std::string_view name() const noexcept override { return "pid-attitude"; }
+  void reset() noexcept override;
+  [[nodiscard]] bool step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd, double dt_s,
+                          RotorSpeedCommand& out) noexcept override;
+
+ private:
+  Px4AttitudeControl law_;
+  TorqueAllocation allocation_;
+  AllocationResult last_;
+};
+
+/// Lee's position part; also the outer loop of indi (named by `name`).
+class Se3PositionController final : public PositionController {
+ public:
+  Se3PositionController(std::string_view name, const Se3Gains& gains, const VehicleParams& nominal);
+  [[nodiscard]] std::string_view name() const noexcept override { return name_; }
+  void reset(const PositionMeasurement&) noexcept override {}
+  [[nodiscard]] bool step(const PositionMeasurement& meas, const Reference& ref, double dt_s,
+                          AttitudeCommand& cmd) noexcept override;
+  [[nodiscard]] Vec3 disturbance_estimate_mps2() const noexcept override { return Vec3::Zero(); }
+
+ private:
+  std::string_view name_;
+  Se3Position law_;
+};
+
+class Se3AttitudeController final : public AttitudeController {
+ public:
+  Se3AttitudeController(const Se3Gains& gains, const VehicleParams& nominal, const RotorCurve& rotor);
+  [[nodiscard]] std::string_view name() const noexcept override { return "se3-attitude"; }
+  void reset() noexcept override {}
+  [[nodiscard]] bool step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd, double dt_s,
+                          RotorSpeedCommand& out) noexcept override;
+
+ private:
+  Se3Attitude law_;
+  TorqueAllocation allocation_;
+};
+
+/// INDI on board. The rotor state u_0 is the vehicle's rotor lag (eq 2) driven by the commands,
+/// integrated exactly (Paparazzi's actuator model, STABILIZATION_INDI_ACT_DYN), since the
+/// interface carries no rotor telemetry yet.
+class IndiAttitudeController final : public AttitudeController {
+ public:
+  IndiAttitudeController(const IndiGains& gains, double actuator_time_constant_s, const VehicleParams& nominal,
+                         const RotorCurve& rotor);
+  [[nodiscard]] std::string_view name() const noexcept override { return "indi-attitude"; }
+  void reset() noexcept override;
+  [[nodiscard]] bool step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd, double dt_s,
+                          RotorSpeedCommand& out) noexcept override;
+
+ private:
+  IndiAttitude law_;
+  double actuator_time_constant_s_;
+  double hover_rpm_;
+  Vec4 actuator_rpm_;   ///< modelled rotor speeds
+  Vec4 command_rpm_;    ///< the command the rotors follow until the next step
+};
+
+}  // namespace quadfault::core::baselines
