@@ -12,15 +12,6 @@ if(QUADFAULT_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-# Bullet in double precision: Debian ships BulletConfig-float64.cmake beside the float build.
+# Bullet in double precision (quadfault::bullet; the installed quadfaultConfig.cmake does the same).
 find_package(Bullet REQUIRED CONFIGS BulletConfig-float64.cmake)
-if(NOT TARGET quadfault::bullet)
-  add_library(quadfault_bullet INTERFACE)
-  add_library(quadfault::bullet ALIAS quadfault_bullet)
-  target_include_directories(quadfault_bullet SYSTEM INTERFACE "${BULLET_ROOT_DIR}/${BULLET_INCLUDE_DIR}")
-  target_compile_definitions(quadfault_bullet INTERFACE BT_USE_DOUBLE_PRECISION)
-  foreach(lib BulletDynamics-float64 BulletCollision-float64 LinearMath-float64)
-    find_library(QUADFAULT_${lib}_PATH NAMES ${lib} PATHS "${BULLET_ROOT_DIR}/${BULLET_LIBRARY_DIRS}" REQUIRED)
-    target_link_libraries(quadfault_bullet INTERFACE "${QUADFAULT_${lib}_PATH}")
-  endforeach()
-endif()
+include(QuadfaultBullet)

@@ -16,5 +16,5 @@ add_library(quadfault_core
   src/baselines/baseline_controllers.cpp
 )
 add_library(quadfault::core ALIAS quadfault_core)
-target_include_directories(quadfault_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(quadfault_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(quadfault_core PUBLIC Eigen3::Eigen PRIVATE quadfault::warnings)

@@ -21,7 +21,7 @@ add_library(quadfault_faults
   src/catalog.cpp
 )
 add_library(quadfault::faults ALIAS quadfault_faults)
-target_include_directories(quadfault_faults PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(quadfault_faults PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # yaml-cpp and fmt are PUBLIC: yaml_reader.hpp (shared with reports/matrix) exposes them.
 target_link_libraries(quadfault_faults PUBLIC quadfault::plant yaml-cpp fmt::fmt PRIVATE quadfault::warnings)
 

@@ -13,7 +13,7 @@ add_library(quadfault_plant
   src/trace_csv.cpp
 )
 add_library(quadfault::plant ALIAS quadfault_plant)
-target_include_directories(quadfault_plant PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(quadfault_plant PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # Bullet is PRIVATE: BulletPlant keeps its world behind a pointer to an incomplete type (pimpl), so
 # no public header includes Bullet; code that uses Bullet itself (bench/, a plant test) links it.
 target_link_libraries(quadfault_plant PUBLIC quadfault::core PRIVATE quadfault::bullet fmt::fmt quadfault::warnings)

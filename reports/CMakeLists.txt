@@ -21,7 +21,7 @@ add_library(quadfault_reports
 )
 add_library(quadfault::reports ALIAS quadfault_reports)
 target_include_directories(quadfault_reports
-  PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(quadfault_reports
   PUBLIC quadfault::plant quadfault::core Eigen3::Eigen nlohmann_json::nlohmann_json

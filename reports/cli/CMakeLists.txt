@@ -1,5 +1,6 @@
 add_executable(quadfault
   main.cpp
+  data_dirs.cpp
   fly_command.cpp
   gain_overrides.cpp
   list_command.cpp
@@ -9,5 +10,6 @@ add_executable(quadfault
 )
 target_compile_definitions(quadfault PRIVATE
   QUADFAULT_CATALOG_DIR="${PROJECT_SOURCE_DIR}/faults/catalog"
-  QUADFAULT_PAPER_MATRIX="${PROJECT_SOURCE_DIR}/reports/matrices/paper.yaml")
+  QUADFAULT_PAPER_MATRIX="${PROJECT_SOURCE_DIR}/reports/matrices/paper.yaml"
+  QUADFAULT_DATA_DIR_FROM_BIN="${QUADFAULT_DATA_DIR_FROM_BIN}")
 target_link_libraries(quadfault PRIVATE quadfault::matrix CLI11::CLI11 fmt::fmt quadfault::warnings)

@@ -14,7 +14,9 @@ Action add_paper_command(CLI::App& app);
 Action add_matrix_command(CLI::App& app);
 Action add_list_command(CLI::App& app);
 
-/// The catalog directory built into the binary (the source tree's faults/catalog).
+/// The scenario catalog and the paper matrix: P/share/quadfault/... beside an installed binary
+/// P/bin/quadfault, else the source tree's faults/catalog and reports/matrices/paper.yaml.
 const char* default_catalog_dir() noexcept;
+const char* paper_matrix_file() noexcept;
 
 }  // namespace quadfault::cli

@@ -25,8 +25,6 @@ void link_benchmarks(const std::filesystem::path& out) {
 
 }  // namespace
 
-const char* default_catalog_dir() noexcept { return QUADFAULT_CATALOG_DIR; }
-
 Action add_paper_command(CLI::App& app) {
   auto opt = std::make_shared<PaperOptions>();
   CLI::App* cmd = app.add_subcommand("paper", "Fly the paper's catalog with dob, bs and bs-hi and write the comparison report");
@@ -35,7 +33,7 @@ Action add_paper_command(CLI::App& app) {
   cmd->add_flag("--no-resume", opt->no_resume, "Fly every cell again even if its result is on disk");
   return [opt] {
     MatrixRunRequest request;
-    request.matrix_file = QUADFAULT_PAPER_MATRIX;
+    request.matrix_file = paper_matrix_file();
     request.options.out_dir = opt->out;
     request.options.threads = opt->threads;
     request.options.resume = !opt->no_resume;

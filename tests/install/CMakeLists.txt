@@ -1,0 +1,9 @@
+# The installed package: `cmake --install` into a temporary prefix, move the prefix (the tree must be
+# relocatable), then configure, build and run a consumer project against it.
+set(work ${CMAKE_CURRENT_BINARY_DIR}/consumer-work)
+add_test(NAME install_consumer
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DPROJECT=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK=${work} -DRUN=consumer
+                 -DCXX=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/build_against_install.cmake)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 RESOURCE_LOCK install_prefix)

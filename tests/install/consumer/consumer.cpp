@@ -1,0 +1,32 @@
+// Flies fig7b with dob from the installed paper matrix. Expected: the paper matrix has 10 studies x
+// {dob, bs, bs-hi} = 30 cells, and fig7b~dob completes with SSE 1.49 % (README's table, the in-tree
+// result; the flight is deterministic, so an installed build must give the same figure).
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "quadfault/matrix/cell_runner.hpp"
+#include "quadfault/matrix/cells.hpp"
+#include "quadfault/matrix/matrix_parser.hpp"
+
+int main() {
+  namespace qm = quadfault::matrix;
+  const std::string data = QUADFAULT_DATA_DIR;
+  const qm::MatrixSpec spec =
+      qm::parse_matrix_file(data + "/reports/matrices/paper.yaml", data + "/faults/catalog");
+  const std::vector<qm::Cell> cells = qm::expand(spec);
+  if (cells.size() != 30) {
+    std::printf("expected 30 cells, got %zu\n", cells.size());
+    return 1;
+  }
+  for (const qm::Cell& cell : cells) {
+    if (cell.id != "fig7b~dob") continue;
+    const qm::CellRun run = qm::run_cell(cell, spec.digest);
+    const auto& sse = run.result.metrics.sse_abs_pct;
+    std::printf("%s: %s, sse %.4f %%\n", cell.id.c_str(), run.result.outcome.c_str(),
+                sse.ok() ? *sse.value() : -1.0);
+    return run.result.outcome == "completed" && sse.ok() && std::abs(*sse.value() - 1.49) < 0.005 ? 0 : 1;
+  }
+  std::printf("no cell fig7b~dob\n");
+  return 1;
+}
