@@ -68,9 +68,6 @@ void FlightConfig::validate() const {
     if (!p) throw core::InvalidParameter("FlightConfig.link_perturbations: contains a null entry");
   for (const auto& p : sensor_perturbations)
     if (!p) throw core::InvalidParameter("FlightConfig.sensor_perturbations: contains a null entry");
-  if (plant == PlantKind::reference && initial.on_ground)
-    throw core::InvalidParameter(
-        "FlightConfig.initial.on_ground: true with plant = reference, which has no ground");
 }
 
 }  // namespace quadfault::plant

@@ -4,25 +4,24 @@
 #include <Eigen/LU>
 #include <cmath>
 
-#include "quadfault/plant/rotor_model.hpp"
-
 namespace quadfault::plant {
 namespace {
 
-// Layout of the state vector: each block starts where the previous one ends, and together they
-// fill StateVector exactly (p 3, v 3, q 4, omega_B 3, Omega 4, phase 4 = 21).
-constexpr int kPos = 0;
-constexpr int kVel = kPos + 3;
-constexpr int kQuat = kVel + 3;
-constexpr int kOmega = kQuat + 4;
-constexpr int kSpeed = kOmega + 3;
-constexpr int kPhase = kSpeed + kRotorCount;
-constexpr int kStateSize = kPhase + kRotorCount;
-static_assert(kStateSize == ReferencePlant::StateVector::RowsAtCompileTime,
-              "the state layout must fill the state vector exactly");
+constexpr double kRpmToRadps = 0.10471975511965977;  // 2 pi / 60
+constexpr double kPi = 3.14159265358979323846;
 
-/// The rotation of q / |q| without normalising first: R = 1 + s (w [v]x + [v]x^2), s = 2 / |q|^2.
-Mat3 rotation_of(const ReferencePlant::StateVector& x) noexcept {
+/// Rotor hubs of eq 1 in units of the arm L: 1 at +X_B, 2 at -Y_B, 3 at -X_B, 4 at +Y_B; each spins
+/// opposite to the reaction torque eq 1 gives it (U4 = M1 - M2 + M3 - M4), i.e. -Z_B for 1 and 3.
+constexpr double kHubX[4] = {1.0, 0.0, -1.0, 0.0};
+constexpr double kHubY[4] = {0.0, -1.0, 0.0, 1.0};
+constexpr double kSpinAboutZ[4] = {-1.0, 1.0, -1.0, 1.0};
+
+// Layout of ReferencePlant::BodyState.
+constexpr int kPos = 0, kVel = 3, kQuat = 6, kOmega = 10, kStates = 13;
+using BodyState = ReferencePlant::BodyState;
+
+/// R(q / |q|) without normalising q first: R = 1 + s (w [v]x + [v]x^2), s = 2 / |q|^2.
+Mat3 rotation_of(const BodyState& x) noexcept {
   const double w = x[kQuat], a = x[kQuat + 1], b = x[kQuat + 2], c = x[kQuat + 3];
   const double s = 2.0 / (w * w + a * a + b * b + c * c);
   Mat3 R;
@@ -32,105 +31,219 @@ Mat3 rotation_of(const ReferencePlant::StateVector& x) noexcept {
   return R;
 }
 
+/// Inertia of a point mass at r about the origin: m (|r|^2 1 - r r^T) (parallel-axis theorem).
+Mat3 point_inertia(double mass_kg, const core::Vec3& r_m) noexcept {
+  return mass_kg * (r_m.squaredNorm() * Mat3::Identity() - r_m * r_m.transpose());
+}
+
+/// What stays fixed over one RK4 stage: the loads of eq 1 (body frame, about the combined CoM,
+/// imbalance included) and the air.
+struct StepLoads {
+  double force_B_N[3] = {0.0, 0.0, 0.0};
+  double torque_B_Nm[3] = {0.0, 0.0, 0.0};
+  double drag_coeff_kgpm[3] = {0.0, 0.0, 0.0};  ///< k times the drag multiplier
+  double wind_W_mps[3] = {0.0, 0.0, 0.0};
+};
+
+/// Eq 3 for the rigid-body states under loads held over the stage, written out in scalars (this
+/// is the reference plant's inner loop: four calls per physics step).
+void derivative(const BodyState& x, const ReferencePlant::Mass& mass, const StepLoads& loads,
+                double gravity_mps2, BodyState& dx) noexcept {
+  const double w = x[kQuat], a = x[kQuat + 1], b = x[kQuat + 2], c = x[kQuat + 3];
+  const double s = 2.0 / (w * w + a * a + b * b + c * c);
+  const double fx = loads.force_B_N[0], fy = loads.force_B_N[1], fz = loads.force_B_N[2];
+  const double inv_m = 1.0 / mass.mass_kg;
+  // v' = (R f_B + drag) / M - g e_z, R = R(q / |q|).
+  const double f_W[3] = {
+      (1.0 - s * (b * b + c * c)) * fx + s * (a * b - w * c) * fy + s * (a * c + w * b) * fz,
+      s * (a * b + w * c) * fx + (1.0 - s * (a * a + c * c)) * fy + s * (b * c - w * a) * fz,
+      s * (a * c - w * b) * fx + s * (b * c + w * a) * fy + (1.0 - s * (a * a + b * b)) * fz};
+  for (int i = 0; i < 3; ++i) {
+    const double air_mps = x[kVel + i] - loads.wind_W_mps[i];
+    dx[kPos + i] = x[kVel + i];
+    dx[kVel + i] = (f_W[i] - loads.drag_coeff_kgpm[i] * air_mps * std::abs(air_mps)) * inv_m;
+  }
+  dx[kVel + 2] -= gravity_mps2;
+  // q' = q (x) (0, omega_B) / 2.
+  const double p = x[kOmega], q = x[kOmega + 1], r = x[kOmega + 2];
+  dx[kQuat] = 0.5 * (-a * p - b * q - c * r);
+  dx[kQuat + 1] = 0.5 * (w * p + b * r - c * q);
+  dx[kQuat + 2] = 0.5 * (w * q + c * p - a * r);
+  dx[kQuat + 3] = 0.5 * (w * r + a * q - b * p);
+  // J omega' = tau - omega x J omega.
+  const Mat3& J = mass.inertia_B_kgm2;
+  const Mat3& Ji = mass.inertia_inv_B;
+  const double h[3] = {J(0, 0) * p + J(0, 1) * q + J(0, 2) * r, J(1, 0) * p + J(1, 1) * q + J(1, 2) * r,
+                       J(2, 0) * p + J(2, 1) * q + J(2, 2) * r};
+  const double net[3] = {loads.torque_B_Nm[0] - (q * h[2] - r * h[1]), loads.torque_B_Nm[1] - (r * h[0] - p * h[2]),
+                         loads.torque_B_Nm[2] - (p * h[1] - q * h[0])};
+  for (int i = 0; i < 3; ++i) dx[kOmega + i] = Ji(i, 0) * net[0] + Ji(i, 1) * net[1] + Ji(i, 2) * net[2];
+}
+
+/// x + h k, state by state.
+BodyState advanced(const BodyState& x, double h, const BodyState& k) noexcept {
+  BodyState out;
+  for (int i = 0; i < kStates; ++i) out[i] = x[i] + h * k[i];
+  return out;
+}
+
+double wrapped(double angle_rad) noexcept {
+  return angle_rad - 2.0 * kPi * std::floor((angle_rad + kPi) / (2.0 * kPi));
+}
+
+/// The body origin's height: the centre of mass minus R(q) c along Z.
+double origin_height_m(const BodyState& x, const core::Vec3& com_B_m) noexcept {
+  if (com_B_m.isZero(0.0)) return x[kPos + 2];
+  return x[kPos + 2] - rotation_of(x).row(2).dot(com_B_m);
+}
+
+/// Three-vector segment i of the state.
+Eigen::Map<core::Vec3> segment3(BodyState& x, int i) noexcept { return Eigen::Map<core::Vec3>(x.data() + i); }
+
 }  // namespace
 
 ReferencePlant::ReferencePlant(const PlantConfig& config, const PlantInitialState& initial)
-    : config_((config.validate(), config)), rotors_(config_.rotor) {
-  const Eigen::Quaterniond q(Eigen::AngleAxisd(initial.yaw_rad, core::Vec3::UnitZ()));
-  x_.segment<3>(kPos) = initial.pos_W_m;
-  x_.segment<3>(kVel) = initial.vel_W_mps;
-  x_.segment<4>(kQuat) << q.w(), q.x(), q.y(), q.z();
-  x_.segment<4>(kSpeed) = clamp_speed_rpm(config_.rotor, initial.rotor_speed_rpm);
-  set_mass_properties(nominal_);
+    : config_((config.validate(), config)) {
+  lag_decay_half_ = std::exp(-0.5 * config_.dt_s / config_.rotor_time_constant_s);
+  lag_decay_ = lag_decay_half_ * lag_decay_half_;
+  segment3(body_, kPos) = initial.pos_W_m;
+  segment3(body_, kVel) = initial.vel_W_mps;
+  body_[kQuat] = std::cos(0.5 * initial.yaw_rad);
+  body_[kQuat + 3] = std::sin(0.5 * initial.yaw_rad);
+  rotor_speed_rpm_ = initial.rotor_speed_rpm.cwiseMax(config_.rotor.min_speed_rpm).cwiseMin(config_.rotor.max_speed_rpm);
+  set_mass(VehicleCondition{});
   read_state();
 }
 
-void ReferencePlant::set_mass_properties(const VehicleCondition& condition) noexcept {
-  const Mat3 R_WB = rotation_of(x_);
-  const core::Vec3 omega_W = R_WB * x_.segment<3>(kOmega);
-  const core::Vec3 old_offset_W = R_WB * mass_.com_B_m;
-  const core::Vec3 origin_W = x_.segment<3>(kPos) - old_offset_W;
-  const core::Vec3 origin_vel_W = x_.segment<3>(kVel) - omega_W.cross(old_offset_W);
-  mass_ = plant::mass_properties(config_.vehicle, condition);
-  inertia_inv_B_ = mass_.inertia_B_kgm2.inverse();
-  payloads_.attached = condition.attached;
-  payloads_.attached_count = condition.attached_count;
-  const core::Vec3 new_offset_W = R_WB * mass_.com_B_m;
-  x_.segment<3>(kPos) = origin_W + new_offset_W;
-  x_.segment<3>(kVel) = origin_vel_W + omega_W.cross(new_offset_W);
-}
+void ReferencePlant::set_mass(const VehicleCondition& condition) noexcept {
+  // Keep the rigid velocity field: the body origin's pose and velocity and omega stay as they are.
+  const Mat3 R_WB = rotation_of(body_);
+  const core::Vec3 omega_W = R_WB * segment3(body_, kOmega);
+  const core::Vec3 origin_W = segment3(body_, kPos) - R_WB * mass_.com_B_m;
+  const core::Vec3 origin_vel_W = segment3(body_, kVel) - omega_W.cross(R_WB * mass_.com_B_m);
 
-ReferencePlant::StateVector ReferencePlant::derivative(const StateVector& x, const core::Vec4& cmd_rpm,
-                                                       const VehicleCondition& condition) const noexcept {
-  const Mat3 R_WB = rotation_of(x);
-  const core::Vec3 omega_B = x.segment<3>(kOmega);
-  const core::Vec4 speed_rpm = x.segment<4>(kSpeed).cwiseMax(config_.rotor.min_speed_rpm);
-  const RotorLoads loads = rotors_.loads(speed_rpm, condition.rotor_efficiency);
-  const core::Vec4& F = loads.thrust_N;
-  const core::Vec4& M = loads.torque_Nm;
-  const double L = config_.vehicle.arm_m;
-
-  // Eq 1.
-  const double U1 = F.sum();
-  core::Vec3 torque_B((F[3] - F[1]) * L, (F[2] - F[0]) * L, M[0] - M[1] + M[2] - M[3]);
-  torque_B -= mass_.com_B_m.cross(core::Vec3(0.0, 0.0, U1));
-  core::Vec3 force_B(0.0, 0.0, U1);
-  for (int i = 0; i < kRotorCount; ++i) {
-    const double amplitude_N = condition.rotor_imbalance_N[static_cast<std::size_t>(i)];
-    if (amplitude_N == 0.0) continue;  // the common case: no imbalance
-    const core::Vec3 imbalance_B =
-        amplitude_N * core::Vec3(std::cos(x[kPhase + i]), std::sin(x[kPhase + i]), 0.0);
-    force_B += imbalance_B;
-    torque_B += (rotor_position_B_m(i, L) - mass_.com_B_m).cross(imbalance_B);
+  // M = m + sum m_j, c = sum m_j o_j / M, J_c = diag(I) + sum m_j [o_j] - M [c] (point inertias).
+  const core::VehicleParams& v = config_.vehicle;
+  mass_.mass_kg = v.mass_kg;
+  core::Vec3 first_moment = core::Vec3::Zero();
+  Mat3 inertia_origin = v.inertia_kgm2.asDiagonal();
+  payload_count_ = condition.attached_count;
+  for (int j = 0; j < condition.attached_count; ++j) {
+    const AttachedMass& m = condition.attached[static_cast<std::size_t>(j)];
+    payloads_[static_cast<std::size_t>(j)] = m;
+    mass_.mass_kg += m.mass_kg;
+    first_moment += m.mass_kg * m.offset_B_m;
+    inertia_origin += point_inertia(m.mass_kg, m.offset_B_m);
   }
+  mass_.com_B_m = first_moment / mass_.mass_kg;
+  mass_.inertia_B_kgm2 = inertia_origin - point_inertia(mass_.mass_kg, mass_.com_B_m);
+  mass_.inertia_inv_B = mass_.inertia_B_kgm2.inverse();
 
-  // Eq 3.
-  const core::Vec3 air_vel_mps = x.segment<3>(kVel) - condition.wind_W_mps;
-  const core::Vec3 drag_W_N = -condition.drag_multiplier *
-      (config_.vehicle.drag_coeff_kgpm.array() * air_vel_mps.array() * air_vel_mps.array().abs()).matrix();
-  StateVector dx;
-  dx.segment<3>(kPos) = x.segment<3>(kVel);
-  dx.segment<3>(kVel) = (R_WB * force_B + drag_W_N) / mass_.mass_kg -
-                        config_.vehicle.gravity_mps2 * core::Vec3::UnitZ();
-  // q' = q (x) (0, omega_B) / 2.
-  const double w = x[kQuat], a = x[kQuat + 1], b = x[kQuat + 2], c = x[kQuat + 3];
-  const double p = omega_B.x(), q = omega_B.y(), r = omega_B.z();
-  dx.segment<4>(kQuat) << 0.5 * (-a * p - b * q - c * r), 0.5 * (w * p + b * r - c * q),
-      0.5 * (w * q + c * p - a * r), 0.5 * (w * r + a * q - b * p);
-  dx.segment<3>(kOmega) =
-      inertia_inv_B_ * (torque_B - omega_B.cross(mass_.inertia_B_kgm2 * omega_B));
-  // Eq 2.
-  dx.segment<4>(kSpeed) = (cmd_rpm - x.segment<4>(kSpeed)) / config_.rotor_time_constant_s;
-  for (int i = 0; i < kRotorCount; ++i)
-    dx[kPhase + i] = kSpinSign[static_cast<std::size_t>(i)] * x[kSpeed + i] * kRpmToRadps;
-  return dx;
+  segment3(body_, kPos) = origin_W + R_WB * mass_.com_B_m;
+  segment3(body_, kVel) = origin_vel_W + omega_W.cross(R_WB * mass_.com_B_m);
 }
 
-void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm) noexcept { step(rotor_cmd_rpm, nominal_); }
+void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm) noexcept { step(rotor_cmd_rpm, VehicleCondition{}); }
 
 void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleCondition& condition) noexcept {
-  if (!same_payloads(condition, payloads_)) set_mass_properties(condition);
-  const core::Vec4 cmd_rpm = clamp_speed_rpm(config_.rotor, rotor_cmd_rpm);
-  const double h = config_.dt_s;
-  const StateVector k1 = derivative(x_, cmd_rpm, condition);
-  const StateVector k2 = derivative(x_ + 0.5 * h * k1, cmd_rpm, condition);
-  const StateVector k3 = derivative(x_ + 0.5 * h * k2, cmd_rpm, condition);
-  const StateVector k4 = derivative(x_ + h * k3, cmd_rpm, condition);
-  x_ += (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
-  x_.segment<4>(kQuat).normalize();
-  for (int i = 0; i < kRotorCount; ++i) x_[kPhase + i] = wrap_phase_rad(x_[kPhase + i]);
+  bool same_payloads = condition.attached_count == payload_count_;
+  for (int j = 0; same_payloads && j < payload_count_; ++j) {
+    const auto i = static_cast<std::size_t>(j);
+    same_payloads = condition.attached[i].mass_kg == payloads_[i].mass_kg &&
+                    condition.attached[i].offset_B_m == payloads_[i].offset_B_m;
+  }
+  if (!same_payloads) set_mass(condition);
+
+  const double h = config_.dt_s, tau = config_.rotor_time_constant_s;
+  const core::RotorCurve& curve = config_.rotor;
+  const core::Vec4 cmd_rpm = rotor_cmd_rpm.cwiseMax(curve.min_speed_rpm).cwiseMin(curve.max_speed_rpm);
+  const core::Vec4 gap_rpm = rotor_speed_rpm_ - cmd_rpm;
+  // Eq 2 exactly: the mean of c + g e^(-t/tau) over [0, h] is c + g tau (1 - e^(-h/tau)) / h.
+  const core::Vec4 mean_rpm = cmd_rpm + (tau / h * (1.0 - lag_decay_)) * gap_rpm;
+
+  // Eq 34-35 at the mean speed, one logarithm per rotor: Omega^e = exp(e ln Omega).
+  double F[4], M[4];
+  for (int i = 0; i < 4; ++i) {
+    const double e = condition.rotor_efficiency[static_cast<std::size_t>(i)];
+    const double ln_speed = std::log(mean_rpm[i]);
+    F[i] = e * curve.thrust_coeff * std::exp(curve.thrust_exponent * ln_speed);
+    M[i] = e * curve.torque_coeff * std::exp(curve.torque_exponent * ln_speed);
+  }
+  const double L = config_.vehicle.arm_m;
+  const double U1 = F[0] + F[1] + F[2] + F[3];
+  const core::Vec3& c = mass_.com_B_m;
+  // Eq 1 about the body origin, then moved to the combined CoM: - c x (0, 0, U1).
+  StepLoads loads;
+  loads.force_B_N[2] = U1;
+  loads.torque_B_Nm[0] = (F[3] - F[1]) * L - c.y() * U1;
+  loads.torque_B_Nm[1] = (F[2] - F[0]) * L + c.x() * U1;
+  loads.torque_B_Nm[2] = M[0] - M[1] + M[2] - M[3];
+  for (int i = 0; i < 3; ++i) {
+    loads.drag_coeff_kgpm[i] = condition.drag_multiplier * config_.vehicle.drag_coeff_kgpm[i];
+    loads.wind_W_mps[i] = condition.wind_W_mps[i];
+  }
+
+  // Imbalance forces at the stage times 0, h/2, h: the phase integrates Omega(t) exactly.
+  bool imbalanced = false;
+  for (double a : condition.rotor_imbalance_N) imbalanced = imbalanced || a != 0.0;
+  StepLoads stage_loads[3] = {loads, loads, loads};
+  if (imbalanced) {
+    const double decays[3] = {1.0, lag_decay_half_, lag_decay_};
+    const double times[3] = {0.0, 0.5 * h, h};
+    for (int s = 0; s < 3; ++s)
+      for (int i = 0; i < 4; ++i) {
+        const double amplitude_N = condition.rotor_imbalance_N[static_cast<std::size_t>(i)];
+        if (amplitude_N == 0.0) continue;
+        const double turned_rpm_s = cmd_rpm[i] * times[s] + gap_rpm[i] * tau * (1.0 - decays[s]);
+        const double phase = phase_rad_[static_cast<std::size_t>(i)] + kSpinAboutZ[i] * kRpmToRadps * turned_rpm_s;
+        const core::Vec3 f_B = amplitude_N * core::Vec3(std::cos(phase), std::sin(phase), 0.0);
+        const core::Vec3 tau_B = (core::Vec3(kHubX[i] * L, kHubY[i] * L, 0.0) - c).cross(f_B);
+        for (int k = 0; k < 3; ++k) {
+          stage_loads[s].force_B_N[k] += f_B[k];
+          stage_loads[s].torque_B_Nm[k] += tau_B[k];
+        }
+      }
+  }
+
+  // Classic RK4 on the rigid body.
+  const double g = config_.vehicle.gravity_mps2;
+  BodyState k1, k2, k3, k4;
+  derivative(body_, mass_, stage_loads[0], g, k1);
+  derivative(advanced(body_, 0.5 * h, k1), mass_, stage_loads[1], g, k2);
+  derivative(advanced(body_, 0.5 * h, k2), mass_, stage_loads[1], g, k3);
+  derivative(advanced(body_, h, k3), mass_, stage_loads[2], g, k4);
+  BodyState next;
+  for (int i = 0; i < kStates; ++i) next[i] = body_[i] + (h / 6.0) * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+  Eigen::Map<core::Vec4>(next.data() + kQuat).normalize();
+
+  if (config_.ground_enabled && origin_height_m(next, c) < kBodyHalfHeight_m) {
+    // Resting (or landing): held on the floor as it was, the body origin at the floor's height.
+    const double lift_m = kBodyHalfHeight_m - origin_height_m(body_, c);
+    next = body_;
+    next[kPos + 2] += lift_m;
+    for (int i = 0; i < 3; ++i) next[kVel + i] = next[kOmega + i] = 0.0;
+  }
+  body_ = next;
+  rotor_speed_rpm_ = cmd_rpm + lag_decay_ * gap_rpm;
+  for (int i = 0; i < 4; ++i) {
+    const double turned_rpm_s = cmd_rpm[i] * h + gap_rpm[i] * tau * (1.0 - lag_decay_);
+    auto& phase = phase_rad_[static_cast<std::size_t>(i)];
+    phase = wrapped(phase + kSpinAboutZ[i] * kRpmToRadps * turned_rpm_s);
+  }
   state_.t_s = static_cast<double>(++step_count_) * h;
   read_state();
 }
 
 void ReferencePlant::read_state() noexcept {
-  state_.R_WB = rotation_of(x_);
-  state_.omega_B_radps = x_.segment<3>(kOmega);
+  state_.R_WB = rotation_of(body_);
+  state_.omega_B_radps = segment3(body_, kOmega);
+  state_.pos_W_m = segment3(body_, kPos);
+  state_.vel_W_mps = segment3(body_, kVel);
+  state_.rotor_speed_rpm = rotor_speed_rpm_;
+  if (mass_.com_B_m.isZero(0.0)) return;
   const core::Vec3 offset_W = state_.R_WB * mass_.com_B_m;
-  const core::Vec3 omega_W = state_.R_WB * state_.omega_B_radps;
-  state_.pos_W_m = x_.segment<3>(kPos) - offset_W;
-  state_.vel_W_mps = x_.segment<3>(kVel) - omega_W.cross(offset_W);
-  state_.rotor_speed_rpm = x_.segment<4>(kSpeed);
+  state_.pos_W_m -= offset_W;
+  state_.vel_W_mps -= (state_.R_WB * state_.omega_B_radps).cross(offset_W);
 }
 
 }  // namespace quadfault::plant

@@ -233,10 +233,6 @@ TEST(FlightLoop, InvalidConfigIsASetupErrorNamingTheField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("attitude_hz"), std::string::npos) << e.what();
   }
-  config = hover_config(1.0);
-  config.plant = PlantKind::reference;
-  config.initial.on_ground = true;
-  EXPECT_THROW((void)fly(config, position, attitude), std::invalid_argument);
 }
 
 }  // namespace

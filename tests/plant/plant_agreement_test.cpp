@@ -1,6 +1,7 @@
-// Cross-check: Bullet (semi-implicit Euler, exact rotor lag) against the independent RK4 reference,
-// open loop. The reference's own error is negligible at these steps (4th order), so the difference
-// is Bullet's first-order integration error: it must be small and shrink in proportion to dt.
+// Cross-check: Bullet (semi-implicit Euler, exact rotor lag) against the independent RK4 reference
+// (exact rotor lag, its own rotor curves and mass properties), open loop. The reference's own error
+// is negligible at these steps (4th order), so the difference is Bullet's first-order integration
+// error: it must be small and shrink in proportion to dt.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,13 +57,13 @@ Difference fly_both(const VehicleCondition& condition, double duration_s, double
 /// the attitude with the end-of-step rate, ~omega dt / 2 = 0.35 mrad ahead per half cycle; the
 /// tilt error then turns the thrust (g * 1e-3 rad * t^2 / 2 ~ 5 mm over 1 s at worst).
 /// Tolerances at 1 kHz over 1 s: 5e-3 m (measured 2.2e-3), 2e-3 rad (measured 0.89e-3),
-/// 1e-3 rad/s (measured 1.3e-4), rotor 1e-5 RPM (the reference's RK4 error, measured 5.8e-6).
+/// 1e-3 rad/s (measured 1.3e-4), rotor 1e-9 RPM (both solve eq 2 exactly: rounding, measured 4.5e-13).
 TEST(PlantAgreement, NominalVehicleOpenLoopOneSecond) {
   const Difference d = fly_both(VehicleCondition{}, 1.0, 1000.0);
   EXPECT_LT(d.pos_m, 5e-3);
   EXPECT_LT(d.att_rad, 2e-3);
   EXPECT_LT(d.omega_radps, 1e-3);
-  EXPECT_LT(d.rotor_rpm, 1e-5);
+  EXPECT_LT(d.rotor_rpm, 1e-9);
 }
 
 TEST(PlantAgreement, DifferenceShrinksLinearlyWithTheStep) {
@@ -95,7 +96,7 @@ TEST(PlantAgreement, OffAxisPayloadWindAndDamageOpenLoop) {
 
 TEST(PlantAgreement, RotorImbalanceOpenLoop) {
   // 0.5 N imbalance on rotor 1 turning at ~47 Hz: Bullet samples the turning force once per step,
-  // RK4 four times; the sampling difference averages out over each turn. Tolerances 5e-3 m
+  // the reference at each RK4 stage; the sampling difference averages out over each turn. Tolerances 5e-3 m
   // (measured 5.9e-4), 5e-3 rad (measured 9.2e-4).
   VehicleCondition c;
   c.rotor_imbalance_N = {0.5, 0.0, 0.0, 0.0};

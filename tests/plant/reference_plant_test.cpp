@@ -1,4 +1,4 @@
-// ReferencePlant (RK4) against values derived by hand.
+// ReferencePlant (RK4, exact rotor lag) against values derived by hand.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -39,14 +39,14 @@ TEST(ReferencePlant, FallWithDragMatchesTanhSolution) {
 }
 
 TEST(ReferencePlant, RotorLagStepResponse) {
-  // Omega(t) = 3200 - 800 e^(-t/tau). RK4's local error on this linear ODE is h^5/120 of the gap,
-  // h = dt/tau = 0.0588: 5.9e-9; over 51 steps, 51 * 5.9e-9 * 800 * e^-3 = 1.2e-5 RPM (measured
-  // 1.25e-5). Tolerance 2e-5 RPM.
+  // Omega(t) = 3200 - 800 e^(-t/tau). The plant solves eq 2 exactly (a factor e^(-dt/tau) per
+  // step), so only rounding remains: 51 products of about 1e-16 relative error on 800 RPM, ~1e-11
+  // RPM. Tolerance 1e-9 RPM.
   const PlantConfig config = free_air();
   ReferencePlant plant(config, spinning_at(core::Vec4::Constant(2400.0)));
   run_for(plant, core::Vec4::Constant(3200.0), VehicleCondition{}, 51);
   const double expected = 3200.0 - 800.0 * std::exp(-0.051 / config.rotor_time_constant_s);
-  EXPECT_NEAR(plant.state().rotor_speed_rpm[2], expected, 2e-5);
+  EXPECT_NEAR(plant.state().rotor_speed_rpm[2], expected, 1e-9);
 }
 
 TEST(ReferencePlant, YawTorqueSignFollowsEqOne) {

@@ -44,7 +44,8 @@ struct SensorParams {
   void validate() const;
 };
 
-/// Which plant flies: Bullet (the simulation) or the independent RK4 reference (cross-checks).
+/// Which plant flies: Bullet (the simulation) or the independent RK4 reference (cross-checks and
+/// fast sweeps: about a quarter of Bullet's cost per flight).
 enum class PlantKind { bullet, reference };
 
 [[nodiscard]] std::string_view to_string(PlantKind kind) noexcept;
@@ -69,8 +70,8 @@ struct FlightConfig {
   /// ground-station loop (every command the position controller sends is in the trace), and a
   /// 20 s flight's trace is 1001 samples of 224 B (219 KiB).
   int trace_decimation = 20;
-  bool ground_enabled = true;             ///< a finite static ground box at z = 0 (Bullet plant only)
-  PlantKind plant = PlantKind::bullet;    ///< the reference plant has no ground: initial.on_ground is invalid
+  bool ground_enabled = true;             ///< the ground at z = 0 (both plants; see PlantConfig)
+  PlantKind plant = PlantKind::bullet;    ///< which plant flies (the reference: the fast sweep plant)
   DivergenceLimits divergence;
   std::shared_ptr<const core::ReferenceTrajectory> reference;
   /// Each flight needs its own perturbation instances (they may hold filter state).

@@ -12,7 +12,7 @@ struct PlantConfig {
   core::RotorCurve rotor;                 ///< eq 34-35 and the speed limits
   double dt_s = 0.001;                    ///< fixed physics step (s)
   double rotor_time_constant_s = 0.017;   ///< tau of the first-order rotor lag, eq 2 (model.md reading)
-  bool ground_enabled = true;             ///< Bullet only: a finite static ground box, top face at z = 0
+  bool ground_enabled = true;             ///< the ground at z = 0 (Bullet: a finite static box; reference: a level floor)
   /// Throws std::invalid_argument (core::InvalidParameter) naming the field and value.
   void validate() const;
 };

@@ -1,28 +1,34 @@
 #pragma once
-// An independent plant for cross-checks (issue 3): the rigid-body equations of eq 3 with full
-// rotation (unit quaternion), the rotor lag of eq 2 and the rotor inputs of eq 1, integrated by
-// fixed-step classic Runge-Kutta 4. It shares no code with Bullet; it takes the same rotor
-// commands and vehicle conditions as BulletPlant.
+// An independent plant (no Bullet, none of BulletPlant's code): the rigid-body equations of eq 3
+// with full rotation (unit quaternion) integrated by classic Runge-Kutta 4, the rotor lag of eq 2
+// solved exactly, the rotor curves of eq 34-35 and the payloads' mass properties computed here in
+// its own few lines. Cross-checks fly it beside BulletPlant; sweeps use it as the fast plant.
+#include <array>
 #include <cstdint>
 
 #include <Eigen/Core>
 
-#include "quadfault/plant/mass_properties.hpp"
 #include "quadfault/plant/perturbation.hpp"
 #include "quadfault/plant/plant_state.hpp"
-#include "quadfault/plant/rotor_model.hpp"
 
 namespace quadfault::plant {
 
-/// State x = (p, v, q, omega_B, Omega, phase), p and v of the combined centre of mass, and
+/// Per physics step of length h, with the rotor command c clamped to the speed limits and held:
+///   Omega_i(t) = c_i + (Omega_i(0) - c_i) e^(-t/tau)                         (eq 2, exact)
+///   loads at the step's mean speed: F_i = e_i kF Omega^eF, M_i = e_i kM Omega^eM   (eq 34-35)
+///   U1 = sum F_i, U2 = (F4 - F2) L, U3 = (F3 - F1) L, U4 = M1 - M2 + M3 - M4      (eq 1)
+/// held over the step, then RK4 on the 13 rigid-body states (p, v of the combined centre of mass,
+/// q, omega_B):
 ///   p' = v,
 ///   M v' = R(q) (F_imb_x, F_imb_y, U1)_B - M g e_z - k m_d v_rel .* |v_rel|,  v_rel = v - wind  (eq 3),
 ///   q' = q (x) (0, omega_B) / 2,
-///   J omega_B' = (U2, U3, U4) - c x (0, 0, U1) + sum_i (r_i - c) x F_imb_i - omega_B x J omega_B  (eq 3),
-///   Omega_i' = (c_i - Omega_i) / tau  (eq 2),  phase_i' = spin_i Omega_i 2 pi / 60,
-/// with U1 = sum F_i, U2 = (F4 - F2) L, U3 = (F3 - F1) L, U4 = M1 - M2 + M3 - M4 (eq 1), the rotor
-/// command c clamped to the speed limits and held over the step. No ground: it flies in free air.
+///   J omega_B' = (U2, U3, U4) - c x (0, 0, U1) + sum_i (r_i - c) x F_imb_i - omega_B x J omega_B,
+/// the imbalance force turning with its rotor at the exact phase of each RK4 stage.
 /// A payload change keeps the rigid velocity field (as BulletPlant does).
+/// Ground (config.ground_enabled): a level floor with the body origin resting kBodyHalfHeight_m
+/// above z = 0. A step that would take the origin below it ends resting there, level as it was,
+/// with zero velocity and body rates (an inelastic, sticking contact): the vehicle stays put
+/// until the thrust lifts it, as it does on Bullet's ground box.
 class ReferencePlant {
  public:
   /// Throws std::invalid_argument naming the field when config fails validate().
@@ -32,24 +38,32 @@ class ReferencePlant {
   void step(const core::Vec4& rotor_cmd_rpm, const VehicleCondition& condition) noexcept;
 
   [[nodiscard]] const PlantState& state() const noexcept { return state_; }
-  [[nodiscard]] const MassProperties& mass_properties() const noexcept { return mass_; }
 
-  using StateVector = Eigen::Matrix<double, 21, 1>;
+  /// The 13 rigid-body states RK4 integrates: position (0-2, m) and velocity (3-5, m/s) of the
+  /// combined centre of mass in the world frame, q_WB = (w, x, y, z) (6-9, unit between steps),
+  /// omega_B (10-12, rad/s).
+  using BodyState = std::array<double, 13>;
+  /// Mass, combined centre of mass (from the body origin) and inertia about it, body axes.
+  struct Mass {
+    double mass_kg = 0.0;
+    core::Vec3 com_B_m = core::Vec3::Zero();
+    Mat3 inertia_B_kgm2 = Mat3::Identity();
+    Mat3 inertia_inv_B = Mat3::Identity();
+  };
 
  private:
-  void set_mass_properties(const VehicleCondition& condition) noexcept;
-  [[nodiscard]] StateVector derivative(const StateVector& x, const core::Vec4& cmd_rpm,
-                                       const VehicleCondition& condition) const noexcept;
+  void set_mass(const VehicleCondition& condition) noexcept;
   void read_state() noexcept;
 
   PlantConfig config_;
-  RotorModel rotors_;
-  StateVector x_ = StateVector::Zero();
+  double lag_decay_half_ = 0.0, lag_decay_ = 0.0;  ///< e^(-h/2/tau), e^(-h/tau)
+  BodyState body_{};
+  Mass mass_;
+  core::Vec4 rotor_speed_rpm_ = core::Vec4::Zero();
+  std::array<double, 4> phase_rad_{};               ///< imbalance phase of each rotor
+  std::array<AttachedMass, VehicleCondition::kMaxAttached> payloads_{};
+  int payload_count_ = 0;
   PlantState state_;
-  MassProperties mass_;
-  Mat3 inertia_inv_B_ = Mat3::Identity();
-  VehicleCondition payloads_;
-  VehicleCondition nominal_;
   std::int64_t step_count_ = 0;
 };
 

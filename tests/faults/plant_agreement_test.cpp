@@ -1,0 +1,60 @@
+// The two plants closed loop over the whole catalog: every study flown by dob and bs in the Bullet
+// plant and in the independent reference plant (RK4, exact rotor lag, its own rotor curves, mass
+// properties and floor), the same faults, seeds and rates. The reference is the fast plant of the
+// sweeps (`plant: reference`), so it must tell the same story: the traces stay within 1 mm.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "quadfault/core/controller_registry.hpp"
+#include "quadfault/faults/catalog.hpp"
+#include "quadfault/faults/scenario_flight.hpp"
+#include "quadfault/plant/flight.hpp"
+
+namespace quadfault::faults {
+namespace {
+
+plant::FlightResult fly_on(const Scenario& s, std::string_view controller, plant::PlantKind kind) {
+  plant::FlightConfig config = make_flight_config(s);
+  config.plant = kind;
+  core::ControllerPair pair = core::make_controller(controller, core::default_gains(controller), config.vehicle);
+  return plant::fly(config, *pair.position, *pair.attitude);
+}
+
+/// Bullet integrates by semi-implicit Euler (first order), the reference by RK4 with the same
+/// loads held over each 1 ms step; the loop corrects their difference instead of letting it grow.
+/// Flights that start in the air: tolerance 1 mm in position (measured at most 6.7e-4 m, fig7c dob),
+/// 5 mrad in attitude (measured at most 3.3e-3). Flights that start on the ground (fig10a-c, fig12,
+/// no-payload) hold the step's start, 5 cm, for 1 s: the thrust then nearly balances the weight
+/// and Bullet's box rocks and slides on its contact points with mocap noise and a damaged rotor,
+/// which the reference's sticking floor does not model. Those differ by up to 5.5 mm (no-payload)
+/// and 25 mrad before take-off and converge after it; tolerance 1 cm and 50 mrad.
+TEST(PlantAgreement, EveryCatalogFlightWithinOneMillimetreInTheAir) {
+  double worst_air_m = 0.0, worst_ground_m = 0.0;
+  for (const Scenario& s : load_catalog(QUADFAULT_CATALOG_DIR)) {
+    for (const char* controller : {"dob", "bs"}) {
+      SCOPED_TRACE(s.name + " " + controller);
+      const plant::FlightResult bullet = fly_on(s, controller, plant::PlantKind::bullet);
+      const plant::FlightResult reference = fly_on(s, controller, plant::PlantKind::reference);
+      ASSERT_EQ(bullet.outcome, plant::FlightOutcome::completed) << bullet.message;
+      ASSERT_EQ(reference.outcome, plant::FlightOutcome::completed) << reference.message;
+      ASSERT_EQ(bullet.trace.size(), reference.trace.size());
+      double pos_m = 0.0, att_rad = 0.0;
+      for (std::size_t i = 0; i < bullet.trace.size(); ++i) {
+        pos_m = std::max(pos_m, (bullet.trace[i].pos_m - reference.trace[i].pos_m).norm());
+        att_rad = std::max(att_rad, (bullet.trace[i].euler_rad - reference.trace[i].euler_rad).cwiseAbs().maxCoeff());
+      }
+      std::printf("%-10s %-3s max |d pos| %.3e m, max |d euler| %.3e rad\n", s.name.c_str(), controller, pos_m,
+                  att_rad);
+      double& worst_m = s.initial.on_ground ? worst_ground_m : worst_air_m;
+      worst_m = std::max(worst_m, pos_m);
+      EXPECT_LT(pos_m, s.initial.on_ground ? 1e-2 : 1e-3);
+      EXPECT_LT(att_rad, s.initial.on_ground ? 5e-2 : 5e-3);
+    }
+  }
+  std::printf("largest position difference: %.3e m in the air, %.3e m from the ground\n", worst_air_m, worst_ground_m);
+}
+
+}  // namespace
+}  // namespace quadfault::faults
