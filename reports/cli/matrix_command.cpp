@@ -14,7 +14,7 @@ namespace quadfault::cli {
 namespace {
 
 struct MatrixOptions {
-  std::string file, out = "matrix-out", catalog, shard;
+  std::string file, out = "matrix-out", catalog, shard, plant;
   int threads = 0;
   bool no_resume = false;
   std::vector<std::string> shard_dirs;
@@ -24,12 +24,20 @@ void add_common(CLI::App* cmd, MatrixOptions& opt) {
   cmd->add_option("matrix", opt.file, "Matrix YAML file")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", opt.out, "Output folder")->capture_default_str();
   cmd->add_option("--catalog", opt.catalog, "Scenario catalog folder (default: the built-in faults/catalog)");
+  cmd->add_option("--plant", opt.plant, "bullet or reference (the fast RK4 plant): instead of the file's `plant:`")
+      ->check(CLI::IsMember({"bullet", "reference"}));
+}
+
+std::optional<plant::PlantKind> plant_choice(const MatrixOptions& opt) {
+  if (opt.plant.empty()) return std::nullopt;
+  return opt.plant == "reference" ? plant::PlantKind::reference : plant::PlantKind::bullet;
 }
 
 int run(const MatrixOptions& opt) {
   MatrixRunRequest request;
   request.matrix_file = opt.file;
   request.catalog = opt.catalog;
+  request.plant = plant_choice(opt);
   request.options.out_dir = opt.out;
   request.options.threads = opt.threads;
   request.options.resume = !opt.no_resume;
@@ -45,7 +53,7 @@ int run(const MatrixOptions& opt) {
 }
 
 int merge(const MatrixOptions& opt) {
-  const matrix::MatrixSpec spec = matrix::parse_matrix_file(opt.file, opt.catalog.empty() ? default_catalog_dir() : opt.catalog);
+  const matrix::MatrixSpec spec = load_matrix(opt.file, opt.catalog, plant_choice(opt));
   const auto cells = matrix::expand(spec);
   std::vector<std::filesystem::path> dirs(opt.shard_dirs.begin(), opt.shard_dirs.end());
   try {
@@ -58,7 +66,7 @@ int merge(const MatrixOptions& opt) {
 }
 
 int list_cells(const MatrixOptions& opt) {
-  const matrix::MatrixSpec spec = matrix::parse_matrix_file(opt.file, opt.catalog.empty() ? default_catalog_dir() : opt.catalog);
+  const matrix::MatrixSpec spec = load_matrix(opt.file, opt.catalog, plant_choice(opt));
   for (const auto& cell : matrix::expand(spec)) std::cout << cell.id << "\n";
   return kExitOk;
 }

@@ -24,9 +24,15 @@ int finish_matrix(const matrix::MatrixSpec& spec, const std::vector<matrix::Cell
   return summary.all_gates_hold ? kExitOk : kExitGateFailed;
 }
 
+matrix::MatrixSpec load_matrix(const std::filesystem::path& matrix_file, const std::filesystem::path& catalog,
+                               std::optional<plant::PlantKind> plant) {
+  matrix::MatrixSpec spec = matrix::parse_matrix_file(matrix_file, catalog.empty() ? default_catalog_dir() : catalog);
+  if (plant) matrix::choose_plant(spec, *plant);
+  return spec;
+}
+
 int run_matrix(const MatrixRunRequest& request) {
-  const std::filesystem::path catalog = request.catalog.empty() ? default_catalog_dir() : request.catalog;
-  const matrix::MatrixSpec spec = matrix::parse_matrix_file(request.matrix_file, catalog);
+  const matrix::MatrixSpec spec = load_matrix(request.matrix_file, request.catalog, request.plant);
   const std::vector<matrix::Cell> cells = matrix::expand(spec);
   const matrix::RunCounts counts = matrix::run_cells(spec, cells, request.options);
   std::cerr << fmt::format("matrix {}: {} cells, {} flown, {} already done\n", spec.name, counts.total, counts.flown,

@@ -1,6 +1,7 @@
 #pragma once
 // The steps `matrix run`, `matrix merge` and `paper` share.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,8 +13,14 @@ namespace quadfault::cli {
 struct MatrixRunRequest {
   std::filesystem::path matrix_file;
   std::filesystem::path catalog;   ///< empty: the built-in catalog
+  std::optional<plant::PlantKind> plant;  ///< --plant: instead of the file's `plant:`
   matrix::RunOptions options;
 };
+
+/// Parses the matrix file with the command line's catalog and plant choice.
+[[nodiscard]] matrix::MatrixSpec load_matrix(const std::filesystem::path& matrix_file,
+                                             const std::filesystem::path& catalog,
+                                             std::optional<plant::PlantKind> plant);
 
 /// Parses, expands and runs the matrix (or its shard); for a whole run, aggregates and prints the
 /// summary and gates. Returns the exit code (0 gates hold, 1 some fail).

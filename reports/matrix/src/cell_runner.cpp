@@ -76,7 +76,8 @@ CellRun run_cell(const Cell& cell, const std::string& digest) noexcept {
   CellRun run;
   run.result = identity_of(cell, digest);
   try {
-    const plant::FlightConfig config = faults::make_flight_config(cell.flown);
+    plant::FlightConfig config = faults::make_flight_config(cell.flown);
+    config.plant = cell.plant;
     auto controller = core::make_controller(cell.variant->base, cell.variant->resolved, config.vehicle);
     run.flight = plant::fly(config, *controller.position, *controller.attitude);
     run.result.outcome = std::string(plant::to_string(run.flight.outcome));

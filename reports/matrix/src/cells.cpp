@@ -55,6 +55,8 @@ std::vector<Cell> expand(const MatrixSpec& spec) {
         if (point.parameter) variant_id += "~" + *point.parameter + "=" + faults::number_text(point.value);
         // The seed is part of the id only when the matrix sweeps seeds.
         if (!spec.seeds.empty()) variant_id += "~s" + std::to_string(seed);
+        // The plant only when it is not the default, so that Bullet matrices keep their ids.
+        if (spec.plant != plant::PlantKind::bullet) variant_id += "~plant=" + std::string(plant::to_string(spec.plant));
         variant_id = file_safe(variant_id);
         for (const ControllerVariant& controller : spec.controllers) {
           Cell cell;
@@ -64,6 +66,7 @@ std::vector<Cell> expand(const MatrixSpec& spec) {
           cell.parameter = point.parameter;
           cell.value = point.value;
           cell.seed = seed;
+          cell.plant = spec.plant;
           cell.has_paper = scenario.paper.has_value();
           cell.variant_id = variant_id;
           cell.id = file_safe(scenario.name + "~" + controller.name) +

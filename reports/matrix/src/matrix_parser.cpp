@@ -261,7 +261,8 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
   try {
     const YAML::Node root = YAML::Load(text);
     MapReader top(ctx, root, "");
-    top.check_keys({"name", "description", "catalog", "scenarios", "controllers", "sweeps", "seeds", "store_traces", "gates"});
+    top.check_keys({"name", "description", "catalog", "scenarios", "controllers", "sweeps", "seeds", "store_traces",
+                    "plant", "gates"});
     top.text("name", spec.name, Need::required);
     std::string description, catalog_text;
     top.text("description", description, Need::optional);
@@ -278,6 +279,10 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
       if (std::count(spec.seeds.begin(), spec.seeds.end(), spec.seeds.back()) > 1) ctx.fail(seeds[i], key, "seed listed twice");
     }
     top.flag("store_traces", spec.store_traces, Need::optional);
+    static constexpr std::string_view kPlants[] = {"bullet", "reference"};
+    int plant = 0;
+    top.choice("plant", plant, kPlants, Need::optional);
+    spec.plant = plant == 0 ? plant::PlantKind::bullet : plant::PlantKind::reference;
     read_gates(ctx, top, spec);
   } catch (const YAML::Exception& e) {
     throw faults::ScenarioError(file.string(), faults::yaml::position_of(e.mark), "", "", fmt::format("YAML: {}", e.msg));
@@ -289,6 +294,12 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
     if (!ids.insert(cell.id).second)
       throw faults::ScenarioError(file.string(), std::nullopt, "sweeps", cell.id, "two sweeps give the same cell; drop the repeated value");
   return spec;
+}
+
+void choose_plant(MatrixSpec& spec, plant::PlantKind kind) {
+  if (kind == spec.plant) return;
+  spec.plant = kind;
+  spec.digest = digest_of({spec.digest, "plant=" + std::string(plant::to_string(kind))});
 }
 
 }  // namespace quadfault::matrix

@@ -13,13 +13,14 @@ namespace quadfault::matrix {
 /// One flight of the matrix: a scenario (patched at a sweep point), a controller variant, a seed.
 struct Cell {
   std::size_t index = 0;        ///< position in expansion order
-  std::string id;               ///< stable, file-name safe: "<scenario>~<controller>[~<parameter>=<value>][~s<seed>]" (the seed when the matrix lists seeds)
+  std::string id;               ///< stable, file-name safe: "<scenario>~<controller>[~<parameter>=<value>][~s<seed>][~plant=reference]" (the seed when the matrix lists seeds, the plant when not bullet)
   std::string variant_id;       ///< the id without the controller part: cells of one variant are compared
   std::string scenario;         ///< scenario name
   std::string controller;       ///< variant name
   std::optional<std::string> parameter;  ///< the swept parameter, for sweep points
   double value = 0.0;           ///< the swept value (sweep points only)
   std::uint64_t seed = 1;
+  plant::PlantKind plant = plant::PlantKind::bullet;
   bool has_paper = false;       ///< the scenario carries the paper's figures
   faults::Scenario flown;       ///< the scenario as flown (sweep value and seed applied)
   const ControllerVariant* variant = nullptr;

@@ -12,4 +12,8 @@ namespace quadfault::matrix {
 [[nodiscard]] MatrixSpec parse_matrix_file(const std::filesystem::path& file,
                                            const std::filesystem::path& default_catalog);
 
+/// Flies every cell on `kind` instead of the file's `plant:` (`matrix run --plant`). The digest
+/// changes with a plant other than the file's, so a resumed run never reuses the other plant's cells.
+void choose_plant(MatrixSpec& spec, plant::PlantKind kind);
+
 }  // namespace quadfault::matrix

@@ -9,6 +9,7 @@
 
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/faults/scenario.hpp"
+#include "quadfault/plant/flight.hpp"
 
 namespace quadfault::matrix {
 
@@ -59,6 +60,7 @@ struct MatrixSpec {
   std::vector<std::uint64_t> seeds;          ///< empty: each scenario's own seed
   std::vector<Gate> gates;
   bool store_traces = true;                  ///< write each cell's trace CSV (needed for response plots)
+  plant::PlantKind plant = plant::PlantKind::bullet;  ///< the plant every cell flies (`plant:`, `matrix run --plant`)
   std::string digest;                        ///< hash of the matrix and scenario files and of the library sources: resume only reuses cells of the same digest
 };
 
