@@ -1,21 +1,15 @@
 # Google Benchmark suites (issue 7). bench/run.sh runs them with repetitions and writes Google
-# Benchmark's JSON plus a Markdown table (bench_table, targets from targets.json).
-option(QUADFAULT_NATIVE "Compile quadfault::core and the benchmarks with -march=native (opt-in: the binaries then need this CPU)" OFF)
+# Benchmark's JSON plus a Markdown table (bench_table, targets from targets.json). The benchmarks
+# link the libraries exactly as users get them: nothing here changes how a library is compiled (a
+# native build of everything is the top-level option QUADFAULT_NATIVE).
 
 # quadfault_add_bench(NAME SOURCES ... LIBS ...): one Google Benchmark executable.
 function(quadfault_add_bench name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark Threads::Threads quadfault::warnings)
-  if(QUADFAULT_NATIVE)
-    target_compile_options(${name} PRIVATE -march=native)
-  endif()
   set_property(GLOBAL APPEND PROPERTY QUADFAULT_BENCHES ${name})
 endfunction()
-
-if(QUADFAULT_NATIVE)
-  target_compile_options(quadfault_core PRIVATE -march=native)
-endif()
 
 quadfault_add_bench(controller_bench SOURCES controller_bench.cpp bench_inputs.cpp LIBS quadfault::core)
 if(TARGET quadfault::plant)
@@ -29,9 +23,19 @@ if(TARGET quadfault::matrix)
     QUADFAULT_CATALOG_DIR="${PROJECT_SOURCE_DIR}/faults/catalog")
 endif()
 
+# Single-step latency distributions of every registered controller (run.sh runs it after the suites).
+if(TARGET quadfault::faults)
+  add_executable(controller_latency latency/controller_latency.cpp latency/recorded_inputs.cpp)
+  target_link_libraries(controller_latency PRIVATE quadfault::faults quadfault::core nlohmann_json::nlohmann_json
+                        CLI11::CLI11 fmt::fmt Threads::Threads quadfault::warnings)
+endif()
+
 # The Markdown table of medians against the targets (run.sh calls it).
 add_executable(bench_table bench_table.cpp)
 target_link_libraries(bench_table PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 quadfault::warnings)
+# The U-test comparison of two runs (run.sh --compare BASELINE_DIR).
+add_executable(bench_compare bench_compare.cpp)
+target_link_libraries(bench_compare PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt quadfault::warnings)
 
 # CI smoke: each benchmark runs once, briefly (a check that it builds and runs, not a measurement).
 if(QUADFAULT_BUILD_TESTS)
@@ -52,4 +56,10 @@ if(QUADFAULT_BUILD_TESTS)
                    --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_table.md
                    ${smoke_json})
   set_tests_properties(bench_smoke_table PROPERTIES DEPENDS "${smoke_tests}" LABELS bench)
+  if(TARGET controller_latency)
+    add_test(NAME bench_smoke_latency
+             COMMAND controller_latency --catalog ${PROJECT_SOURCE_DIR}/faults/catalog --steps 2000
+                     --json ${CMAKE_CURRENT_BINARY_DIR}/latency_smoke.json --md ${CMAKE_CURRENT_BINARY_DIR}/latency_smoke.md)
+    set_tests_properties(bench_smoke_latency PROPERTIES TIMEOUT 120 LABELS bench)
+  endif()
 endif()

@@ -3,10 +3,14 @@
 // observer + attitude + mixer). Each runs on 1 and 2 threads with one controller per thread: the
 // cpu_time column is the cost of one call on one core, the real_time column the wall time per call
 // of the whole machine (half the 1-thread value when two cores scale perfectly).
+// BM_Registered/<name>/{position,attitude,full} time every controller of the registry the same way
+// through its interfaces (main() registers them from core::controller_names(), so new laws and
+// baselines are timed without a line here); controller_latency gives their tail latencies.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <cstddef>
+#include <string>
 
 #include "bench_inputs.hpp"
 #include "quadfault/core/attitude_backstepping.hpp"
@@ -102,6 +106,43 @@ void BM_FullStepRegistry(benchmark::State& state) {
   full_loop(state, *pair.position, *pair.attitude);
 }
 
+enum class RegisteredStep { position, attitude, full };
+
+/// One step of a registered controller through its interfaces, inputs as above; the attitude step
+/// alone executes a near-hover command that changes every call (as BM_AttitudeMixerStep).
+void registered_step(benchmark::State& state, const std::string& name, RegisteredStep which) {
+  auto pair = qc::make_controller(name, qc::default_gains(name), qc::VehicleParams{});
+  if (which == RegisteredStep::full) {
+    full_loop(state, *pair.position, *pair.attitude);
+    return;
+  }
+  const auto& inputs = qb::controller_inputs();
+  pair.position->reset(inputs[0].position);
+  qc::AttitudeCommand cmd;
+  qc::RotorSpeedCommand rotors;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const qb::ControllerInputs& in = inputs[i & (qb::kInputCount - 1)];
+    bool ok = false;
+    if (which == RegisteredStep::position) {
+      ok = pair.position->step(in.position, in.reference, kPositionDt_s, cmd);
+    } else {
+      const qb::ControllerInputs& other = inputs[(i + 17) & (qb::kInputCount - 1)];
+      cmd.roll_rad = other.attitude.euler_rad.x();
+      cmd.pitch_rad = other.attitude.euler_rad.y();
+      cmd.yaw_rad = other.reference.yaw_rad;
+      cmd.thrust_N = 5.366 + 0.05 * other.position.vel_mps.x();
+      ok = pair.attitude->step(in.attitude, cmd, kAttitudeDt_s, rotors);
+    }
+    ++i;
+    benchmark::DoNotOptimize(ok);
+    benchmark::DoNotOptimize(cmd);
+    benchmark::DoNotOptimize(rotors);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations());
+}
+
 // The building blocks that replaced libm in the steps, beside the libm calls they replaced: the
 // three angles of a position step, and the inverse of eq 34 in the mixer.
 void BM_SinCosThreeAngles(benchmark::State& state) {
@@ -154,4 +195,19 @@ BENCHMARK(BM_AttitudeMixerStep)->Threads(1)->Threads(2);
 BENCHMARK(BM_FullStep)->Threads(1)->Threads(2);
 BENCHMARK(BM_FullStepRegistry)->Threads(1)->Threads(2);
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  for (const std::string& name : qc::controller_names()) {
+    const std::pair<const char*, RegisteredStep> steps[] = {
+        {"position", RegisteredStep::position}, {"attitude", RegisteredStep::attitude}, {"full", RegisteredStep::full}};
+    for (const auto& [label, which] : steps)
+      benchmark::RegisterBenchmark(("BM_Registered/" + name + "/" + label).c_str(),
+                                   [name, which = which](benchmark::State& s) { registered_step(s, name, which); })
+          ->Threads(1)
+          ->Threads(2);
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,8 +1,9 @@
-// Matrix throughput (issue 7): the repo's paper matrix (reports/matrices/paper.yaml, catalog
-// faults/catalog: every study x {dob, bs, bs-hi}) run by quadfault::matrix::run_cells with 1 and
-// 2 worker threads into a temporary folder, trace CSVs included as the matrix asks. The counter
-// cells_per_s is cells / wall-clock seconds of run_cells; the speed-up is the 2-worker median over
-// the 1-worker median of the same run (bench_table's ratio row, bench/targets.json).
+// Matrix throughput (issue 7, issue 15): the repo's paper matrix (reports/matrices/paper.yaml,
+// catalog faults/catalog: every study x {dob, bs, bs-hi}) run by quadfault::matrix::run_cells with
+// 1 and 2 worker threads into a temporary folder, trace CSVs included as the matrix asks, on the
+// Bullet plant (BM_Matrix) and on the reference plant (BM_MatrixReference, as `matrix run --plant
+// reference` flies it). The counter cells_per_s is cells / wall-clock seconds of run_cells; the
+// speed-ups are medians of the same run (bench_table's ratio rows, bench/targets.json).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -33,12 +34,13 @@ struct TempDir {
   TempDir& operator=(const TempDir&) = delete;
 };
 
-void BM_Matrix(benchmark::State& state) {
+void matrix_throughput(benchmark::State& state, quadfault::plant::PlantKind plant) {
   const int workers = static_cast<int>(state.range(0));
   std::vector<qm::Cell> cells;
   qm::MatrixSpec spec;
   try {
     spec = qm::parse_matrix_file(QUADFAULT_PAPER_MATRIX, QUADFAULT_CATALOG_DIR);
+    qm::choose_plant(spec, plant);
     cells = qm::expand(spec);
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
@@ -70,9 +72,13 @@ void BM_Matrix(benchmark::State& state) {
   state.counters["cells_per_s"] = static_cast<double>(flown) / wall_s;
 }
 
+void BM_Matrix(benchmark::State& state) { matrix_throughput(state, quadfault::plant::PlantKind::bullet); }
+void BM_MatrixReference(benchmark::State& state) { matrix_throughput(state, quadfault::plant::PlantKind::reference); }
+
 }  // namespace
 
 // One iteration is one whole matrix (about a second per worker): repetitions give the spread.
 BENCHMARK(BM_Matrix)->ArgName("workers")->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MatrixReference)->ArgName("workers")->Arg(1)->Arg(2)->Iterations(1)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -3,7 +3,8 @@
 # configures and builds Release, then runs one job.
 #   scripts/setup.sh run     build, then fly the paper's catalog and write the report (the main job)
 #   scripts/setup.sh test    build, then run the whole test suite through ctest
-#   scripts/setup.sh bench   build, then run the Google Benchmark suites
+#   scripts/setup.sh bench   build, then run the Google Benchmark suites and the latency distributions
+#                            (bench --compare BASELINE_DIR: which benchmarks moved against an earlier run)
 #   scripts/setup.sh build   build only
 # Idempotent and quiet when everything is present; build logs go to $BUILD_DIR/setup-*.log.
 set -euo pipefail
