@@ -16,9 +16,10 @@ constexpr double kHubX[4] = {1.0, 0.0, -1.0, 0.0};
 constexpr double kHubY[4] = {0.0, -1.0, 0.0, 1.0};
 constexpr double kSpinAboutZ[4] = {-1.0, 1.0, -1.0, 1.0};
 
-// Layout of ReferencePlant::BodyState.
-constexpr int kPos = 0, kVel = 3, kQuat = 6, kOmega = 10, kStates = 13;
+// Layout of ReferencePlant::BodyState: p 3, v 3, q 4, omega_B 3, each block where the last ends.
+constexpr int kPos = 0, kVel = kPos + 3, kQuat = kVel + 3, kOmega = kQuat + 4, kStates = kOmega + 3;
 using BodyState = ReferencePlant::BodyState;
+static_assert(std::tuple_size_v<BodyState> == kStates, "the layout must fill the state exactly");
 
 /// R(q / |q|) without normalising q first: R = 1 + s (w [v]x + [v]x^2), s = 2 / |q|^2.
 Mat3 rotation_of(const BodyState& x) noexcept {
