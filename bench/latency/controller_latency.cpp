@@ -149,6 +149,7 @@ struct Run {
   std::size_t steps;
   double ns_per_tick;
   std::vector<int> cpus;
+  std::uint64_t resolution_ticks;
 };
 
 Result measure(const Run& run, const std::string& name, Step step, const std::string& placement) {
@@ -208,11 +209,11 @@ std::string markdown(const std::vector<Result>& results, const Result& timer, co
   md += fmt::format(
       "Single-step times of every registered controller, {} steps per distribution (2 cores: {} per core), "
       "inputs replayed from the catalog's {} closed-loop flights ({} position and {} attitude ticks, dob on the "
-      "reference plant). Clock: {}, {:.4f} ns per tick. The times include the timer: an empty timed region "
+      "reference plant). Clock: {}, {:.4f} ns per tick, resolution {:.1f} ns (smallest step of back-to-back reads). The times include the timer: an empty timed region "
       "takes p50 {:.1f} ns, p99 {:.1f} ns, max {:.0f} ns (measured the same way, 1 core). Percentiles are "
       "nearest-rank; max is a single sample (an interrupt or a migration of the VM's vCPU shows there).\n\n",
       run.steps, run.steps, run.flights.size(), position_ticks, attitude_ticks, qb::kClockName, run.ns_per_tick,
-      timer.d.p50_ns, timer.d.p99_ns, timer.d.max_ns);
+      run.ns_per_tick * static_cast<double>(run.resolution_ticks), timer.d.p50_ns, timer.d.p99_ns, timer.d.max_ns);
   md += "| controller | step | placement | p50 (ns) | p90 (ns) | p99 (ns) | p99.9 (ns) | max (ns) | failed steps |\n";
   md += "|---|---|---|---:|---:|---:|---:|---:|---:|\n";
   for (const Result& r : results)
@@ -239,7 +240,7 @@ int main(int argc, char** argv) {
       position_ticks += f.position.size();
       attitude_ticks += f.attitude.size();
     }
-    const Run run{flights, steps, qb::ns_per_tick(), allowed_cpus()};
+    const Run run{flights, steps, qb::ns_per_tick(), allowed_cpus(), qb::resolution_ticks()};
     std::vector<std::string> placements = {"1 core"};
     if (run.cpus.size() >= 2) placements.insert(placements.end(), {"2 cores", "busy neighbour"});
     else std::cerr << "controller_latency: one CPU allowed, the 2-core placements are skipped\n";
@@ -257,6 +258,7 @@ int main(int argc, char** argv) {
     nlohmann::ordered_json doc;
     doc["clock"] = qb::kClockName;
     doc["ns_per_tick"] = run.ns_per_tick;
+    doc["resolution_ns"] = run.ns_per_tick * static_cast<double>(run.resolution_ticks);
     doc["steps_per_distribution"] = steps;
     doc["cpus"] = run.cpus;
     doc["recorded"] = {{"flights", flights.size()}, {"position_ticks", position_ticks}, {"attitude_ticks", attitude_ticks}};
