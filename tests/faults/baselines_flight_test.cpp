@@ -1,0 +1,231 @@
+// The three baselines (pid, se3, indi; issue 13) in closed loop: hover trim in both plants, a
+// linearised loop's design numbers observed in a small step, every catalog study in both plants,
+// and the property each law is known for, shown in a flight.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "quadfault/core/baselines/baseline_controllers.hpp"
+#include "quadfault/core/controller_registry.hpp"
+#include "quadfault/core/reference_trajectory.hpp"
+#include "quadfault/faults/catalog.hpp"
+#include "quadfault/faults/scenario_flight.hpp"
+#include "quadfault/faults/scenario_parser.hpp"
+#include "quadfault/plant/flight.hpp"
+
+namespace quadfault::faults {
+namespace {
+
+constexpr const char* kBaselines[] = {"pid", "se3", "indi"};
+
+namespace qb = core::baselines;
+
+/// The three laws with their default gains behind the controller interface (the adapters of
+/// baseline_controllers.hpp, as their registrations build them); `pid_no_integral` zeroes
+/// MPC_XY_VEL_I_ACC and MPC_Z_VEL_I_ACC.
+core::ControllerPair make_baseline(std::string_view name, const core::VehicleParams& v, bool pid_no_integral = false) {
+  const core::RotorCurve rotor;
+  if (name == "pid") {
+    qb::Px4PositionGains g;
+    if (pid_no_integral) g.vel_i_per_s2.setZero();
+    return {std::make_unique<qb::PidPositionController>(g, v, rotor),
+            std::make_unique<qb::PidAttitudeController>(qb::Px4AttitudeGains{}, v, rotor)};
+  }
+  if (name == "se3")
+    return {std::make_unique<qb::Se3PositionController>("se3", qb::Se3Gains{}, v),
+            std::make_unique<qb::Se3AttitudeController>(qb::Se3Gains{}, v, rotor)};
+  return {std::make_unique<qb::Se3PositionController>("indi", qb::Se3Gains{}, v),
+          std::make_unique<qb::IndiAttitudeController>(qb::IndiGains{}, 0.017, v, rotor)};
+}
+
+plant::FlightResult fly_named(const plant::FlightConfig& config, std::string_view controller,
+                              bool pid_no_integral = false) {
+  core::ControllerPair pair = make_baseline(controller, config.vehicle, pid_no_integral);
+  return plant::fly(config, *pair.position, *pair.attitude);
+}
+
+Scenario scenario_file(const std::string& path) { return parse_scenario_file(path); }
+
+/// Hovering at (0, 0, 1) m with the reference held there, no fault, no noise.
+plant::FlightConfig hover_config(plant::PlantKind plant, double duration_s) {
+  plant::FlightConfig config;
+  config.plant = plant;
+  config.duration_s = duration_s;
+  config.trace_decimation = 10;
+  config.reference = std::make_shared<core::StepReference>(config.initial.pos_m, config.initial.pos_m, 0.0);
+  return config;
+}
+
+TEST(BaselineFlight, HoverTrimIsExactInBothPlants) {
+  // At the set-point each law commands exactly m g with no torque (hand-derived in
+  // tests/core/baseline_laws_test.cpp), the allocation turns m g / 4 into the hover speed through
+  // the inverse of eq 34, so the vehicle must stay put. Measured: |dpos| <= 3e-13 m in both plants.
+  const double hover_rpm = core::RotorCurve{}.speed_for_thrust_rpm(0.25 * 0.547 * 9.81);
+  for (const plant::PlantKind kind : {plant::PlantKind::bullet, plant::PlantKind::reference})
+    for (const char* name : kBaselines) {
+      SCOPED_TRACE(std::string(name) + " " + std::string(plant::to_string(kind)));
+      const plant::FlightConfig config = hover_config(kind, 5.0);
+      const plant::FlightResult r = fly_named(config, name);
+      ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
+      double max_dev_m = 0.0, max_rpm_dev = 0.0;
+      for (const plant::TraceSample& t : r.trace) {
+        max_dev_m = std::max(max_dev_m, (t.pos_m - config.initial.pos_m).norm());
+        max_rpm_dev = std::max(max_rpm_dev, (t.rotor_speed_rpm.array() - hover_rpm).abs().maxCoeff());
+      }
+      EXPECT_LT(max_dev_m, 1e-9);
+      EXPECT_LT(max_rpm_dev, 1e-6);
+    }
+}
+
+/// Sends one fixed attitude command (the attitude loop's step input) from the ground station.
+class FixedCommand final : public core::PositionController {
+ public:
+  explicit FixedCommand(core::AttitudeCommand cmd) : cmd_(cmd) {}
+  std::string_view name() const noexcept override { return "fixed-command"; }
+  void reset(const core::PositionMeasurement&) noexcept override {}
+  bool step(const core::PositionMeasurement&, const core::Reference&, double, core::AttitudeCommand& cmd) noexcept override {
+    cmd = cmd_;
+    return true;
+  }
+  core::Vec3 disturbance_estimate_mps2() const noexcept override { return core::Vec3::Zero(); }
+
+ private:
+  core::AttitudeCommand cmd_;
+};
+
+TEST(BaselineFlight, Se3AttitudeStepHasThePredictedRiseTimeAndNoOvershoot) {
+  // Linearised roll loop of Lee's eq 16 with the gains per unit inertia (k_R = 544, k_Omega = 46.64)
+  // behind the rotor lag of eq 2 (tau = 0.017 s, on the torque for a small step):
+  //   tau phi''' + phi'' + 46.64 phi' + 544 phi = 544 phi_d,
+  // poles -15.4 and -21.7 +- 40.1j: integrated below (Euler, 1e-5 s), 10-90 % rise 0.1285 s and no
+  // overshoot. Without the lag it would be 0.1439 s (zeta = 1, 3.36 / omega_n). The flight: a
+  // 0.05 rad roll command from hover, Bullet plant at 1 kHz, 500 Hz on board.
+  double model_rise_s = 0.0;
+  {
+    double th = 0.0, w = 0.0, a = 0.0, t = 0.0, t10 = -1.0, t90 = -1.0;
+    const double dt = 1e-5;
+    for (int k = 0; k < 100000; ++k) {
+      a += dt * ((544.0 * (1.0 - th) - 46.64 * w) - a) / 0.017;
+      w += dt * a;
+      th += dt * w;
+      t += dt;
+      if (t10 < 0.0 && th >= 0.1) t10 = t;
+      if (t90 < 0.0 && th >= 0.9) t90 = t;
+    }
+    model_rise_s = t90 - t10;
+  }
+  EXPECT_NEAR(model_rise_s, 0.1285, 0.001);
+
+  const double roll_d = 0.05;
+  plant::FlightConfig config = hover_config(plant::PlantKind::bullet, 0.8);
+  config.trace_decimation = 1;
+  FixedCommand ground(core::AttitudeCommand{roll_d, 0.0, 0.0, 0.547 * 9.81 / std::cos(roll_d)});
+  core::ControllerPair se3 = make_baseline("se3", config.vehicle);
+  const plant::FlightResult r = plant::fly(config, ground, *se3.attitude);
+  ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
+  double t10 = -1.0, t90 = -1.0, peak = 0.0;
+  for (const plant::TraceSample& t : r.trace) {
+    const double p = t.euler_rad.x() / roll_d;
+    if (t10 < 0.0 && p >= 0.1) t10 = t.t_s;
+    if (t90 < 0.0 && p >= 0.9) t90 = t.t_s;
+    peak = std::max(peak, p);
+  }
+  ASSERT_GT(t10, 0.0);
+  ASSERT_GT(t90, 0.0);
+  std::printf("se3 roll step: rise %.4f s (model %.4f s), peak %.4f of the step\n", t90 - t10, model_rise_s, peak);
+  // Tolerance: the 1 ms trace sampling on each crossing and the 2 ms on-board hold: 5 ms.
+  EXPECT_NEAR(t90 - t10, model_rise_s, 0.005);
+  EXPECT_LT(peak, 1.005);  // no overshoot (0.5 %: the step's own sampling and the thrust nonlinearity)
+  EXPECT_GT(peak, 0.98);
+}
+
+TEST(BaselineFlight, PidIntegralRemovesAConstantWindErrorThatPAloneKeeps) {
+  // Hover in a constant 4 m/s wind along -X: drag k w^2 = 0.017 * 16 = 0.272 N, a_w = 0.4973 m/s^2.
+  // Without the integral, PX4's cascade holds a_w = K_vp K_p e: e = 0.4973 / (1.8 * 0.95) =
+  // 0.2908 m downwind (PX4's thrust mapping is exact in steady state: m a_x of horizontal force).
+  // With MPC_XY_VEL_I_ACC = 0.4 the integral removes it (slowly: the slow root of the cascade).
+  Scenario s = scenario_file(std::string(QUADFAULT_TEST_DATA_DIR) + "/scenarios/baselines/constant_wind.yaml");
+  const plant::FlightConfig config = make_flight_config(s);
+  const plant::FlightResult with_i = fly_named(config, "pid");
+  const plant::FlightResult without_i = fly_named(make_flight_config(s), "pid", true);
+  ASSERT_EQ(with_i.outcome, plant::FlightOutcome::completed) << with_i.message;
+  ASSERT_EQ(without_i.outcome, plant::FlightOutcome::completed) << without_i.message;
+  auto mean_x_over = [](const plant::FlightResult& r, double from_s, double to_s) {
+    double sum = 0.0;
+    int n = 0;
+    for (const plant::TraceSample& t : r.trace)
+      if (t.t_s >= from_s && t.t_s <= to_s) sum += t.pos_m.x(), ++n;
+    return sum / n;
+  };
+  const double p_only_error = mean_x_over(without_i, 20.0, 30.0);
+  const double pid_error_early = mean_x_over(with_i, 3.0, 4.0);
+  const double pid_error_late = mean_x_over(with_i, 20.0, 30.0);
+  std::printf("pid in wind: P only %.4f m, PID after 1-2 s %.4f m, after 18-28 s %.5f m\n", p_only_error,
+              pid_error_early, pid_error_late);
+  EXPECT_NEAR(p_only_error, -0.2908, 0.01);
+  EXPECT_LT(std::abs(pid_error_late), 0.01);
+  EXPECT_GT(std::abs(pid_error_early), 0.05);  // slowly: still off a second after the gust
+}
+
+TEST(BaselineFlight, EveryCatalogStudyFliesInBothPlants) {
+  // The reference plant has no ground: a study that starts on the ground starts there hovering at
+  // the reference's start instead.
+  for (const Scenario& s : load_catalog(QUADFAULT_CATALOG_DIR))
+    for (const plant::PlantKind kind : {plant::PlantKind::bullet, plant::PlantKind::reference})
+      for (const char* name : kBaselines) {
+        SCOPED_TRACE(s.name + " " + name + " " + std::string(plant::to_string(kind)));
+        plant::FlightConfig config = make_flight_config(s);
+        config.plant = kind;
+        if (kind == plant::PlantKind::reference && config.initial.on_ground) {
+          config.initial.on_ground = false;
+          config.initial.pos_m = config.reference->at(0.0).pos_m;
+        }
+        const plant::FlightResult r = fly_named(config, name);
+        ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
+        EXPECT_NEAR(r.end_time_s, s.duration_s, 0.02);
+      }
+}
+
+/// RMS over [from_s, to_s] of the tilt error: measured roll and pitch against the received command.
+double rms_tilt_error_rad(const plant::FlightResult& r, double from_s, double to_s) {
+  double sum = 0.0;
+  int n = 0;
+  for (const plant::TraceSample& t : r.trace) {
+    if (t.t_s < from_s || t.t_s > to_s) continue;
+    const double er = t.euler_rad.x() - t.command.roll_rad, ep = t.euler_rad.y() - t.command.pitch_rad;
+    sum += er * er + ep * ep;
+    ++n;
+  }
+  return std::sqrt(sum / n);
+}
+
+TEST(BaselineFlight, IndiRejectsAMomentDisturbanceThatSe3OnlySeesAsError) {
+  // Same flight, same outer loop: rotor 0 (+X) -20 % and a 100 g payload at (5, 5) cm from 2 s.
+  // Lee's PD attitude loop (eq 16) settles where the commanded torque k_R J e_R balances the moment
+  // (J nominal: k_R J = 544 * 0.0033 = 1.795 N m/rad). Weight 0.647 kg * 9.81 = 6.347 N; the centre of
+  // mass moves 0.1 * 0.05 / 0.647 = 7.73 mm along X and Y. Roll: tau_x = 7.73e-3 * 6.347 = 0.0491 N m,
+  // e = 0.0273 rad. Pitch: with rotor 1 at 80 % the commanded thrust is about 6.347 / 0.95 = 6.68 N and
+  // 0.9 tau_y = -(0.05 L T + c_x W) = -(0.0668 + 0.0491): tau_y = -0.1288 N m, e = 0.0717 rad. Tilt
+  // error sqrt(0.0273^2 + 0.0717^2) = 0.077 rad (measured 0.080: the yaw error, also left by the PD,
+  // is not in this estimate). INDI measures the moment in the filtered angular acceleration and
+  // cancels it with the next increment.
+  const Scenario s = scenario_file(std::string(QUADFAULT_TEST_DATA_DIR) + "/scenarios/baselines/moment_disturbance.yaml");
+  const plant::FlightResult se3 = fly_named(make_flight_config(s), "se3");
+  const plant::FlightResult indi = fly_named(make_flight_config(s), "indi");
+  ASSERT_EQ(se3.outcome, plant::FlightOutcome::completed) << se3.message;
+  ASSERT_EQ(indi.outcome, plant::FlightOutcome::completed) << indi.message;
+  const double e_se3 = rms_tilt_error_rad(se3, 2.0, 8.0), e_indi = rms_tilt_error_rad(indi, 2.0, 8.0);
+  const double e_se3_steady = rms_tilt_error_rad(se3, 5.0, 8.0), e_indi_steady = rms_tilt_error_rad(indi, 5.0, 8.0);
+  std::printf("moment disturbance, RMS tilt error: se3 %.5f rad (steady %.5f), indi %.5f rad (steady %.5f)\n", e_se3,
+              e_se3_steady, e_indi, e_indi_steady);
+  EXPECT_LT(e_indi, 0.5 * e_se3);
+  EXPECT_NEAR(e_se3_steady, 0.077, 0.008);
+  EXPECT_LT(e_indi_steady, 0.1 * e_se3_steady);
+}
+
+}  // namespace
+}  // namespace quadfault::faults
