@@ -14,6 +14,7 @@
 
 #include "bench_inputs.hpp"
 #include "quadfault/core/attitude_backstepping.hpp"
+#include "quadfault/core/backstepping_gains.hpp"
 #include "quadfault/core/backstepping_position.hpp"
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/core/fast_trig.hpp"
@@ -29,7 +30,7 @@ constexpr double kAttitudeDt_s = 0.002;  // 500 Hz on-board loop
 
 /// A concrete position controller (final class: the calls are not virtual) with the registry's gains.
 qc::BacksteppingPositionController position_controller(const char* name) {
-  return qc::BacksteppingPositionController(name, qc::VehicleParams{}, qc::default_gains(name).position);
+  return qc::BacksteppingPositionController(name, qc::VehicleParams{}, qc::default_gains(name).as<qc::BacksteppingGains>().position);
 }
 
 void position_step(benchmark::State& state, const char* name) {
@@ -52,7 +53,7 @@ void BM_DobPositionStep(benchmark::State& state) { position_step(state, "dob"); 
 void BM_BsPositionStep(benchmark::State& state) { position_step(state, "bs"); }
 
 void BM_AttitudeMixerStep(benchmark::State& state) {
-  qc::AttitudeBacksteppingController ctl(qc::default_gains("dob").attitude);
+  qc::AttitudeBacksteppingController ctl(qc::default_gains("dob").as<qc::BacksteppingGains>().attitude);
   const auto& inputs = qb::controller_inputs();
   qc::RotorSpeedCommand rotors;
   std::size_t i = 0;
@@ -96,7 +97,7 @@ void full_loop(benchmark::State& state, Position& position, Attitude& attitude) 
 /// The full step of the concrete DOB controller classes.
 void BM_FullStep(benchmark::State& state) {
   auto position = position_controller("dob");
-  qc::AttitudeBacksteppingController attitude(qc::default_gains("dob").attitude);
+  qc::AttitudeBacksteppingController attitude(qc::default_gains("dob").as<qc::BacksteppingGains>().attitude);
   full_loop(state, position, attitude);
 }
 

@@ -11,6 +11,11 @@ foreach(module core controllers plant faults reports matrix)
     list(APPEND exported quadfault_${module})
   endif()
 endforeach()
+# quadfault::core is the interface target that links the registrations whole (core/CMakeLists.txt);
+# the static library under it is quadfault::core_library.
+set_target_properties(quadfault_core PROPERTIES EXPORT_NAME core_library)
+set_target_properties(quadfault_core_api PROPERTIES EXPORT_NAME core)
+list(APPEND exported quadfault_core_api)
 set_target_properties(quadfault_warnings PROPERTIES EXPORT_NAME warnings)
 install(TARGETS ${exported} EXPORT quadfaultTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}

@@ -1,5 +1,7 @@
 add_library(quadfault_core
   src/validation.cpp
+  src/fields.cpp
+  src/gain_set.cpp
   src/vehicle_params.cpp
   src/nominal_model.cpp
   src/backstepping_position.cpp
@@ -15,6 +17,19 @@ add_library(quadfault_core
   src/baselines/torque_allocation.cpp
   src/baselines/baseline_controllers.cpp
 )
-add_library(quadfault::core ALIAS quadfault_core)
 target_include_directories(quadfault_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(quadfault_core PUBLIC Eigen3::Eigen PRIVATE quadfault::warnings)
+
+# The registrations of the controllers in the tree: one file each (or a folder per law), under
+# src/controllers/. Nothing references their objects (a registration is a static object), so a plain
+# static library would let the linker drop them: quadfault::core links this one whole, ahead of
+# quadfault_core (which resolves what the registrations call).
+file(GLOB_RECURSE controller_registrations CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/controllers/*.cpp)
+add_library(quadfault_controllers STATIC ${controller_registrations})
+target_link_libraries(quadfault_controllers PUBLIC quadfault_core PRIVATE quadfault::warnings)
+
+# quadfault::core, what every user links: the library plus every registration.
+add_library(quadfault_core_api INTERFACE)
+target_link_libraries(quadfault_core_api INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,quadfault_controllers>" quadfault_core)
+set_target_properties(quadfault_core_api PROPERTIES EXPORT_NAME core)
+add_library(quadfault::core ALIAS quadfault_core_api)

@@ -18,9 +18,7 @@ double wrap_angle(double a) noexcept {
 }  // namespace
 
 void AttitudeParams::validate() const {
-  constexpr std::string_view kOwner = "AttitudeParams";
-  require_positive(kOwner, "ka_per_s", ka_per_s);
-  require_positive(kOwner, "kr", kr);
+  require_fields("AttitudeParams", *this);
   mixer.validate();
 }
 

@@ -25,12 +25,7 @@ bool finite_inputs(const PositionMeasurement& m, const Reference& r, double dt_s
 }  // namespace
 
 void BacksteppingParams::validate() const {
-  constexpr std::string_view kOwner = "BacksteppingParams";
-  require_positive(kOwner, "c1p_per_s", c1p_per_s);
-  require_non_negative(kOwner, "c1i_per_s2", c1i_per_s2);
-  require_positive(kOwner, "c2_per_s", c2_per_s);
-  require_positive(kOwner, "observer_bandwidth_radps", observer_bandwidth_radps);
-  require_positive(kOwner, "observer_limit_mps2", observer_limit_mps2);
+  require_fields("BacksteppingParams", *this);
   limits.validate();
 }
 

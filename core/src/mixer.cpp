@@ -7,11 +7,7 @@
 namespace quadfault::core {
 
 void MixerParams::validate() const {
-  constexpr std::string_view kOwner = "MixerParams";
-  require_positive(kOwner, "thrust_gain_rpm", thrust_gain_rpm);
-  require_positive(kOwner, "roll_gain_rpm", roll_gain_rpm);
-  require_positive(kOwner, "pitch_gain_rpm", pitch_gain_rpm);
-  require_positive(kOwner, "yaw_gain_rpm", yaw_gain_rpm);
+  require_fields("MixerParams", *this);
   rotor.validate();
 }
 

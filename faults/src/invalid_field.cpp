@@ -12,12 +12,6 @@ InvalidField::InvalidField(std::string key, std::string value, std::string reaso
     : std::invalid_argument(fmt::format("key '{}': value '{}': {}", key, value, reason)),
       key_(std::move(key)), value_(std::move(value)), reason_(std::move(reason)) {}
 
-std::string number_text(double value) {
-  std::array<char, 32> buf{};
-  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), value);
-  return ec == std::errc{} ? std::string(buf.data(), end) : std::string("?");
-}
-
 void require_finite(std::string_view key, double value) {
   if (!std::isfinite(value)) throw InvalidField(std::string(key), number_text(value), "must be finite");
 }

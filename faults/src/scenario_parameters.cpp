@@ -21,8 +21,8 @@ class NumberWalker {
   NumberWalker(OnNumber on_number, OnOptional on_optional)
       : on_number_(std::move(on_number)), on_optional_(std::move(on_optional)) {}
 
-  void number(std::string_view key, double& x, Need) { on_number_(path(key), x); }
-  void vector(std::string_view key, core::Vec3& v, Need) {
+  void number(std::string_view key, double& x, Need, const FieldDoc& = {}) { on_number_(path(key), x); }
+  void vector(std::string_view key, core::Vec3& v, Need, const FieldDoc& = {}) {
     for (int i = 0; i < 3; ++i) on_number_(fmt::format("{}[{}]", path(key), i), v[i]);
   }
   void optional_number(std::string_view key, std::optional<double>& x) { on_optional_(path(key), x); }

@@ -14,6 +14,9 @@ Action add_paper_command(CLI::App& app);
 Action add_matrix_command(CLI::App& app);
 Action add_list_command(CLI::App& app);
 
+/// Checks at parse time (so that run-time registrations count) that a name is a registered controller.
+CLI::Validator registered_controller();
+
 /// The scenario catalog and the paper matrix: P/share/quadfault/... beside an installed binary
 /// P/bin/quadfault, else the source tree's faults/catalog and reports/matrices/paper.yaml.
 const char* default_catalog_dir() noexcept;

@@ -70,10 +70,10 @@ Action add_fly_command(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("fly", "Fly one scenario (default: a built-in 1 m climb) and write its trace CSV");
   cmd->add_option("scenario", opt->scenario_file, "Scenario YAML file (faults/catalog/*.yaml); omitted: the built-in step")
       ->check(CLI::ExistingFile);
-  cmd->add_option("-c,--controller", opt->controller, "Registered controller: dob, bs, bs-hi")
-      ->check(CLI::IsMember(core::controller_names()))
+  cmd->add_option("-c,--controller", opt->controller, "Registered controller (quadfault list controllers)")
+      ->check(registered_controller())
       ->capture_default_str();
-  cmd->add_option("-g,--gain", opt->gains, "Gain override KEY=VALUE (repeatable), e.g. c1i_per_s2=0.5");
+  cmd->add_option("-g,--gain", opt->gains, "Gain override KEY=VALUE (repeatable; quadfault list gains CONTROLLER)");
   cmd->add_option("--seed", opt->seed, "Override the scenario's seed");
   cmd->add_option("--plant", opt->plant, "bullet (the simulation) or reference (independent RK4)")
       ->check(CLI::IsMember({"bullet", "reference"}))

@@ -8,9 +8,8 @@
 
 namespace quadfault::cli {
 
-core::ControllerGains gains_with_overrides(const std::string& controller,
-                                           const std::vector<std::string>& overrides) {
-  core::ControllerGains gains = core::default_gains(controller);
+core::GainSet gains_with_overrides(const std::string& controller, const std::vector<std::string>& overrides) {
+  core::GainSet gains = core::default_gains(controller);
   for (const std::string& item : overrides) {
     const auto eq = item.find('=');
     if (eq == std::string::npos)
@@ -21,7 +20,7 @@ core::ControllerGains gains_with_overrides(const std::string& controller,
     if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
       throw UsageError("--gain " + key + ": value '" + text + "' is not a finite number");
     try {
-      core::set_gain(gains, key, value);
+      gains.set(key, value);
       gains.validate();
     } catch (const std::invalid_argument& e) {
       throw UsageError("--gain " + item + ": " + e.what());

@@ -1,6 +1,9 @@
-// `quadfault list`: the registered controllers, their gains, and the catalog's scenarios.
+// `quadfault list`: the registered controllers, their gains, and the catalog's scenarios, all
+// generated from the registry and the catalog.
 #include <iostream>
 #include <memory>
+
+#include <fmt/format.h>
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
@@ -9,21 +12,59 @@
 
 namespace quadfault::cli {
 
+namespace {
+
+void list_controllers() {
+  for (const auto& name : core::controller_names()) {
+    const core::ControllerInfo& info = core::controller_info(name);
+    std::cout << fmt::format("{}\t{}\t{}\n", info.name, info.summary, info.citation);
+  }
+}
+
+/// name, default, unit, meaning (and the valid range), one gain a line.
+void list_gains(const std::string& controller) {
+  const core::GainSet gains = core::default_gains(controller);
+  for (const core::GainField& f : gains.fields()) {
+    const std::string rule = f.doc.range.rule();
+    std::cout << fmt::format("{}.{}\t{}\t{}\t{}{}\n", controller, f.name, core::number_text(f.default_value),
+                             f.doc.unit.empty() ? "-" : f.doc.unit, f.doc.meaning, rule.empty() ? "" : " (" + rule + ")");
+  }
+}
+
+}  // namespace
+
 Action add_list_command(CLI::App& app) {
   auto what = std::make_shared<std::string>("controllers");
-  CLI::App* cmd = app.add_subcommand("list", "List controllers, gain names or catalog scenarios");
+  auto controller = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand("list", "List controllers, a controller's gains, or catalog scenarios");
   cmd->add_option("what", *what, "controllers | gains | scenarios")
       ->check(CLI::IsMember({"controllers", "gains", "scenarios"}))
       ->capture_default_str();
-  return [what] {
-    if (*what == "controllers")
-      for (const auto& n : core::controller_names()) std::cout << n << "\n";
-    else if (*what == "gains")
-      for (const auto& n : core::gain_names()) std::cout << n << "\n";
-    else
+  cmd->add_option("controller", *controller, "With gains: the controller (default: every registered one)")
+      ->check(registered_controller());
+  return [what, controller] {
+    if (*what == "controllers") {
+      list_controllers();
+    } else if (*what == "gains") {
+      if (!controller->empty())
+        list_gains(*controller);
+      else
+        for (const auto& name : core::controller_names()) list_gains(name);
+    } else {
+      if (!controller->empty()) throw UsageError("list scenarios takes no controller");
       for (const auto& s : faults::load_catalog(default_catalog_dir())) std::cout << s.name << "\t" << s.description << "\n";
+    }
     return kExitOk;
   };
+}
+
+CLI::Validator registered_controller() {
+  return CLI::Validator(
+      [](std::string& name) -> std::string {
+        if (core::is_registered(name)) return "";
+        return fmt::format("unknown controller '{}' (known: {})", name, fmt::join(core::controller_names(), ", "));
+      },
+      "CONTROLLER", "registered controller");
 }
 
 }  // namespace quadfault::cli

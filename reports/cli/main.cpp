@@ -2,13 +2,19 @@
 #include <exception>
 #include <iostream>
 
+#include <fmt/format.h>
+
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "quadfault/faults/scenario_error.hpp"
+#include "quadfault/matrix/build_info.hpp"
 
 int main(int argc, char** argv) {
   using namespace quadfault::cli;
   CLI::App app{"quadfault: fault-injection robustness suite for quadrotor trajectory controllers"};
+  app.set_version_flag("--version", [] {
+    return fmt::format("quadfault {} (source digest {})", quadfault::matrix::version(), quadfault::matrix::source_digest());
+  });
   app.require_subcommand(1);
   const Action fly = add_fly_command(app);
   const Action paper = add_paper_command(app);

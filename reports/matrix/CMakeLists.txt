@@ -2,6 +2,7 @@
 # parallel deterministic runs, resume, shards and merge, gates, JUnit, robustness curves.
 add_library(quadfault_matrix
   src/aggregate.cpp
+  src/build_info.cpp
   src/cell_result.cpp
   src/cell_runner.cpp
   src/cells.cpp
@@ -24,7 +25,7 @@ add_custom_target(quadfault_source_digest
   COMMENT "Hashing the library sources for the matrix digest")
 add_dependencies(quadfault_matrix quadfault_source_digest)
 target_include_directories(quadfault_matrix PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-set_source_files_properties(src/matrix_parser.cpp PROPERTIES COMPILE_DEFINITIONS "QUADFAULT_VERSION=\"${PROJECT_VERSION}\"")
+set_source_files_properties(src/build_info.cpp PROPERTIES COMPILE_DEFINITIONS "QUADFAULT_VERSION=\"${PROJECT_VERSION}\"")
 target_include_directories(quadfault_matrix PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(quadfault_matrix
   PUBLIC quadfault::reports quadfault::faults quadfault::plant nlohmann_json::nlohmann_json

@@ -9,3 +9,5 @@ quadfault_add_test(faults_flight_test SOURCES flight_test.cpp plant_agreement_te
 target_compile_definitions(faults_flight_test PRIVATE QUADFAULT_CATALOG_DIR="${QUADFAULT_CATALOG_DIR}")
 quadfault_add_test(faults_baselines_flight_test SOURCES baselines_flight_test.cpp LIBS quadfault::faults)
 target_compile_definitions(faults_baselines_flight_test PRIVATE QUADFAULT_CATALOG_DIR="${QUADFAULT_CATALOG_DIR}")
+quadfault_add_test(faults_custom_controller_test SOURCES custom_controller_test.cpp LIBS quadfault::faults)
+target_compile_definitions(faults_custom_controller_test PRIVATE QUADFAULT_CATALOG_DIR="${QUADFAULT_CATALOG_DIR}")

@@ -78,7 +78,7 @@ CellRun run_cell(const Cell& cell, const std::string& digest) noexcept {
   try {
     plant::FlightConfig config = faults::make_flight_config(cell.flown);
     config.plant = cell.plant;
-    auto controller = core::make_controller(cell.variant->base, cell.variant->resolved, config.vehicle);
+    auto controller = core::make_controller(cell.variant->base, cell.variant->resolved.value(), config.vehicle);
     run.flight = plant::fly(config, *controller.position, *controller.attitude);
     run.result.outcome = std::string(plant::to_string(run.flight.outcome));
     run.result.message = run.flight.message;

@@ -1,7 +1,7 @@
 #include "quadfault/matrix/matrix_parser.hpp"
 
 #include "quadfault/matrix/cells.hpp"
-#include "quadfault/matrix/source_digest.hpp"
+#include "quadfault/matrix/build_info.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -104,24 +104,24 @@ ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const st
   }
   if (std::find(registered.begin(), registered.end(), v.base) == registered.end())
     ctx.fail(node, key, fmt::format("unknown controller '{}' (known: {})", v.base, fmt::join(registered, ", ")));
-  v.resolved = core::default_gains(v.base);
+  core::GainSet& resolved = v.resolved.emplace(core::default_gains(v.base));
   if (gains) {
     MapReader map(ctx, *gains, key + ".gains");
-    map.check_keys(core::gain_names());
+    map.check_keys(resolved.names());
     for (auto it = gains->begin(); it != gains->end(); ++it) {
       const std::string gain = it->first.Scalar();
       const double value = ctx.number(it->second, map.path(gain));
       v.gains.emplace_back(gain, value);
-      core::set_gain(v.resolved, gain, value);
+      resolved.set(gain, value);
       try {
-        v.resolved.validate();
+        resolved.validate();
       } catch (const core::InvalidParameter& e) {
         ctx.fail(it->second, map.path(gain), e.what());
       }
     }
   }
   try {
-    v.resolved.validate();
+    resolved.validate();
   } catch (const core::InvalidParameter& e) {
     ctx.fail(node, key, e.what());
   }
@@ -257,7 +257,7 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
   Context ctx(file.string());
   MatrixSpec spec;
   spec.source_file = file.string();
-  std::vector<std::string> texts = {QUADFAULT_VERSION, QUADFAULT_SOURCE_DIGEST, text};
+  std::vector<std::string> texts = {std::string(version()), std::string(source_digest()), text};
   try {
     const YAML::Node root = YAML::Load(text);
     MapReader top(ctx, root, "");

@@ -13,6 +13,15 @@ struct BacksteppingParams {
   double observer_limit_mps2 = 5.0;        ///< Mw of eq 22, per axis (m/s^2)
   InputLimits limits;                      ///< tilt and thrust limits of the inversion
   void validate() const;
+  /// The numeric gains (use_observer picks the law, it is not a gain; limits visit themselves).
+  template <class V>
+  void visit(V& v) {
+    v.number("c1p_per_s", c1p_per_s, Need::optional, {"1/s", Range::positive(), "c1p of eq 15: proportional gain of the position loop"});
+    v.number("c1i_per_s2", c1i_per_s2, Need::optional, {"1/s^2", Range::non_negative(), "c1i of eq 15: integral gain of the position loop"});
+    v.number("c2_per_s", c2_per_s, Need::optional, {"1/s", Range::positive(), "c2 of eq 21: velocity error gain"});
+    v.number("observer_bandwidth_radps", observer_bandwidth_radps, Need::optional, {"rad/s", Range::positive(), "lambda of the disturbance observer (eq 19)"});
+    v.number("observer_limit_mps2", observer_limit_mps2, Need::optional, {"m/s^2", Range::positive(), "Mw of eq 22: per-axis saturation of the estimate"});
+  }
 };
 
 }  // namespace quadfault::core

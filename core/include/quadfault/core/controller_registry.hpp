@@ -1,42 +1,87 @@
 #pragma once
-// Where controllers are registered: a new controller is one file in core/ plus one entry in
-// controller_registry.cpp.
+// Where controllers are registered. A law in the tree is its own files plus one registration, at
+// namespace scope in its own .cpp under core/src/controllers/ (linked whole into every user of
+// quadfault::core, so the registration object is never dropped by the linker):
+//
+//   const ControllerRegistration kMine{{"mine", "one-line summary", "Author (year), title"},
+//                                      MyGains{}, [](const MyGains& g, const VehicleParams& v) {
+//                                        return ControllerPair{std::make_unique<MyPos>(g, v),
+//                                                              std::make_unique<MyAtt>(g, v)};
+//                                      }};
+//
+// MyGains is any copyable struct with visit() (fields.hpp) naming its numbers with unit, range and
+// meaning; its optional validate() states rules across fields. Everything the suite shows of a
+// controller (the CLI's list and -g, a matrix's gains:, validation messages) comes from here.
+// Plugins register at run time with register_controller().
+#include <functional>
 #include <memory>
 #include <string>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
-#include "quadfault/core/attitude_backstepping.hpp"
-#include "quadfault/core/backstepping_params.hpp"
 #include "quadfault/core/controller.hpp"
+#include "quadfault/core/gain_set.hpp"
+#include "quadfault/core/vehicle_params.hpp"
 
 namespace quadfault::core {
 
-/// Every gain a registered controller takes, with the paper's defaults.
-struct ControllerGains {
-  BacksteppingParams position;
-  AttitudeParams attitude;
-  void validate() const;
-};
-
+/// What a factory builds: the ground-station position loop and the on-board attitude loop.
 struct ControllerPair {
   std::unique_ptr<PositionController> position;
   std::unique_ptr<AttitudeController> attitude;
 };
 
-/// Registered names: "dob" (DOB-backstepping, the paper's controller), "bs" (plain backstepping,
-/// c1i = 0.05), "bs-hi" (plain backstepping with the paper's high integral gain c1i = 0.5).
+struct ControllerInfo {
+  std::string name;       ///< unique; what -c, a matrix and the reports call it
+  std::string summary;    ///< one line: the law
+  std::string citation;   ///< where the law is from
+};
+
+/// Builds a controller from validated gains (of this controller) for the nominal vehicle; may throw
+/// (InvalidParameter or std::invalid_argument) for gains or a vehicle it cannot work with.
+using ControllerFactory = std::function<ControllerPair(const GainSet& gains, const VehicleParams& nominal)>;
+
+/// Thrown by register_controller for an empty or already registered name, or a missing factory.
+class RegistrationError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+/// Registers a controller; defaults.controller() must be info.name. Throws RegistrationError.
+void register_controller(ControllerInfo info, GainSet defaults, ControllerFactory factory);
+
+/// The typed form: Factory is callable as (const Gains&, const VehicleParams&) -> ControllerPair.
+template <class Gains, class Factory>
+  requires(!std::is_same_v<Gains, GainSet> &&
+           std::is_invocable_r_v<ControllerPair, const Factory&, const Gains&, const VehicleParams&>)
+void register_controller(ControllerInfo info, Gains defaults, Factory factory) {
+  GainSet set = GainSet::of(info.name, std::move(defaults));
+  register_controller(std::move(info), std::move(set),
+                      ControllerFactory([f = std::move(factory)](const GainSet& g, const VehicleParams& v) {
+                        return f(g.as<Gains>(), v);
+                      }));
+}
+
+/// A registration at namespace scope (static initialisation); a duplicate name terminates the
+/// program at start-up with the RegistrationError's message.
+struct ControllerRegistration {
+  template <class Gains, class Factory>
+  ControllerRegistration(ControllerInfo info, Gains defaults, Factory factory) {
+    register_controller(std::move(info), std::move(defaults), std::move(factory));
+  }
+};
+
+/// The registered names, sorted.
 [[nodiscard]] std::vector<std::string> controller_names();
-/// The default gains of a registered controller; throws std::invalid_argument for an unknown name.
-[[nodiscard]] ControllerGains default_gains(std::string_view name);
-/// Sets one gain by its field name (e.g. "c1i_per_s2", "kr", "observer_limit_mps2");
-/// throws std::invalid_argument naming the unknown key.
-void set_gain(ControllerGains& gains, std::string_view key, double value);
-/// The names set_gain accepts.
-[[nodiscard]] std::vector<std::string> gain_names();
-/// Builds a registered controller with the given gains (validated) for the nominal vehicle; throws
-/// std::invalid_argument if the gains switch the registered law's observer on or off.
-[[nodiscard]] ControllerPair make_controller(std::string_view name, const ControllerGains& gains,
+[[nodiscard]] bool is_registered(std::string_view name);
+/// Throws std::invalid_argument for an unknown name (listing the known ones), as do the two below.
+[[nodiscard]] const ControllerInfo& controller_info(std::string_view name);
+/// The registered default gains (the set -g and a matrix's gains: modify).
+[[nodiscard]] GainSet default_gains(std::string_view name);
+/// Validates the gains (which must be this controller's, e.g. from default_gains(name)) and builds.
+[[nodiscard]] ControllerPair make_controller(std::string_view name, const GainSet& gains,
                                              const VehicleParams& nominal);
 
 }  // namespace quadfault::core

@@ -9,6 +9,7 @@
 //   Omega3 = kT U1 + k_theta U3 + k_psi U4,   Omega4 = kT U1 + k_phi U2 - k_psi U4.
 // U1 is scaled so that kT U1 is the speed at which each rotor gives a quarter of the thrust
 // (inverse of eq 34). Speeds are clamped to the rotor's [1, 8000] RPM.
+#include "quadfault/core/fields.hpp"
 #include "quadfault/core/fixed_power.hpp"
 #include "quadfault/core/rotor_curve.hpp"
 #include "quadfault/core/types.hpp"
@@ -20,8 +21,16 @@ struct MixerParams {
   double roll_gain_rpm = 40.0;       ///< k_phi of eq 37 (RPM per scaled U2)
   double pitch_gain_rpm = 40.0;      ///< k_theta of eq 37 (RPM per scaled U3)
   double yaw_gain_rpm = 40.0;        ///< k_psi of eq 37 (RPM per scaled U4)
-  RotorCurve rotor;                  ///< eq 34 for the U1 scaling and the speed limits
+  RotorCurve rotor;                  ///< eq 34 for the U1 scaling and the speed limits (not a gain)
   void validate() const;
+  /// The four gains of eq 37 (the rotor curve is the vehicle's, not tuned).
+  template <class V>
+  void visit(V& v) {
+    v.number("thrust_gain_rpm", thrust_gain_rpm, Need::optional, {"RPM", Range::positive(), "kT of eq 37: rotor speed per scaled thrust input U1"});
+    v.number("roll_gain_rpm", roll_gain_rpm, Need::optional, {"RPM", Range::positive(), "k_phi of eq 37: rotor speed per scaled roll input U2"});
+    v.number("pitch_gain_rpm", pitch_gain_rpm, Need::optional, {"RPM", Range::positive(), "k_theta of eq 37: rotor speed per scaled pitch input U3"});
+    v.number("yaw_gain_rpm", yaw_gain_rpm, Need::optional, {"RPM", Range::positive(), "k_psi of eq 37: rotor speed per scaled yaw input U4"});
+  }
 };
 
 /// Scaled inputs of eq 25: U1 in units of kT RPM, U2..U4 in units of k RPM.

@@ -2,6 +2,7 @@
 // The controller's nominal model near hover (eq 9-12) and its inverse.
 #include <algorithm>
 
+#include "quadfault/core/fields.hpp"
 #include "quadfault/core/types.hpp"
 #include "quadfault/core/vehicle_params.hpp"
 
@@ -26,7 +27,13 @@ struct InputLimits {
   double max_tilt_rad = 0.5;     ///< |phi_d|, |theta_d| bound (rad); the paper gives none, 0.5 rad ~ 29 deg
   double min_thrust_N = 0.0;     ///< U1 lower bound (N)
   double max_thrust_N = 22.0;    ///< U1 upper bound (N); 4 F(8000 RPM) of eq 34 is 22.8 N
-  void validate() const;
+  void validate() const;         ///< the fields' ranges and max_thrust_N > min_thrust_N
+  template <class V>
+  void visit(V& v) {
+    v.number("max_tilt_rad", max_tilt_rad, Need::optional, {"rad", Range::closed(1e-3, 1.5), "bound on the commanded roll and pitch |phi_d|, |theta_d|"});
+    v.number("min_thrust_N", min_thrust_N, Need::optional, {"N", Range::non_negative(), "lower bound on the commanded total thrust U1"});
+    v.number("max_thrust_N", max_thrust_N, Need::optional, {"N", Range::positive(), "upper bound on the commanded total thrust U1"});
+  }
 };
 
 /// Result of inverting G0 (eq 11-12) for a desired thrust acceleration.

@@ -5,6 +5,8 @@
 #include <string>
 #include <string_view>
 
+#include "quadfault/core/fields.hpp"
+
 namespace quadfault::faults {
 
 class InvalidField : public std::invalid_argument {
@@ -19,7 +21,7 @@ class InvalidField : public std::invalid_argument {
 };
 
 /// The shortest text that reads back as the same double (what the error messages show).
-[[nodiscard]] std::string number_text(double value);
+using core::number_text;
 
 /// Throws InvalidField(key, value, reason) unless value is finite.
 void require_finite(std::string_view key, double value);

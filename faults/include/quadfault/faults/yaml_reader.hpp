@@ -112,8 +112,8 @@ class Context {
 class KeyLister {
  public:
   std::vector<std::string> keys;
-  void number(std::string_view k, double&, Need) { keys.emplace_back(k); }
-  void vector(std::string_view k, core::Vec3&, Need) { keys.emplace_back(k); }
+  void number(std::string_view k, double&, Need, const FieldDoc& = {}) { keys.emplace_back(k); }
+  void vector(std::string_view k, core::Vec3&, Need, const FieldDoc& = {}) { keys.emplace_back(k); }
   void optional_number(std::string_view k, std::optional<double>&) { keys.emplace_back(k); }
   void optional_index(std::string_view k, std::optional<int>&) { keys.emplace_back(k); }
   void flag(std::string_view k, bool&, Need) { keys.emplace_back(k); }
@@ -169,10 +169,14 @@ class MapReader {
   }
   [[nodiscard]] std::string path(std::string_view key) const { return prefix_ + std::string(key); }
 
-  void number(std::string_view key, double& out, Need need) {
-    if (const auto n = get(key, need)) out = ctx_.number(*n, path(key));
+  /// A number, checked against doc's range at its node (a struct's validate() may add rules).
+  void number(std::string_view key, double& out, Need need, const FieldDoc& doc = {}) {
+    if (const auto n = get(key, need)) {
+      out = ctx_.number(*n, path(key));
+      if (!doc.range.contains(out)) ctx_.fail(*n, path(key), doc.range.rule());
+    }
   }
-  void vector(std::string_view key, core::Vec3& out, Need need) {
+  void vector(std::string_view key, core::Vec3& out, Need need, const FieldDoc& doc = {}) {
     const auto n = get(key, need);
     if (!n) return;
     if (!n->IsSequence() || n->size() != 3)
@@ -181,6 +185,7 @@ class MapReader {
       const std::string element = fmt::format("{}[{}]", path(key), i);
       ctx_.record(element, (*n)[i]);
       out[static_cast<int>(i)] = ctx_.number((*n)[i], element);
+      if (!doc.range.contains(out[static_cast<int>(i)])) ctx_.fail((*n)[i], element, doc.range.rule());
     }
   }
   void optional_number(std::string_view key, std::optional<double>& out) {

@@ -17,8 +17,8 @@ namespace quadfault::matrix {
 struct ControllerVariant {
   std::string name;                                   ///< row label and cell-id part, e.g. "dob" or "dob-fast"
   std::string base;                                   ///< registered controller, core::controller_names()
-  std::vector<std::pair<std::string, double>> gains;  ///< overrides in file order (core::set_gain keys)
-  core::ControllerGains resolved;                     ///< base defaults with the overrides applied
+  std::vector<std::pair<std::string, double>> gains;  ///< overrides in file order (core::GainSet names)
+  std::optional<core::GainSet> resolved;              ///< base defaults with the overrides applied (set by the parser)
 };
 
 /// One swept parameter: a dotted scenario parameter (faults::parameter_names) and its values.
