@@ -24,9 +24,10 @@ void list_controllers() {
 /// name, default, unit, meaning (and the valid range), one gain a line.
 void list_gains(const std::string& controller) {
   const core::GainSet gains = core::default_gains(controller);
+  std::cout << "# " << controller << ": gain, default, unit, meaning (rule)\n";
   for (const core::GainField& f : gains.fields()) {
     const std::string rule = f.doc.range.rule();
-    std::cout << fmt::format("{}.{}\t{}\t{}\t{}{}\n", controller, f.name, core::number_text(f.default_value),
+    std::cout << fmt::format("{}\t{}\t{}\t{}{}\n", f.name, core::number_text(f.default_value),
                              f.doc.unit.empty() ? "-" : f.doc.unit, f.doc.meaning, rule.empty() ? "" : " (" + rule + ")");
   }
 }

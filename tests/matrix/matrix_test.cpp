@@ -77,7 +77,7 @@ TEST_F(MatrixRun, ExpandsToStableIds) {
   EXPECT_EQ(cells_[0].variant_id, cells_[1].variant_id);
   EXPECT_DOUBLE_EQ(std::get<quadfault::faults::PayloadStepParams>(cells_[6].flown.faults[0]).mass_kg, 0.2);
   EXPECT_EQ(cells_[6].flown.seed, 2u);
-  EXPECT_DOUBLE_EQ(cells_[1].variant->resolved.position.c2_per_s, 4.0);
+  EXPECT_DOUBLE_EQ(cells_[1].variant->resolved->get("c2_per_s"), 4.0);
   // The same file expands to the same ids.
   const auto again = qm::expand(qm::parse_matrix_file(kData / "small.yaml", kData));
   for (std::size_t i = 0; i < cells_.size(); ++i) EXPECT_EQ(again[i].id, cells_[i].id);
@@ -174,8 +174,8 @@ TEST_F(MatrixRun, AFailingCellIsReportedAndIsolated) {
   // vehicle flips (measured: at t = 0.83 s) and the flight diverges. A lateral component of the
   // step is needed to excite the attitude loop at all. Its cells fail; the others are unaffected.
   qm::MatrixSpec spec = spec_;
-  spec.controllers[1].resolved.attitude.ka_per_s = 300.0;
-  spec.controllers[1].resolved.attitude.kr = 300.0;
+  spec.controllers[1].resolved->set("ka_per_s", 300.0);
+  spec.controllers[1].resolved->set("kr", 300.0);
   auto cells = qm::expand(spec);
   for (auto& cell : cells) quadfault::faults::set_parameter(cell.flown, "reference.target_m[0]", 1.0);
   const qm::CellRun bad = qm::run_cell(cells[1], spec.digest);
