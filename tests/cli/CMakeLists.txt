@@ -35,3 +35,11 @@ quadfault_cli_test(fly_writes_trace 0 "dob: completed at t = 10.000 s" fly -o ${
 # An output folder that cannot be written is an internal error (exit 3) with the path named.
 quadfault_cli_test(unwritable_output 3 "internal error: .*/proc/quadfault" matrix run ${data}/matrix/holds.yaml
                    --out /proc/quadfault --catalog ${data}/matrix)
+# The registry as the CLI shows it: version and source digest, controllers with citations, gains
+# with default, unit and meaning, an unknown controller named with the known ones (exit 2), and a
+# gain error naming controller.gain = value and the rule (exit 2).
+quadfault_cli_test(version 0 "quadfault [0-9]+\\.[0-9]+\\.[0-9]+ \\(source digest [0-9a-f]+\\)" --version)
+quadfault_cli_test(list_controllers 0 "dob\tDOB-backstepping[^\n]*\tDong, Gu, Zhu, Ding \\(2014\\)" list controllers)
+quadfault_cli_test(list_gains 0 "c1i_per_s2\t0\\.5\t1/s\\^2\tc1i of eq 15" list gains bs-hi)
+quadfault_cli_test(list_gains_unknown 2 "unknown controller 'pd' \\(known: [^)]*dob" list gains pd)
+quadfault_cli_test(gain_out_of_range 2 "dob\\.c1p_per_s = -1: must be > 0" fly -g c1p_per_s=-1 -o ${out}/gain_out_of_range-never)

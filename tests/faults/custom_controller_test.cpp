@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "flight_judge.hpp"
@@ -18,8 +19,8 @@ namespace {
 
 /// The test law's gains, reflected through the field mechanism like any law in the tree.
 struct PdGains {
-  double kp_per_s2 = 4.0;       // position: a = kp e + kd e' (wn = 2 rad/s, zeta = 1)
-  double kd_per_s = 4.0;
+  double kp_per_s2 = 9.0;       // position: a = kp e + kd e' (wn = 3 rad/s, zeta = 1)
+  double kd_per_s = 6.0;
   double att_kp = 100.0;        // attitude: u_a = -att_kp (q - q_d) - att_kd q', mixer-scaled units
   double att_kd = 12.0;
   double max_tilt_rad = 0.4;
@@ -135,10 +136,10 @@ TEST(CustomController, DuplicateNameIsRejected) {
 TEST(CustomController, GainsSetByNameAndValidated) {
   register_test_pd_once();
   core::GainSet g = core::default_gains("test-pd");
-  g.set("kp_per_s2", 9.0);
-  g.set("kd_per_s", 6.0);
+  g.set("kp_per_s2", 16.0);
+  g.set("kd_per_s", 8.0);
   EXPECT_NO_THROW(g.validate());
-  EXPECT_DOUBLE_EQ(g.as<PdGains>().kp_per_s2, 9.0);
+  EXPECT_DOUBLE_EQ(g.as<PdGains>().kp_per_s2, 16.0);
   EXPECT_THROW(g.set("c1p_per_s", 1.0), core::UnknownGain);   // dob's gain, not this law's
   g.set("max_tilt_rad", 1.5);
   try {
@@ -148,7 +149,7 @@ TEST(CustomController, GainsSetByNameAndValidated) {
     EXPECT_STREQ(e.what(), "test-pd.max_tilt_rad = 1.5: must be in [0.05, 1]");
   }
   g.set("max_tilt_rad", 0.4);
-  g.set("kd_per_s", 2.0);   // kd^2 = 4 < kp = 9: the struct's own rule, named against the controller
+  g.set("kd_per_s", 2.0);   // kd^2 = 4 < kp = 16: the struct's own rule, named against the controller
   try {
     (void)core::make_controller("test-pd", g, core::VehicleParams{});
     FAIL();
@@ -159,7 +160,9 @@ TEST(CustomController, GainsSetByNameAndValidated) {
 
 // The no-payload study (1 m climb from the ground, link jitter, motion-capture noise): the PD law
 // has no integral, but nothing pushes it off (no payload, no wind) and the scaled mixer inverts
-// eq 34 exactly at hover, so it settles. Measured: SSE 0.2 % of the step over [3, 12] s.
+// eq 34 exactly at hover, so it settles. Critically damped at wn = 3 rad/s, 2 s after the step
+// (window start) the error is (1 + 6) e^-6 = 1.7 % of the step, plus the link's delay.
+// Measured: SSE 0.26 %, max |error| 2.7 % over [3, 12] s.
 TEST(CustomController, FliesACatalogScenario) {
   register_test_pd_once();
   const Scenario s = parse_scenario_file(std::string(QUADFAULT_CATALOG_DIR) + "/no-payload.yaml");
@@ -168,6 +171,7 @@ TEST(CustomController, FliesACatalogScenario) {
   const plant::FlightResult r = plant::fly(config, *pair.position, *pair.attitude);
   ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
   const testing::Judgement j = testing::judge(s, r, *config.reference);
+  std::printf("test-pd on no-payload: SSE %.3f %%, max |error| %.3f %% over [3, 12] s\n", j.sse_percent, j.max_error_percent);
   EXPECT_GT(j.samples, 100);
   EXPECT_LT(j.sse_percent, 2.0);
   EXPECT_LT(j.max_error_percent, 5.0);
