@@ -20,6 +20,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(QuadfaultWarnings)
 include(QuadfaultDependencies)
 include(QuadfaultInstallDirs)
+include(QuadfaultPlugins)
 
 # Which library folders to configure (a subset builds one layer alone, e.g. -DQUADFAULT_MODULES=core).
 set(QUADFAULT_MODULES "core;plant;faults;reports" CACHE STRING "Library folders to build, in dependency order")

@@ -4,18 +4,16 @@
 # The folders: cmake/QuadfaultInstallDirs.cmake.
 include(CMakePackageConfigHelpers)
 
-set(exported quadfault_warnings)
-foreach(module core controllers plant faults reports matrix)
+# quadfault::core is quadfault_core_api (core/CMakeLists.txt: the library plus the registrations,
+# linked whole), over quadfault::core_library and quadfault::controllers.
+set(exported quadfault_warnings quadfault_core_api quadfault_core)
+set_target_properties(quadfault_core PROPERTIES EXPORT_NAME core_library)
+foreach(module controllers plant faults reports matrix plugin)
   if(TARGET quadfault_${module})
     set_target_properties(quadfault_${module} PROPERTIES EXPORT_NAME ${module})
     list(APPEND exported quadfault_${module})
   endif()
 endforeach()
-# quadfault::core is the interface target that links the registrations whole (core/CMakeLists.txt);
-# the static library under it is quadfault::core_library.
-set_target_properties(quadfault_core PROPERTIES EXPORT_NAME core_library)
-set_target_properties(quadfault_core_api PROPERTIES EXPORT_NAME core)
-list(APPEND exported quadfault_core_api)
 set_target_properties(quadfault_warnings PROPERTIES EXPORT_NAME warnings)
 install(TARGETS ${exported} EXPORT quadfaultTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
@@ -23,6 +21,9 @@ install(TARGETS ${exported} EXPORT quadfaultTargets
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 foreach(target IN LISTS exported)
   get_target_property(dir ${target} SOURCE_DIR)
+  if(target MATCHES "^quadfault_(warnings|core|plugin)$")
+    continue()
+  endif()
   if(EXISTS ${dir}/include)
     install(DIRECTORY ${dir}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   endif()
@@ -33,6 +34,7 @@ if(TARGET quadfault)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/reports/matrices DESTINATION ${QUADFAULT_INSTALL_DATADIR}/reports)
 endif()
 
+install(DIRECTORY ${QUADFAULT_GENERATED_INCLUDE_DIR}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT quadfaultTargets NAMESPACE quadfault:: DESTINATION ${QUADFAULT_INSTALL_CMAKEDIR})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/quadfaultConfig.cmake.in
   ${PROJECT_BINARY_DIR}/quadfaultConfig.cmake
@@ -42,5 +44,5 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/quadfaultConfig.cmake.
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/quadfaultConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${PROJECT_BINARY_DIR}/quadfaultConfig.cmake ${PROJECT_BINARY_DIR}/quadfaultConfigVersion.cmake
-              ${PROJECT_SOURCE_DIR}/cmake/QuadfaultBullet.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/QuadfaultBullet.cmake ${PROJECT_SOURCE_DIR}/cmake/QuadfaultPlugins.cmake
         DESTINATION ${QUADFAULT_INSTALL_CMAKEDIR})

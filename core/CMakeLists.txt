@@ -30,6 +30,8 @@ target_link_libraries(quadfault_controllers PUBLIC quadfault_core PRIVATE quadfa
 
 # quadfault::core, what every user links: the library plus every registration.
 add_library(quadfault_core_api INTERFACE)
-target_link_libraries(quadfault_core_api INTERFACE "$<LINK_LIBRARY:WHOLE_ARCHIVE,quadfault_controllers>" quadfault_core)
+# (The installed package names the registrations by their exported name.)
+target_link_libraries(quadfault_core_api INTERFACE "$<BUILD_INTERFACE:$<LINK_LIBRARY:WHOLE_ARCHIVE,quadfault_controllers>>"
+                      "$<INSTALL_INTERFACE:$<LINK_LIBRARY:WHOLE_ARCHIVE,quadfault::controllers>>" quadfault_core)
 set_target_properties(quadfault_core_api PROPERTIES EXPORT_NAME core)
 add_library(quadfault::core ALIAS quadfault_core_api)

@@ -12,4 +12,5 @@ target_compile_definitions(quadfault PRIVATE
   QUADFAULT_CATALOG_DIR="${PROJECT_SOURCE_DIR}/faults/catalog"
   QUADFAULT_PAPER_MATRIX="${PROJECT_SOURCE_DIR}/reports/matrices/paper.yaml"
   QUADFAULT_DATA_DIR_FROM_BIN="${QUADFAULT_DATA_DIR_FROM_BIN}")
+quadfault_enable_plugins(quadfault)
 target_link_libraries(quadfault PRIVATE quadfault::matrix CLI11::CLI11 fmt::fmt quadfault::warnings)

@@ -1,6 +1,8 @@
 // quadfault: fly scenarios, run fault matrices, write reports. Exit codes: exit_codes.hpp.
 #include <exception>
 #include <iostream>
+#include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -8,6 +10,24 @@
 #include "exit_codes.hpp"
 #include "quadfault/faults/scenario_error.hpp"
 #include "quadfault/matrix/build_info.hpp"
+#include "quadfault/matrix/plugin_loader.hpp"
+
+namespace {
+
+/// The --plugin paths before the subcommand. They load before the commands parse, so that their
+/// controllers are known to -c, a matrix's controllers and `list`.
+std::vector<std::filesystem::path> plugin_paths(int argc, char** argv) {
+  std::vector<std::filesystem::path> paths;
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view arg = argv[i];
+    if (arg == "--plugin" && i + 1 < argc) paths.emplace_back(argv[++i]);
+    else if (arg.starts_with("--plugin=")) paths.emplace_back(arg.substr(9));
+    else if (!arg.starts_with("-")) break;
+  }
+  return paths;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   using namespace quadfault::cli;
@@ -16,6 +36,14 @@ int main(int argc, char** argv) {
     return fmt::format("quadfault {} (source digest {})", quadfault::matrix::version(), quadfault::matrix::source_digest());
   });
   app.require_subcommand(1);
+  std::vector<std::string> plugins;  // loaded by plugin_paths() before parsing; declared for --help
+  app.add_option("--plugin", plugins, "Load controllers from a plugin (a shared library; repeatable)");
+  try {
+    quadfault::matrix::load_plugins(plugin_paths(argc, argv));
+  } catch (const quadfault::matrix::PluginError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
   const Action fly = add_fly_command(app);
   const Action paper = add_paper_command(app);
   const Action matrix = add_matrix_command(app);

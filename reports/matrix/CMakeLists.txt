@@ -12,7 +12,9 @@ add_library(quadfault_matrix
   src/merge.cpp
   src/progress.cpp
   src/ranking.cpp
+  src/plugin_loader.cpp
   src/robustness.cpp
+  src/sha256.cpp
   src/runner.cpp
 )
 add_library(quadfault::matrix ALIAS quadfault_matrix)
@@ -20,13 +22,22 @@ add_library(quadfault::matrix ALIAS quadfault_matrix)
 # reuses cells flown by other code; recomputed at every build (hashing ~200 files takes milliseconds).
 set(digest_header ${CMAKE_CURRENT_BINARY_DIR}/generated/quadfault/matrix/source_digest.hpp)
 add_custom_target(quadfault_source_digest
-  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DOUT=${digest_header} -P ${PROJECT_SOURCE_DIR}/cmake/SourceDigest.cmake
+  COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DVERSION=${PROJECT_VERSION} -DOUT=${digest_header} -P ${PROJECT_SOURCE_DIR}/cmake/SourceDigest.cmake
   BYPRODUCTS ${digest_header}
   COMMENT "Hashing the library sources for the matrix digest")
 add_dependencies(quadfault_matrix quadfault_source_digest)
-target_include_directories(quadfault_matrix PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-set_source_files_properties(src/build_info.cpp PROPERTIES COMPILE_DEFINITIONS "QUADFAULT_VERSION=\"${PROJECT_VERSION}\"")
+# PUBLIC (and installed): quadfault/matrix/plugin.hpp stamps a plugin with the version and digest.
+set(QUADFAULT_GENERATED_INCLUDE_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated CACHE INTERNAL "generated headers")
+target_include_directories(quadfault_matrix PUBLIC $<BUILD_INTERFACE:${QUADFAULT_GENERATED_INCLUDE_DIR}>)
 target_include_directories(quadfault_matrix PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+# quadfault::plugin (cmake/QuadfaultPlugins.cmake): include paths only, never the libraries.
+add_library(quadfault_plugin INTERFACE)
+add_library(quadfault::plugin ALIAS quadfault_plugin)
+target_include_directories(quadfault_plugin INTERFACE
+  $<BUILD_INTERFACE:${QUADFAULT_GENERATED_INCLUDE_DIR}> $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/core/include>)
+target_link_libraries(quadfault_plugin INTERFACE Eigen3::Eigen)
+target_compile_options(quadfault_plugin INTERFACE -fvisibility=hidden -fvisibility-inlines-hidden)
 target_link_libraries(quadfault_matrix
   PUBLIC quadfault::reports quadfault::faults quadfault::plant nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp fmt::fmt Threads::Threads quadfault::warnings)
+  PRIVATE yaml-cpp fmt::fmt Threads::Threads ${CMAKE_DL_LIBS} quadfault::warnings)

@@ -7,3 +7,15 @@ add_test(NAME install_consumer
                  -DCXX=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/build_against_install.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 RESOURCE_LOCK install_prefix)
+# The example of README's "Bring your own controller": a controller of its own, registered in-process
+# and flown through its matrix beside dob and bs (the gate dob-beats-pd-sse must hold), then loaded
+# by the installed CLI as a plugin.
+set(example_work ${CMAKE_CURRENT_BINARY_DIR}/example-work)
+add_test(NAME install_example_custom_controller
+         COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -DPROJECT=${PROJECT_SOURCE_DIR}/examples/custom_controller -DWORK=${example_work} -DRUN=fly_matrix
+                 "-DRUN_ARGS=${PROJECT_SOURCE_DIR}/examples/custom_controller/matrix.yaml;${example_work}/out;2"
+                 -DPLUGIN=pd_plugin.so
+                 -DCXX=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/build_against_install.cmake)
+set_tests_properties(install_example_custom_controller PROPERTIES TIMEOUT 900 RESOURCE_LOCK install_prefix)

@@ -1,9 +1,10 @@
 # cmake -DBUILD_DIR=<quadfault build> -DSOURCE_DIR=<quadfault source> -DPROJECT=<consumer source>
 #       -DWORK=<scratch dir> -DRUN=<executable> [-DRUN_ARGS=a;b] -DCXX=<compiler> [-DLAUNCHER=ccache]
-#       -P build_against_install.cmake
+#       [-DPLUGIN=<module PROJECT builds>] -P build_against_install.cmake
 # Installs BUILD_DIR into WORK/staged, moves it to WORK/moved (so nothing may point back at the
 # staged prefix), checks that no installed CMake file or header names the build or source tree, then
-# configures and builds PROJECT against WORK/moved and runs its RUN with RUN_ARGS.
+# configures and builds PROJECT against WORK/moved and runs its RUN with RUN_ARGS. With PLUGIN, the
+# installed CLI loads it: `list controllers` names pd and `fly -c pd` completes.
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT code EQUAL 0)
@@ -43,3 +44,15 @@ run(${CMAKE_COMMAND} ${config_args})
 run(${CMAKE_COMMAND} --build ${WORK}/build -j2)
 run(${WORK}/build/${RUN} ${RUN_ARGS})
 message(STATUS "${last_output}")
+if(PLUGIN)
+  set(cli ${prefix}/bin/quadfault --plugin ${WORK}/build/${PLUGIN})
+  run(${cli} list controllers)
+  if(NOT last_output MATCHES "(^|\n)pd\t")
+    message(FATAL_ERROR "the installed CLI with ${PLUGIN} does not list pd:\n${last_output}")
+  endif()
+  run(${cli} fly -c pd -o ${WORK}/pd-trace.csv)
+  if(NOT last_output MATCHES "pd: completed")
+    message(FATAL_ERROR "pd did not complete its flight:\n${last_output}")
+  endif()
+  message(STATUS "${last_output}")
+endif()

@@ -1,6 +1,7 @@
 #include "quadfault/matrix/matrix_parser.hpp"
 
 #include "quadfault/matrix/cells.hpp"
+#include "quadfault/matrix/plugin_loader.hpp"
 #include "quadfault/matrix/build_info.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -250,6 +251,20 @@ void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
   }
 }
 
+/// `plugins:` paths, relative to the matrix file, loaded before the controllers are read.
+void read_plugins(Context& ctx, MapReader& top, const fs::path& base_dir) {
+  const YAML::Node list = sequence(ctx, top, "plugins", Need::optional);
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string key = fmt::format("plugins[{}]", i);
+    const std::string entry = ctx.scalar(list[i], key, "a shared library path");
+    try {
+      (void)load_plugin(base_dir / entry);
+    } catch (const PluginError& e) {
+      ctx.fail(list[i], key, e.what());
+    }
+  }
+}
+
 }  // namespace
 
 MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catalog) {
@@ -262,7 +277,7 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
     const YAML::Node root = YAML::Load(text);
     MapReader top(ctx, root, "");
     top.check_keys({"name", "description", "catalog", "scenarios", "controllers", "sweeps", "seeds", "store_traces",
-                    "plant", "gates"});
+                    "plant", "gates", "plugins"});
     top.text("name", spec.name, Need::required);
     std::string description, catalog_text;
     top.text("description", description, Need::optional);
@@ -270,6 +285,7 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
     const fs::path base_dir = file.parent_path();
     const fs::path catalog = catalog_text.empty() ? default_catalog : base_dir / catalog_text;
     read_scenarios(ctx, top, base_dir, catalog, spec, texts);
+    read_plugins(ctx, top, base_dir);
     read_controllers(ctx, top, spec);
     read_sweeps(ctx, top, spec);
     const YAML::Node seeds = sequence(ctx, top, "seeds", Need::optional);
@@ -287,6 +303,12 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
   } catch (const YAML::Exception& e) {
     throw faults::ScenarioError(file.string(), faults::yaml::position_of(e.mark), "", "", fmt::format("YAML: {}", e.msg));
   }
+  // Every plugin in the process (--plugin and plugins:), by content: cells flown by another build of
+  // a plugin are never reused. Sorted, so the order of loading does not matter.
+  std::vector<std::string> plugin_digests;
+  for (const LoadedPlugin& p : loaded_plugins()) plugin_digests.push_back("plugin sha256 " + p.sha256);
+  std::sort(plugin_digests.begin(), plugin_digests.end());
+  texts.insert(texts.end(), plugin_digests.begin(), plugin_digests.end());
   spec.digest = digest_of(texts);
   // Two sweeps over one parameter with a common value would give two cells one id (one file).
   std::set<std::string> ids;

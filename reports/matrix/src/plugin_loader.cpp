@@ -1,0 +1,103 @@
+// dlopen/dlsym (POSIX) behind the checks plugin_loader.hpp lists, in the order a failure can occur.
+#include "quadfault/matrix/plugin_loader.hpp"
+
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+
+#include "quadfault/matrix/plugin.hpp"
+#include "quadfault/matrix/sha256.hpp"
+#include "quadfault/core/controller_registry.hpp"
+#include "quadfault/core/vehicle_params.hpp"
+
+namespace quadfault::matrix {
+
+namespace {
+
+std::vector<LoadedPlugin>& loaded() {
+  static std::vector<LoadedPlugin> plugins;
+  return plugins;
+}
+
+[[noreturn]] void fail(const std::filesystem::path& file, const std::string& what) {
+  throw PluginError("plugin " + file.string() + ": " + what);
+}
+
+/// A shared library starts with the ELF magic; dlopen's own message for anything else varies.
+bool is_elf(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  char magic[4] = {};
+  in.read(magic, 4);
+  return in && std::memcmp(magic, "\x7f" "ELF", 4) == 0;
+}
+
+const quadfault_plugin_v1& checked_stamp(const std::filesystem::path& file, void* handle) {
+  using Entry = const quadfault_plugin_v1* (*)();
+  void* symbol = dlsym(handle, QUADFAULT_PLUGIN_ENTRY_NAME);
+  if (symbol == nullptr)
+    fail(file, "no entry point " QUADFAULT_PLUGIN_ENTRY_NAME " (not a quadfault plugin: define it with QUADFAULT_PLUGIN(), quadfault/matrix/plugin.hpp)");
+  const quadfault_plugin_v1* info = reinterpret_cast<Entry>(symbol)();
+  if (info == nullptr) fail(file, QUADFAULT_PLUGIN_ENTRY_NAME " returned no plugin description");
+  if (info->interface_version != QUADFAULT_PLUGIN_INTERFACE)
+    fail(file, "plugin interface " + std::to_string(info->interface_version) + ", this quadfault loads interface " +
+                   std::to_string(QUADFAULT_PLUGIN_INTERFACE));
+  const std::string version = info->version ? info->version : "";
+  const std::string digest = info->source_digest ? info->source_digest : "";
+  if (version != QUADFAULT_VERSION || digest != QUADFAULT_SOURCE_DIGEST)
+    fail(file, "built against quadfault " + version + " (sources " + digest + "), this is quadfault " QUADFAULT_VERSION
+               " (sources " QUADFAULT_SOURCE_DIGEST "): rebuild the plugin against this installation");
+  if (info->register_controllers == nullptr) fail(file, "its description has no registration function");
+  return *info;
+}
+
+/// Each new controller must build from its registered defaults (the only gains every run can use).
+void probe_factories(const std::filesystem::path& file, const std::vector<std::string>& names) {
+  for (const std::string& name : names) {
+    try {
+      const core::ControllerPair pair = core::make_controller(name, core::default_gains(name), core::VehicleParams{});
+    } catch (const std::exception& e) {
+      fail(file, "controller '" + name + "': its factory throws with the default gains: " + e.what());
+    }
+  }
+}
+
+}  // namespace
+
+LoadedPlugin load_plugin(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) fail(file, "no such file");
+  const std::filesystem::path canonical = std::filesystem::canonical(file, ec);
+  for (const LoadedPlugin& p : loaded())
+    if (p.file == canonical) return p;
+  if (!is_elf(canonical)) fail(file, "not a shared library (no ELF header)");
+  // RTLD_NOW: a symbol that does not resolve is an error here, not a crash in flight.
+  void* handle = dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (handle == nullptr) {
+    const char* why = dlerror();
+    fail(file, std::string("cannot be loaded: ") + (why ? why : "dlopen failed") +
+                   " (a plugin resolves quadfault's symbols against the executable: link the executable with "
+                   "quadfault_enable_plugins() and the plugin with quadfault::plugin only)");
+  }
+  // The handle is never closed: the controllers' code lives in it for the rest of the process.
+  const quadfault_plugin_v1& info = checked_stamp(file, handle);
+  const std::vector<std::string> before = core::controller_names();
+  if (const char* error = info.register_controllers()) fail(file, error);
+  LoadedPlugin plugin{canonical, sha256_file_hex(canonical), {}};
+  for (const std::string& name : core::controller_names())
+    if (!std::binary_search(before.begin(), before.end(), name)) plugin.controllers.push_back(name);
+  if (plugin.controllers.empty()) fail(file, "registered no controller");
+  probe_factories(file, plugin.controllers);
+  loaded().push_back(plugin);
+  return plugin;
+}
+
+void load_plugins(const std::vector<std::filesystem::path>& files) {
+  for (const auto& file : files) (void)load_plugin(file);
+}
+
+const std::vector<LoadedPlugin>& loaded_plugins() noexcept { return loaded(); }
+
+}  // namespace quadfault::matrix

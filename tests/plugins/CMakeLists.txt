@@ -1,0 +1,61 @@
+# Run-time plugins end to end through the CLI: the example's pd controller as a plugin loads, is
+# listed and flies (fly, and a matrix naming it in `plugins:`); each failure is its message and exit 2
+# with nothing written; a rebuilt plugin invalidates the resumed cells; a plugin holds no core state.
+set(plugins ${CMAKE_CURRENT_BINARY_DIR}/lib)
+set(data ${PROJECT_SOURCE_DIR}/tests/data)
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+set(example ${PROJECT_SOURCE_DIR}/examples/custom_controller)
+
+function(quadfault_test_plugin name)
+  add_library(${name} MODULE ${ARGN})
+  target_link_libraries(${name} PRIVATE quadfault::plugin)
+  set_target_properties(${name} PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${plugins})
+  add_dependencies(${name} quadfault_source_digest)
+endfunction()
+quadfault_test_plugin(pd_plugin ${example}/plugin.cpp ${example}/pd_controller.cpp)
+foreach(broken NO_ENTRY STAMP DUPLICATE FACTORY)
+  string(TOLOWER ${broken} lower)
+  quadfault_test_plugin(broken_${lower} broken_plugin.cpp)
+  target_compile_definitions(broken_${lower} PRIVATE BROKEN_${broken})
+endforeach()
+# A matrix naming the plugin relative to itself (both in ${plugins}).
+file(WRITE ${plugins}/pd-matrix.yaml "name: pd-plugin\nplugins: [pd_plugin.so]\nscenarios: [climb-payload]\ncontrollers: [pd, dob]\ngates:\n  - {name: no-divergence, kind: no_divergence}\n")
+file(WRITE ${plugins}/missing-plugin.yaml "name: missing\nplugins: [nowhere.so]\nscenarios: [climb-payload]\ncontrollers: [dob]\n")
+
+function(plugin_cli_test name expected text)
+  add_test(NAME plugin_${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:quadfault>;${ARGN}" -DEXPECTED=${expected}
+                   -DEXPECT_TEXT=${text} -DEXPECT_NO_PATH=${out}/${name}-never
+                   -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
+endfunction()
+set(holds matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix --no-resume)
+
+plugin_cli_test(lists 0 "\ndob\t.*\npd\tPD position loop" --plugin ${plugins}/pd_plugin.so list controllers)
+plugin_cli_test(flies 0 "pd: completed at t = 10.000 s" --plugin ${plugins}/pd_plugin.so fly -c pd -g kp_z_per_s2=5
+                -o ${out}/pd-trace.csv)
+plugin_cli_test(matrix_file 0 "gate no-divergence +holds" matrix run ${plugins}/pd-matrix.yaml
+                --catalog ${data}/matrix --out ${out}/pd-matrix --no-resume)
+plugin_cli_test(missing_file 2 "plugin .*/nowhere.so: no such file" --plugin ${plugins}/nowhere.so ${holds}
+                --out ${out}/missing_file-never)
+plugin_cli_test(not_shared_object 2 "plugin .*holds.yaml: not a shared library" --plugin ${data}/matrix/holds.yaml
+                ${holds} --out ${out}/not_shared_object-never)
+plugin_cli_test(no_entry_point 2 "broken_no_entry.so: no entry point quadfault_plugin_entry_v1"
+                --plugin ${plugins}/broken_no_entry.so ${holds} --out ${out}/no_entry_point-never)
+plugin_cli_test(other_build 2 "broken_stamp.so: built against quadfault [0-9.]+ \\(sources 0000000000000000"
+                --plugin ${plugins}/broken_stamp.so ${holds} --out ${out}/other_build-never)
+plugin_cli_test(duplicate_name 2 "broken_duplicate.so: register_controller: controller 'dob' is already registered"
+                --plugin ${plugins}/broken_duplicate.so ${holds} --out ${out}/duplicate_name-never)
+plugin_cli_test(factory_throws 2 "controller 'throws': its factory throws with the default gains: no vehicle suits"
+                --plugin ${plugins}/broken_factory.so ${holds} --out ${out}/factory_throws-never)
+plugin_cli_test(matrix_missing 2 "missing-plugin.yaml:2:[0-9]+: key 'plugins\\[0\\]'.*no such file" matrix run
+                ${plugins}/missing-plugin.yaml --catalog ${data}/matrix --out ${out}/matrix_missing-never)
+
+# Resume: the same plugin reuses every cell, a changed plugin file flies them all again.
+add_test(NAME plugin_resume_digest
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:quadfault> -DPLUGIN=$<TARGET_FILE:pd_plugin>
+                 -DCATALOG=${data}/matrix -DWORK=${out}/resume -P ${CMAKE_CURRENT_SOURCE_DIR}/resume_digest.cmake)
+# One registry: the plugin defines no data of quadfault::core (a copy of the registry, a static of
+# core), only its own and the vtables/typeinfo of the templates it instantiates.
+add_test(NAME plugin_holds_no_core_state
+         COMMAND ${CMAKE_COMMAND} -DPLUGIN=$<TARGET_FILE:pd_plugin> -DEXE=$<TARGET_FILE:quadfault>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/no_core_state.cmake)

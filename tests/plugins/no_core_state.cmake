@@ -1,0 +1,21 @@
+# cmake -DPLUGIN=pd_plugin.so -DEXE=quadfault -P no_core_state.cmake
+# nm: the plugin defines no data symbol (b, d, u, ...) of quadfault::core other than vtables and
+# typeinfo, and the executable exports the registry's functions the plugin resolves against.
+find_program(NM nm REQUIRED)
+execute_process(COMMAND ${NM} -C --defined-only ${PLUGIN} OUTPUT_VARIABLE symbols RESULT_VARIABLE code)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "nm ${PLUGIN} failed")
+endif()
+string(REPLACE "\n" ";" lines "${symbols}")
+foreach(line IN LISTS lines)
+  if(line MATCHES "^[0-9a-f]+ [bBdDuVgGsS] (.*quadfault::core::.*)$" AND NOT CMAKE_MATCH_1 MATCHES "^(vtable|typeinfo|VTT) ")
+    message(FATAL_ERROR "the plugin holds core data: ${line}")
+  endif()
+endforeach()
+execute_process(COMMAND ${NM} -D -C --defined-only ${EXE} OUTPUT_VARIABLE exported)
+if(NOT exported MATCHES "quadfault::core::register_controller\\(")
+  message(FATAL_ERROR "the executable does not export quadfault::core::register_controller")
+endif()
+if(NOT symbols MATCHES "T quadfault_plugin_entry_v1")
+  message(FATAL_ERROR "the plugin defines no quadfault_plugin_entry_v1")
+endif()

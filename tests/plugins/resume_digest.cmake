@@ -1,0 +1,20 @@
+# cmake -DCLI=quadfault -DPLUGIN=pd_plugin.so -DCATALOG=dir -DWORK=dir -P resume_digest.cmake
+# Runs a 2-cell matrix with plugins: [pd_plugin.so] three times: fresh (2 flown), again (0 flown,
+# 2 already done), after one byte is appended to the plugin file (a loadable file with another
+# SHA-256, as another build of the plugin would be: 2 flown again).
+file(REMOVE_RECURSE ${WORK})
+file(MAKE_DIRECTORY ${WORK})
+file(COPY ${PLUGIN} DESTINATION ${WORK})
+get_filename_component(name ${PLUGIN} NAME)
+file(WRITE ${WORK}/m.yaml "name: resume\nplugins: [${name}]\nscenarios: [climb-payload]\ncontrollers: [pd, dob]\n")
+function(run_expect flown done)
+  execute_process(COMMAND ${CLI} matrix run ${WORK}/m.yaml --catalog ${CATALOG} --out ${WORK}/out
+                  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT code EQUAL 0 OR NOT err MATCHES "2 cells, ${flown} flown, ${done} already done")
+    message(FATAL_ERROR "expected ${flown} flown, ${done} already done; exit ${code}\n${out}\n${err}")
+  endif()
+endfunction()
+run_expect(2 0)
+run_expect(0 2)
+file(APPEND ${WORK}/${name} "x")
+run_expect(2 0)
