@@ -1,11 +1,13 @@
 # The paper matrix: every study of Dong et al. (2014) in faults/catalog, flown by the paper's
 # DOB-backstepping controller, plain backstepping (c1i = 0.05) and the high-integral variant
-# (c1i = 0.5). `quadfault paper` and CI (.ci/run) run it; its gates are the paper's main claims.
+# (c1i = 0.5), with the three standard baselines as extra rows (pid, se3, indi: recorded and in the
+# report; the paper's claims stay gated on dob and bs only). `quadfault paper` and CI (.ci/run) run
+# it; its gates are the paper's main claims.
 name: paper
 description: Dong, Gu, Zhu, Ding (2014) catalog x {dob, bs, bs-hi}
 catalog: ../../faults/catalog
 scenarios: all
-controllers: [dob, bs, bs-hi]
+controllers: [dob, bs, bs-hi, pid, se3, indi]
 store_traces: true
 gates:
   # The paper's main claim, where our plant reproduces it: the DOB controller holds the 2 % band.
@@ -23,5 +25,5 @@ gates:
      scenarios: [fig7a, fig7b, fig7c, fig8, fig10b, fig10c, fig12, fig14]}
   # DOB does better than the plain backstepping baseline on steady-state error in every study.
   - {name: dob-beats-bs-sse, kind: compare, metric: sse_abs_pct, better: dob, worse: bs, paper_only: true}
-  # No controller may diverge in any study.
+  # No controller (the baselines included) may diverge in any study.
   - {name: no-divergence, kind: no_divergence}

@@ -2,10 +2,10 @@
 # point (first severity outside the 2 % band): payload 10-300 g (Fig 7a's scenario), collective
 # thrust loss 0-40 % (Fig 7b's), head wind 0-8 m/s (Fig 7c's), link jitter bound 15-60 ms with a 10 ms mean (Fig 10a's).
 name: robustness
-description: fault severity sweeps on the paper's scenarios x {dob, bs, bs-hi}
+description: fault severity sweeps on the paper's scenarios x {dob, bs, bs-hi, pid, se3, indi}
 catalog: ../../faults/catalog
 scenarios: [fig7a, fig7b, fig7c, fig10a]
-controllers: [dob, bs, bs-hi]
+controllers: [dob, bs, bs-hi, pid, se3, indi]
 store_traces: false
 sweeps:
   - {parameter: "faults[0].mass_kg", values: [0.01, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3], scenarios: [fig7a]}

@@ -9,7 +9,6 @@
 #include <memory>
 #include <string>
 
-#include "quadfault/core/baselines/baseline_controllers.hpp"
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/core/reference_trajectory.hpp"
 #include "quadfault/faults/catalog.hpp"
@@ -22,30 +21,13 @@ namespace {
 
 constexpr const char* kBaselines[] = {"pid", "se3", "indi"};
 
-namespace qb = core::baselines;
-
-/// The three laws with their default gains behind the controller interface (the adapters of
-/// baseline_controllers.hpp, as their registrations build them); `pid_no_integral` zeroes
-/// MPC_XY_VEL_I_ACC and MPC_Z_VEL_I_ACC.
-core::ControllerPair make_baseline(std::string_view name, const core::VehicleParams& v, bool pid_no_integral = false) {
-  const core::RotorCurve rotor;
-  if (name == "pid") {
-    qb::Px4PositionGains g;
-    if (pid_no_integral) g.vel_i_per_s2.setZero();
-    return {std::make_unique<qb::PidPositionController>(g, v, rotor),
-            std::make_unique<qb::PidAttitudeController>(qb::Px4AttitudeGains{}, v, rotor)};
-  }
-  if (name == "se3")
-    return {std::make_unique<qb::Se3PositionController>("se3", qb::Se3Gains{}, v),
-            std::make_unique<qb::Se3AttitudeController>(qb::Se3Gains{}, v, rotor)};
-  return {std::make_unique<qb::Se3PositionController>("indi", qb::Se3Gains{}, v),
-          std::make_unique<qb::IndiAttitudeController>(qb::IndiGains{}, 0.017, v, rotor)};
-}
-
 plant::FlightResult fly_named(const plant::FlightConfig& config, std::string_view controller,
-                              bool pid_no_integral = false) {
-  core::ControllerPair pair = make_baseline(controller, config.vehicle, pid_no_integral);
+                              const core::GainSet& gains) {
+  core::ControllerPair pair = core::make_controller(controller, gains, config.vehicle);
   return plant::fly(config, *pair.position, *pair.attitude);
+}
+plant::FlightResult fly_named(const plant::FlightConfig& config, std::string_view controller) {
+  return fly_named(config, controller, core::default_gains(controller));
 }
 
 Scenario scenario_file(const std::string& path) { return parse_scenario_file(path); }
@@ -124,7 +106,7 @@ TEST(BaselineFlight, Se3AttitudeStepHasThePredictedRiseTimeAndNoOvershoot) {
   plant::FlightConfig config = hover_config(plant::PlantKind::bullet, 0.8);
   config.trace_decimation = 1;
   FixedCommand ground(core::AttitudeCommand{roll_d, 0.0, 0.0, 0.547 * 9.81 / std::cos(roll_d)});
-  core::ControllerPair se3 = make_baseline("se3", config.vehicle);
+  core::ControllerPair se3 = core::make_controller("se3", core::default_gains("se3"), config.vehicle);
   const plant::FlightResult r = plant::fly(config, ground, *se3.attitude);
   ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
   double t10 = -1.0, t90 = -1.0, peak = 0.0;
@@ -150,8 +132,10 @@ TEST(BaselineFlight, PidIntegralRemovesAConstantWindErrorThatPAloneKeeps) {
   // With MPC_XY_VEL_I_ACC = 0.4 the integral removes it (slowly: the slow root of the cascade).
   Scenario s = scenario_file(std::string(QUADFAULT_TEST_DATA_DIR) + "/scenarios/baselines/constant_wind.yaml");
   const plant::FlightConfig config = make_flight_config(s);
+  core::GainSet p_only = core::default_gains("pid");
+  p_only.set("mpc_xy_vel_i_acc", 0.0);
   const plant::FlightResult with_i = fly_named(config, "pid");
-  const plant::FlightResult without_i = fly_named(make_flight_config(s), "pid", true);
+  const plant::FlightResult without_i = fly_named(make_flight_config(s), "pid", p_only);
   ASSERT_EQ(with_i.outcome, plant::FlightOutcome::completed) << with_i.message;
   ASSERT_EQ(without_i.outcome, plant::FlightOutcome::completed) << without_i.message;
   auto mean_x_over = [](const plant::FlightResult& r, double from_s, double to_s) {
