@@ -1,5 +1,6 @@
-// `quadfault paper`: the main job: the paper's catalog with DOB, BS and high-integral BS, the
-// comparison report against the paper's figures, and the paper matrix's gates.
+// `quadfault paper`: the main job: the paper's catalog with DOB, BS and high-integral BS (and the
+// baselines as extra rows), the comparison report against the paper's figures, and the paper
+// matrix's gates.
 #include <filesystem>
 #include <memory>
 
@@ -27,7 +28,7 @@ void link_benchmarks(const std::filesystem::path& out) {
 
 Action add_paper_command(CLI::App& app) {
   auto opt = std::make_shared<PaperOptions>();
-  CLI::App* cmd = app.add_subcommand("paper", "Fly the paper's catalog with dob, bs and bs-hi and write the comparison report");
+  CLI::App* cmd = app.add_subcommand("paper", "Fly the paper's catalog with dob, bs and bs-hi (and the baselines pid, se3, indi) and write the comparison report");
   cmd->add_option("-o,--out", opt->out, "Report folder")->capture_default_str();
   cmd->add_option("-j,--threads", opt->threads, "Worker threads (0: the machine's cores)")->capture_default_str();
   cmd->add_flag("--no-resume", opt->no_resume, "Fly every cell again even if its result is on disk");

@@ -61,7 +61,7 @@ TEST(Registry, PaperVariants) {
   EXPECT_FALSE(qc::default_gains("bs").as<qc::BacksteppingGains>().position.use_observer);
   EXPECT_DOUBLE_EQ(qc::default_gains("bs").get("c1i_per_s2"), 0.05);
   EXPECT_DOUBLE_EQ(qc::default_gains("bs-hi").get("c1i_per_s2"), 0.5);
-  EXPECT_THROW((void)qc::default_gains("pid"), std::invalid_argument);
+  EXPECT_THROW((void)qc::default_gains("no-such-law"), std::invalid_argument);
   qc::GainSet g = qc::default_gains("dob");
   g.set("observer_limit_mps2", 3.0);
   EXPECT_DOUBLE_EQ(g.as<qc::BacksteppingGains>().position.observer_limit_mps2, 3.0);
