@@ -205,7 +205,7 @@ TEST(MatrixParser, BadFilesNameFileLineAndKey) {
   };
   const std::string head = "name: t\nscenarios: [climb-payload]\n";
   EXPECT_NE(message(head + "controllers: [dob]\nbogus: 1\n").find("m.yaml:4:1: key 'bogus'"), std::string::npos);
-  EXPECT_NE(message(head + "controllers: [pid]\n").find("key 'controllers[0]'"), std::string::npos);
+  EXPECT_NE(message(head + "controllers: [no-such-law]\n").find("key 'controllers[0]'"), std::string::npos);
   EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {c9: 1}}]\n").find("key 'controllers[0].gains.c9'"),
             std::string::npos);
   EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [-1]}]\n").find("sweeps[0]"),

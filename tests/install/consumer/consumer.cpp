@@ -1,5 +1,5 @@
 // Flies fig7b with dob from the installed paper matrix. Expected: the paper matrix has 10 studies x
-// {dob, bs, bs-hi} = 30 cells, and fig7b~dob completes with SSE 1.49 % (README's table, the in-tree
+// {dob, bs, bs-hi, pid, se3, indi} = 60 cells, and fig7b~dob completes with SSE 1.49 % (README's table, the in-tree
 // result; the flight is deterministic, so an installed build must give the same figure).
 #include <cmath>
 #include <cstdio>
@@ -15,8 +15,8 @@ int main() {
   const qm::MatrixSpec spec =
       qm::parse_matrix_file(data + "/reports/matrices/paper.yaml", data + "/faults/catalog");
   const std::vector<qm::Cell> cells = qm::expand(spec);
-  if (cells.size() != 30) {
-    std::printf("expected 30 cells, got %zu\n", cells.size());
+  if (cells.size() != 60) {
+    std::printf("expected 60 cells, got %zu\n", cells.size());
     return 1;
   }
   for (const qm::Cell& cell : cells) {

@@ -1,4 +1,4 @@
-# expect: 12:5 paper.results.pid
+# expect: 12:5 paper.results.no-such-law
 # why: results name registered controllers
 name: bad
 duration_s: 10
@@ -9,4 +9,4 @@ metric: {axis: z, step_m: 1.0, window_from_s: 5, window_to_s: 10}
 paper:
   figure: Fig 7a
   results:
-    pid: {text: "SSE 1 %"}
+    no-such-law: {text: "SSE 1 %"}
