@@ -16,6 +16,13 @@ add_library(quadfault_core
   src/baselines/vehicle_frames.cpp
   src/baselines/torque_allocation.cpp
   src/baselines/baseline_controllers.cpp
+  src/phase_ramp.cpp
+  src/hover_reference.cpp
+  src/circle_reference.cpp
+  src/lissajous_reference.cpp
+  src/figure8_reference.cpp
+  src/min_snap_reference.cpp
+  src/reference_feasibility.cpp
 )
 target_include_directories(quadfault_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(quadfault_core PUBLIC Eigen3::Eigen PRIVATE quadfault::warnings)

@@ -17,6 +17,7 @@ add_library(quadfault_faults
   src/yaml_reader.cpp
   src/scenario_parser.cpp
   src/scenario_parameters.cpp
+  src/trajectory_specs.cpp
   src/scenario_flight.cpp
   src/catalog.cpp
 )

@@ -65,6 +65,7 @@ void validate_reference(const ReferenceSpec& reference, double duration_s) {
       require_finite("position_m", r.position_m);
       require_finite("yaw_rad", r.yaw_rad);
     }
+    void operator()(const auto& trajectory) const { validate_trajectory(trajectory, duration_s); }
   };
   std::visit(Check{duration_s}, reference);
 }

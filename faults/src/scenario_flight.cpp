@@ -1,5 +1,6 @@
 #include "quadfault/faults/scenario_flight.hpp"
 
+#include "quadfault/core/hover_reference.hpp"
 #include "quadfault/faults/overloaded.hpp"
 
 namespace quadfault::faults {
@@ -20,8 +21,9 @@ std::shared_ptr<const core::ReferenceTrajectory> make_reference(const ReferenceS
                                                              r.yaw_rad);
           },
           [](const HoldReferenceSpec& r) -> Ptr {
-            return std::make_shared<core::StepReference>(r.position_m, r.position_m, 0.0, r.yaw_rad);
+            return std::make_shared<core::HoverReference>(r.position_m, r.yaw_rad);
           },
+          [](const auto& trajectory) -> Ptr { return make_trajectory(trajectory); },
       },
       spec);
 }

@@ -25,6 +25,9 @@ class NumberWalker {
   void vector(std::string_view key, core::Vec3& v, Need, const FieldDoc& = {}) {
     for (int i = 0; i < 3; ++i) on_number_(fmt::format("{}[{}]", path(key), i), v[i]);
   }
+  void vector_list(std::string_view key, std::vector<core::Vec3>& points, Need, const FieldDoc& = {}) {
+    for (std::size_t k = 0; k < points.size(); ++k) vector(fmt::format("{}[{}]", key, k), points[k], Need::required);
+  }
   void optional_number(std::string_view key, std::optional<double>& x) { on_optional_(path(key), x); }
   void optional_index(std::string_view, std::optional<int>&) {}
   void flag(std::string_view, bool&, Need) {}

@@ -3,6 +3,7 @@ quadfault_add_test(faults_unit_test
   LIBS quadfault::faults)
 quadfault_add_test(faults_scenario_test
   SOURCES scenario_parser_test.cpp malformed_corpus_test.cpp parameters_test.cpp catalog_test.cpp
+          trajectory_scenario_test.cpp
   LIBS quadfault::faults)
 target_compile_definitions(faults_scenario_test PRIVATE QUADFAULT_CATALOG_DIR="${QUADFAULT_CATALOG_DIR}")
 quadfault_add_test(faults_flight_test SOURCES flight_test.cpp plant_agreement_test.cpp LIBS quadfault::faults)

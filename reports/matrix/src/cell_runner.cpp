@@ -33,7 +33,8 @@ StepOnAxis step_of(const faults::ReferenceSpec& ref, int axis) {
         if constexpr (std::is_same_v<T, faults::StepReferenceSpec>) return {r.time_s, r.start_m[i], r.target_m[i]};
         else if constexpr (std::is_same_v<T, faults::RampReferenceSpec>) return {r.start_s, r.start_m[i], r.target_m[i]};
         else if constexpr (std::is_same_v<T, faults::VelocityReferenceSpec>) return {r.start_s, 0.0, r.velocity_mps[i]};
-        else return {0.0, r.position_m[i], r.position_m[i]};
+        else if constexpr (std::is_same_v<T, faults::HoldReferenceSpec>) return {0.0, r.position_m[i], r.position_m[i]};
+        else return {r.start_s, 0.0, 0.0};  // a trajectory: no step (tracking metrics judge it)
       },
       ref);
 }

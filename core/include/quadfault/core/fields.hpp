@@ -13,6 +13,7 @@
 // Visitor methods (each visitor implements those its structs call; a FieldDoc argument defaults to {}):
 //   number(key, double&, Need, FieldDoc)      a finite number
 //   vector(key, Vec3&, Need, FieldDoc)        a sequence of three finite numbers; by name key[i]
+//   vector_list(key, std::vector<Vec3>&, Need, FieldDoc)  a sequence of such points; by name key[k][i]
 //   optional_number(key, std::optional<double>&)
 //   optional_index(key, std::optional<int>&)   a non-negative integer
 //   flag(key, bool&, Need) / optional_flag(key, std::optional<bool>&)

@@ -12,7 +12,10 @@ struct Reference {
   Vec3 pos_m = Vec3::Zero();        ///< y_r
   Vec3 vel_mps = Vec3::Zero();      ///< y_r'
   Vec3 acc_mps2 = Vec3::Zero();     ///< y_r''
+  Vec3 jerk_mps3 = Vec3::Zero();    ///< y_r''' (for flatness feed-forward; eq 13-22 do not use it)
+  Vec3 snap_mps4 = Vec3::Zero();    ///< y_r'''' (for flatness feed-forward)
   double yaw_rad = 0.0;             ///< desired heading psi_d
+  double yaw_rate_radps = 0.0;      ///< psi_d'
   /// Per axis, 1 closes the PI position loop of eq 15; 0 opens it for speed control (Fig 8):
   /// then alpha1 = y_r' and alpha1' = y_r'' on that axis, and z1 is not integrated.
   Vec3 position_loop = Vec3::Ones();

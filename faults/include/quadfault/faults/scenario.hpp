@@ -13,6 +13,7 @@
 #include "quadfault/core/types.hpp"
 #include "quadfault/faults/fault_spec.hpp"
 #include "quadfault/faults/fields.hpp"
+#include "quadfault/faults/trajectory_specs.hpp"
 
 namespace quadfault::faults {
 
@@ -79,7 +80,8 @@ struct HoldReferenceSpec {
 };
 
 using ReferenceSpec =
-    std::variant<StepReferenceSpec, RampReferenceSpec, VelocityReferenceSpec, HoldReferenceSpec>;
+    std::variant<StepReferenceSpec, RampReferenceSpec, VelocityReferenceSpec, HoldReferenceSpec,
+                 CircleReferenceSpec, Figure8ReferenceSpec, LissajousReferenceSpec, MinSnapReferenceSpec>;
 
 /// Where the flight starts (plant::InitialState).
 struct InitialSpec {

@@ -114,6 +114,7 @@ class KeyLister {
   std::vector<std::string> keys;
   void number(std::string_view k, double&, Need, const FieldDoc& = {}) { keys.emplace_back(k); }
   void vector(std::string_view k, core::Vec3&, Need, const FieldDoc& = {}) { keys.emplace_back(k); }
+  void vector_list(std::string_view k, std::vector<core::Vec3>&, Need, const FieldDoc& = {}) { keys.emplace_back(k); }
   void optional_number(std::string_view k, std::optional<double>&) { keys.emplace_back(k); }
   void optional_index(std::string_view k, std::optional<int>&) { keys.emplace_back(k); }
   void flag(std::string_view k, bool&, Need) { keys.emplace_back(k); }
@@ -186,6 +187,25 @@ class MapReader {
       ctx_.record(element, (*n)[i]);
       out[static_cast<int>(i)] = ctx_.number((*n)[i], element);
       if (!doc.range.contains(out[static_cast<int>(i)])) ctx_.fail((*n)[i], element, doc.range.rule());
+    }
+  }
+  void vector_list(std::string_view key, std::vector<core::Vec3>& out, Need need, const FieldDoc& = {}) {
+    const auto n = get(key, need);
+    if (!n) return;
+    if (!n->IsSequence())
+      ctx_.fail(*n, path(key), fmt::format("expected a sequence of [x, y, z] points, got {}", kind_of(*n)));
+    out.assign(n->size(), core::Vec3::Zero());
+    for (std::size_t k = 0; k < n->size(); ++k) {
+      const std::string point = fmt::format("{}[{}]", path(key), k);
+      const YAML::Node p = (*n)[k];
+      ctx_.record(point, p);
+      if (!p.IsSequence() || p.size() != 3)
+        ctx_.fail(p, point, fmt::format("expected a sequence of three numbers [x, y, z], got {}", kind_of(p)));
+      for (std::size_t i = 0; i < 3; ++i) {
+        const std::string element = fmt::format("{}[{}]", point, i);
+        ctx_.record(element, p[i]);
+        out[k][static_cast<int>(i)] = ctx_.number(p[i], element);
+      }
     }
   }
   void optional_number(std::string_view key, std::optional<double>& out) {

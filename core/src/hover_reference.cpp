@@ -1,0 +1,12 @@
+#include "quadfault/core/hover_reference.hpp"
+
+namespace quadfault::core {
+
+Reference HoverReference::at(double /*t_s*/) const noexcept {
+  Reference r;
+  r.pos_m = position_m_;
+  r.yaw_rad = yaw_rad_;
+  return r;
+}
+
+}  // namespace quadfault::core

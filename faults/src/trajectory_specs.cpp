@@ -1,0 +1,162 @@
+#include "quadfault/faults/trajectory_specs.hpp"
+
+#include <fmt/format.h>
+
+#include <numbers>
+
+#include "quadfault/core/circle_reference.hpp"
+#include "quadfault/core/figure8_reference.hpp"
+#include "quadfault/core/lissajous_reference.hpp"
+#include "quadfault/core/min_snap_reference.hpp"
+#include "quadfault/core/reference_feasibility.hpp"
+#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/vector_checks.hpp"
+
+namespace quadfault::faults {
+
+namespace {
+
+using Ptr = std::shared_ptr<const core::ReferenceTrajectory>;
+
+void validate_start(double start_s, double duration_s) {
+  require_finite("start_s", start_s);
+  if (!(start_s >= 0.0 && start_s < duration_s))
+    throw InvalidField("start_s", number_text(start_s),
+                       fmt::format("must be in [0, duration_s = {})", number_text(duration_s)));
+}
+
+/// Exactly one of a and b (named a_key, b_key), > 0.
+void one_positive(std::string_view a_key, const std::optional<double>& a, std::string_view b_key,
+                  const std::optional<double>& b) {
+  if (a.has_value() == b.has_value())
+    throw InvalidField(std::string(a_key), a ? number_text(*a) : "",
+                       fmt::format("give exactly one of {} and {}", a_key, b_key));
+  if (a) require_positive(a_key, *a);
+  if (b) require_positive(b_key, *b);
+}
+
+/// The demand of ref over the flight against the default limits; throws at speed_key.
+void check_demand(const core::ReferenceTrajectory& ref, double duration_s, std::string_view speed_key,
+                  double speed_value) {
+  const core::VehicleParams vehicle;
+  const core::InputLimits limits;
+  const std::string why = core::infeasibility(core::reference_demand(ref, 0.0, duration_s, vehicle), vehicle, limits);
+  if (!why.empty())
+    throw InvalidField(std::string(speed_key), number_text(speed_value), "the trajectory " + why);
+}
+
+double circle_speed_mps(const CircleReferenceSpec& r) {
+  return r.speed_mps ? *r.speed_mps : 2.0 * std::numbers::pi * r.radius_m / r.period_s.value_or(1.0);
+}
+
+double figure8_peak_speed_mps(const Figure8ReferenceSpec& r) {
+  return r.peak_speed_mps ? *r.peak_speed_mps
+                          : std::numbers::sqrt2 * r.amplitude_m * 2.0 * std::numbers::pi / r.period_s.value_or(1.0);
+}
+
+}  // namespace
+
+Ptr make_trajectory(const CircleReferenceSpec& r) {
+  core::CircleParams p;
+  p.centre_m = r.centre_m;
+  p.radius_m = r.radius_m;
+  p.plane = static_cast<core::CirclePlane>(r.plane);
+  p.speed_mps = circle_speed_mps(r);
+  p.direction = r.direction == 0 ? 1 : -1;
+  p.phase_rad = r.phase_rad;
+  p.start_s = r.start_s;
+  p.ramp_s = r.ramp_s;
+  p.yaw_rad = r.yaw_rad;
+  return std::make_shared<core::CircleReference>(p);
+}
+
+Ptr make_trajectory(const Figure8ReferenceSpec& r) {
+  core::Figure8Params p;
+  p.centre_m = r.centre_m;
+  p.amplitude_m = r.amplitude_m;
+  p.peak_speed_mps = figure8_peak_speed_mps(r);
+  p.start_s = r.start_s;
+  p.ramp_s = r.ramp_s;
+  p.yaw_rad = r.yaw_rad;
+  return std::make_shared<core::LissajousReference>(core::figure8_params(p));
+}
+
+Ptr make_trajectory(const LissajousReferenceSpec& r) {
+  core::LissajousParams p;
+  p.centre_m = r.centre_m;
+  p.amplitude_m = r.amplitude_m;
+  p.harmonic = r.harmonic;
+  p.phase_rad = r.phase_rad;
+  p.period_s = r.period_s;
+  p.start_s = r.start_s;
+  p.ramp_s = r.ramp_s;
+  p.yaw_rad = r.yaw_rad;
+  return std::make_shared<core::LissajousReference>(p);
+}
+
+Ptr make_trajectory(const MinSnapReferenceSpec& r) {
+  core::MinSnapParams p;
+  p.waypoints_m = r.waypoints_m;
+  p.average_speed_mps = r.average_speed_mps;
+  p.start_s = r.start_s;
+  p.yaw_rad = r.yaw_rad;
+  return std::make_shared<core::MinSnapReference>(p);
+}
+
+void validate_trajectory(const CircleReferenceSpec& r, double duration_s) {
+  require_finite("centre_m", r.centre_m);
+  require_positive("radius_m", r.radius_m);
+  one_positive("speed_mps", r.speed_mps, "period_s", r.period_s);
+  require_finite("phase_rad", r.phase_rad);
+  validate_start(r.start_s, duration_s);
+  require_positive("ramp_s", r.ramp_s);
+  require_finite("yaw_rad", r.yaw_rad);
+  check_demand(*make_trajectory(r), duration_s, r.speed_mps ? "speed_mps" : "period_s",
+               r.speed_mps ? *r.speed_mps : *r.period_s);
+}
+
+void validate_trajectory(const Figure8ReferenceSpec& r, double duration_s) {
+  require_finite("centre_m", r.centre_m);
+  require_positive("amplitude_m", r.amplitude_m);
+  one_positive("peak_speed_mps", r.peak_speed_mps, "period_s", r.period_s);
+  validate_start(r.start_s, duration_s);
+  require_positive("ramp_s", r.ramp_s);
+  require_finite("yaw_rad", r.yaw_rad);
+  check_demand(*make_trajectory(r), duration_s, r.peak_speed_mps ? "peak_speed_mps" : "period_s",
+               r.peak_speed_mps ? *r.peak_speed_mps : *r.period_s);
+}
+
+void validate_trajectory(const LissajousReferenceSpec& r, double duration_s) {
+  require_finite("centre_m", r.centre_m);
+  require_finite("amplitude_m", r.amplitude_m);
+  for (int i = 0; i < 3; ++i)
+    if (r.amplitude_m[i] < 0.0)
+      throw InvalidField(fmt::format("amplitude_m[{}]", i), number_text(r.amplitude_m[i]), "must be >= 0");
+  if (!(r.amplitude_m.maxCoeff() > 0.0))
+    throw InvalidField("amplitude_m", vector_text(r.amplitude_m), "needs one axis > 0");
+  require_finite("harmonic", r.harmonic);
+  require_finite("phase_rad", r.phase_rad);
+  require_positive("period_s", r.period_s);
+  validate_start(r.start_s, duration_s);
+  require_positive("ramp_s", r.ramp_s);
+  require_finite("yaw_rad", r.yaw_rad);
+  check_demand(*make_trajectory(r), duration_s, "period_s", r.period_s);
+}
+
+void validate_trajectory(const MinSnapReferenceSpec& r, double duration_s) {
+  if (r.waypoints_m.size() < 2)
+    throw InvalidField("waypoints_m", std::to_string(r.waypoints_m.size()) + " waypoint(s)",
+                       "needs at least 2 distinct waypoints");
+  for (std::size_t k = 0; k < r.waypoints_m.size(); ++k) {
+    require_finite(fmt::format("waypoints_m[{}]", k), r.waypoints_m[k]);
+    if (k > 0 && r.waypoints_m[k] == r.waypoints_m[k - 1])
+      throw InvalidField(fmt::format("waypoints_m[{}]", k), vector_text(r.waypoints_m[k]),
+                         "repeats the waypoint before it (a segment of zero length)");
+  }
+  require_positive("average_speed_mps", r.average_speed_mps);
+  validate_start(r.start_s, duration_s);
+  require_finite("yaw_rad", r.yaw_rad);
+  check_demand(*make_trajectory(r), duration_s, "average_speed_mps", r.average_speed_mps);
+}
+
+}  // namespace quadfault::faults

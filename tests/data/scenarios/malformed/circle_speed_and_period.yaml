@@ -1,0 +1,14 @@
+# expect: 11:14 reference.speed_mps
+# why: give the speed or the period of a circle, not both
+name: bad
+duration_s: 20
+seed: 1
+initial: {position_m: [1, 0, 1], on_ground: false}
+reference:
+  type: circle
+  centre_m: [0, 0, 1]
+  radius_m: 1
+  speed_mps: 1
+  period_s: 6
+  start_s: 1
+metric: {axis: x, step_m: 1.0, window_from_s: 5, window_to_s: 20}

@@ -1,0 +1,15 @@
+# expect: 12:7 reference.waypoints_m[2]
+# why: consecutive waypoints must differ
+name: bad
+duration_s: 20
+seed: 1
+initial: {position_m: [1, 0, 1], on_ground: false}
+reference:
+  type: min_snap
+  waypoints_m:
+    - [1, 0, 1]
+    - [2, 0, 1]
+    - [2, 0, 1]
+  average_speed_mps: 1
+  start_s: 1
+metric: {axis: x, step_m: 1.0, window_from_s: 5, window_to_s: 20}
