@@ -18,6 +18,7 @@ add_library(quadfault_reports
   src/report_tables.cpp
   src/series.cpp
   src/table.cpp
+  src/tracking_metrics.cpp
 )
 add_library(quadfault::reports ALIAS quadfault_reports)
 target_include_directories(quadfault_reports

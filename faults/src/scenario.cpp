@@ -65,7 +65,11 @@ void validate_reference(const ReferenceSpec& reference, double duration_s) {
       require_finite("position_m", r.position_m);
       require_finite("yaw_rad", r.yaw_rad);
     }
-    void operator()(const auto& trajectory) const { validate_trajectory(trajectory, duration_s); }
+    // Local classes take no member templates: one line per trajectory type.
+    void operator()(const CircleReferenceSpec& r) const { validate_trajectory(r, duration_s); }
+    void operator()(const Figure8ReferenceSpec& r) const { validate_trajectory(r, duration_s); }
+    void operator()(const LissajousReferenceSpec& r) const { validate_trajectory(r, duration_s); }
+    void operator()(const MinSnapReferenceSpec& r) const { validate_trajectory(r, duration_s); }
   };
   std::visit(Check{duration_s}, reference);
 }
@@ -112,6 +116,11 @@ void validate_paper(const PaperFigures& paper) {
 
 }  // namespace
 
+bool is_trajectory(const ReferenceSpec& reference) noexcept {
+  return std::holds_alternative<CircleReferenceSpec>(reference) || std::holds_alternative<Figure8ReferenceSpec>(reference) ||
+         std::holds_alternative<LissajousReferenceSpec>(reference) || std::holds_alternative<MinSnapReferenceSpec>(reference);
+}
+
 void validate(const Scenario& s) {
   validate_name(s.name);
   require_finite("duration_s", s.duration_s);
@@ -133,7 +142,8 @@ void validate(const Scenario& s) {
                          fmt::format("more than {} payloads (VehicleCondition::kMaxAttached)",
                                      plant::VehicleCondition::kMaxAttached));
   }
-  within("metric.", [&] { validate_metric(s.metric, s.duration_s); });
+  if (!is_trajectory(s.reference)) within("metric.", [&] { validate_metric(s.metric, s.duration_s); });
+  if (s.tracking) within("tracking.", [&] { validate_tracking(*s.tracking, s.duration_s); });
   if (s.paper) within("paper.", [&] { validate_paper(*s.paper); });
 }
 

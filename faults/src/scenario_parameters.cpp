@@ -48,7 +48,8 @@ class NumberWalker {
     for (std::size_t i = 0; i < s.faults.size(); ++i)
       within(fmt::format("faults[{}].", i),
              [&] { std::visit([&](auto& f) { f.visit(*this); }, s.faults[i]); });
-    within("metric.", [&] { s.metric.visit(*this); });
+    if (!is_trajectory(s.reference)) within("metric.", [&] { s.metric.visit(*this); });
+    if (s.tracking) within("tracking.", [&] { s.tracking->visit(*this); });
   }
 
  private:

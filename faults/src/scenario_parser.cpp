@@ -59,7 +59,7 @@ Scenario read_scenario(Context& ctx, const YAML::Node& root) {
   }
   MapReader top(ctx, root, "");
   top.check_keys({"name", "description", "duration_s", "seed", "initial", "reference", "rates", "faults",
-                  "metric", "paper"});
+                  "metric", "tracking", "paper"});
   Scenario s;
   s.source_file = ctx.file();
   top.text("name", s.name, Need::required);
@@ -70,7 +70,13 @@ Scenario read_scenario(Context& ctx, const YAML::Node& root) {
   top.typed(*top.get("reference", Need::required), "reference", s.reference);
   top.section("rates", s.rates, Need::optional);
   read_faults(ctx, top, s.faults);
-  top.section("metric", s.metric, Need::required);
+  // A trajectory has no step to judge: its tracking: section says how it is judged instead.
+  const bool trajectory = is_trajectory(s.reference);
+  if (const auto metric = top.get("metric", Need::optional); metric && trajectory)
+    ctx.fail(*metric, "metric", "a trajectory reference is judged by its tracking: section, not by metric:");
+  if (!trajectory) top.section("metric", s.metric, Need::required);
+  if (trajectory) (void)top.get("tracking", Need::required);
+  top.optional_section("tracking", s.tracking);
   read_paper(ctx, top, s.paper);
   return s;
 }

@@ -15,6 +15,7 @@
 #include "gain_overrides.hpp"
 #include "quadfault/faults/scenario_flight.hpp"
 #include "quadfault/faults/scenario_parser.hpp"
+#include "quadfault/matrix/flight_judge.hpp"
 #include "quadfault/plant/trace_csv.hpp"
 #include "quadfault/reports/atomic_file.hpp"
 
@@ -30,6 +31,7 @@ struct FlyOptions {
   std::string plant = "bullet";
   std::optional<int> decimation;
   std::string out = "trace.csv";
+  bool paired = false;
 };
 
 /// The built-in flight: hover at 1 m, a 1 m climb at t = 1 s, 10 s, no fault.
@@ -41,15 +43,47 @@ plant::FlightConfig builtin_step() {
   return config;
 }
 
+/// The metrics part of the summary line: the step metrics of the scenario's metric: section, the
+/// tracking metrics when the scenario is judged by them or the flight is paired, and the fault's own
+/// effect against the fault-free flight when paired.
+std::string metrics_summary(const faults::Scenario& scenario, const plant::FlightResult& result,
+                            const plant::FlightResult* fault_free) {
+  const matrix::Judgement j = matrix::judge(scenario, result, fault_free);
+  const auto value = [](const reports::Metric& m, std::string_view unit) {
+    return m.ok() ? fmt::format("{:.4f}{}", *m.value(), unit) : std::string(reports::to_string(m.status()));
+  };
+  std::string line;
+  if (!faults::is_trajectory(scenario.reference))
+    line += fmt::format("; SSE {} of the step, RMSE on {} {}", value(j.step.sse_abs_pct, " %"),
+                        reports::axis_name(scenario.metric.axis), value(j.step.rmse_m, ""));
+  if (j.tracking) line += "; " + reports::tracking_summary_line(*j.tracking, matrix::tracking_spec_of(scenario));
+  if (j.tracking && fault_free)
+    line += fmt::format("; fault-induced: RMSE 3D {} m, SSE {}, peak deviation from the fault-free path {} m",
+                        value(j.tracking->fault_delta_rmse_3d_m, ""), value(j.tracking->fault_delta_sse_abs_pct, " %"),
+                        value(j.tracking->fault_peak_deviation_m, ""));
+  return line;
+}
+
 int fly(const FlyOptions& opt) {
-  plant::FlightConfig config =
-      opt.scenario_file.empty() ? builtin_step() : faults::make_flight_config(faults::parse_scenario_file(opt.scenario_file));
-  if (opt.seed) config.seed = *opt.seed;
-  config.plant = opt.plant == "reference" ? plant::PlantKind::reference : plant::PlantKind::bullet;
-  if (opt.decimation) config.trace_decimation = *opt.decimation;
-  config.validate();
-  auto controller = core::make_controller(opt.controller, gains_with_overrides(opt.controller, opt.gains), config.vehicle);
-  const plant::FlightResult result = plant::fly(config, *controller.position, *controller.attitude);
+  std::optional<faults::Scenario> scenario;
+  if (!opt.scenario_file.empty()) scenario = faults::parse_scenario_file(opt.scenario_file);
+  if (scenario && opt.seed) scenario->seed = *opt.seed;
+  if (!scenario && opt.paired) {
+    std::cerr << "quadfault fly: --paired needs a scenario file (the built-in step has no fault)\n";
+    return kExitBadInput;
+  }
+  const auto fly_one = [&](const std::optional<faults::Scenario>& flown) {
+    plant::FlightConfig config = flown ? faults::make_flight_config(*flown) : builtin_step();
+    if (opt.seed) config.seed = *opt.seed;
+    config.plant = opt.plant == "reference" ? plant::PlantKind::reference : plant::PlantKind::bullet;
+    if (opt.decimation) config.trace_decimation = *opt.decimation;
+    config.validate();
+    auto controller = core::make_controller(opt.controller, gains_with_overrides(opt.controller, opt.gains), config.vehicle);
+    return plant::fly(config, *controller.position, *controller.attitude);
+  };
+  const plant::FlightResult result = fly_one(scenario);
+  std::optional<plant::FlightResult> fault_free;
+  if (opt.paired) fault_free = fly_one(matrix::without_faults(*scenario));
   std::ostringstream csv;
   plant::write_trace_csv(csv, result);
   reports::write_file_atomically(opt.out, csv.str());
@@ -59,7 +93,9 @@ int fly(const FlyOptions& opt) {
     const core::Vec3& last = result.trace.back().pos_m;
     std::cout << fmt::format("; final position ({:.4f}, {:.4f}, {:.4f}) m", last.x(), last.y(), last.z());
   }
-  std::cout << fmt::format("; {} samples -> {}\n", result.trace.size(), opt.out);
+  std::cout << fmt::format("; {} samples -> {}", result.trace.size(), opt.out);
+  if (scenario) std::cout << metrics_summary(*scenario, result, fault_free ? &*fault_free : nullptr);
+  std::cout << "\n";
   return kExitOk;
 }
 
@@ -82,6 +118,8 @@ Action add_fly_command(CLI::App& app) {
                   "Record one sample every N physics steps (default: the plant's, 20 = 50 Hz at 1 kHz)")
       ->check(CLI::PositiveNumber);
   cmd->add_option("-o,--out", opt->out, "Trace CSV to write")->capture_default_str();
+  cmd->add_flag("--paired", opt->paired,
+                "Also fly the scenario without its faults (same seed) and print the fault's own effect");
   return [opt] { return fly(*opt); };
 }
 

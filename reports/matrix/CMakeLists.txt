@@ -16,6 +16,8 @@ add_library(quadfault_matrix
   src/robustness.cpp
   src/sha256.cpp
   src/runner.cpp
+  src/flight_judge.cpp
+  src/tracking_outputs.cpp
 )
 add_library(quadfault::matrix ALIAS quadfault_matrix)
 # A digest of the sources the binary is built from enters the matrix digest, so a resumed run never

@@ -5,13 +5,18 @@
 
 #include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <cstdlib>
 
 #include "quadfault/core/baselines/indi_attitude.hpp"
 #include "quadfault/core/baselines/px4_attitude_control.hpp"
 #include "quadfault/core/baselines/px4_position_control.hpp"
 #include "quadfault/core/baselines/se3_geometric.hpp"
+#include "quadfault/core/circle_reference.hpp"
 #include "quadfault/core/controller_registry.hpp"
+#include "quadfault/core/figure8_reference.hpp"
+#include "quadfault/core/hover_reference.hpp"
+#include "quadfault/core/min_snap_reference.hpp"
 
 namespace {
 std::atomic<long> g_allocations{0};
@@ -126,4 +131,22 @@ TEST(Allocation, StepsOfTheBaselineLawsAllocateNothing) {
     ASSERT_TRUE(indi.update(iin, 0.002, iout));
   }
   EXPECT_EQ(g_allocations.load() - before, 0);
+}
+
+TEST(Allocation, EvaluatingEveryTrajectoryReferenceAllocatesNothing) {
+  // The loops call at() every control step: built once (min snap allocates its coefficients then),
+  // evaluated without touching the heap, before, during and after each trajectory.
+  qc::MinSnapParams snap;
+  snap.waypoints_m = {qc::Vec3(0, 0, 1), qc::Vec3(1, 1, 1.5), qc::Vec3(2, 0, 1)};
+  const qc::MinSnapReference min_snap(snap);
+  const qc::CircleReference circle(qc::CircleParams{});
+  const qc::LissajousReference lissajous(qc::figure8_params(qc::Figure8Params{}));
+  const qc::HoverReference hover(qc::Vec3(0, 0, 1));
+  const qc::ReferenceTrajectory* refs[] = {&min_snap, &circle, &lissajous, &hover};
+  double sink = 0.0;
+  const long before = g_allocations.load();
+  for (const qc::ReferenceTrajectory* ref : refs)
+    for (double t = -1.0; t < 12.0; t += 0.01) sink += ref->at(t).snap_mps4.x();
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_TRUE(std::isfinite(sink));
 }

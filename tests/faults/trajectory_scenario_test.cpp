@@ -16,7 +16,7 @@ namespace {
 
 std::string scenario_with(const std::string& reference) {
   return "name: t\nduration_s: 20\nseed: 1\ninitial: {position_m: [1, 0, 1], on_ground: false}\n"
-         "reference: " + reference + "\nmetric: {axis: x, step_m: 1.0, window_from_s: 5, window_to_s: 20}\n";
+         "reference: " + reference + "\ntracking: {tube_radius_m: 0.1}\n";
 }
 
 TEST(TrajectoryScenario, CircleReadsBackAndFliesTheCoreCircle) {

@@ -13,3 +13,6 @@ quadfault_add_test(reports_velocity_metrics_test
 quadfault_add_test(reports_velocity_report_test
   SOURCES velocity_report_test.cpp
   LIBS quadfault::reports nlohmann_json::nlohmann_json)
+quadfault_add_test(reports_tracking_metrics_test
+  SOURCES tracking_metrics_test.cpp
+  LIBS quadfault::reports)

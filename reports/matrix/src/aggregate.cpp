@@ -1,3 +1,4 @@
+#include "quadfault/matrix/tracking_outputs.hpp"
 #include "quadfault/matrix/aggregate.hpp"
 
 #include <fstream>
@@ -270,6 +271,7 @@ AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& 
   reports::write_file_atomically(out_dir / "ranking.md", "# " + spec.name + ": controllers ranked per metric and fault family\n\n" +
                                                              ranking_markdown(rankings));
   reports::write_file_atomically(out_dir / "ranking.csv", reports::to_csv(ranking_csv(rankings)));
+  const std::string tracking_index = write_tracking_outputs(spec, results, out_dir);
 
   std::string index = fmt::format("# Fault matrix {}\n\n{} cells ({} scenarios, {} controllers). Gates: {}.\n\n",
                                   spec.name, cells.size(), spec.scenarios.size(), spec.controllers.size(),
@@ -279,6 +281,7 @@ AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& 
            "[JSON](results.json))\n- [Controllers ranked per metric and fault family](ranking.md) ([CSV](ranking.csv))\n" +
            report_index;
   if (!robustness_index.empty()) index += "\n## Robustness curves\n\n" + robustness_index;
+  if (!tracking_index.empty()) index += "\n## Tracking\n\n" + tracking_index;
   reports::write_file_atomically(out_dir / "index.md", index);
   return summary;
 }

@@ -71,6 +71,14 @@ nlohmann::ordered_json to_json(const CellResult& r) {
   for (const auto& column : reports::kMetricColumns)
     metrics[std::string(column.key)] = metric_exact(r.metrics.*column.member);
   j["metrics"] = std::move(metrics);
+  if (r.tracking) {
+    Json tracking = Json::object();
+    for (const auto& column : reports::kTrackingColumns)
+      tracking[std::string(column.key)] = metric_exact((*r.tracking).*column.member);
+    tracking["failed"] = r.tracking->failed;
+    tracking["failure"] = r.tracking->failure;
+    j["tracking"] = std::move(tracking);
+  }
   j["digest"] = r.digest;
   return j;
 }
@@ -94,6 +102,15 @@ CellResult cell_result_from_json(const nlohmann::json& j) {
     r.metrics.sample_count = j.at("sample_count").get<int>();
     for (const auto& column : reports::kMetricColumns)
       r.metrics.*column.member = metric_from(j.at("metrics").at(std::string(column.key)));
+    if (j.contains("tracking")) {
+      const nlohmann::json& t = j.at("tracking");
+      reports::TrackingMetrics tracking;
+      for (const auto& column : reports::kTrackingColumns)
+        tracking.*column.member = metric_from(t.at(std::string(column.key)));
+      tracking.failed = t.at("failed").get<bool>();
+      tracking.failure = t.at("failure").get<std::string>();
+      r.tracking = std::move(tracking);
+    }
     r.digest = j.at("digest").get<std::string>();
     return r;
   } catch (const nlohmann::json::exception& e) {

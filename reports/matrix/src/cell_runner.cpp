@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "quadfault/faults/scenario_flight.hpp"
+#include "quadfault/matrix/flight_judge.hpp"
 #include "quadfault/reports/metric_columns.hpp"
 
 namespace quadfault::matrix {
@@ -77,13 +78,13 @@ CellRun run_cell(const Cell& cell, const std::string& digest) noexcept {
   CellRun run;
   run.result = identity_of(cell, digest);
   try {
-    plant::FlightConfig config = faults::make_flight_config(cell.flown);
-    config.plant = cell.plant;
-    auto controller = core::make_controller(cell.variant->base, cell.variant->resolved.value(), config.vehicle);
-    run.flight = plant::fly(config, *controller.position, *controller.attitude);
+    JudgedFlight judged =
+        fly_and_judge(cell.flown, cell.variant->base, cell.variant->resolved.value(), cell.paired, cell.plant);
+    run.flight = std::move(judged.flight);
     run.result.outcome = std::string(plant::to_string(run.flight.outcome));
     run.result.message = run.flight.message;
-    run.result.metrics = reports::compute_metrics(run.flight, report_metric_spec(cell.flown));
+    run.result.metrics = std::move(judged.step);
+    run.result.tracking = std::move(judged.tracking);
   } catch (const std::exception& e) {
     fail(run.result, e.what());
   } catch (...) {

@@ -68,6 +68,7 @@ std::vector<Cell> expand(const MatrixSpec& spec) {
           cell.seed = seed;
           cell.plant = spec.plant;
           cell.has_paper = scenario.paper.has_value();
+          cell.paired = spec.paired;
           cell.variant_id = variant_id;
           cell.id = file_safe(scenario.name + "~" + controller.name) +
                     variant_id.substr(file_safe(scenario.name).size());

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "quadfault/reports/metric_columns.hpp"
+#include "quadfault/reports/tracking_metrics.hpp"
 
 namespace quadfault::matrix {
 
@@ -28,6 +29,12 @@ std::string scope_text(const GateScope& s) {
 }
 
 const reports::Metric& metric_of(const CellResult& r, const std::string& key) {
+  static const reports::Metric kNotTracked;  // not_applicable: the cell carries no tracking metrics
+  constexpr std::string_view prefix = "tracking.";
+  if (key.rfind(prefix, 0) == 0) {
+    const reports::TrackingColumn* column = reports::tracking_column(std::string_view(key).substr(prefix.size()));
+    return r.tracking && column ? (*r.tracking).*column->member : kNotTracked;
+  }
   return r.metrics.*reports::metric_column(key).member;
 }
 

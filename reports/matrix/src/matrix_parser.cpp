@@ -21,6 +21,7 @@
 #include "quadfault/faults/yaml_reader.hpp"
 #include "quadfault/reports/atomic_file.hpp"
 #include "quadfault/reports/metric_columns.hpp"
+#include "quadfault/reports/tracking_metrics.hpp"
 
 namespace quadfault::matrix {
 
@@ -205,6 +206,12 @@ void read_sweeps(Context& ctx, MapReader& top, MatrixSpec& spec) {
   }
 }
 
+/// "tracking.<key>" of reports::kTrackingColumns.
+bool is_tracking_gate_metric(const std::string& metric) {
+  constexpr std::string_view prefix = "tracking.";
+  return metric.rfind(prefix, 0) == 0 && reports::tracking_column(std::string_view(metric).substr(prefix.size()));
+}
+
 void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
   static constexpr std::string_view kKinds[] = {"threshold", "compare", "no_divergence"};
   const YAML::Node list = sequence(ctx, top, "gates", Need::optional);
@@ -226,10 +233,11 @@ void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
     if (g.kind != GateKind::no_divergence) {
       map.text("metric", g.metric, Need::required);
       try {
-        (void)reports::metric_column(g.metric);
+        if (!is_tracking_gate_metric(g.metric)) (void)reports::metric_column(g.metric);
       } catch (const std::invalid_argument&) {
         ctx.fail(*map.get("metric", Need::required), key + ".metric",
-                 fmt::format("unknown metric (known: {})", fmt::join(reports::all_metric_keys(), ", ")));
+                 fmt::format("unknown metric (known: {}, and tracking.<key> of the tracking metrics)",
+                             fmt::join(reports::all_metric_keys(), ", ")));
       }
     }
     map.optional_number("max", g.max);
@@ -277,7 +285,7 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
     const YAML::Node root = YAML::Load(text);
     MapReader top(ctx, root, "");
     top.check_keys({"name", "description", "catalog", "scenarios", "controllers", "sweeps", "seeds", "store_traces",
-                    "plant", "gates", "plugins"});
+                    "plant", "paired", "gates", "plugins"});
     top.text("name", spec.name, Need::required);
     std::string description, catalog_text;
     top.text("description", description, Need::optional);
@@ -299,6 +307,7 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
     int plant = 0;
     top.choice("plant", plant, kPlants, Need::optional);
     spec.plant = plant == 0 ? plant::PlantKind::bullet : plant::PlantKind::reference;
+    top.flag("paired", spec.paired, Need::optional);
     read_gates(ctx, top, spec);
   } catch (const YAML::Exception& e) {
     throw faults::ScenarioError(file.string(), faults::yaml::position_of(e.mark), "", "", fmt::format("YAML: {}", e.msg));

@@ -167,9 +167,13 @@ struct Scenario {
   ReferenceSpec reference;
   RatesSpec rates;
   std::vector<FaultSpec> faults;
-  MetricSpec metric;
+  MetricSpec metric;               ///< unused (defaults) for a trajectory reference
+  std::optional<TrackingJudgeSpec> tracking;  ///< required for a trajectory reference
   std::optional<PaperFigures> paper;
 };
+
+/// True for the trajectory references (circle, figure8, lissajous, min_snap): judged by tracking:.
+[[nodiscard]] bool is_trajectory(const ReferenceSpec& reference) noexcept;
 
 /// Checks every value and the rules between them; throws InvalidField whose key is the full dotted
 /// path ("faults[0].mass_kg").

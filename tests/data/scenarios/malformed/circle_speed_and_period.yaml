@@ -11,4 +11,4 @@ reference:
   speed_mps: 1
   period_s: 6
   start_s: 1
-metric: {axis: x, step_m: 1.0, window_from_s: 5, window_to_s: 20}
+tracking: {tube_radius_m: 0.1}

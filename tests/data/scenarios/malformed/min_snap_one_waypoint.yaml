@@ -9,4 +9,4 @@ reference:
   waypoints_m: [[1, 0, 1]]
   average_speed_mps: 1
   start_s: 1
-metric: {axis: x, step_m: 1.0, window_from_s: 5, window_to_s: 20}
+tracking: {tube_radius_m: 0.1}

@@ -8,6 +8,7 @@
 
 #include "quadfault/matrix/cells.hpp"
 #include "quadfault/reports/metrics.hpp"
+#include "quadfault/reports/tracking_metrics.hpp"
 
 namespace quadfault::matrix {
 
@@ -22,6 +23,7 @@ struct CellResult {
   std::string outcome;
   std::string message;
   reports::FlightMetrics metrics;  ///< every metric flight_aborted unless the flight completed
+  std::optional<reports::TrackingMetrics> tracking;  ///< trajectory studies and paired matrices (JSON key only then)
   std::string digest;              ///< MatrixSpec::digest of the run that wrote it
 };
 

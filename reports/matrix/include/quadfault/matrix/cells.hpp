@@ -22,6 +22,7 @@ struct Cell {
   std::uint64_t seed = 1;
   plant::PlantKind plant = plant::PlantKind::bullet;
   bool has_paper = false;       ///< the scenario carries the paper's figures
+  bool paired = false;          ///< also fly the scenario without its faults (MatrixSpec::paired)
   faults::Scenario flown;       ///< the scenario as flown (sweep value and seed applied)
   const ControllerVariant* variant = nullptr;
 };

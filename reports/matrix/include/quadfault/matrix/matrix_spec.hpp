@@ -61,6 +61,7 @@ struct MatrixSpec {
   std::vector<Gate> gates;
   bool store_traces = true;                  ///< write each cell's trace CSV (needed for response plots)
   plant::PlantKind plant = plant::PlantKind::bullet;  ///< the plant every cell flies (`plant:`, `matrix run --plant`)
+  bool paired = false;                       ///< fly each cell a second time without its faults (issue 14)
   std::string digest;                        ///< hash of the matrix and scenario files and of the library sources: resume only reuses cells of the same digest
 };
 
