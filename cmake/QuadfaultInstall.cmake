@@ -30,7 +30,8 @@ foreach(target IN LISTS exported)
 endforeach()
 if(TARGET quadfault)
   install(TARGETS quadfault RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/faults/catalog DESTINATION ${QUADFAULT_INSTALL_DATADIR}/faults)
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/faults/catalog ${PROJECT_SOURCE_DIR}/faults/tracking
+          DESTINATION ${QUADFAULT_INSTALL_DATADIR}/faults)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/reports/matrices DESTINATION ${QUADFAULT_INSTALL_DATADIR}/reports)
 endif()
 
