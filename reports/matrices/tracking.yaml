@@ -3,10 +3,10 @@
 # faults), so that the fault's own effect on the tracking error is measured apart from each
 # controller's nominal tracking. CI (.ci/run) runs it.
 name: tracking
-description: faults/tracking x {dob, bs, bs-hi} x seeds 1-3, paired with fault-free flights
+description: faults/tracking x {dob, bs, bs-hi, pid, se3, indi} x seeds 1-3, paired with fault-free flights
 catalog: ../../faults/tracking
 scenarios: all
-controllers: [dob, bs, bs-hi]
+controllers: [dob, bs, bs-hi, pid, se3, indi]
 seeds: [1, 2, 3]
 paired: true
 store_traces: true

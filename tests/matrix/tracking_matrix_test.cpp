@@ -25,7 +25,7 @@ const qm::Cell& cell_named(const std::vector<qm::Cell>& cells, const std::string
 TEST(TrackingMatrix, PairedCellsCarryTheFaultsOwnEffect) {
   const qm::MatrixSpec spec = qm::parse_matrix_file(kMatrix, fs::path(QUADFAULT_SOURCE_DIR) / "faults" / "tracking");
   const std::vector<qm::Cell> cells = qm::expand(spec);
-  ASSERT_EQ(cells.size(), 5u * 3u * 3u);  // studies x controllers x seeds
+  ASSERT_EQ(cells.size(), 5u * 6u * 3u);  // studies x controllers (dob, bs, bs-hi, pid, se3, indi) x seeds
   const qm::CellRun run = qm::run_cell(cell_named(cells, "figure8-payload~bs~s1"), spec.digest);
   ASSERT_EQ(run.result.outcome, "completed") << run.result.message;
   ASSERT_TRUE(run.result.tracking.has_value());
