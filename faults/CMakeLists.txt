@@ -14,6 +14,7 @@ add_library(quadfault_faults
   src/fault_spec.cpp
   src/scenario.cpp
   src/scenario_error.cpp
+  src/input_file.cpp
   src/yaml_reader.cpp
   src/scenario_parser.cpp
   src/scenario_parameters.cpp

@@ -14,8 +14,19 @@ std::vector<std::filesystem::path> list_catalog(const std::filesystem::path& dir
   if (!std::filesystem::is_directory(directory, ec))
     throw ScenarioError(directory.string(), std::nullopt, "", "", "catalog directory does not exist");
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(directory))
-    if (entry.is_regular_file() && entry.path().extension() == ".yaml") files.push_back(entry.path());
+  std::filesystem::directory_iterator it(directory, ec);
+  for (; !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
+    if (it->path().extension() != ".yaml") continue;
+    // A *.yaml entry that is not a readable regular file (a symlink loop, a dangling link, a
+    // directory) is a bad catalog, named, not skipped.
+    std::error_code entry_ec;
+    if (!it->is_regular_file(entry_ec))
+      throw ScenarioError(it->path().string(), std::nullopt, "", "",
+                          entry_ec ? fmt::format("cannot read the catalog entry: {}", entry_ec.message())
+                                   : "catalog entry is not a regular file");
+    files.push_back(it->path());
+  }
+  if (ec) throw ScenarioError(directory.string(), std::nullopt, "", "", fmt::format("cannot list the catalog: {}", ec.message()));
   std::sort(files.begin(), files.end(),
             [](const auto& a, const auto& b) { return a.filename() < b.filename(); });
   return files;

@@ -6,6 +6,7 @@
 
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/scenario_flight.hpp"
 #include "quadfault/faults/vector_checks.hpp"
 #include "quadfault/plant/perturbation.hpp"
 
@@ -24,10 +25,7 @@ void within(const std::string& prefix, F&& check) {
 }
 
 void validate_name(const std::string& name) {
-  const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
-  });
-  if (!ok) throw InvalidField("name", name, "must be non-empty, of a-z, 0-9, '-' and '_' (it names output files)");
+  if (const auto problem = name_problem(name)) throw InvalidField("name", name, *problem);
 }
 
 void validate_time(std::string_view key, double t_s, double duration_s) {
@@ -81,7 +79,33 @@ void validate_rates(const RatesSpec& rates) {
   for (const auto& [key, value] : rate_fields)
     if (*value) require_in_range(key, **value, 1.0, 1e5);
   if (rates.link_delay_s) require_in_range("link_delay_s", *rates.link_delay_s, 0.0, 1.0);
-  if (rates.rotor_time_constant_s) require_in_range("rotor_time_constant_s", *rates.rotor_time_constant_s, 0.0, 1.0);
+  if (rates.rotor_time_constant_s) {
+    require_positive("rotor_time_constant_s", *rates.rotor_time_constant_s);  // eq 2 divides by it
+    require_in_range("rotor_time_constant_s", *rates.rotor_time_constant_s, 0.0, 1.0);
+  }
+}
+
+/// The dotted scenario key of a plant validation message "Owner.field = value: rule" (or
+/// "Owner.field: rule"): LoopRates fields are rates.*, InitialState fields initial.*.
+std::string scenario_key_of(std::string_view message) {
+  const std::string_view head = message.substr(0, message.find_first_of(" :"));
+  const auto dot = head.find('.');
+  if (dot == std::string_view::npos) return "";
+  const std::string_view owner = head.substr(0, dot), field = head.substr(dot + 1);
+  if (owner == "LoopRates") return "rates." + std::string(field);
+  if (owner == "InitialState") return "initial." + std::string(field);
+  return "";
+}
+
+/// One set of rules (issue 11): whatever this reader accepts, the flight set-up accepts. The
+/// FlightConfig the scenario maps to is validated with the plant's own rules (e.g. every loop rate
+/// divides physics_hz); a failure is the scenario's InvalidField.
+void validate_flight_setup(const Scenario& s) {
+  try {
+    make_flight_config(s).validate();
+  } catch (const std::invalid_argument& e) {
+    throw InvalidField(scenario_key_of(e.what()), "", e.what());
+  }
 }
 
 void validate_metric(const MetricSpec& metric, double duration_s) {
@@ -121,6 +145,16 @@ bool is_trajectory(const ReferenceSpec& reference) noexcept {
          std::holds_alternative<LissajousReferenceSpec>(reference) || std::holds_alternative<MinSnapReferenceSpec>(reference);
 }
 
+std::optional<std::string> name_problem(std::string_view name) {
+  const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+  });
+  if (!ok) return "must be non-empty, of a-z, 0-9, '-' and '_' (it names output files)";
+  if (name.size() > kMaxNameBytes)
+    return fmt::format("longer than {} characters (it is part of file names)", kMaxNameBytes);
+  return std::nullopt;
+}
+
 void validate(const Scenario& s) {
   validate_name(s.name);
   require_finite("duration_s", s.duration_s);
@@ -145,6 +179,7 @@ void validate(const Scenario& s) {
   if (!is_trajectory(s.reference)) within("metric.", [&] { validate_metric(s.metric, s.duration_s); });
   if (s.tracking) within("tracking.", [&] { validate_tracking(*s.tracking, s.duration_s); });
   if (s.paper) within("paper.", [&] { validate_paper(*s.paper); });
+  validate_flight_setup(s);
 }
 
 }  // namespace quadfault::faults

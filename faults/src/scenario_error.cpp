@@ -9,9 +9,17 @@ std::string format(const std::string& file, const std::optional<SourcePosition>&
                    const std::string& key, const std::string& value, const std::string& reason) {
   const std::string where =
       position ? fmt::format("{}:{}:{}", file, position->line, position->column) : file;
-  return fmt::format("{}: key '{}': value '{}': {}", where, key, value, reason);
+  return fmt::format("{}: key '{}': value '{}': {}", shown(where), shown(key), shown(value),
+                     shown(reason, 4 * kMaxShownBytes));
 }
 }  // namespace
+
+std::string shown(std::string_view text, std::size_t limit) {
+  if (text.size() <= limit) return std::string(text);
+  std::size_t cut = limit;
+  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0u) == 0x80u) --cut;  // whole UTF-8 characters
+  return fmt::format("{}... ({} bytes in all)", text.substr(0, cut), text.size());
+}
 
 ScenarioError::ScenarioError(std::string file, std::optional<SourcePosition> position, std::string key,
                              std::string value, std::string reason)

@@ -2,9 +2,8 @@
 
 #include <fmt/format.h>
 
-#include <fstream>
-#include <sstream>
 
+#include "quadfault/faults/input_file.hpp"
 #include "quadfault/faults/invalid_field.hpp"
 #include "quadfault/faults/yaml_reader.hpp"
 
@@ -87,7 +86,7 @@ Scenario parse_scenario_text(std::string_view yaml_text, std::string_view file_n
   Context ctx{std::string(file_name)};
   Scenario scenario;
   try {
-    scenario = read_scenario(ctx, YAML::Load(std::string(yaml_text)));
+    scenario = read_scenario(ctx, yaml::load_document(ctx, std::string(yaml_text)));
   } catch (const YAML::Exception& e) {
     throw ScenarioError(ctx.file(), position_of(e.mark), "", "", fmt::format("YAML: {}", e.msg));
   }
@@ -100,11 +99,7 @@ Scenario parse_scenario_text(std::string_view yaml_text, std::string_view file_n
 }
 
 Scenario parse_scenario_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw ScenarioError(file.string(), std::nullopt, "", "", "cannot open the file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_scenario_text(text.str(), file.string());
+  return parse_scenario_text(read_input_file(file), file.string());
 }
 
 }  // namespace quadfault::faults

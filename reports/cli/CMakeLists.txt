@@ -6,6 +6,7 @@ add_executable(quadfault
   list_command.cpp
   matrix_command.cpp
   matrix_flow.cpp
+  output_paths.cpp
   paper_command.cpp
 )
 target_compile_definitions(quadfault PRIVATE

@@ -11,6 +11,9 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The most worker threads -j accepts (a negative or absurd count is a bad command line).
+inline constexpr int kMaxThreads = 1024;
+
 inline constexpr int kExitOk = 0;             ///< done; every gate held
 inline constexpr int kExitGateFailed = 1;     ///< done, but a gate of the matrix failed
 inline constexpr int kExitBadInput = 2;       ///< bad command line, scenario or matrix file; nothing written

@@ -1,6 +1,9 @@
 // `quadfault fly`: one flight of a scenario file (or the built-in 1 m step) with one controller;
 // writes the trace CSV.
+#include <charconv>
 #include <cstdint>
+#include <limits>
+#include <system_error>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -13,6 +16,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "gain_overrides.hpp"
+#include "output_paths.hpp"
 #include "quadfault/faults/scenario_flight.hpp"
 #include "quadfault/faults/scenario_parser.hpp"
 #include "quadfault/matrix/flight_judge.hpp"
@@ -27,7 +31,7 @@ struct FlyOptions {
   std::string scenario_file;
   std::string controller = "dob";
   std::vector<std::string> gains;
-  std::optional<std::uint64_t> seed;
+  std::string seed;  ///< empty: the scenario's; parsed by parse_seed (CLI11 would wrap -1 to 2^64 - 1)
   std::string plant = "bullet";
   std::optional<int> decimation;
   std::string out = "trace.csv";
@@ -64,20 +68,38 @@ std::string metrics_summary(const faults::Scenario& scenario, const plant::Fligh
   return line;
 }
 
+/// A seed from the command line: decimal digits only, within std::uint64_t.
+std::uint64_t parse_seed(const std::string& text) {
+  std::uint64_t seed = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (text.empty() || ec != std::errc{} || end != text.data() + text.size())
+    throw UsageError(fmt::format("--seed '{}': expected an integer in [0, {}]", faults::shown(text),
+                                 std::numeric_limits<std::uint64_t>::max()));
+  return seed;
+}
+
 int fly(const FlyOptions& opt) {
+  check_output_file("-o", opt.out, {opt.scenario_file});
+  const std::optional<std::uint64_t> seed = opt.seed.empty() ? std::nullopt : std::optional(parse_seed(opt.seed));
   std::optional<faults::Scenario> scenario;
   if (!opt.scenario_file.empty()) scenario = faults::parse_scenario_file(opt.scenario_file);
-  if (scenario && opt.seed) scenario->seed = *opt.seed;
+  if (scenario && seed) scenario->seed = *seed;
   if (!scenario && opt.paired) {
     std::cerr << "quadfault fly: --paired needs a scenario file (the built-in step has no fault)\n";
     return kExitBadInput;
   }
   const auto fly_one = [&](const std::optional<faults::Scenario>& flown) {
     plant::FlightConfig config = flown ? faults::make_flight_config(*flown) : builtin_step();
-    if (opt.seed) config.seed = *opt.seed;
+    if (seed) config.seed = *seed;
     config.plant = opt.plant == "reference" ? plant::PlantKind::reference : plant::PlantKind::bullet;
     if (opt.decimation) config.trace_decimation = *opt.decimation;
-    config.validate();
+    // The scenario passed its own checks (the flight set-up's rules among them); what is left is a
+    // command-line combination.
+    try {
+      config.validate();
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(fmt::format("{}: {}", opt.scenario_file.empty() ? "the built-in flight" : opt.scenario_file, e.what()));
+    }
     auto controller = core::make_controller(opt.controller, gains_with_overrides(opt.controller, opt.gains), config.vehicle);
     return plant::fly(config, *controller.position, *controller.attitude);
   };

@@ -5,6 +5,7 @@
 #include "commands.hpp"
 #include "exit_codes.hpp"
 #include "matrix_flow.hpp"
+#include "output_paths.hpp"
 #include "quadfault/matrix/matrix_parser.hpp"
 #include "quadfault/matrix/merge.hpp"
 #include "quadfault/matrix/progress.hpp"
@@ -56,11 +57,24 @@ int merge(const MatrixOptions& opt) {
   const matrix::MatrixSpec spec = load_matrix(opt.file, opt.catalog, plant_choice(opt));
   const auto cells = matrix::expand(spec);
   std::vector<std::filesystem::path> dirs(opt.shard_dirs.begin(), opt.shard_dirs.end());
+  std::vector<std::filesystem::path> inputs = dirs;
+  inputs.emplace_back(opt.file);
+  check_output_dir("--out", opt.out, inputs);
+  const auto merge_error = [](const matrix::MergeError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  };
+  try {
+    (void)matrix::check_shards(spec, cells, dirs);  // every check before the folder is created
+  } catch (const matrix::MergeError& e) {
+    return merge_error(e);
+  }
+  const matrix::OutputLock lock = lock_output(opt.out, inputs);
+  matrix::remove_temporary_files(opt.out);
   try {
     matrix::merge_shards(spec, cells, dirs, opt.out);
   } catch (const matrix::MergeError& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    return kExitBadInput;
+    return merge_error(e);
   }
   return finish_matrix(spec, cells, opt.out);
 }
@@ -79,7 +93,9 @@ Action add_matrix_command(CLI::App& app) {
   cmd->require_subcommand(1);
   CLI::App* run_cmd = cmd->add_subcommand("run", "Run every cell (or one shard), then write tables, gates and JUnit XML");
   add_common(run_cmd, *opt);
-  run_cmd->add_option("-j,--threads", opt->threads, "Worker threads (0: the machine's cores)")->capture_default_str();
+  run_cmd->add_option("-j,--threads", opt->threads, "Worker threads (0: the machine's cores)")
+      ->check(CLI::Range(0, kMaxThreads))
+      ->capture_default_str();
   run_cmd->add_option("--shard", opt->shard, "Run only slice K of N (K/N, 1-based); merge the slices with `matrix merge`");
   run_cmd->add_flag("--no-resume", opt->no_resume, "Fly every cell again even if its result is on disk");
   CLI::App* merge_cmd = cmd->add_subcommand("merge", "Check shard outputs are complete and disjoint, merge them, write the outputs");

@@ -6,8 +6,10 @@
 
 #include "commands.hpp"
 #include "exit_codes.hpp"
+#include "output_paths.hpp"
 #include "quadfault/matrix/aggregate.hpp"
 #include "quadfault/matrix/matrix_parser.hpp"
+#include "quadfault/matrix/output_lock.hpp"
 
 namespace quadfault::cli {
 
@@ -31,9 +33,19 @@ matrix::MatrixSpec load_matrix(const std::filesystem::path& matrix_file, const s
   return spec;
 }
 
+matrix::OutputLock lock_output(const std::filesystem::path& out_dir, const std::vector<std::filesystem::path>& inputs) {
+  check_output_dir("--out", out_dir.string(), inputs);
+  try {
+    return matrix::OutputLock(out_dir);
+  } catch (const matrix::OutputBusy& e) {
+    throw UsageError(e.what());
+  }
+}
+
 int run_matrix(const MatrixRunRequest& request) {
   const matrix::MatrixSpec spec = load_matrix(request.matrix_file, request.catalog, request.plant);
   const std::vector<matrix::Cell> cells = matrix::expand(spec);
+  const matrix::OutputLock lock = lock_output(request.options.out_dir, {request.matrix_file, request.catalog.empty() ? std::filesystem::path(default_catalog_dir()) : request.catalog});
   const matrix::RunCounts counts = matrix::run_cells(spec, cells, request.options);
   std::cerr << fmt::format("matrix {}: {} cells, {} flown, {} already done\n", spec.name, counts.total, counts.flown,
                            counts.skipped);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "quadfault/matrix/cells.hpp"
+#include "quadfault/matrix/output_lock.hpp"
 #include "quadfault/matrix/runner.hpp"
 
 namespace quadfault::cli {
@@ -26,6 +27,10 @@ struct MatrixRunRequest {
 /// summary and gates. Returns the exit code (0 gates hold, 1 some fail).
 int run_matrix(const MatrixRunRequest& request);
 
+/// Checks out_dir (check_output_dir against inputs) and takes its OutputLock; a folder another
+/// run holds is a UsageError naming the holder.
+[[nodiscard]] matrix::OutputLock lock_output(const std::filesystem::path& out_dir,
+                                             const std::vector<std::filesystem::path>& inputs);
 /// Aggregates finished cells in out_dir, prints the summary and the gates, returns the exit code.
 int finish_matrix(const matrix::MatrixSpec& spec, const std::vector<matrix::Cell>& cells,
                   const std::filesystem::path& out_dir);

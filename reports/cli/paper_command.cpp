@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "exit_codes.hpp"
 #include "matrix_flow.hpp"
 #include "quadfault/matrix/progress.hpp"
 #include "quadfault/reports/atomic_file.hpp"
@@ -30,7 +31,9 @@ Action add_paper_command(CLI::App& app) {
   auto opt = std::make_shared<PaperOptions>();
   CLI::App* cmd = app.add_subcommand("paper", "Fly the paper's catalog with dob, bs and bs-hi (and the baselines pid, se3, indi) and write the comparison report");
   cmd->add_option("-o,--out", opt->out, "Report folder")->capture_default_str();
-  cmd->add_option("-j,--threads", opt->threads, "Worker threads (0: the machine's cores)")->capture_default_str();
+  cmd->add_option("-j,--threads", opt->threads, "Worker threads (0: the machine's cores)")
+      ->check(CLI::Range(0, kMaxThreads))
+      ->capture_default_str();
   cmd->add_flag("--no-resume", opt->no_resume, "Fly every cell again even if its result is on disk");
   return [opt] {
     MatrixRunRequest request;

@@ -10,6 +10,7 @@ add_library(quadfault_matrix
   src/junit.cpp
   src/matrix_parser.cpp
   src/merge.cpp
+  src/output_lock.cpp
   src/progress.cpp
   src/ranking.cpp
   src/plugin_loader.cpp

@@ -43,3 +43,37 @@ quadfault_cli_test(list_controllers 0 "dob\tDOB-backstepping[^\n]*\tDong, Gu, Zh
 quadfault_cli_test(list_gains 0 "c1i_per_s2\t0\\.5\t1/s\\^2\tc1i of eq 15" list gains bs-hi)
 quadfault_cli_test(list_gains_unknown 2 "unknown controller 'pd' \\(known: [^)]*dob" list gains pd)
 quadfault_cli_test(gain_out_of_range 2 "dob\\.c1p_per_s = -1: must be > 0" fly -g c1p_per_s=-1 -o ${out}/gain_out_of_range-never)
+
+# Issue 11: bad input and dangerous output paths are exit 2 with a located message, before anything
+# is written; values are never reinterpreted.
+set(scenario ${data}/matrix/hover-jitter.yaml)
+file(MAKE_DIRECTORY ${out}/a-directory)
+file(COPY ${scenario} DESTINATION ${out}/input-copy)
+quadfault_cli_test(fly_out_is_input 2 "is the input" fly ${out}/input-copy/hover-jitter.yaml
+                   -o ${out}/input-copy/hover-jitter.yaml)
+quadfault_cli_test(fly_out_not_regular 2 "is not a regular file" fly ${scenario} -o ${out}/a-directory)
+quadfault_cli_test(fly_out_directory_shaped 2 "names a directory" fly ${scenario} -o ${out}/fly_out_directory_shaped-never/)
+quadfault_cli_test(fly_out_empty 2 "--out: 1 required" fly ${scenario} --out=)
+quadfault_cli_test(fly_seed_negative 2 "--seed '-1': expected an integer" fly ${scenario} --seed=-1
+                   -o ${out}/fly_seed_negative-never)
+quadfault_cli_test(fly_seed_too_large 2 "--seed '18446744073709551616'" fly ${scenario} --seed 18446744073709551616
+                   -o ${out}/fly_seed_too_large-never)
+quadfault_cli_test(fly_endless_input 2 "larger than the limit of 1048576 bytes" fly /dev/zero -o ${out}/fly_endless_input-never)
+quadfault_cli_test(fly_reference_plant_on_ground 2 "fig10a.yaml: .*on_ground" fly ${PROJECT_SOURCE_DIR}/faults/catalog/fig10a.yaml
+                   --plant reference -o ${out}/fly_reference_plant_on_ground-never)
+quadfault_cli_test(matrix_threads_negative 2 "threads" matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix
+                   -j -1 --out ${out}/matrix_threads_negative-never)
+quadfault_cli_test(matrix_out_empty 2 "--out: 1 required" matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix --out=)
+quadfault_cli_test(matrix_out_is_a_file 2 "exists and is not a directory" matrix run ${data}/matrix/holds.yaml
+                   --catalog ${data}/matrix --out ${data}/matrix/holds.yaml)
+# A catalog entry that is a symlink loop: exit 2 naming the entry (it once escaped as exit 3).
+file(MAKE_DIRECTORY ${out}/loop-catalog)
+file(CREATE_LINK loop.yaml ${out}/loop-catalog/loop.yaml SYMBOLIC)
+quadfault_cli_test(catalog_symlink_loop 2 "all-of-catalog.yaml:3:.*loop.yaml: cannot read the catalog entry" matrix cells
+                   ${data}/matrix/issue11/all-of-catalog.yaml --catalog ${out}/loop-catalog)
+# A second run into a folder a run holds is refused, naming the holder; killed runs resume to the
+# same bytes as an uninterrupted run (both with real processes and SIGKILL).
+add_test(NAME cli_kill_resume_and_concurrent_runs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:quadfault> ${data}/matrix/issue11/many.yaml
+                 ${out}/kill)
+set_tests_properties(cli_kill_resume_and_concurrent_runs PROPERTIES TIMEOUT 600)

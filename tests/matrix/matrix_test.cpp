@@ -228,3 +228,80 @@ TEST(MatrixParser, BadFilesNameFileLineAndKey) {
             std::string::npos);
   fs::remove_all(dir);
 }
+
+TEST(MatrixParser, Issue11BadInputIsLocatedAndNothingIsReinterpreted) {
+  const fs::path dir = fs::temp_directory_path() / "quadfault-matrix-parser-11";
+  fs::create_directories(dir);
+  const auto message = [&](const std::string& yaml) -> std::string {
+    std::ofstream(dir / "m.yaml") << yaml;
+    try {
+      (void)qm::parse_matrix_file(dir / "m.yaml", kData);
+    } catch (const quadfault::faults::ScenarioError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  const std::string head = "name: t\nscenarios: [climb-payload]\n";
+  // A count of 1e600 values does not fit any integer: rejected with the count and the limit.
+  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", "
+                           "range: {from: 0.01, to: 1e300, step: 1e-300}}]\n")
+                .find("m.yaml:4:50: key 'sweeps[0].range'"),
+            std::string::npos);
+  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", "
+                           "range: {from: 0.01, to: 1e300, step: 1e-300}}]\n")
+                .find("more than the limit of 10000"),
+            std::string::npos);
+  // Subnormal bounds are numbers like any other (they once threw from std::stod: exit 3).
+  std::ofstream(dir / "m.yaml") << head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", "
+                                          "range: {from: 5e-321, to: 1e-320, step: 5e-321}}]\n";
+  const qm::MatrixSpec subnormal = qm::parse_matrix_file(dir / "m.yaml", kData);
+  ASSERT_EQ(subnormal.sweeps.at(0).values.size(), 2u);
+  EXPECT_EQ(subnormal.sweeps[0].values[0], 5e-321);
+  // Controller names follow the scenario names' rule: never empty, file-name safe, bounded.
+  EXPECT_NE(message(head + "controllers: [{name: '', base: dob}]\n").find("m.yaml:3:22: key 'controllers[0].name'"),
+            std::string::npos);
+  EXPECT_NE(message(head + "controllers: [{name: " + std::string(65, 'x') + ", base: dob}]\n").find("longer than 64"),
+            std::string::npos);
+  // A second YAML document is rejected at its line.
+  EXPECT_NE(message(head + "controllers: [dob]\n---\nname: other\n").find("m.yaml:5:1: "), std::string::npos);
+  // A missing catalog is reported at the matrix's catalog key.
+  EXPECT_NE(message("name: t\ncatalog: nowhere\nscenarios: all\ncontrollers: [dob]\n").find("m.yaml:2:10: key 'catalog'"),
+            std::string::npos);
+  // A value is echoed at most kMaxShownBytes long, however long it is.
+  const std::string huge = message(head + "controllers: [dob]\nbogus: " + std::string(100000, 'v') + "\n");
+  EXPECT_NE(huge.find("key 'bogus'"), std::string::npos);
+  EXPECT_LT(huge.size(), 2000u);
+  fs::remove_all(dir);
+}
+
+TEST_F(MatrixRun, MergeChecksEveryCellsDigestBeforeWritingAnything) {
+  const fs::path s1 = run("s1", 1, qm::Shard{1, 2});
+  const fs::path s2 = run("s2", 1, qm::Shard{2, 2});
+  // One cell of shard 2 from another version of the matrix: its digest differs.
+  const std::string id = qm::select_shard(cells_, qm::Shard{2, 2}).front()->id;
+  std::ifstream in(qm::cell_json_path(s2, id));
+  nlohmann::json cell = nlohmann::json::parse(in);
+  cell["digest"] = "0000000000000000";
+  std::ofstream(qm::cell_json_path(s2, id)) << cell.dump(2) << "\n";
+  const fs::path out = root_ / "merged";
+  try {
+    qm::merge_shards(spec_, cells_, {s1, s2}, out);
+    ADD_FAILURE() << "merged a cell of another matrix version";
+  } catch (const qm::MergeError& e) {
+    EXPECT_NE(std::string(e.what()).find(id), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(MatrixRun, ResumeRemovesTheTemporaryFilesOfEveryOutput) {
+  // What kill -9 in the output phase leaves: temporary files beside tables and plots.
+  const fs::path done = run("done", 1);
+  const auto before = snapshot(done);
+  for (const fs::path& leftover : {done / "results.md.tmp-123-0", done / "robustness" / "x.svg.tmp-9-4",
+                                  done / "cells" / "a.json.tmp-1-2"})
+    std::ofstream(leftover) << "partial";
+  qm::remove_temporary_files(done);
+  EXPECT_EQ(snapshot(done), before);
+  EXPECT_TRUE(qm::is_temporary_file_name("gates.md.tmp-4242-17"));
+  EXPECT_FALSE(qm::is_temporary_file_name("notes.tmp-draft.md"));
+}

@@ -7,6 +7,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <charconv>
+#include <system_error>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -15,6 +17,7 @@
 
 #include "quadfault/core/validation.hpp"
 #include "quadfault/faults/catalog.hpp"
+#include "quadfault/faults/input_file.hpp"
 #include "quadfault/faults/invalid_field.hpp"
 #include "quadfault/faults/scenario_parameters.hpp"
 #include "quadfault/faults/scenario_parser.hpp"
@@ -32,11 +35,10 @@ using faults::yaml::MapReader;
 
 namespace {
 
-std::string read_text(const fs::path& path) {
-  auto text = reports::read_file(path);
-  if (!text) throw faults::ScenarioError(path.string(), std::nullopt, "", "", "cannot open the file");
-  return std::move(*text);
-}
+constexpr std::size_t kMaxFileNameBytes = 255;            // NAME_MAX of Linux file systems
+constexpr std::string_view kLongestCellSuffix = ".trace.csv.tmp-4294967295-18446744073709551615";
+
+std::string read_text(const fs::path& path) { return faults::read_input_file(path); }
 
 /// FNV-1a 64 over the texts: the digest that tells a resumed run whether a cell file is current.
 std::string digest_of(const std::vector<std::string>& texts) {
@@ -64,19 +66,31 @@ std::vector<std::string> names(Context& ctx, MapReader& map, std::string_view ke
   return out;
 }
 
+/// The catalog's files; a missing or unreadable catalog is an error at the matrix's catalog key
+/// (or at `scenarios: all` when the catalog is the default one).
+std::vector<fs::path> catalog_files(Context& ctx, const YAML::Node& at, const fs::path& catalog) {
+  try {
+    return faults::list_catalog(catalog);
+  } catch (const faults::ScenarioError& e) {
+    ctx.fail(at.Mark(), "catalog", catalog.string(), fmt::format("{}: {}", e.file(), e.reason()));
+  }
+}
+
 void read_scenarios(Context& ctx, MapReader& top, const fs::path& base_dir, const fs::path& catalog,
-                    MatrixSpec& spec, std::vector<std::string>& texts) {
+                    const std::optional<YAML::Node>& catalog_node, MatrixSpec& spec, std::vector<std::string>& texts) {
   const auto node = top.get("scenarios", Need::required);
   std::vector<std::pair<fs::path, YAML::Node>> files;
   if (node->IsScalar() && node->Scalar() == "all") {
-    for (const auto& f : faults::list_catalog(catalog)) files.emplace_back(f, *node);
+    for (const auto& f : catalog_files(ctx, catalog_node ? *catalog_node : *node, catalog))
+      files.emplace_back(f, *node);
   } else {
     const YAML::Node list = sequence(ctx, top, "scenarios", Need::required);
     for (std::size_t i = 0; i < list.size(); ++i) {
       const std::string key = fmt::format("scenarios[{}]", i);
       const std::string entry = ctx.scalar(list[i], key, "a catalog name or a .yaml path");
       const fs::path file = entry.ends_with(".yaml") ? base_dir / entry : catalog / (entry + ".yaml");
-      if (!fs::exists(file)) ctx.fail(list[i], key, "no scenario file " + file.string());
+      std::error_code ec;
+      if (!fs::exists(file, ec)) ctx.fail(list[i], key, "no scenario file " + file.string());
       files.emplace_back(file, list[i]);
     }
   }
@@ -104,6 +118,8 @@ ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const st
     map.text("base", v.base, Need::optional);
     gains = map.get("gains", Need::optional);
   }
+  if (const auto problem = faults::name_problem(v.name))
+    ctx.fail(node.IsMap() ? node["name"] : node, node.IsMap() ? key + ".name" : key, *problem);
   if (std::find(registered.begin(), registered.end(), v.base) == registered.end())
     ctx.fail(node, key, fmt::format("unknown controller '{}' (known: {})", v.base, fmt::join(registered, ", ")));
   core::GainSet& resolved = v.resolved.emplace(core::default_gains(v.base));
@@ -164,10 +180,23 @@ std::vector<double> sweep_values(Context& ctx, MapReader& map) {
   r.number("to", to, Need::required);
   r.number("step", step, Need::required);
   if (!(step > 0.0) || to < from) ctx.fail(*range, map.path("range"), "need step > 0 and to >= from");
-  const auto n = static_cast<long>(std::floor((to - from) / step + 1e-9));
-  if (n > 10000) ctx.fail(*range, map.path("range"), "more than 10000 values");
-  // 12 significant digits: 0.1 * 3 is 0.3, not 0.30000000000000004, in ids and tables.
-  for (long k = 0; k <= n; ++k) values.push_back(std::stod(fmt::format("{:.12g}", from + static_cast<double>(k) * step)));
+  // The count in floating point first, checked before any conversion to an integer: a huge count
+  // (or an infinite quotient) is rejected, never converted.
+  constexpr double kMaxValues = 10000.0;
+  const double intervals = std::floor((to - from) / step + 1e-9);
+  if (!(intervals + 1.0 <= kMaxValues))
+    ctx.fail(*range, map.path("range"),
+             fmt::format("gives {} values, more than the limit of {}", faults::number_text(intervals + 1.0), kMaxValues));
+  const auto n = static_cast<int>(intervals);
+  for (int k = 0; k <= n; ++k) {
+    const double exact = from + static_cast<double>(k) * step;
+    // 12 significant digits: 0.1 * 3 is 0.3, not 0.30000000000000004, in ids and tables.
+    const std::string rounded = fmt::format("{:.12g}", exact);
+    double value = exact;
+    const auto [end, ec] = std::from_chars(rounded.data(), rounded.data() + rounded.size(), value);
+    if (ec != std::errc{} || end != rounded.data() + rounded.size()) value = exact;  // subnormal: keep it exact
+    if (std::find(values.begin(), values.end(), value) == values.end()) values.push_back(value);
+  }
   return values;
 }
 
@@ -282,7 +311,7 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
   spec.source_file = file.string();
   std::vector<std::string> texts = {std::string(version()), std::string(source_digest()), text};
   try {
-    const YAML::Node root = YAML::Load(text);
+    const YAML::Node root = faults::yaml::load_document(ctx, text);
     MapReader top(ctx, root, "");
     top.check_keys({"name", "description", "catalog", "scenarios", "controllers", "sweeps", "seeds", "store_traces",
                     "plant", "paired", "gates", "plugins"});
@@ -292,7 +321,8 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
     top.text("catalog", catalog_text, Need::optional);
     const fs::path base_dir = file.parent_path();
     const fs::path catalog = catalog_text.empty() ? default_catalog : base_dir / catalog_text;
-    read_scenarios(ctx, top, base_dir, catalog, spec, texts);
+    const std::optional<YAML::Node> catalog_node = top.get("catalog", Need::optional);
+    read_scenarios(ctx, top, base_dir, catalog, catalog_node, spec, texts);
     read_plugins(ctx, top, base_dir);
     read_controllers(ctx, top, spec);
     read_sweeps(ctx, top, spec);
@@ -319,11 +349,19 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
   std::sort(plugin_digests.begin(), plugin_digests.end());
   texts.insert(texts.end(), plugin_digests.begin(), plugin_digests.end());
   spec.digest = digest_of(texts);
-  // Two sweeps over one parameter with a common value would give two cells one id (one file).
+  // Two sweeps over one parameter with a common value would give two cells one id (one file); an id
+  // must also fit a file name (NAME_MAX 255 bytes) with its longest suffix.
   std::set<std::string> ids;
-  for (const Cell& cell : expand(spec))
+  const std::optional<faults::SourcePosition> sweeps_at = ctx.locate("sweeps");
+  for (const Cell& cell : expand(spec)) {
     if (!ids.insert(cell.id).second)
-      throw faults::ScenarioError(file.string(), std::nullopt, "sweeps", cell.id, "two sweeps give the same cell; drop the repeated value");
+      throw faults::ScenarioError(file.string(), sweeps_at, "sweeps", cell.id, "two sweeps give the same cell; drop the repeated value");
+    if (cell.id.size() + kLongestCellSuffix.size() > kMaxFileNameBytes)
+      throw faults::ScenarioError(file.string(), sweeps_at ? sweeps_at : ctx.locate("controllers"), "cell", cell.id,
+                                  fmt::format("the cell's file name '{}{}' is longer than the file-system limit of {} bytes; "
+                                              "shorten the scenario, controller or parameter names",
+                                              cell.id, kLongestCellSuffix, kMaxFileNameBytes));
+  }
   return spec;
 }
 

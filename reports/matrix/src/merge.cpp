@@ -57,8 +57,8 @@ Manifest read_manifest(const MatrixSpec& spec, const fs::path& dir) {
 
 }  // namespace
 
-void merge_shards(const MatrixSpec& spec, const std::vector<Cell>& cells, const std::vector<fs::path>& shard_dirs,
-                  const fs::path& out_dir) {
+std::vector<fs::path> check_shards(const MatrixSpec& spec, const std::vector<Cell>& cells,
+                                   const std::vector<fs::path>& shard_dirs) {
   std::vector<Manifest> manifests;
   for (const auto& dir : shard_dirs) manifests.push_back(read_manifest(spec, dir));
   if (manifests.empty()) throw MergeError("merge: no shard folders given");
@@ -82,7 +82,7 @@ void merge_shards(const MatrixSpec& spec, const std::vector<Cell>& cells, const 
         throw MergeError(fmt::format("cell {} is in two shards: {} and {}", id, it->second.string(), m.dir.string()));
   // Every check before the first copy: a failed merge writes nothing.
   std::set<std::string> expected;
-  std::vector<std::pair<fs::path, fs::path>> copies;  // from, to
+  std::vector<fs::path> copies;
   for (const Cell& c : cells) {
     expected.insert(c.id);
     const auto it = holder.find(c.id);
@@ -91,12 +91,21 @@ void merge_shards(const MatrixSpec& spec, const std::vector<Cell>& cells, const 
     if (spec.store_traces) files.insert(files.begin(), cell_trace_path(it->second, c.id));
     for (const fs::path& file : files) {
       if (!fs::exists(file)) throw MergeError("cell " + c.id + ": " + file.string() + " is missing (unfinished shard?)");
-      copies.emplace_back(file, cells_dir(out_dir) / file.filename());
+      copies.push_back(file);
     }
+    if (!current_cell_json(spec, it->second, c.id))
+      throw MergeError("cell " + c.id + ": " + cell_json_path(it->second, c.id).string() +
+                       " is not a cell of this version of the matrix (unreadable, or its digest differs)");
   }
   for (const auto& [id, dir] : holder)
     if (!expected.count(id)) throw MergeError("cell " + id + " in " + dir.string() + " is not in this matrix");
-  for (const auto& [from, to] : copies) reports::write_file_atomically(to, read_text(from));
+  return copies;
+}
+
+void merge_shards(const MatrixSpec& spec, const std::vector<Cell>& cells, const std::vector<fs::path>& shard_dirs,
+                  const fs::path& out_dir) {
+  for (const fs::path& from : check_shards(spec, cells, shard_dirs))
+    reports::write_file_atomically(cells_dir(out_dir) / from.filename(), read_text(from));
 }
 
 }  // namespace quadfault::matrix

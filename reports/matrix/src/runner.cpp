@@ -62,6 +62,28 @@ std::optional<nlohmann::json> current_cell_json(const MatrixSpec& spec, const fs
   return doc;
 }
 
+bool is_temporary_file_name(std::string_view name) {
+  // "<file>.tmp-<pid>-<n>" (reports::temporary_path_for): two runs of digits after ".tmp-".
+  const auto at = name.rfind(".tmp-");
+  if (at == std::string_view::npos) return false;
+  const std::string_view tail = name.substr(at + 5);
+  const auto dash = tail.find('-');
+  const auto digits = [](std::string_view t) {
+    return !t.empty() && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  return dash != std::string_view::npos && digits(tail.substr(0, dash)) && digits(tail.substr(dash + 1));
+}
+
+void remove_temporary_files(const fs::path& out_dir) {
+  std::error_code ec;
+  std::vector<fs::path> found;
+  for (auto it = fs::recursive_directory_iterator(out_dir, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec))
+    if (is_temporary_file_name(it->path().filename().string()) && !it->is_directory()) found.push_back(it->path());
+  if (ec) throw std::runtime_error("cannot list " + out_dir.string() + ": " + ec.message());
+  for (const auto& file : found) fs::remove(file);
+}
+
 namespace {
 
 /// A cell counts as finished when its JSON (written last) is current and its trace is there.
@@ -107,9 +129,7 @@ RunCounts run_cells(const MatrixSpec& spec, const std::vector<Cell>& cells, cons
   std::stable_sort(pending.begin(), pending.end(),
                    [](const Cell* a, const Cell* b) { return a->flown.duration_s > b->flown.duration_s; });
   fs::create_directories(cells_dir(options.out_dir));
-  // Temporary files an interrupted run left behind (write_file_atomically's "<file>.tmp-<pid>-<n>").
-  for (const auto& entry : fs::directory_iterator(cells_dir(options.out_dir)))
-    if (entry.path().filename().string().find(".tmp-") != std::string::npos) fs::remove(entry.path());
+  remove_temporary_files(options.out_dir);
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
   const auto threads = static_cast<std::size_t>(options.threads > 0 ? options.threads : static_cast<int>(hw));
   Progress progress(pending.size(), options.progress_bar);

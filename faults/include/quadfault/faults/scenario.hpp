@@ -2,6 +2,7 @@
 // A scenario: what to fly, what goes wrong and when, and how to judge it (issue 4). Parsed from YAML
 // by scenario_parser.hpp; flown through make_flight_config (scenario_flight.hpp). Every numeric
 // field has a dotted name equal to its path in the file (scenario_parameters.hpp) for sweeps.
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -174,6 +175,14 @@ struct Scenario {
 
 /// True for the trajectory references (circle, figure8, lissajous, min_snap): judged by tracking:.
 [[nodiscard]] bool is_trajectory(const ReferenceSpec& reference) noexcept;
+
+/// The longest scenario (and matrix controller) name: names are parts of cell file names, which
+/// the file system limits to 255 bytes.
+inline constexpr std::size_t kMaxNameBytes = 64;
+
+/// Why name cannot name a scenario or a matrix controller (empty, a character outside a-z, 0-9,
+/// '-' and '_', longer than kMaxNameBytes), or nothing when it can.
+[[nodiscard]] std::optional<std::string> name_problem(std::string_view name);
 
 /// Checks every value and the rules between them; throws InvalidField whose key is the full dotted
 /// path ("faults[0].mass_kg").

@@ -4,6 +4,8 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
+#include <cstddef>
 
 namespace quadfault::faults {
 
@@ -12,6 +14,12 @@ struct SourcePosition {
   int column = 0;   ///< 1-based
 };
 
+/// The longest key or value a message echoes, in bytes (a 50 MB value must not flood stderr).
+inline constexpr std::size_t kMaxShownBytes = 200;
+/// text, or its first limit bytes (whole UTF-8 characters) and its length when it is longer.
+[[nodiscard]] std::string shown(std::string_view text, std::size_t limit = kMaxShownBytes);
+
+/// The message echoes file, key and value through shown(); the accessors return them whole.
 class ScenarioError : public std::runtime_error {
  public:
   ScenarioError(std::string file, std::optional<SourcePosition> position, std::string key,

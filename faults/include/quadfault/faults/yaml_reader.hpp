@@ -33,6 +33,8 @@ namespace quadfault::faults::yaml {
 [[nodiscard]] std::string kind_of(const YAML::Node& node);
 /// names joined with ", ".
 [[nodiscard]] std::string joined(const std::vector<std::string>& names);
+/// Whether text is well-formed UTF-8 (every name and text ends up in JSON and Markdown outputs).
+[[nodiscard]] bool is_utf8(std::string_view text) noexcept;
 
 /// The file being parsed: raises errors at a node's position and remembers where each dotted key
 /// was, so that errors found after parsing (validate()) point into the file too.
@@ -61,6 +63,7 @@ class Context {
 
   [[nodiscard]] std::string scalar(const YAML::Node& node, const std::string& key, std::string_view what) const {
     if (!node.IsScalar()) fail(node, key, fmt::format("expected {}, got {}", what, kind_of(node)));
+    if (!is_utf8(node.Scalar())) fail(node.Mark(), key, "", "not valid UTF-8");
     return node.Scalar();
   }
   /// A plain (unquoted) scalar, for numbers and flags: "1.5" in quotes is a string, not a number.
@@ -107,6 +110,10 @@ class Context {
   std::string file_;
   std::map<std::string, YAML::Mark> marks_;
 };
+
+/// The one YAML document of a file: a second document ('---' and anything after it, even a
+/// syntax error) is rejected at its line. yaml-cpp errors become ScenarioError at their mark.
+[[nodiscard]] YAML::Node load_document(const Context& ctx, const std::string& text);
 
 /// Lists the keys a struct's visit() names (to reject unknown keys before reading any value).
 class KeyLister {

@@ -20,6 +20,9 @@ class MergeError : public std::runtime_error {
 /// then copies every cell's files into out_dir/cells. Throws MergeError naming the missing shard or
 /// cell, the duplicated cell and the folders that both hold it, or the stale or malformed manifest,
 /// before anything is written.
+/// The checks of merge_shards alone (nothing is written): the cell files to copy, in order.
+[[nodiscard]] std::vector<std::filesystem::path> check_shards(const MatrixSpec& spec, const std::vector<Cell>& cells,
+                                                              const std::vector<std::filesystem::path>& shard_dirs);
 void merge_shards(const MatrixSpec& spec, const std::vector<Cell>& cells,
                   const std::vector<std::filesystem::path>& shard_dirs, const std::filesystem::path& out_dir);
 

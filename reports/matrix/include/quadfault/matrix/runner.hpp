@@ -4,6 +4,8 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -49,6 +51,11 @@ RunCounts run_cells(const MatrixSpec& spec, const std::vector<Cell>& cells, cons
 /// The cell's JSON when it is on disk, parses and carries spec's digest (a finished, current cell).
 [[nodiscard]] std::optional<nlohmann::json> current_cell_json(const MatrixSpec& spec, const std::filesystem::path& out_dir,
                                                               const std::string& id);
+/// Whether name is a temporary file of reports::temporary_path_for ("<file>.tmp-<pid>-<n>").
+[[nodiscard]] bool is_temporary_file_name(std::string_view name);
+/// Removes every temporary file under out_dir that an interrupted run left behind (cell files,
+/// tables, plots); run only while holding the folder's OutputLock.
+void remove_temporary_files(const std::filesystem::path& out_dir);
 /// The shard manifest's file name: "shard-K-of-N.json".
 [[nodiscard]] std::string shard_manifest_name(const Shard& shard);
 

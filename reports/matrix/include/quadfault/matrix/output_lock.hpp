@@ -1,0 +1,29 @@
+#pragma once
+// One run at a time per output folder (issue 11): a run or merge holds an exclusive lock on
+// OUT/.quadfault.lock (an empty file; fcntl record lock, released by the kernel when the process
+// ends, even by SIGKILL) from before it cleans or writes anything until it exits.
+#include <filesystem>
+#include <stdexcept>
+
+namespace quadfault::matrix {
+
+/// Another process holds the folder: the message names the folder and the holder's pid.
+class OutputBusy : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class OutputLock {
+ public:
+  /// Creates out_dir if needed and takes the lock without waiting; throws OutputBusy when another
+  /// process holds it, std::runtime_error when the lock file cannot be created.
+  explicit OutputLock(const std::filesystem::path& out_dir);
+  ~OutputLock();
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+}  // namespace quadfault::matrix

@@ -1,0 +1,43 @@
+#include "quadfault/matrix/output_lock.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <system_error>
+
+#include <fmt/format.h>
+
+namespace quadfault::matrix {
+
+OutputLock::OutputLock(const std::filesystem::path& out_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("cannot create the output folder '{}': {}", out_dir.string(), ec.message()));
+  const std::filesystem::path file = out_dir / ".quadfault.lock";
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error(fmt::format("cannot create '{}': {}", file.string(), std::strerror(errno)));
+  struct flock lock {};
+  lock.l_type = F_WRLCK;
+  lock.l_whence = SEEK_SET;
+  if (::fcntl(fd_, F_SETLK, &lock) == 0) return;
+  const int error = errno;
+  struct flock holder {};
+  holder.l_type = F_WRLCK;
+  holder.l_whence = SEEK_SET;
+  const bool known = ::fcntl(fd_, F_GETLK, &holder) == 0 && holder.l_type != F_UNLCK;
+  ::close(fd_);
+  fd_ = -1;
+  if (error != EACCES && error != EAGAIN)
+    throw std::runtime_error(fmt::format("cannot lock '{}': {}", file.string(), std::strerror(error)));
+  throw OutputBusy(fmt::format("output folder '{}' is in use by another quadfault run ({}); wait for it or "
+                               "choose another --out", out_dir.string(),
+                               known ? fmt::format("pid {}", holder.l_pid) : std::string("pid unknown")));
+}
+
+OutputLock::~OutputLock() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+}  // namespace quadfault::matrix
