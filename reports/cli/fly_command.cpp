@@ -94,7 +94,7 @@ int fly(const FlyOptions& opt) {
     config.plant = opt.plant == "reference" ? plant::PlantKind::reference : plant::PlantKind::bullet;
     if (opt.decimation) config.trace_decimation = *opt.decimation;
     // The scenario passed its own checks (the flight set-up's rules among them); what is left is a
-    // command-line combination.
+    // command-line value such as --decimation: a bad one is exit 2, not an internal error.
     try {
       config.validate();
     } catch (const std::invalid_argument& e) {

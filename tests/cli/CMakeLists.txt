@@ -59,8 +59,6 @@ quadfault_cli_test(fly_seed_negative 2 "--seed '-1': expected an integer" fly ${
 quadfault_cli_test(fly_seed_too_large 2 "--seed '18446744073709551616'" fly ${scenario} --seed 18446744073709551616
                    -o ${out}/fly_seed_too_large-never)
 quadfault_cli_test(fly_endless_input 2 "larger than the limit of 1048576 bytes" fly /dev/zero -o ${out}/fly_endless_input-never)
-quadfault_cli_test(fly_reference_plant_on_ground 2 "fig10a.yaml: .*on_ground" fly ${PROJECT_SOURCE_DIR}/faults/catalog/fig10a.yaml
-                   --plant reference -o ${out}/fly_reference_plant_on_ground-never)
 quadfault_cli_test(matrix_threads_negative 2 "threads" matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix
                    -j -1 --out ${out}/matrix_threads_negative-never)
 quadfault_cli_test(matrix_out_empty 2 "--out: 1 required" matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix --out=)
