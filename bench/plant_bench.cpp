@@ -139,8 +139,8 @@ void BM_ReferencePlantStep(benchmark::State& state) { plant_step<qp::ReferencePl
 
 /// The reference and duration of catalog scenario fig7a (a 1 m altitude step at 0.5 s from 1 m,
 /// 20 s, in the air), without its payload: the nominal flight, in either plant.
-qp::FlightConfig step_flight(qp::PlantKind plant) {
-  qp::FlightConfig config;
+qp::FlightModel step_flight(qp::PlantKind plant) {
+  qp::FlightModel config;
   config.duration_s = 20.0;
   config.initial.pos_m = qc::Vec3(0.0, 0.0, 1.0);
   config.reference = std::make_shared<qc::StepReference>(qc::Vec3(0.0, 0.0, 1.0), qc::Vec3(0.0, 0.0, 2.0), 0.5);
@@ -149,7 +149,7 @@ qp::FlightConfig step_flight(qp::PlantKind plant) {
 }
 
 void flight(benchmark::State& state, qp::PlantKind plant) {
-  const qp::FlightConfig config = step_flight(plant);
+  const qp::FlightModel config = step_flight(plant);
   auto controller = qc::make_controller("dob", qc::default_gains("dob"), qc::VehicleParams{});
   std::size_t heap_bytes = 0, heap_allocations = 0, heap_peak_bytes = 0, trace_bytes = 0;
   bool completed = true;

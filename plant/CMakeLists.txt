@@ -7,7 +7,8 @@ add_library(quadfault_plant
   src/reference_plant.cpp
   src/command_link.cpp
   src/motion_capture.cpp
-  src/flight_config.cpp
+  src/flight_model.cpp
+  src/flight_data.cpp
   src/flight.cpp
   src/trace.cpp
   src/trace_csv.cpp

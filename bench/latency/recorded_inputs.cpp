@@ -58,7 +58,7 @@ class RecordingAttitude final : public core::AttitudeController {
 std::vector<RecordedFlight> record_catalog(const std::filesystem::path& catalog_dir) {
   std::vector<RecordedFlight> flights;
   for (const faults::Scenario& scenario : faults::load_catalog(catalog_dir)) {
-    plant::FlightConfig config = faults::make_flight_config(scenario);
+    plant::FlightModel config = faults::make_flight_model(scenario);
     config.plant = plant::PlantKind::reference;
     core::ControllerPair dob = core::make_controller("dob", core::default_gains("dob"), config.vehicle);
     RecordedFlight& flight = flights.emplace_back();

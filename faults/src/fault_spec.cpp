@@ -6,20 +6,27 @@
 
 namespace quadfault::faults {
 
-void install(const FaultSpec& spec, plant::FlightConfig& config) {
-  auto vehicle = [&config](auto perturbation) { config.vehicle_perturbations.push_back(std::move(perturbation)); };
+namespace {
+
+/// A factory that holds its own copy of the parameters and makes a fresh Fault per flight.
+template <class Perturbation, class Fault, class Params>
+plant::PerturbationFactory<Perturbation> factory(const Params& params) {
+  return [params]() -> std::unique_ptr<Perturbation> { return std::make_unique<Fault>(params); };
+}
+
+}  // namespace
+
+void install(const FaultSpec& spec, plant::FlightModel& model) {
+  using plant::LinkPerturbation, plant::SensorPerturbation, plant::VehiclePerturbation;
+  auto& vehicle = model.vehicle_faults;
   std::visit(Overloaded{
-                 [&](const PayloadStepParams& p) { vehicle(std::make_shared<PayloadStep>(p)); },
-                 [&](const RotorDamageParams& p) { vehicle(std::make_shared<RotorDamage>(p)); },
-                 [&](const FanWindParams& p) { vehicle(std::make_shared<FanWind>(p)); },
-                 [&](const DragBoardParams& p) { vehicle(std::make_shared<DragBoard>(p)); },
-                 [&](const UniformWindParams& p) { vehicle(std::make_shared<UniformWind>(p)); },
-                 [&](const DelayJitterParams& p) {
-                   config.link_perturbations.push_back(std::make_shared<DelayJitter>(p));
-                 },
-                 [&](const SensorNoiseParams& p) {
-                   config.sensor_perturbations.push_back(std::make_shared<SensorNoise>(p));
-                 },
+                 [&](const PayloadStepParams& p) { vehicle.push_back(factory<VehiclePerturbation, PayloadStep>(p)); },
+                 [&](const RotorDamageParams& p) { vehicle.push_back(factory<VehiclePerturbation, RotorDamage>(p)); },
+                 [&](const FanWindParams& p) { vehicle.push_back(factory<VehiclePerturbation, FanWind>(p)); },
+                 [&](const DragBoardParams& p) { vehicle.push_back(factory<VehiclePerturbation, DragBoard>(p)); },
+                 [&](const UniformWindParams& p) { vehicle.push_back(factory<VehiclePerturbation, UniformWind>(p)); },
+                 [&](const DelayJitterParams& p) { model.link_faults.push_back(factory<LinkPerturbation, DelayJitter>(p)); },
+                 [&](const SensorNoiseParams& p) { model.sensor_faults.push_back(factory<SensorPerturbation, SensorNoise>(p)); },
              },
              spec);
 }

@@ -28,24 +28,24 @@ std::shared_ptr<const core::ReferenceTrajectory> make_reference(const ReferenceS
       spec);
 }
 
-plant::FlightConfig make_flight_config(const Scenario& scenario) {
-  plant::FlightConfig config;
+plant::FlightModel make_flight_model(const Scenario& scenario) {
+  plant::FlightModel model;
   const RatesSpec& r = scenario.rates;
-  plant::LoopRates& rates = config.rates;
+  plant::LoopRates& rates = model.rates;
   rates.physics_hz = r.physics_hz.value_or(rates.physics_hz);
   rates.mocap_hz = r.mocap_hz.value_or(rates.mocap_hz);
   rates.position_hz = r.position_hz.value_or(rates.position_hz);
   rates.attitude_hz = r.attitude_hz.value_or(rates.attitude_hz);
   rates.link_delay_s = r.link_delay_s.value_or(rates.link_delay_s);
   rates.rotor_time_constant_s = r.rotor_time_constant_s.value_or(rates.rotor_time_constant_s);
-  config.initial.pos_m = scenario.initial.position_m;
-  config.initial.yaw_rad = scenario.initial.yaw_rad;
-  config.initial.on_ground = scenario.initial.on_ground;
-  config.duration_s = scenario.duration_s;
-  config.seed = scenario.seed;
-  config.reference = make_reference(scenario.reference);
-  for (const FaultSpec& fault : scenario.faults) install(fault, config);
-  return config;
+  model.initial.pos_m = scenario.initial.position_m;
+  model.initial.yaw_rad = scenario.initial.yaw_rad;
+  model.initial.on_ground = scenario.initial.on_ground;
+  model.duration_s = scenario.duration_s;
+  model.seed = scenario.seed;
+  model.reference = make_reference(scenario.reference);
+  for (const FaultSpec& fault : scenario.faults) install(fault, model);
+  return model;
 }
 
 }  // namespace quadfault::faults

@@ -42,8 +42,4 @@ void UniformWind::apply(const plant::PerturbationContext& ctx, std::mt19937_64& 
   if (turbulence_) condition.wind_W_mps += turbulence_->step(ctx.dt_s, mean_mps.norm(), rng);
 }
 
-void UniformWind::reset() noexcept {
-  if (turbulence_) turbulence_->reset();
-}
-
 }  // namespace quadfault::faults

@@ -10,48 +10,27 @@
 //      controller steps on the TRUE attitude and Euler rates (q' = W omega_B, ZYX kinematics): an
 //      ideal on-board AHRS. Its rotor command is held until its next step;
 //   4. every trace_decimation steps: a TraceSample of the state at t;
-//   5. the VehicleCondition is reset to nominal, every VehiclePerturbation adds to it, the plant steps.
-// Randomness: three std::mt19937_64 streams (sensors, link, vehicle) seeded with successive
-// splitmix64 outputs of config.seed, so adding noise to one kind never shifts another kind's draws
-// (within the sensors stream, motion-capture noise and every SensorPerturbation share the stream).
+//   5. the VehicleCondition is reset to nominal, every VehiclePerturbation adds to it, the plant
+//      steps, the new state is checked for divergence.
+// Randomness: the streams of RandomStreams (flight_data.hpp), one per kind of perturbation.
 #include <cmath>
 #include <fmt/format.h>
 #include <optional>
-#include <random>
 #include <string>
 
+#include "flight_data.hpp"
 #include "quadfault/core/nominal_model.hpp"
 #include "quadfault/plant/attitude_kinematics.hpp"
 #include "quadfault/plant/bullet_plant.hpp"
-#include "quadfault/plant/command_link.hpp"
 #include "quadfault/plant/flight.hpp"
-#include "quadfault/plant/motion_capture.hpp"
 #include "quadfault/plant/reference_plant.hpp"
 #include "quadfault/plant/rotor_model.hpp"
 
 namespace quadfault::plant {
 namespace {
 
-/// Packets the link can hold in flight: 1.28 s of delay at 50 Hz, 30 times the nominal 0.04 s and
-/// 10 times the largest delay of the catalog and matrices (0.1 s); a packet beyond it is dropped.
-constexpr std::size_t kLinkCapacity = 64;
-
-std::uint64_t splitmix64(std::uint64_t& state) noexcept {
-  std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
-  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-  return z ^ (z >> 31);
-}
-
-struct RandomStreams {
-  std::mt19937_64 sensors, link, vehicle;
-  explicit RandomStreams(std::uint64_t seed)
-      : sensors(splitmix64(seed)), link(splitmix64(seed)), vehicle(splitmix64(seed)) {}
-};
-
-long steps_per_tick(double physics_hz, double rate_hz) noexcept {
-  return std::lround(physics_hz / rate_hz);
-}
+using detail::FlightData;
+using detail::TickPlan;
 
 /// Why the state counts as diverged, if it does.
 std::optional<std::string> divergence(const PlantState& s, const DivergenceLimits& limits) {
@@ -70,7 +49,7 @@ std::optional<std::string> divergence(const PlantState& s, const DivergenceLimit
 /// w of eq 18 as the plant knows it, over one physics step: the mean acceleration of the tracked
 /// point, (v+ - v) / dt, minus the nominal drift F0 at the mean velocity (eq 10), minus the nominal
 /// thrust acceleration of the command being executed, U1 / m along the body Z axis that the
-/// commanded roll and pitch give at the true heading. Nominal = config.vehicle, which is what the
+/// commanded roll and pitch give at the true heading. Nominal = model.vehicle, which is what the
 /// controllers of the registry are built with.
 core::Vec3 true_disturbance(const core::VehicleParams& nominal, const core::Vec3& vel_before,
                             const core::Vec3& vel_after, double dt_s,
@@ -82,143 +61,166 @@ core::Vec3 true_disturbance(const core::VehicleParams& nominal, const core::Vec3
          executing.thrust_N / nominal.mass_kg * z_axis;
 }
 
+/// One flight of `model` on `plant`: the steps 1-5 above, one function each. Every member function
+/// that can end the flight returns false after setting the outcome.
 template <class Plant>
-FlightResult run(const FlightConfig& config, Plant& plant, const core::AttitudeCommand& initial_command,
-                 core::PositionController& position, core::AttitudeController& attitude) {
-  const LoopRates& rates = config.rates;
-  const double dt_s = 1.0 / rates.physics_hz;
-  const long total_steps = std::lround(config.duration_s * rates.physics_hz);
-  const long mocap_every = steps_per_tick(rates.physics_hz, rates.mocap_hz);
-  const long position_every = steps_per_tick(rates.physics_hz, rates.position_hz);
-  const long attitude_every = steps_per_tick(rates.physics_hz, rates.attitude_hz);
-  const double position_dt_s = 1.0 / rates.position_hz;
-  const double attitude_dt_s = 1.0 / rates.attitude_hz;
+class FlightLoop {
+ public:
+  FlightLoop(const FlightModel& model, Plant& plant, FlightData& data, core::PositionController& position,
+             core::AttitudeController& attitude)
+      : model_(model), ticks_(model), plant_(plant), data_(data), position_(position), attitude_(attitude) {}
 
-  RandomStreams rng(config.seed);
-  MotionCapture mocap(1.0 / rates.mocap_hz, config.sensors.velocity_window_samples,
-                      config.sensors.mocap_pos_noise_std_m, config.sensors.mocap_att_noise_std_rad);
-  CommandLink link(kLinkCapacity);
-  link.reset(initial_command);
-  for (const auto& p : config.vehicle_perturbations) p->reset();
-  attitude.reset();
-
-  FlightResult result;
-  result.trace.reserve(static_cast<std::size_t>(total_steps / config.trace_decimation + 1));
-  core::AttitudeCommand ground_command = initial_command;
-  core::RotorSpeedCommand rotor_cmd{plant.state().rotor_speed_rpm};
-  core::Vec3 dist_true_mps2 = core::Vec3::Zero();
-  VehicleCondition condition;
-
-  for (long k = 0;; ++k) {
-    const double t_s = static_cast<double>(k) * dt_s;
-    const PlantState& s = plant.state();
-    const bool mocap_tick = k % mocap_every == 0, attitude_tick = k % attitude_every == 0,
-               trace_tick = k % config.trace_decimation == 0;
-    // Euler angles only on the ticks that read them (three inverse trig calls).
-    const core::Vec3 euler_rad =
-        mocap_tick || attitude_tick || trace_tick ? euler_from_rotation(s.R_WB) : core::Vec3::Zero();
-
-    if (mocap_tick) {
-      mocap.sample(t_s, s.pos_W_m, euler_rad, rng.sensors, config.sensor_perturbations);
-      if (k == 0) position.reset(mocap.measurement());
+  void run() {
+    attitude_.reset();
+    for (long k = 0;; ++k) {
+      const double t_s = static_cast<double>(k) * ticks_.dt_s;
+      const PlantState& s = plant_.state();
+      const bool mocap_tick = k % ticks_.mocap_every == 0, attitude_tick = k % ticks_.attitude_every == 0,
+                 trace_tick = k % ticks_.trace_every == 0;
+      // Euler angles only on the ticks that read them (three inverse trig calls).
+      const core::Vec3 euler_rad =
+          mocap_tick || attitude_tick || trace_tick ? euler_from_rotation(s.R_WB) : core::Vec3::Zero();
+      if (mocap_tick) sample_motion_capture(k, t_s, s, euler_rad);
+      if (k % ticks_.position_every == 0 && !step_ground_station(t_s)) return;
+      if (attitude_tick && !step_vehicle(t_s, s, euler_rad)) return;
+      if (trace_tick) record(t_s, s, euler_rad);
+      if (k == ticks_.total_steps) break;
+      if (!step_physics(k, t_s)) return;
     }
-    if (k % position_every == 0) {
-      if (!position.step(mocap.measurement(), config.reference->at(t_s), position_dt_s, ground_command)) {
-        result.outcome = FlightOutcome::controller_failed;
-        result.message = fmt::format("position controller '{}' failed at t = {:.6g} s", position.name(), t_s);
-        result.end_time_s = t_s;
-        return result;
-      }
-      double delay_s = rates.link_delay_s;
-      bool lost = false;
-      for (const auto& p : config.link_perturbations) {
-        delay_s += p->extra_delay_s(t_s, rng.link);
-        lost = p->lost(t_s, rng.link) || lost;
-      }
-      if (!lost) link.send(t_s, delay_s, ground_command);
-    }
-    if (attitude_tick) {
-      link.deliver(t_s);
-      const core::AttitudeMeasurement ahrs{euler_rad, euler_rates_from_body_rates(euler_rad, s.omega_B_radps)};
-      if (!attitude.step(ahrs, link.current(), attitude_dt_s, rotor_cmd)) {
-        result.outcome = FlightOutcome::controller_failed;
-        result.message = fmt::format("attitude controller '{}' failed at t = {:.6g} s", attitude.name(), t_s);
-        result.end_time_s = t_s;
-        return result;
-      }
-    }
-    if (trace_tick) {
-      TraceSample& sample = result.trace.emplace_back();
-      sample.t_s = t_s;
-      sample.ref_pos_m = config.reference->at(t_s).pos_m;
-      sample.pos_m = s.pos_W_m;
-      sample.vel_mps = s.vel_W_mps;
-      sample.euler_rad = euler_rad;
-      sample.rotor_speed_rpm = s.rotor_speed_rpm;
-      sample.dist_est_mps2 = position.disturbance_estimate_mps2();
-      sample.dist_true_mps2 = dist_true_mps2;
-      sample.command = link.current();
-    }
-    if (k == total_steps) break;
-
-    condition = VehicleCondition{};
-    const PerturbationContext ctx{t_s, dt_s, s.pos_W_m, s.vel_W_mps};
-    for (const auto& p : config.vehicle_perturbations) p->apply(ctx, rng.vehicle, condition);
-    const core::Vec3 vel_before = s.vel_W_mps;
-    const bool next_is_traced = (k + 1) % config.trace_decimation == 0;
-    const double yaw_before_rad = next_is_traced ? std::atan2(s.R_WB(1, 0), s.R_WB(0, 0)) : 0.0;
-    plant.step(rotor_cmd.speed_rpm, condition);
-
-    if (auto why = divergence(plant.state(), config.divergence)) {
-      result.outcome = FlightOutcome::diverged;
-      result.end_time_s = static_cast<double>(k + 1) * dt_s;
-      result.message = fmt::format("diverged at t = {:.6g} s: {}", result.end_time_s, *why);
-      return result;
-    }
-    if (next_is_traced)
-      dist_true_mps2 = true_disturbance(config.vehicle, vel_before, plant.state().vel_W_mps, dt_s,
-                                        link.current(), yaw_before_rad);
+    data_.result.end_time_s = static_cast<double>(ticks_.total_steps) * ticks_.dt_s;
   }
-  result.end_time_s = static_cast<double>(total_steps) * dt_s;
-  return result;
+
+ private:
+  /// 1. Motion capture; its first sample also starts the position controller.
+  void sample_motion_capture(long k, double t_s, const PlantState& s, const core::Vec3& euler_rad) {
+    data_.mocap.sample(t_s, s.pos_W_m, euler_rad, data_.rng.sensors, data_.sensor_perturbations);
+    if (k == 0) position_.reset(data_.mocap.measurement());
+  }
+
+  /// 2. The position controller, and its packet onto the link.
+  bool step_ground_station(double t_s) {
+    if (!position_.step(data_.mocap.measurement(), model_.reference->at(t_s), ticks_.position_dt_s,
+                        data_.ground_command))
+      return fail(FlightOutcome::controller_failed, t_s,
+                  fmt::format("position controller '{}' failed at t = {:.6g} s", position_.name(), t_s));
+    double delay_s = model_.rates.link_delay_s;
+    bool lost = false;
+    for (const auto& p : data_.link_perturbations) {
+      delay_s += p->extra_delay_s(t_s, data_.rng.link);
+      lost = p->lost(t_s, data_.rng.link) || lost;
+    }
+    if (!lost) data_.link.send(t_s, delay_s, data_.ground_command);
+    return true;
+  }
+
+  /// 3. The packets that have arrived, and the attitude controller on the ideal AHRS.
+  bool step_vehicle(double t_s, const PlantState& s, const core::Vec3& euler_rad) {
+    data_.link.deliver(t_s);
+    const core::AttitudeMeasurement ahrs{euler_rad, euler_rates_from_body_rates(euler_rad, s.omega_B_radps)};
+    if (!attitude_.step(ahrs, data_.link.current(), ticks_.attitude_dt_s, data_.rotor_cmd))
+      return fail(FlightOutcome::controller_failed, t_s,
+                  fmt::format("attitude controller '{}' failed at t = {:.6g} s", attitude_.name(), t_s));
+    return true;
+  }
+
+  /// 4. One trace sample of the state at t_s.
+  void record(double t_s, const PlantState& s, const core::Vec3& euler_rad) {
+    TraceSample& sample = data_.result.trace.emplace_back();
+    sample.t_s = t_s;
+    sample.ref_pos_m = model_.reference->at(t_s).pos_m;
+    sample.pos_m = s.pos_W_m;
+    sample.vel_mps = s.vel_W_mps;
+    sample.euler_rad = euler_rad;
+    sample.rotor_speed_rpm = s.rotor_speed_rpm;
+    sample.dist_est_mps2 = position_.disturbance_estimate_mps2();
+    sample.dist_true_mps2 = data_.dist_true_mps2;
+    sample.command = data_.link.current();
+  }
+
+  /// 5. The faults' condition, one physics step, the divergence check, and eq 18's w over the step
+  /// when the next step is traced.
+  bool step_physics(long k, double t_s) {
+    const PlantState& s = plant_.state();
+    data_.condition = VehicleCondition{};
+    const PerturbationContext ctx{t_s, ticks_.dt_s, s.pos_W_m, s.vel_W_mps};
+    for (const auto& p : data_.vehicle_perturbations) p->apply(ctx, data_.rng.vehicle, data_.condition);
+    const core::Vec3 vel_before = s.vel_W_mps;
+    const bool next_is_traced = (k + 1) % ticks_.trace_every == 0;
+    const double yaw_before_rad = next_is_traced ? std::atan2(s.R_WB(1, 0), s.R_WB(0, 0)) : 0.0;
+    plant_.step(data_.rotor_cmd.speed_rpm, data_.condition);
+
+    const double end_s = static_cast<double>(k + 1) * ticks_.dt_s;
+    if (auto why = divergence(plant_.state(), model_.divergence))
+      return fail(FlightOutcome::diverged, end_s, fmt::format("diverged at t = {:.6g} s: {}", end_s, *why));
+    if (next_is_traced)
+      data_.dist_true_mps2 = true_disturbance(model_.vehicle, vel_before, plant_.state().vel_W_mps, ticks_.dt_s,
+                                              data_.link.current(), yaw_before_rad);
+    return true;
+  }
+
+  bool fail(FlightOutcome outcome, double end_time_s, std::string message) {
+    data_.result.outcome = outcome;
+    data_.result.end_time_s = end_time_s;
+    data_.result.message = std::move(message);
+    return false;
+  }
+
+  const FlightModel& model_;
+  const TickPlan ticks_;
+  Plant& plant_;
+  FlightData& data_;
+  core::PositionController& position_;
+  core::AttitudeController& attitude_;
+};
+
+/// The plant's configuration and starting state, and the command the vehicle starts holding.
+struct Start {
+  PlantConfig plant;
+  PlantInitialState state;
+  core::AttitudeCommand command;
+};
+
+Start start_of(const FlightModel& model) {
+  Start start;
+  start.plant.vehicle = model.vehicle;
+  start.plant.rotor = model.rotor;
+  start.plant.dt_s = 1.0 / model.rates.physics_hz;
+  start.plant.rotor_time_constant_s = model.rates.rotor_time_constant_s;
+  start.plant.ground_enabled = model.ground_enabled;
+  start.state.pos_W_m = model.initial.pos_m;
+  start.state.yaw_rad = model.initial.yaw_rad;
+  start.command.yaw_rad = model.initial.yaw_rad;
+  if (model.initial.on_ground) {
+    start.state.pos_W_m.z() = kBodyHalfHeight_m;
+    start.state.rotor_speed_rpm.setConstant(model.rotor.min_speed_rpm);
+  } else {
+    start.state.rotor_speed_rpm.setConstant(
+        hover_speed_rpm(model.rotor, model.vehicle.mass_kg, model.vehicle.gravity_mps2));
+    start.command.thrust_N = model.vehicle.mass_kg * model.vehicle.gravity_mps2;
+  }
+  return start;
+}
+
+template <class Plant>
+FlightResult fly_on(const FlightModel& model, const Start& start, core::PositionController& position,
+                    core::AttitudeController& attitude) {
+  Plant plant(start.plant, start.state);
+  FlightData data(model, start.command, plant.state().rotor_speed_rpm);
+  FlightLoop<Plant>(model, plant, data, position, attitude).run();
+  return std::move(data.result);
 }
 
 }  // namespace
 
-FlightResult fly(const FlightConfig& config, core::PositionController& position,
+FlightResult fly(const FlightModel& model, core::PositionController& position,
                  core::AttitudeController& attitude) {
-  config.validate();
-  PlantConfig plant_config;
-  plant_config.vehicle = config.vehicle;
-  plant_config.rotor = config.rotor;
-  plant_config.dt_s = 1.0 / config.rates.physics_hz;
-  plant_config.rotor_time_constant_s = config.rates.rotor_time_constant_s;
-  plant_config.ground_enabled = config.ground_enabled;
-
-  PlantInitialState initial;
-  initial.pos_W_m = config.initial.pos_m;
-  initial.yaw_rad = config.initial.yaw_rad;
-  core::AttitudeCommand initial_command;
-  initial_command.yaw_rad = config.initial.yaw_rad;
-  if (config.initial.on_ground) {
-    initial.pos_W_m.z() = kBodyHalfHeight_m;
-    initial.rotor_speed_rpm.setConstant(config.rotor.min_speed_rpm);
-  } else {
-    const double weight_N = config.vehicle.mass_kg * config.vehicle.gravity_mps2;
-    initial.rotor_speed_rpm.setConstant(
-        hover_speed_rpm(config.rotor, config.vehicle.mass_kg, config.vehicle.gravity_mps2));
-    initial_command.thrust_N = weight_N;
-  }
-
-  switch (config.plant) {
-    case PlantKind::reference: {
-      ReferencePlant plant(plant_config, initial);
-      return run(config, plant, initial_command, position, attitude);
-    }
+  model.validate();
+  const Start start = start_of(model);
+  switch (model.plant) {
+    case PlantKind::reference: return fly_on<ReferencePlant>(model, start, position, attitude);
     case PlantKind::bullet: break;
   }
-  BulletPlant plant(plant_config, initial);
-  return run(config, plant, initial_command, position, attitude);
+  return fly_on<BulletPlant>(model, start, position, attitude);
 }
 
 }  // namespace quadfault::plant

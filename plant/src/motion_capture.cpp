@@ -27,7 +27,7 @@ void MotionCapture::reset() noexcept {
 
 void MotionCapture::sample(double t_s, const core::Vec3& pos_m, const core::Vec3& euler_rad,
                            std::mt19937_64& rng,
-                           const std::vector<std::shared_ptr<SensorPerturbation>>& perturbations) noexcept {
+                           std::span<const std::unique_ptr<SensorPerturbation>> perturbations) noexcept {
   core::Vec3 pos = pos_m;
   core::Vec3 euler = euler_rad;
   if (pos_noise_std_m_ > 0.0)

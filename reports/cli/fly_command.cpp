@@ -39,8 +39,8 @@ struct FlyOptions {
 };
 
 /// The built-in flight: hover at 1 m, a 1 m climb at t = 1 s, 10 s, no fault.
-plant::FlightConfig builtin_step() {
-  plant::FlightConfig config;
+plant::FlightModel builtin_step() {
+  plant::FlightModel config;
   config.initial.pos_m = core::Vec3(0.0, 0.0, 1.0);
   config.duration_s = 10.0;
   config.reference = std::make_shared<core::StepReference>(core::Vec3(0, 0, 1), core::Vec3(0, 0, 2), 1.0);

@@ -1,5 +1,5 @@
 // The catalog under faults/catalog/: every paper study present, every file parses and states its
-// choices, and each gives a valid flight configuration.
+// choices, and each gives a valid flight model.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -37,19 +37,19 @@ TEST(Catalog, EveryFileStartsWithTheChoicesItMade) {
 TEST(Catalog, EachScenarioGivesAValidFlightWithOnePerturbationPerFault) {
   for (const Scenario& s : load_catalog(QUADFAULT_CATALOG_DIR)) {
     SCOPED_TRACE(s.name);
-    const plant::FlightConfig config = make_flight_config(s);
-    EXPECT_NO_THROW(config.validate());
-    EXPECT_EQ(config.duration_s, s.duration_s);
-    EXPECT_EQ(config.seed, s.seed);
-    // Each fault lands in the list of the plant interface it acts through.
+    const plant::FlightModel model = make_flight_model(s);
+    EXPECT_NO_THROW(model.validate());
+    EXPECT_EQ(model.duration_s, s.duration_s);
+    EXPECT_EQ(model.seed, s.seed);
+    // Each fault lands in the factory list of the plant interface it acts through.
     std::size_t link = 0, sensor = 0;
     for (const FaultSpec& f : s.faults) {
       link += std::holds_alternative<DelayJitterParams>(f);
       sensor += std::holds_alternative<SensorNoiseParams>(f);
     }
-    EXPECT_EQ(config.link_perturbations.size(), link);
-    EXPECT_EQ(config.sensor_perturbations.size(), sensor);
-    EXPECT_EQ(config.vehicle_perturbations.size(), s.faults.size() - link - sensor);
+    EXPECT_EQ(model.link_faults.size(), link);
+    EXPECT_EQ(model.sensor_faults.size(), sensor);
+    EXPECT_EQ(model.vehicle_faults.size(), s.faults.size() - link - sensor);
   }
 }
 

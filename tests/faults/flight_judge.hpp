@@ -41,7 +41,7 @@ inline Judgement judge(const Scenario& s, const plant::FlightResult& r,
 
 /// Flies s with the registered controller (default gains) and judges it.
 inline Judgement fly_and_judge(const Scenario& s, std::string_view controller) {
-  const plant::FlightConfig config = make_flight_config(s);
+  const plant::FlightModel config = make_flight_model(s);
   core::ControllerPair pair = core::make_controller(controller, core::default_gains(controller), config.vehicle);
   const plant::FlightResult r = plant::fly(config, *pair.position, *pair.attitude);
   return judge(s, r, *config.reference);

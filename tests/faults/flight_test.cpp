@@ -18,10 +18,13 @@ Scenario catalog_scenario(const std::string& name) {
   return parse_scenario_file(std::string(QUADFAULT_CATALOG_DIR) + "/" + name + ".yaml");
 }
 
+plant::FlightResult fly_model(const plant::FlightModel& model, std::string_view controller) {
+  core::ControllerPair pair = core::make_controller(controller, core::default_gains(controller), model.vehicle);
+  return plant::fly(model, *pair.position, *pair.attitude);
+}
+
 plant::FlightResult fly_scenario(const Scenario& s, std::string_view controller) {
-  const plant::FlightConfig config = make_flight_config(s);
-  core::ControllerPair pair = core::make_controller(controller, core::default_gains(controller), config.vehicle);
-  return plant::fly(config, *pair.position, *pair.attitude);
+  return fly_model(make_flight_model(s), controller);
 }
 
 TEST(CatalogFlight, EveryScenarioFliesAndDobKeepsItsErrorBelowPlainBacksteppings) {
@@ -38,7 +41,7 @@ TEST(CatalogFlight, EveryScenarioFliesAndDobKeepsItsErrorBelowPlainBacksteppings
       ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << controller << ": " << r.message;
       EXPECT_NEAR(r.end_time_s, s.duration_s, 0.02);
       for (const plant::TraceSample& t : r.trace) ASSERT_TRUE(t.pos_m.allFinite() && t.vel_mps.allFinite());
-      j[c] = testing::judge(s, r, *make_flight_config(s).reference);
+      j[c] = testing::judge(s, r, *make_flight_model(s).reference);
       std::printf("%-10s %-3s SSE %6.2f %%  max |error| %6.2f %% of the step over [%g, %g] s\n", s.name.c_str(),
                   controller, j[c].sse_percent, j[c].max_error_percent, s.metric.window_from_s, s.metric.window_to_s);
     }
@@ -50,8 +53,10 @@ TEST(CatalogFlight, EveryScenarioFliesAndDobKeepsItsErrorBelowPlainBacksteppings
 
 TEST(CatalogFlight, SameSeedSameTraceDifferentSeedDifferent) {
   // fig10a has delay jitter and motion-capture noise, both drawn from the flight's seeded generator.
+  // One model flown twice: each flight makes its own perturbations and streams.
   Scenario s = catalog_scenario("fig10a");
-  const plant::FlightResult a = fly_scenario(s, "dob"), b = fly_scenario(s, "dob");
+  const plant::FlightModel model = make_flight_model(s);
+  const plant::FlightResult a = fly_model(model, "dob"), b = fly_model(model, "dob");
   s.seed = 2;
   const plant::FlightResult c = fly_scenario(s, "dob");
   ASSERT_EQ(a.trace.size(), b.trace.size());

@@ -16,7 +16,7 @@ namespace quadfault::faults {
 namespace {
 
 plant::FlightResult fly_on(const Scenario& s, std::string_view controller, plant::PlantKind kind) {
-  plant::FlightConfig config = make_flight_config(s);
+  plant::FlightModel config = make_flight_model(s);
   config.plant = kind;
   core::ControllerPair pair = core::make_controller(controller, core::default_gains(controller), config.vehicle);
   return plant::fly(config, *pair.position, *pair.attitude);

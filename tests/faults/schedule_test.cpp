@@ -1,5 +1,5 @@
 // Issue 4: each fault starts at its scheduled time to within one physics step and ends when told.
-// Every fault type is built as the plant gets it (install into a FlightConfig) and probed one physics
+// Every fault type is built as the plant gets it (install into a FlightModel) and probed one physics
 // step before its onset, at it, one step before its end and at it.
 #include <gtest/gtest.h>
 
@@ -30,18 +30,18 @@ std::vector<FaultSpec> one_of_each() {
   return {payload, rotor, fan, board, wind, jitter, noise};
 }
 
-/// Whether the single perturbation installed in config acts at t_s.
-bool acts_at(const plant::FlightConfig& config, double t_s) {
+/// Whether the single perturbation installed in model acts at t_s (a fresh instance of it).
+bool acts_at(const plant::FlightModel& model, double t_s) {
   std::mt19937_64 rng(7);
-  if (!config.vehicle_perturbations.empty())
-    return differs_from_nominal(condition_at(*config.vehicle_perturbations.front(), t_s, core::Vec3(0.0, 0.0, 0.85)));
-  if (!config.link_perturbations.empty()) return config.link_perturbations.front()->extra_delay_s(t_s, rng) > 0.0;
-  if (config.sensor_perturbations.empty()) {
+  if (!model.vehicle_faults.empty())
+    return differs_from_nominal(condition_at(*model.vehicle_faults.front()(), t_s, core::Vec3(0.0, 0.0, 0.85)));
+  if (!model.link_faults.empty()) return model.link_faults.front()()->extra_delay_s(t_s, rng) > 0.0;
+  if (model.sensor_faults.empty()) {
     ADD_FAILURE() << "no perturbation installed";
     return false;
   }
   core::Vec3 pos = core::Vec3::Zero(), euler = core::Vec3::Zero();
-  config.sensor_perturbations.front()->perturb(t_s, rng, pos, euler);
+  model.sensor_faults.front()()->perturb(t_s, rng, pos, euler);
   return !pos.isZero(0.0) || !euler.isZero(0.0);
 }
 
@@ -60,7 +60,7 @@ TEST(Schedule, EveryFaultTypeStartsAndEndsWithinOnePhysicsStep) {
   ASSERT_EQ(specs.size(), std::variant_size_v<FaultSpec>) << "a fault type is missing from this test";
   for (const FaultSpec& spec : specs) {
     SCOPED_TRACE(std::string(type_of(spec)));
-    plant::FlightConfig config;
+    plant::FlightModel config;
     install(spec, config);
     EXPECT_FALSE(acts_at(config, 0.0));
     EXPECT_FALSE(acts_at(config, kOnset_s - kPhysicsDt_s));

@@ -143,17 +143,23 @@ TEST(Turbulence, SameSeedSameSequenceDifferentSeedDifferent) {
   EXPECT_NE(gusts(params, 5, 500, 1e-3), gusts(params, 6, 500, 1e-3));
 }
 
-TEST(Turbulence, ResetRestartsTheSequence) {
-  UniformWind wind({Schedule{0.0, std::nullopt}, core::Vec3(-4.0, 0.0, 0.0), 0.0, TurbulenceParams{0.5, 2.0, 1.0}});
-  auto first_gust = [&wind] {
+TEST(Turbulence, AFreshInstanceRestartsTheSequence) {
+  // Each flight makes its own UniformWind (no reset): after one instance has drawn gusts, a new one
+  // from the same parameters and seed starts with the same first gust.
+  const UniformWindParams params{Schedule{0.0, std::nullopt}, core::Vec3(-4.0, 0.0, 0.0), 0.0,
+                                 TurbulenceParams{0.5, 2.0, 1.0}};
+  auto first_gust = [](UniformWind& wind) {
     std::mt19937_64 rng(3);
     plant::VehicleCondition c;
     wind.apply({0.0, 1e-3, core::Vec3::Zero(), core::Vec3::Zero()}, rng, c);
     return c.wind_W_mps;
   };
-  const core::Vec3 a = first_gust();
-  wind.reset();
-  EXPECT_EQ(first_gust(), a);
+  UniformWind used(params);
+  const core::Vec3 a = first_gust(used);
+  const core::Vec3 second = first_gust(used);
+  UniformWind fresh(params);
+  EXPECT_NE(second, a);  // the used one continues its filter state
+  EXPECT_EQ(first_gust(fresh), a);
 }
 
 }  // namespace

@@ -103,7 +103,7 @@ TEST_F(Allocations, FlightAllocationsDoNotGrowWithDuration) {
   long counts[2] = {0, 0};
   const double durations[2] = {2.0, 8.0};
   for (int i = 0; i < 2; ++i) {
-    const FlightConfig config = testing::step_flight(core::Vec3(1.0, 0.0, 0.5), durations[i]);
+    const FlightModel config = testing::step_flight(core::Vec3(1.0, 0.0, 0.5), durations[i]);
     const long n0 = g_allocations, b0 = g_bytes;
     const FlightResult r = fly(config, *pair.position, *pair.attitude);
     counts[i] = g_allocations - n0;

@@ -10,8 +10,8 @@
 namespace quadfault::plant::testing {
 
 /// Hover at (0, 0, 1) m, a step of `step_m` at t = 1 s, as in the paper's Fig 7 studies.
-inline FlightConfig step_flight(const core::Vec3& step_m, double duration_s) {
-  FlightConfig config;
+inline FlightModel step_flight(const core::Vec3& step_m, double duration_s) {
+  FlightModel config;
   config.duration_s = duration_s;
   config.trace_decimation = 10;
   const core::Vec3 start_m = config.initial.pos_m;
@@ -20,7 +20,7 @@ inline FlightConfig step_flight(const core::Vec3& step_m, double duration_s) {
 }
 
 /// Flies config with the registered controller `name` (default gains, nominal = config.vehicle).
-inline FlightResult fly_with(const FlightConfig& config, std::string_view name) {
+inline FlightResult fly_with(const FlightModel& config, std::string_view name) {
   core::ControllerPair pair = core::make_controller(name, core::default_gains(name), config.vehicle);
   return fly(config, *pair.position, *pair.attitude);
 }

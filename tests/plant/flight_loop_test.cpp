@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <thread>
 
 #include "fake_controllers.hpp"
 #include "flight_helpers.hpp"
@@ -54,19 +55,18 @@ class RandomGust final : public VehiclePerturbation {
   void apply(const PerturbationContext&, std::mt19937_64& rng, VehicleCondition& c) noexcept override {
     c.wind_W_mps.x() += gust_(rng);
   }
-  void reset() noexcept override { gust_.reset(); }
 
  private:
   std::normal_distribution<double> gust_{0.0, 0.5};
 };
 
-FlightConfig hover_config(double duration_s) {
-  FlightConfig config = step_flight(core::Vec3::Zero(), duration_s);
+FlightModel hover_config(double duration_s) {
+  FlightModel config = step_flight(core::Vec3::Zero(), duration_s);
   config.trace_decimation = 1;
   return config;
 }
 
-core::Vec4 trim_rpm(const FlightConfig& c) {
+core::Vec4 trim_rpm(const FlightModel& c) {
   return core::Vec4::Constant(hover_speed_rpm(c.rotor, c.vehicle.mass_kg, c.vehicle.gravity_mps2));
 }
 
@@ -81,8 +81,8 @@ double expected_tag(int call, double delay_s) {
 
 TEST(FlightLoop, LinkDelaysCommandsByExactlyTheConfiguredTime) {
   for (double extra_s : {0.0, 0.013}) {
-    FlightConfig config = hover_config(1.0);
-    if (extra_s > 0.0) config.link_perturbations.push_back(std::make_shared<ConstantExtraDelay>(extra_s));
+    FlightModel config = hover_config(1.0);
+    if (extra_s > 0.0) config.link_faults.push_back([extra_s] { return std::make_unique<ConstantExtraDelay>(extra_s); });
     ClockPositionController position(config.vehicle.mass_kg * config.vehicle.gravity_mps2);
     RecordingAttitudeController attitude(trim_rpm(config));
     const FlightResult r = fly(config, position, attitude);
@@ -97,8 +97,8 @@ TEST(FlightLoop, LinkDelaysCommandsByExactlyTheConfiguredTime) {
 }
 
 TEST(FlightLoop, LostPacketsLeaveTheOlderCommand) {
-  FlightConfig config = hover_config(0.2);
-  config.link_perturbations.push_back(std::make_shared<LoseEveryThird>());
+  FlightModel config = hover_config(0.2);
+  config.link_faults.push_back([] { return std::make_unique<LoseEveryThird>(); });
   ClockPositionController position(config.vehicle.mass_kg * config.vehicle.gravity_mps2);
   RecordingAttitudeController attitude(trim_rpm(config));
   ASSERT_EQ(fly(config, position, attitude).outcome, FlightOutcome::completed);
@@ -109,7 +109,7 @@ TEST(FlightLoop, LostPacketsLeaveTheOlderCommand) {
 }
 
 TEST(FlightLoop, ControllerFailureEndsTheFlightWithAReason) {
-  FlightConfig config = hover_config(2.0);
+  FlightModel config = hover_config(2.0);
   ClockPositionController position(config.vehicle.mass_kg * config.vehicle.gravity_mps2, 0.5);
   RecordingAttitudeController attitude(trim_rpm(config));
   const FlightResult r = fly(config, position, attitude);
@@ -123,7 +123,7 @@ TEST(FlightLoop, RunawayAndFlipAreReportedAsDivergence) {
   // Full throttle: 22.8 N against 5.37 N of weight, 31.9 m/s^2 up; drag caps the climb at
   // sqrt(17.4 / 0.017) = 32 m/s, so the speed limit is lowered to 20 m/s to count it as runaway
   // (reached after ~0.8 s: 20 m/s at ~25 m/s^2 mean, with the rotor lag).
-  FlightConfig config = hover_config(10.0);
+  FlightModel config = hover_config(10.0);
   config.divergence.max_speed_mps = 20.0;
   ClockPositionController position(5.0);
   RecordingAttitudeController full_throttle(core::Vec4::Constant(8000.0));
@@ -145,12 +145,12 @@ TEST(FlightLoop, RunawayAndFlipAreReportedAsDivergence) {
   EXPECT_NE(bad.message.find("non-finite"), std::string::npos) << bad.message;
 }
 
-FlightConfig noisy_gusty(std::uint64_t seed) {
-  FlightConfig config = step_flight(core::Vec3(1.0, 0.0, 0.5), 4.0);
+FlightModel noisy_gusty(std::uint64_t seed) {
+  FlightModel config = step_flight(core::Vec3(1.0, 0.0, 0.5), 4.0);
   config.seed = seed;
   config.sensors.mocap_pos_noise_std_m = 1e-3;
   config.sensors.mocap_att_noise_std_rad = 2e-3;
-  config.vehicle_perturbations.push_back(std::make_shared<RandomGust>());
+  config.vehicle_faults.push_back([] { return std::make_unique<RandomGust>(); });
   return config;
 }
 
@@ -168,12 +168,33 @@ TEST(FlightLoop, IdenticalSeedsGiveByteIdenticalTraces) {
   EXPECT_NE(a, c);
 }
 
+TEST(FlightLoop, OneModelFlownTwiceAndOnTwoThreadsAtOnceGivesOneTrace) {
+  // The model holds factories, not perturbations: RandomGust keeps a normal distribution's cached
+  // draw, and motion-capture noise and the link draw from the seeded streams; each flight makes its
+  // own. A state kept in the model would make the second flight, or one of two concurrent flights,
+  // differ.
+  const FlightModel model = noisy_gusty(42);
+  const std::string first = csv_of(fly_with(model, "dob"));
+  const std::string second = csv_of(fly_with(model, "dob"));
+  std::string on_thread[2];
+  {
+    std::thread a([&] { on_thread[0] = csv_of(fly_with(model, "dob")); });
+    std::thread b([&] { on_thread[1] = csv_of(fly_with(model, "dob")); });
+    a.join();
+    b.join();
+  }
+  EXPECT_EQ(first, second);
+  EXPECT_EQ(first, on_thread[0]);
+  EXPECT_EQ(first, on_thread[1]);
+  EXPECT_GT(first.size(), 1000u);
+}
+
 TEST(FlightLoop, BulletAndReferenceAgreeOverAWholeClosedLoopFlight) {
   // The DOB controller flies a (1, 0, 0.5) m step for 10 s on each plant. The loop corrects
   // the integrators' differences instead of letting them grow, so the traces stay within a few
   // millimetres of each other even though the step saturates the tilt. Tolerance 1 cm in position,
   // 10 mrad in attitude (measured: printed below).
-  FlightConfig config = step_flight(core::Vec3(1.0, 0.0, 0.5), 10.0);
+  FlightModel config = step_flight(core::Vec3(1.0, 0.0, 0.5), 10.0);
   const FlightResult bullet = fly_with(config, "dob");
   config.plant = PlantKind::reference;
   const FlightResult reference = fly_with(config, "dob");
@@ -194,8 +215,8 @@ TEST(FlightLoop, TrueDisturbanceOfAPayloadAndTheObserverThatTracksIt) {
   // Hovering with 200 g more than the nominal model knows (Fig 7a): at equilibrium U1 = (m + 0.2) g,
   // so w_z = a - F0 - U1 / m = 0 + g - (m + 0.2) g / m = -0.2 g / m = -3.587 m/s^2 (eq 18), within
   // the observer's limit Mw = 5. The DOB estimate (1 rad/s low-pass of w) must track it.
-  FlightConfig config = step_flight(core::Vec3::Zero(), 12.0);
-  config.vehicle_perturbations.push_back(std::make_shared<PayloadFrom>(0.2, 1.0));
+  FlightModel config = step_flight(core::Vec3::Zero(), 12.0);
+  config.vehicle_faults.push_back([] { return std::make_unique<PayloadFrom>(0.2, 1.0); });
   const FlightResult r = fly_with(config, "dob");
   ASSERT_EQ(r.outcome, FlightOutcome::completed) << r.message;
   const TraceSample& last = r.trace.back();
@@ -212,7 +233,7 @@ TEST(FlightLoop, TrueDisturbanceOfAPayloadAndTheObserverThatTracksIt) {
 TEST(FlightLoop, TakesOffFromTheGround) {
   // Remark 2: the flight starts on the ground (rotors idle, zero-thrust command) and climbs to the
   // reference; the observer's saturation keeps it from winding up while the ground holds it.
-  FlightConfig config;
+  FlightModel config;
   config.duration_s = 10.0;
   config.initial.on_ground = true;
   config.reference = std::make_shared<core::StepReference>(core::Vec3::Zero(), core::Vec3(0.0, 0.0, 1.0), 1.0);
@@ -223,7 +244,7 @@ TEST(FlightLoop, TakesOffFromTheGround) {
 }
 
 TEST(FlightLoop, InvalidConfigIsASetupErrorNamingTheField) {
-  FlightConfig config = hover_config(1.0);
+  FlightModel config = hover_config(1.0);
   config.rates.attitude_hz = 300.0;  // does not divide 1000 Hz
   ClockPositionController position(5.0);
   RecordingAttitudeController attitude(trim_rpm(config));

@@ -39,7 +39,7 @@ void print(const StepStats& s) {
 void expect_step_settles(const char* name, int axis) {
   core::Vec3 step = core::Vec3::Zero();
   step[axis] = 1.0;
-  const FlightConfig config = step_flight(step, 10.0);
+  const FlightModel config = step_flight(step, 10.0);
   const FlightResult r = fly_with(config, name);
   ASSERT_EQ(r.outcome, FlightOutcome::completed) << name << ": " << r.message;
   const StepStats s = stats(r, axis, config.initial.pos_m[axis] + 1.0);
@@ -63,7 +63,7 @@ TEST(StepFlight, PlainBacksteppingFliesOneMetreSteps) {
 // 1/s, so the integral wound up during the step overshoots (the paper reports 15 % when a payload is
 // removed) and decays with a 3.4 s time constant: it needs longer than 9 s to enter the 2 % band.
 TEST(StepFlight, FastIntegralBacksteppingOvershootsThenSettles) {
-  const FlightConfig config = step_flight(core::Vec3(0.0, 0.0, 1.0), 20.0);
+  const FlightModel config = step_flight(core::Vec3(0.0, 0.0, 1.0), 20.0);
   const FlightResult r = fly_with(config, "bs-hi");
   ASSERT_EQ(r.outcome, FlightOutcome::completed) << r.message;
   const StepStats s = stats(r, 2, 2.0);

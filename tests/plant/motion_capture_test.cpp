@@ -2,13 +2,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include "quadfault/plant/motion_capture.hpp"
 
 namespace quadfault::plant {
 namespace {
 
-const std::vector<std::shared_ptr<SensorPerturbation>> kNone;
+const std::vector<std::unique_ptr<SensorPerturbation>> kNone;
 
 TEST(MotionCapture, ConstantVelocityIsEstimatedExactly) {
   // x(t) = x0 + v t sampled at 200 Hz: the least-squares slope of any window is v (tolerance 1e-9).

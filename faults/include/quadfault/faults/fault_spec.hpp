@@ -1,6 +1,6 @@
 #pragma once
 // Every fault type, as the parameters a scenario names (the "type:" key picks the alternative), and
-// how a fresh perturbation instance is made from them for each flight.
+// how each flight makes its perturbation from them.
 #include <string>
 #include <variant>
 #include <vector>
@@ -44,7 +44,7 @@ template <class Variant>
   return std::visit([](const auto& alt) { return std::decay_t<decltype(alt)>::kType; }, v);
 }
 
-/// Adds a new perturbation instance for spec to the matching list of config.
-void install(const FaultSpec& spec, plant::FlightConfig& config);
+/// Adds spec's perturbation factory to the matching list of model.
+void install(const FaultSpec& spec, plant::FlightModel& model);
 
 }  // namespace quadfault::faults

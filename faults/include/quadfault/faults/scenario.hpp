@@ -1,6 +1,6 @@
 #pragma once
 // A scenario: what to fly, what goes wrong and when, and how to judge it (issue 4). Parsed from YAML
-// by scenario_parser.hpp; flown through make_flight_config (scenario_flight.hpp). Every numeric
+// by scenario_parser.hpp; flown through make_flight_model (scenario_flight.hpp). Every numeric
 // field has a dotted name equal to its path in the file (scenario_parameters.hpp) for sweeps.
 #include <cstddef>
 #include <cstdint>

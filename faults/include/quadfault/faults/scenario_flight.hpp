@@ -1,5 +1,5 @@
 #pragma once
-// From a scenario to the plant's flight configuration.
+// From a scenario to the plant's flight model.
 #include <memory>
 
 #include "quadfault/core/reference_trajectory.hpp"
@@ -11,8 +11,8 @@ namespace quadfault::faults {
 /// The reference trajectory a ReferenceSpec describes (hold is a step from and to the same point).
 [[nodiscard]] std::shared_ptr<const core::ReferenceTrajectory> make_reference(const ReferenceSpec& spec);
 
-/// A fresh FlightConfig: the nominal vehicle and rotor curves, the scenario's rates, initial state,
-/// duration, seed and reference, and new perturbation instances (no state shared between calls).
-[[nodiscard]] plant::FlightConfig make_flight_config(const Scenario& scenario);
+/// The scenario's FlightModel: the nominal vehicle and rotor curves, the scenario's rates, initial
+/// state, duration, seed and reference, and one perturbation factory per fault (in file order).
+[[nodiscard]] plant::FlightModel make_flight_model(const Scenario& scenario);
 
 }  // namespace quadfault::faults

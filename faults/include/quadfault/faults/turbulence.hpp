@@ -33,7 +33,6 @@ struct TurbulenceParams {
 class Turbulence {
  public:
   explicit Turbulence(const TurbulenceParams& params) : params_(params) {}
-  void reset() noexcept { started_ = false; }
   /// Advances by dt_s with the mean airspeed mean_speed_mps; returns the gust (m/s, world). The first
   /// call draws the state from the stationary distribution.
   core::Vec3 step(double dt_s, double mean_speed_mps, std::mt19937_64& rng) noexcept;

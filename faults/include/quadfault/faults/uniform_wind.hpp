@@ -34,7 +34,6 @@ class UniformWind final : public plant::VehiclePerturbation {
   explicit UniformWind(const UniformWindParams& params);
   void apply(const plant::PerturbationContext& ctx, std::mt19937_64& rng,
              plant::VehicleCondition& condition) noexcept override;
-  void reset() noexcept override;
   /// The mean wind at t_s (the step or ramp, no turbulence).
   [[nodiscard]] core::Vec3 mean_wind_mps(double t_s) const noexcept;
 

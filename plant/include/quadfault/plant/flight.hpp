@@ -1,6 +1,9 @@
 #pragma once
 // One closed-loop flight: the Bullet plant wrapping the paper's controller at the paper's rates
-// (section 5.3.1). A flight is a pure function of its FlightConfig (including the seed).
+// (section 5.3.1). A flight is a pure function of its FlightModel (including the seed): the model
+// is immutable, and each fly() makes the flight's own data from it (perturbation instances, random
+// streams, link buffer, motion-capture history, trace), so one model can be flown any number of
+// times, on any number of threads at once.
 #include <cstdint>
 #include <memory>
 #include <string_view>
@@ -58,7 +61,8 @@ struct DivergenceLimits {
   void validate() const;
 };
 
-struct FlightConfig {
+/// What a flight is: the configuration and the faults (as factories of their perturbations).
+struct FlightModel {
   core::VehicleParams vehicle;            ///< the true vehicle (the controller has its own nominal copy)
   core::RotorCurve rotor;                 ///< eq 34-35
   LoopRates rates;
@@ -74,16 +78,17 @@ struct FlightConfig {
   PlantKind plant = PlantKind::bullet;    ///< which plant flies (the reference: the fast sweep plant)
   DivergenceLimits divergence;
   std::shared_ptr<const core::ReferenceTrajectory> reference;
-  /// Each flight needs its own perturbation instances (they may hold filter state).
-  std::vector<std::shared_ptr<VehiclePerturbation>> vehicle_perturbations;
-  std::vector<std::shared_ptr<LinkPerturbation>> link_perturbations;
-  std::vector<std::shared_ptr<SensorPerturbation>> sensor_perturbations;
+  /// The faults, by the interface they act through; each flight makes its own instances, in this
+  /// order (the order in which they draw from the flight's random streams).
+  std::vector<PerturbationFactory<VehiclePerturbation>> vehicle_faults;
+  std::vector<PerturbationFactory<LinkPerturbation>> link_faults;
+  std::vector<PerturbationFactory<SensorPerturbation>> sensor_faults;
   /// Throws std::invalid_argument naming the field and value.
   void validate() const;
 };
 
-/// Flies the configuration with the given controllers (reset at the start). Never throws for a
-/// diverging flight: the outcome says so. Throws std::invalid_argument for an invalid config.
+/// Flies the model with the given controllers (reset at the start). Never throws for a diverging
+/// flight: the outcome says so. Throws std::invalid_argument for an invalid model.
 ///
 /// The loop (details in flight.cpp): motion capture samples the true pose at mocap_hz (noise, then
 /// SensorPerturbations) and the ground station estimates velocity from those samples (least-squares
@@ -93,7 +98,7 @@ struct FlightConfig {
 /// A flight in the air starts in hover trim; one on the ground starts idle. The trace records the
 /// body origin (the vehicle's own centre of mass, which motion capture tracks) and, as
 /// dist_true_mps2, w of eq 18 over the last physics step before each sample.
-[[nodiscard]] FlightResult fly(const FlightConfig& config, core::PositionController& position,
+[[nodiscard]] FlightResult fly(const FlightModel& model, core::PositionController& position,
                                core::AttitudeController& attitude);
 
 }  // namespace quadfault::plant

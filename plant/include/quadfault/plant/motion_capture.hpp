@@ -4,7 +4,7 @@
 #include <array>
 #include <memory>
 #include <random>
-#include <vector>
+#include <span>
 
 #include "quadfault/core/types.hpp"
 #include "quadfault/plant/perturbation.hpp"
@@ -29,7 +29,7 @@ class MotionCapture {
   /// One sample of the true pose at t_s: adds Gaussian noise (if any), then every perturbation,
   /// then updates the estimate. Allocates nothing.
   void sample(double t_s, const core::Vec3& pos_m, const core::Vec3& euler_rad, std::mt19937_64& rng,
-              const std::vector<std::shared_ptr<SensorPerturbation>>& perturbations) noexcept;
+              std::span<const std::unique_ptr<SensorPerturbation>> perturbations) noexcept;
   /// The ground station's latest estimate.
   [[nodiscard]] const core::PositionMeasurement& measurement() const noexcept { return meas_; }
 

@@ -2,8 +2,11 @@
 // The contract between the plant and the fault library: what a fault may change, and when.
 // The plant calls these every physics step (vehicle) or per packet/sample (link, sensors); an
 // implementation must not allocate and must not throw. Randomness comes only from the generator the
-// plant passes in, seeded from the flight's seed, so a flight is a pure function of its config.
+// plant passes in, seeded from the flight's seed, so a flight is a pure function of its model.
+// A perturbation may keep state (filters); each flight makes its own from a PerturbationFactory.
 #include <array>
+#include <functional>
+#include <memory>
 #include <random>
 
 #include "quadfault/core/types.hpp"
@@ -50,8 +53,6 @@ class VehiclePerturbation {
   /// Adds this perturbation's effect at ctx.t_s to condition.
   virtual void apply(const PerturbationContext& ctx, std::mt19937_64& rng,
                      VehicleCondition& condition) noexcept = 0;
-  /// Clears internal state (filters) before a flight.
-  virtual void reset() noexcept {}
 };
 
 /// A change of the radio link from ground station to vehicle (section 5.3.1).
@@ -71,5 +72,10 @@ class SensorPerturbation {
   virtual void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m,
                        core::Vec3& euler_rad) noexcept = 0;
 };
+
+/// How a fault makes a fresh perturbation for one flight. fly() calls it once per flight, possibly
+/// on several threads at once: it must not change what it captures.
+template <class Perturbation>
+using PerturbationFactory = std::function<std::unique_ptr<Perturbation>()>;
 
 }  // namespace quadfault::plant

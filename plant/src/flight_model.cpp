@@ -50,7 +50,7 @@ void DivergenceLimits::validate() const {
   core::require_positive("DivergenceLimits", "max_speed_mps", max_speed_mps);
 }
 
-void FlightConfig::validate() const {
+void FlightModel::validate() const {
   vehicle.validate();
   rotor.validate();
   rates.validate();
@@ -58,16 +58,16 @@ void FlightConfig::validate() const {
   divergence.validate();
   for (int i = 0; i < 3; ++i) core::require_finite("InitialState", "pos_m", initial.pos_m[i]);
   core::require_finite("InitialState", "yaw_rad", initial.yaw_rad);
-  core::require_positive("FlightConfig", "duration_s", duration_s);
+  core::require_positive("FlightModel", "duration_s", duration_s);
   if (trace_decimation < 1)
-    core::fail_parameter("FlightConfig", "trace_decimation", trace_decimation, "must be >= 1");
-  if (!reference) throw core::InvalidParameter("FlightConfig.reference: null, a flight needs a reference");
-  for (const auto& p : vehicle_perturbations)
-    if (!p) throw core::InvalidParameter("FlightConfig.vehicle_perturbations: contains a null entry");
-  for (const auto& p : link_perturbations)
-    if (!p) throw core::InvalidParameter("FlightConfig.link_perturbations: contains a null entry");
-  for (const auto& p : sensor_perturbations)
-    if (!p) throw core::InvalidParameter("FlightConfig.sensor_perturbations: contains a null entry");
+    core::fail_parameter("FlightModel", "trace_decimation", trace_decimation, "must be >= 1");
+  if (!reference) throw core::InvalidParameter("FlightModel.reference: null, a flight needs a reference");
+  for (const auto& make : vehicle_faults)
+    if (!make) throw core::InvalidParameter("FlightModel.vehicle_faults: contains an empty factory");
+  for (const auto& make : link_faults)
+    if (!make) throw core::InvalidParameter("FlightModel.link_faults: contains an empty factory");
+  for (const auto& make : sensor_faults)
+    if (!make) throw core::InvalidParameter("FlightModel.sensor_faults: contains an empty factory");
 }
 
 }  // namespace quadfault::plant
