@@ -1,34 +1,32 @@
 #include "quadfault/faults/fault_spec.hpp"
 
 #include <memory>
-
-#include "quadfault/faults/overloaded.hpp"
+#include <type_traits>
 
 namespace quadfault::faults {
-
 namespace {
 
-/// A factory that holds its own copy of the parameters and makes a fresh Fault per flight.
-template <class Perturbation, class Fault, class Params>
-plant::PerturbationFactory<Perturbation> factory(const Params& params) {
-  return [params]() -> std::unique_ptr<Perturbation> { return std::make_unique<Fault>(params); };
+/// The model's list of factories of the plant interface Fault acts through.
+template <class Fault>
+auto& factories(plant::FlightModel& model) {
+  if constexpr (std::is_base_of_v<plant::VehiclePerturbation, Fault>) return model.vehicle_faults;
+  else if constexpr (std::is_base_of_v<plant::LinkPerturbation, Fault>) return model.link_faults;
+  else {
+    static_assert(std::is_base_of_v<plant::SensorPerturbation, Fault>, "a fault acts through one plant interface");
+    return model.sensor_faults;
+  }
 }
 
 }  // namespace
 
 void install(const FaultSpec& spec, plant::FlightModel& model) {
-  using plant::LinkPerturbation, plant::SensorPerturbation, plant::VehiclePerturbation;
-  auto& vehicle = model.vehicle_faults;
-  std::visit(Overloaded{
-                 [&](const PayloadStepParams& p) { vehicle.push_back(factory<VehiclePerturbation, PayloadStep>(p)); },
-                 [&](const RotorDamageParams& p) { vehicle.push_back(factory<VehiclePerturbation, RotorDamage>(p)); },
-                 [&](const FanWindParams& p) { vehicle.push_back(factory<VehiclePerturbation, FanWind>(p)); },
-                 [&](const DragBoardParams& p) { vehicle.push_back(factory<VehiclePerturbation, DragBoard>(p)); },
-                 [&](const UniformWindParams& p) { vehicle.push_back(factory<VehiclePerturbation, UniformWind>(p)); },
-                 [&](const DelayJitterParams& p) { model.link_faults.push_back(factory<LinkPerturbation, DelayJitter>(p)); },
-                 [&](const SensorNoiseParams& p) { model.sensor_faults.push_back(factory<SensorPerturbation, SensorNoise>(p)); },
-             },
-             spec);
+  std::visit(
+      [&model]<class Params>(const Params& params) {
+        using Fault = typename Params::Perturbation;
+        // The factory holds its own copy of the parameters and makes a fresh Fault per flight.
+        factories<Fault>(model).push_back([params] { return std::make_unique<Fault>(params); });
+      },
+      spec);
 }
 
 }  // namespace quadfault::faults

@@ -14,8 +14,11 @@
 
 namespace quadfault::faults {
 
+class DelayJitter;
+
 struct DelayJitterParams {
   static constexpr std::string_view kType = "delay_jitter";
+  using Perturbation = DelayJitter;  ///< what a flight makes of these parameters
   Schedule schedule;
   double mean_extra_s = 0.0;        ///< mean extra delay, in (0, max_extra_s)
   double max_extra_s = 0.0;         ///< bound of the extra delay, (0, 1] s

@@ -10,8 +10,11 @@
 
 namespace quadfault::faults {
 
+class DragBoard;
+
 struct DragBoardParams {
   static constexpr std::string_view kType = "drag_board";
+  using Perturbation = DragBoard;  ///< what a flight makes of these parameters
   Schedule schedule;
   double multiplier = 2.0;   ///< multiplies k of eq 3, [0.1, 20]; the paper: about 2
 

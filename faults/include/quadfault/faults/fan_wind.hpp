@@ -23,8 +23,11 @@
 
 namespace quadfault::faults {
 
+class FanWind;
+
 struct FanWindParams {
   static constexpr std::string_view kType = "fan_wind";
+  using Perturbation = FanWind;  ///< what a flight makes of these parameters
   Schedule schedule;
   core::Vec3 fan_position_W_m = core::Vec3(-0.6, 0.0, 0.85);  ///< fan centre, world frame
   core::Vec3 direction_W = core::Vec3(1.0, 0.0, 0.0);          ///< jet direction, normalised on use

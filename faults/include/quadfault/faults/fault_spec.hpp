@@ -1,6 +1,5 @@
 #pragma once
-// Every fault type, as the parameters a scenario names (the "type:" key picks the alternative), and
-// how each flight makes its perturbation from them.
+// Every fault type, as the parameters a scenario names (the "type:" key picks the alternative).
 #include <string>
 #include <variant>
 #include <vector>
@@ -16,7 +15,9 @@
 
 namespace quadfault::faults {
 
-/// A new fault type is one file in faults/ plus one alternative here.
+/// Every fault type: a parameter struct with its YAML name (kType), its fields (visit), validate()
+/// and the perturbation a flight makes of it (Perturbation, constructed from the struct). A new
+/// fault type is its own files plus one alternative here (and its include above).
 using FaultSpec = std::variant<PayloadStepParams, RotorDamageParams, FanWindParams, DragBoardParams,
                                UniformWindParams, DelayJitterParams, SensorNoiseParams>;
 

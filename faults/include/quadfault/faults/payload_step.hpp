@@ -10,8 +10,11 @@
 
 namespace quadfault::faults {
 
+class PayloadStep;
+
 struct PayloadStepParams {
   static constexpr std::string_view kType = "payload_step";
+  using Perturbation = PayloadStep;  ///< what a flight makes of these parameters
   Schedule schedule;
   double mass_kg = 0.0;                         ///< payload mass, (0, 5] kg; the paper: 0.05, 0.1, 0.2
   core::Vec3 offset_B_m = core::Vec3::Zero();   ///< its centre of mass relative to the vehicle's, body frame, |.| <= 1 m

@@ -11,8 +11,11 @@
 
 namespace quadfault::faults {
 
+class RotorDamage;
+
 struct RotorDamageParams {
   static constexpr std::string_view kType = "rotor_damage";
+  using Perturbation = RotorDamage;  ///< what a flight makes of these parameters
   Schedule schedule;
   std::optional<int> rotor_index;   ///< rotor 0..3 in the order of eq 1; none: all four (collective)
   double loss_fraction = 0.0;       ///< fraction of thrust and torque lost, [0, 1)

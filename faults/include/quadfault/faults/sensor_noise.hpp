@@ -8,8 +8,11 @@
 
 namespace quadfault::faults {
 
+class SensorNoise;
+
 struct SensorNoiseParams {
   static constexpr std::string_view kType = "sensor_noise";
+  using Perturbation = SensorNoise;  ///< what a flight makes of these parameters
   Schedule schedule;
   double position_std_m = 0.0;    ///< per-axis standard deviation of position, [0, 1] m
   double attitude_std_rad = 0.0;  ///< per-angle standard deviation of (phi, theta, psi), [0, 0.5] rad

@@ -12,8 +12,11 @@
 
 namespace quadfault::faults {
 
+class UniformWind;
+
 struct UniformWindParams {
   static constexpr std::string_view kType = "uniform_wind";
+  using Perturbation = UniformWind;  ///< what a flight makes of these parameters
   Schedule schedule;
   core::Vec3 wind_W_mps = core::Vec3::Zero();   ///< mean air velocity, world frame, |.| <= 30 m/s
   double ramp_s = 0.0;                          ///< rise time; 0 is a step
