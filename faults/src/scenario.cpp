@@ -98,11 +98,11 @@ std::string scenario_key_of(std::string_view message) {
 }
 
 /// One set of rules (issue 11): whatever this reader accepts, the flight set-up accepts. The
-/// FlightConfig the scenario maps to is validated with the plant's own rules (e.g. every loop rate
+/// FlightModel the scenario maps to is validated with the plant's own rules (e.g. every loop rate
 /// divides physics_hz); a failure is the scenario's InvalidField.
 void validate_flight_setup(const Scenario& s) {
   try {
-    make_flight_config(s).validate();
+    make_flight_model(s).validate();
   } catch (const std::invalid_argument& e) {
     throw InvalidField(scenario_key_of(e.what()), "", e.what());
   }

@@ -89,7 +89,7 @@ int fly(const FlyOptions& opt) {
     return kExitBadInput;
   }
   const auto fly_one = [&](const std::optional<faults::Scenario>& flown) {
-    plant::FlightConfig config = flown ? faults::make_flight_config(*flown) : builtin_step();
+    plant::FlightModel config = flown ? faults::make_flight_model(*flown) : builtin_step();
     if (seed) config.seed = *seed;
     config.plant = opt.plant == "reference" ? plant::PlantKind::reference : plant::PlantKind::bullet;
     if (opt.decimation) config.trace_decimation = *opt.decimation;

@@ -21,20 +21,20 @@ namespace {
 
 constexpr const char* kBaselines[] = {"pid", "se3", "indi"};
 
-plant::FlightResult fly_named(const plant::FlightConfig& config, std::string_view controller,
+plant::FlightResult fly_named(const plant::FlightModel& config, std::string_view controller,
                               const core::GainSet& gains) {
   core::ControllerPair pair = core::make_controller(controller, gains, config.vehicle);
   return plant::fly(config, *pair.position, *pair.attitude);
 }
-plant::FlightResult fly_named(const plant::FlightConfig& config, std::string_view controller) {
+plant::FlightResult fly_named(const plant::FlightModel& config, std::string_view controller) {
   return fly_named(config, controller, core::default_gains(controller));
 }
 
 Scenario scenario_file(const std::string& path) { return parse_scenario_file(path); }
 
 /// Hovering at (0, 0, 1) m with the reference held there, no fault, no noise.
-plant::FlightConfig hover_config(plant::PlantKind plant, double duration_s) {
-  plant::FlightConfig config;
+plant::FlightModel hover_config(plant::PlantKind plant, double duration_s) {
+  plant::FlightModel config;
   config.plant = plant;
   config.duration_s = duration_s;
   config.trace_decimation = 10;
@@ -50,7 +50,7 @@ TEST(BaselineFlight, HoverTrimIsExactInBothPlants) {
   for (const plant::PlantKind kind : {plant::PlantKind::bullet, plant::PlantKind::reference})
     for (const char* name : kBaselines) {
       SCOPED_TRACE(std::string(name) + " " + std::string(plant::to_string(kind)));
-      const plant::FlightConfig config = hover_config(kind, 5.0);
+      const plant::FlightModel config = hover_config(kind, 5.0);
       const plant::FlightResult r = fly_named(config, name);
       ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
       double max_dev_m = 0.0, max_rpm_dev = 0.0;
@@ -103,7 +103,7 @@ TEST(BaselineFlight, Se3AttitudeStepHasThePredictedRiseTimeAndNoOvershoot) {
   EXPECT_NEAR(model_rise_s, 0.1285, 0.001);
 
   const double roll_d = 0.05;
-  plant::FlightConfig config = hover_config(plant::PlantKind::bullet, 0.8);
+  plant::FlightModel config = hover_config(plant::PlantKind::bullet, 0.8);
   config.trace_decimation = 1;
   FixedCommand ground(core::AttitudeCommand{roll_d, 0.0, 0.0, 0.547 * 9.81 / std::cos(roll_d)});
   core::ControllerPair se3 = core::make_controller("se3", core::default_gains("se3"), config.vehicle);
@@ -131,11 +131,11 @@ TEST(BaselineFlight, PidIntegralRemovesAConstantWindErrorThatPAloneKeeps) {
   // 0.2908 m downwind (PX4's thrust mapping is exact in steady state: m a_x of horizontal force).
   // With MPC_XY_VEL_I_ACC = 0.4 the integral removes it (slowly: the slow root of the cascade).
   Scenario s = scenario_file(std::string(QUADFAULT_TEST_DATA_DIR) + "/scenarios/baselines/constant_wind.yaml");
-  const plant::FlightConfig config = make_flight_config(s);
+  const plant::FlightModel config = make_flight_model(s);
   core::GainSet p_only = core::default_gains("pid");
   p_only.set("mpc_xy_vel_i_acc", 0.0);
   const plant::FlightResult with_i = fly_named(config, "pid");
-  const plant::FlightResult without_i = fly_named(make_flight_config(s), "pid", p_only);
+  const plant::FlightResult without_i = fly_named(make_flight_model(s), "pid", p_only);
   ASSERT_EQ(with_i.outcome, plant::FlightOutcome::completed) << with_i.message;
   ASSERT_EQ(without_i.outcome, plant::FlightOutcome::completed) << without_i.message;
   auto mean_x_over = [](const plant::FlightResult& r, double from_s, double to_s) {
@@ -162,7 +162,7 @@ TEST(BaselineFlight, EveryCatalogStudyFliesInBothPlants) {
     for (const plant::PlantKind kind : {plant::PlantKind::bullet, plant::PlantKind::reference})
       for (const char* name : kBaselines) {
         SCOPED_TRACE(s.name + " " + name + " " + std::string(plant::to_string(kind)));
-        plant::FlightConfig config = make_flight_config(s);
+        plant::FlightModel config = make_flight_model(s);
         config.plant = kind;
         if (kind == plant::PlantKind::reference && config.initial.on_ground) {
           config.initial.on_ground = false;
@@ -198,8 +198,8 @@ TEST(BaselineFlight, IndiRejectsAMomentDisturbanceThatSe3OnlySeesAsError) {
   // is not in this estimate). INDI measures the moment in the filtered angular acceleration and
   // cancels it with the next increment.
   const Scenario s = scenario_file(std::string(QUADFAULT_TEST_DATA_DIR) + "/scenarios/baselines/moment_disturbance.yaml");
-  const plant::FlightResult se3 = fly_named(make_flight_config(s), "se3");
-  const plant::FlightResult indi = fly_named(make_flight_config(s), "indi");
+  const plant::FlightResult se3 = fly_named(make_flight_model(s), "se3");
+  const plant::FlightResult indi = fly_named(make_flight_model(s), "indi");
   ASSERT_EQ(se3.outcome, plant::FlightOutcome::completed) << se3.message;
   ASSERT_EQ(indi.outcome, plant::FlightOutcome::completed) << indi.message;
   const double e_se3 = rms_tilt_error_rad(se3, 2.0, 8.0), e_indi = rms_tilt_error_rad(indi, 2.0, 8.0);

@@ -166,7 +166,7 @@ TEST(CustomController, GainsSetByNameAndValidated) {
 TEST(CustomController, FliesACatalogScenario) {
   register_test_pd_once();
   const Scenario s = parse_scenario_file(std::string(QUADFAULT_CATALOG_DIR) + "/no-payload.yaml");
-  const plant::FlightConfig config = make_flight_config(s);
+  const plant::FlightModel config = make_flight_model(s);
   core::ControllerPair pair = core::make_controller("test-pd", core::default_gains("test-pd"), config.vehicle);
   const plant::FlightResult r = plant::fly(config, *pair.position, *pair.attitude);
   ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;

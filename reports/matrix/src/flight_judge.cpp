@@ -35,7 +35,7 @@ reports::FlightMetrics no_step_metrics(const plant::FlightResult& flight) {
 
 plant::FlightResult fly_one(const faults::Scenario& scenario, const std::string& base, const core::GainSet& gains,
                             plant::PlantKind kind) {
-  plant::FlightConfig config = faults::make_flight_config(scenario);
+  plant::FlightModel config = faults::make_flight_model(scenario);
   config.plant = kind;
   auto controller = core::make_controller(base, gains, config.vehicle);
   return plant::fly(config, *controller.position, *controller.attitude);

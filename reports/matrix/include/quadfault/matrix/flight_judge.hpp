@@ -41,7 +41,7 @@ struct JudgedFlight {
   std::optional<reports::TrackingMetrics> tracking;  ///< see judged_by_tracking; always when paired
 };
 
-/// Flies and judges; throws what make_flight_config, make_controller and the metrics throw.
+/// Flies and judges; throws what make_flight_model, make_controller and the metrics throw.
 [[nodiscard]] JudgedFlight fly_and_judge(const faults::Scenario& scenario, const std::string& controller_base,
                                          const core::GainSet& gains, bool paired,
                                          plant::PlantKind plant = plant::PlantKind::bullet);
