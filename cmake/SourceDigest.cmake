@@ -1,10 +1,10 @@
 # cmake -DROOT=<source dir> -DVERSION=<project version> -DOUT=<header> -P SourceDigest.cmake
 # Writes OUT defining QUADFAULT_VERSION and QUADFAULT_SOURCE_DIGEST (installed: a plugin carries both): a SHA-256 over every C++ source and header of the
-# libraries (core, plant, faults, reports) and the scenario catalog, so a matrix run can tell cells
+# libraries (core, plant, faults, reports), the fault-type list (faults/CMakeLists.txt) and the scenario catalog, so a matrix run can tell cells
 # flown by other code (dirty trees included). OUT is rewritten only when the digest changes.
 file(GLOB_RECURSE sources LIST_DIRECTORIES false
      "${ROOT}/core/*.hpp" "${ROOT}/core/*.cpp" "${ROOT}/plant/*.hpp" "${ROOT}/plant/*.cpp"
-     "${ROOT}/faults/*.hpp" "${ROOT}/faults/*.cpp" "${ROOT}/reports/*.hpp" "${ROOT}/reports/*.cpp")
+     "${ROOT}/faults/*.hpp" "${ROOT}/faults/*.cpp" "${ROOT}/faults/CMakeLists.txt" "${ROOT}/reports/*.hpp" "${ROOT}/reports/*.cpp")
 list(SORT sources)
 set(all "")
 foreach(f IN LISTS sources)

@@ -1,7 +1,9 @@
-// `quadfault list`: the registered controllers, their gains, and the catalog's scenarios, all
-// generated from the registry and the catalog.
+// `quadfault list`: the registered controllers, their gains, the registered fault types and the
+// catalog's scenarios, all generated from the registries and the catalog.
 #include <iostream>
 #include <memory>
+#include <utility>
+#include <variant>
 
 #include <fmt/format.h>
 
@@ -9,6 +11,7 @@
 #include "exit_codes.hpp"
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/faults/catalog.hpp"
+#include "quadfault/faults/fault_spec.hpp"
 
 namespace quadfault::cli {
 
@@ -32,14 +35,24 @@ void list_gains(const std::string& controller) {
   }
 }
 
+/// type, summary, example: one registered fault type a line, in registration order.
+void list_faults() {
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    ((std::cout << fmt::format("{}\t{}\t{}\n", std::variant_alternative_t<I, faults::FaultSpec>::kType,
+                               std::variant_alternative_t<I, faults::FaultSpec>::kSummary,
+                               std::variant_alternative_t<I, faults::FaultSpec>::kExample)),
+     ...);
+  }(std::make_index_sequence<std::variant_size_v<faults::FaultSpec>>{});
+}
+
 }  // namespace
 
 Action add_list_command(CLI::App& app) {
   auto what = std::make_shared<std::string>("controllers");
   auto controller = std::make_shared<std::string>();
-  CLI::App* cmd = app.add_subcommand("list", "List controllers, a controller's gains, or catalog scenarios");
-  cmd->add_option("what", *what, "controllers | gains | scenarios")
-      ->check(CLI::IsMember({"controllers", "gains", "scenarios"}))
+  CLI::App* cmd = app.add_subcommand("list", "List controllers, a controller's gains, fault types or catalog scenarios");
+  cmd->add_option("what", *what, "controllers | gains | faults | scenarios")
+      ->check(CLI::IsMember({"controllers", "gains", "faults", "scenarios"}))
       ->capture_default_str();
   cmd->add_option("controller", *controller, "With gains: the controller (default: every registered one)")
       ->check(registered_controller());
@@ -51,6 +64,9 @@ Action add_list_command(CLI::App& app) {
         list_gains(*controller);
       else
         for (const auto& name : core::controller_names()) list_gains(name);
+    } else if (*what == "faults") {
+      if (!controller->empty()) throw UsageError("list faults takes no controller");
+      list_faults();
     } else {
       if (!controller->empty()) throw UsageError("list scenarios takes no controller");
       for (const auto& s : faults::load_catalog(default_catalog_dir())) std::cout << s.name << "\t" << s.description << "\n";

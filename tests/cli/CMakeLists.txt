@@ -41,6 +41,8 @@ quadfault_cli_test(unwritable_output 3 "internal error: .*/proc/quadfault" matri
 quadfault_cli_test(version 0 "quadfault [0-9]+\\.[0-9]+\\.[0-9]+ \\(source digest [0-9a-f]+\\)" --version)
 quadfault_cli_test(list_controllers 0 "dob\tDOB-backstepping[^\n]*\tDong, Gu, Zhu, Ding \\(2014\\)" list controllers)
 quadfault_cli_test(list_gains 0 "c1i_per_s2\t0\\.5\t1/s\\^2\tc1i of eq 15" list gains bs-hi)
+# Fault types as registered (faults/CMakeLists.txt): type, summary and a one-line YAML example.
+quadfault_cli_test(list_faults 0 "payload_step\ta point mass[^\n]*\t\\{type: payload_step, onset_s: 3" list faults)
 quadfault_cli_test(list_gains_unknown 2 "unknown controller 'pd' \\(known: [^)]*dob" list gains pd)
 quadfault_cli_test(gain_out_of_range 2 "dob\\.c1p_per_s = -1: must be > 0" fly -g c1p_per_s=-1 -o ${out}/gain_out_of_range-never)
 

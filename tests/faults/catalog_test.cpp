@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iterator>
 #include <set>
 
 #include "quadfault/faults/catalog.hpp"
@@ -51,6 +52,15 @@ TEST(Catalog, EachScenarioGivesAValidFlightWithOnePerturbationPerFault) {
     EXPECT_EQ(model.sensor_faults.size(), sensor);
     EXPECT_EQ(model.vehicle_faults.size(), s.faults.size() - link - sensor);
   }
+}
+
+TEST(Catalog, TheFormatDocumentsEveryRegisteredFaultType) {
+  // README.md beside the catalog documents the format: each registered type has its line there.
+  std::ifstream in(std::string(QUADFAULT_CATALOG_DIR) + "/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(readme.empty());
+  for (const std::string& type : type_names<FaultSpec>())
+    EXPECT_NE(readme.find("{type: " + type + ","), std::string::npos) << type << " is not in faults/catalog/README.md";
 }
 
 TEST(Catalog, AMissingDirectoryIsAnError) {

@@ -6,6 +6,7 @@
 #include "fault_probe.hpp"
 #include "quadfault/faults/invalid_field.hpp"
 #include "quadfault/faults/fault_spec.hpp"
+#include "quadfault/faults/scenario_parser.hpp"
 
 namespace quadfault::faults {
 namespace {
@@ -17,17 +18,26 @@ using testing::kPhysicsDt_s;
 constexpr double kOnset_s = 3.0;
 constexpr double kEnd_s = 7.5;
 
+/// A scenario holding one fault, written in YAML: the registered type's own example.
+std::string scenario_with(std::string_view fault_yaml) {
+  return "name: probe\nduration_s: 20\nseed: 1\ninitial: {position_m: [0, 0, 1], on_ground: false}\n"
+         "reference: {type: hold, position_m: [0, 0, 1]}\n"
+         "metric: {axis: z, step_m: 1.0, window_from_s: 10, window_to_s: 20}\n"
+         "faults:\n  - " + std::string(fault_yaml) + "\n";
+}
+
+/// One fault of every registered type, each parsed from its kExample and rescheduled to
+/// [kOnset_s, kEnd_s): a type registered in faults/CMakeLists.txt is probed without a line here.
 std::vector<FaultSpec> one_of_each() {
-  Schedule s{kOnset_s, kEnd_s};
-  PayloadStepParams payload{s, 0.2, core::Vec3::Zero()};
-  RotorDamageParams rotor{s, 1, 0.2, 0.0};
-  FanWindParams fan;
-  fan.schedule = s;
-  DragBoardParams board{s, 2.0};
-  UniformWindParams wind{s, core::Vec3(-4.0, 0.0, 0.0), 0.0, std::nullopt};
-  DelayJitterParams jitter{s, 0.01, 0.02, 0.0};
-  SensorNoiseParams noise{s, 0.001, 0.002};
-  return {payload, rotor, fan, board, wind, jitter, noise};
+  std::vector<FaultSpec> specs;
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (specs.push_back(parse_scenario_text(scenario_with(std::variant_alternative_t<I, FaultSpec>::kExample),
+                                         std::variant_alternative_t<I, FaultSpec>::kType)
+                         .faults.at(0)),
+     ...);
+  }(std::make_index_sequence<std::variant_size_v<FaultSpec>>{});
+  for (FaultSpec& spec : specs) std::visit([](auto& f) { f.schedule = Schedule{kOnset_s, kEnd_s}; }, spec);
+  return specs;
 }
 
 /// Whether the single perturbation installed in model acts at t_s (a fresh instance of it).
@@ -57,7 +67,7 @@ TEST(Schedule, ActiveFromOnsetInclusiveToEndExclusive) {
 
 TEST(Schedule, EveryFaultTypeStartsAndEndsWithinOnePhysicsStep) {
   const std::vector<FaultSpec> specs = one_of_each();
-  ASSERT_EQ(specs.size(), std::variant_size_v<FaultSpec>) << "a fault type is missing from this test";
+  ASSERT_EQ(specs.size(), std::variant_size_v<FaultSpec>);
   for (const FaultSpec& spec : specs) {
     SCOPED_TRACE(std::string(type_of(spec)));
     plant::FlightModel config;

@@ -18,6 +18,8 @@ class DelayJitter;
 
 struct DelayJitterParams {
   static constexpr std::string_view kType = "delay_jitter";
+  static constexpr std::string_view kSummary = "extra random delay (and loss) of the radio link packets on top of the nominal delay";
+  static constexpr std::string_view kExample = "{type: delay_jitter, onset_s: 0, mean_extra_s: 0.01, max_extra_s: 0.02, loss_probability: 0.05}";
   using Perturbation = DelayJitter;  ///< what a flight makes of these parameters
   Schedule schedule;
   double mean_extra_s = 0.0;        ///< mean extra delay, in (0, max_extra_s)

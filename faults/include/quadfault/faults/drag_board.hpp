@@ -14,6 +14,8 @@ class DragBoard;
 
 struct DragBoardParams {
   static constexpr std::string_view kType = "drag_board";
+  static constexpr std::string_view kSummary = "a board on the vehicle multiplies its quadratic drag k (eq 3)";
+  static constexpr std::string_view kExample = "{type: drag_board, onset_s: 3, multiplier: 2}";
   using Perturbation = DragBoard;  ///< what a flight makes of these parameters
   Schedule schedule;
   double multiplier = 2.0;   ///< multiplies k of eq 3, [0.1, 20]; the paper: about 2

@@ -27,6 +27,8 @@ class FanWind;
 
 struct FanWindParams {
   static constexpr std::string_view kType = "fan_wind";
+  static constexpr std::string_view kSummary = "a fan jet (eq 40 on its axis, Gaussian spreading off it) blowing on the vehicle where it is";
+  static constexpr std::string_view kExample = "{type: fan_wind, onset_s: 3, position_m: [-0.6, 0, 0.85], direction: [1, 0, 0]}";
   using Perturbation = FanWind;  ///< what a flight makes of these parameters
   Schedule schedule;
   core::Vec3 fan_position_W_m = core::Vec3(-0.6, 0.0, 0.85);  ///< fan centre, world frame

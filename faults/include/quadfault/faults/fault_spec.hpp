@@ -4,22 +4,18 @@
 #include <variant>
 #include <vector>
 
-#include "quadfault/faults/delay_jitter.hpp"
-#include "quadfault/faults/drag_board.hpp"
-#include "quadfault/faults/fan_wind.hpp"
-#include "quadfault/faults/payload_step.hpp"
-#include "quadfault/faults/rotor_damage.hpp"
-#include "quadfault/faults/sensor_noise.hpp"
-#include "quadfault/faults/uniform_wind.hpp"
+#include "quadfault/faults/fault_types.hpp"
 #include "quadfault/plant/flight.hpp"
 
 namespace quadfault::faults {
 
-/// Every fault type: a parameter struct with its YAML name (kType), its fields (visit), validate()
-/// and the perturbation a flight makes of it (Perturbation, constructed from the struct). A new
-/// fault type is its own files plus one alternative here (and its include above).
-using FaultSpec = std::variant<PayloadStepParams, RotorDamageParams, FanWindParams, DragBoardParams,
-                               UniformWindParams, DelayJitterParams, SensorNoiseParams>;
+/// One fault of a scenario: the parameters of one registered type (the "type:" key picks the
+/// alternative). A fault type registers with one line in faults/CMakeLists.txt
+/// (QUADFAULT_FAULT_TYPES), which generates fault_types.hpp; the type itself is a parameter struct
+/// with its YAML name (kType), a one-line summary of its physics (kSummary), a one-line YAML
+/// example (kExample), its fields (visit), validate() and the perturbation a flight makes of it
+/// (Perturbation, constructed from the struct).
+using FaultSpec = FaultTypes;
 
 /// The kType names of the alternatives of a variant, in order.
 template <class Variant>

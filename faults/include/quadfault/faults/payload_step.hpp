@@ -14,6 +14,8 @@ class PayloadStep;
 
 struct PayloadStepParams {
   static constexpr std::string_view kType = "payload_step";
+  static constexpr std::string_view kSummary = "a point mass attached to the vehicle (mass, inertia and centre of mass change)";
+  static constexpr std::string_view kExample = "{type: payload_step, onset_s: 3, end_s: 14, mass_kg: 0.2, offset_m: [0, 0, -0.05]}";
   using Perturbation = PayloadStep;  ///< what a flight makes of these parameters
   Schedule schedule;
   double mass_kg = 0.0;                         ///< payload mass, (0, 5] kg; the paper: 0.05, 0.1, 0.2

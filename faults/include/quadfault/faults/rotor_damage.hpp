@@ -15,6 +15,8 @@ class RotorDamage;
 
 struct RotorDamageParams {
   static constexpr std::string_view kType = "rotor_damage";
+  static constexpr std::string_view kSummary = "one rotor (or all four) loses a fraction of thrust and drag torque, optional turning imbalance force";
+  static constexpr std::string_view kExample = "{type: rotor_damage, onset_s: 3, rotor_index: 0, loss_fraction: 0.2, imbalance_N: 0.5}";
   using Perturbation = RotorDamage;  ///< what a flight makes of these parameters
   Schedule schedule;
   std::optional<int> rotor_index;   ///< rotor 0..3 in the order of eq 1; none: all four (collective)

@@ -16,6 +16,8 @@ class UniformWind;
 
 struct UniformWindParams {
   static constexpr std::string_view kType = "uniform_wind";
+  static constexpr std::string_view kSummary = "uniform wind, a step or a ramp, optional Dryden turbulence";
+  static constexpr std::string_view kExample = "{type: uniform_wind, onset_s: 3, wind_mps: [-4, 0, 0], turbulence: {intensity_mps: 0.5, length_scale_m: 2}}";
   using Perturbation = UniformWind;  ///< what a flight makes of these parameters
   Schedule schedule;
   core::Vec3 wind_W_mps = core::Vec3::Zero();   ///< mean air velocity, world frame, |.| <= 30 m/s
