@@ -1,5 +1,6 @@
 add_library(quadfault_core
   src/validation.cpp
+  src/shown_text.cpp
   src/fields.cpp
   src/gain_set.cpp
   src/vehicle_params.cpp

@@ -14,13 +14,6 @@ std::string format(const std::string& file, const std::optional<SourcePosition>&
 }
 }  // namespace
 
-std::string shown(std::string_view text, std::size_t limit) {
-  if (text.size() <= limit) return std::string(text);
-  std::size_t cut = limit;
-  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0u) == 0x80u) --cut;  // whole UTF-8 characters
-  return fmt::format("{}... ({} bytes in all)", text.substr(0, cut), text.size());
-}
-
 ScenarioError::ScenarioError(std::string file, std::optional<SourcePosition> position, std::string key,
                              std::string value, std::string reason)
     : std::runtime_error(format(file, position, key, value, reason)),

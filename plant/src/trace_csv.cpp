@@ -2,11 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
-
 #include <charconv>
+#include <cmath>
 #include <iterator>
-#include <stdexcept>
+#include <limits>
+#include <string_view>
+
+#include "quadfault/core/shown_text.hpp"
 
 namespace quadfault::plant {
 namespace {
@@ -23,30 +27,62 @@ void append(fmt::memory_buffer& buf, const Vector& v) {
 
 constexpr int kColumns = 27;
 
+/// The name of column c (0-based) in kHeader.
+std::string column_name(int c) {
+  const std::string_view header(kHeader, std::char_traits<char>::length(kHeader) - 1);  // without '\n'
+  std::size_t begin = 0;
+  for (int i = 0; i < c; ++i) begin = header.find(',', begin) + 1;
+  return std::string(header.substr(begin, header.find(',', begin) - begin));
+}
+
 /// Parses one CSV row into its 27 numbers.
 std::array<double, kColumns> parse_row(const std::string& line, const std::string& source, int line_no) {
   std::array<double, kColumns> v{};
   const char* p = line.data();
-  const char* end = line.data() + line.size();
+  const char* const end = line.data() + line.size();
   for (int c = 0; c < kColumns; ++c) {
-    const auto [next, ec] = std::from_chars(p, end, v[static_cast<std::size_t>(c)]);
-    const bool last = c == kColumns - 1;
-    if (ec != std::errc() || (last ? next != end : (next == end || *next != ',')))
-      throw std::runtime_error(fmt::format("{}:{}: column {}: not a number or wrong column count", source, line_no, c + 1));
-    p = next + 1;
+    if (c > 0 && p == end)
+      throw TraceCsvError(source, line_no, column_name(c), c + 1, "",
+                          fmt::format("missing: the row has {} of the {} fields", c, kColumns));
+    const char* const field_end = std::find(p, end, ',');
+    const auto [next, ec] = std::from_chars(p, field_end, v[static_cast<std::size_t>(c)]);
+    if (ec != std::errc() || next != field_end)
+      throw TraceCsvError(source, line_no, column_name(c), c + 1, std::string(p, field_end), "not a number");
+    if (c == kColumns - 1 && field_end != end)
+      throw TraceCsvError(source, line_no, "", 0, std::string(field_end, end),
+                          fmt::format("more than the {} fields of a trace row", kColumns));
+    p = field_end == end ? end : field_end + 1;
   }
   return v;
 }
 
+std::string located(const std::string& source, int line, const std::string& field, int column,
+                    const std::string& value, const std::string& reason) {
+  const std::string where = fmt::format("{}:{}", core::shown(source), line);
+  if (field.empty()) return fmt::format("{}: value '{}': {}", where, core::shown(value), reason);
+  return fmt::format("{}: field '{}' (column {}): value '{}': {}", where, field, column, core::shown(value), reason);
+}
+
 }  // namespace
+
+TraceCsvError::TraceCsvError(const std::string& source, int line, std::string field, int column,
+                             const std::string& value, const std::string& reason)
+    : std::runtime_error(located(source, line, field, column, value, reason)), line_(line), field_(std::move(field)) {}
 
 FlightResult read_trace_csv(std::istream& in, const std::string& source) {
   FlightResult result;
   std::string line;
-  if (!std::getline(in, line) || line + "\n" != kHeader)
-    throw std::runtime_error(source + ":1: not a quadfault trace (header differs)");
+  if (!std::getline(in, line) || in.eof() || line + "\n" != kHeader)
+    throw TraceCsvError(source, 1, "", 0, line, "not a quadfault trace (the header differs from write_trace_csv's)");
   for (int line_no = 2; std::getline(in, line); ++line_no) {
+    // write_trace_csv ends every row with '\n': a last row without one was cut short.
+    if (in.eof()) throw TraceCsvError(source, line_no, "", 0, line, "the row has no line end (a truncated file?)");
     const auto v = parse_row(line, source, line_no);
+    if (!std::isfinite(v[0]))
+      throw TraceCsvError(source, line_no, column_name(0), 1, fmt::format("{}", v[0]), "must be finite");
+    if (!result.trace.empty() && !(v[0] > result.trace.back().t_s))
+      throw TraceCsvError(source, line_no, column_name(0), 1, fmt::format("{}", v[0]),
+                          fmt::format("must be after the previous row's {}", result.trace.back().t_s));
     TraceSample s;
     s.t_s = v[0];
     s.ref_pos_m = core::Vec3(v[1], v[2], v[3]);

@@ -5,7 +5,8 @@
 namespace quadfault::cli {
 
 /// A bad command-line value (gain override, shard list): exit code 2. Scenario and matrix files
-/// raise faults::ScenarioError, shard sets matrix::MergeError; every other exception is internal (3).
+/// raise faults::ScenarioError, shard sets matrix::MergeError, a corrupt file under OUT/cells
+/// matrix::CorruptCellFile; every other exception is internal (3).
 class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

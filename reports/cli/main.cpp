@@ -11,6 +11,7 @@
 #include "quadfault/faults/scenario_error.hpp"
 #include "quadfault/matrix/build_info.hpp"
 #include "quadfault/matrix/plugin_loader.hpp"
+#include "quadfault/matrix/runner.hpp"
 
 namespace {
 
@@ -63,6 +64,9 @@ int main(int argc, char** argv) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const UsageError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const quadfault::matrix::CorruptCellFile& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {

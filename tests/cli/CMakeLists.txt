@@ -77,3 +77,8 @@ add_test(NAME cli_kill_resume_and_concurrent_runs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:quadfault> ${data}/matrix/issue11/many.yaml
                  ${out}/kill)
 set_tests_properties(cli_kill_resume_and_concurrent_runs PROPERTIES TIMEOUT 600)
+# A garbled or truncated cell trace met by resume or merge: exit 2 naming file, line, field and
+# value, nothing written (it once escaped as exit 3 after the tables were written).
+add_test(NAME cli_corrupt_cell_trace
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:quadfault> -DMATRIX=${data}/matrix/holds.yaml
+                 -DCATALOG=${data}/matrix -DWORK=${out}/corrupt-trace -P ${CMAKE_CURRENT_SOURCE_DIR}/corrupt_trace.cmake)

@@ -62,20 +62,49 @@ TEST(TraceCsv, ReadBackGivesTheSameDoublesAndBytes) {
   EXPECT_EQ(second.str(), first.str());
 }
 
-TEST(TraceCsv, ReadRejectsMalformedRowsNamingTheLine) {
-  std::ostringstream out;
-  write_trace_csv(out, two_samples());
-  std::string text = out.str();
-  text.replace(text.rfind(",5.36607"), 8, ",x");
+/// The message read_trace_csv throws for text (fails the test when it reads).
+std::string read_error(const std::string& text) {
   std::istringstream in(text);
   try {
     (void)read_trace_csv(in, "t.csv");
-    FAIL() << "a malformed row was read";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "t.csv:3: column 27: not a number or wrong column count");
+  } catch (const TraceCsvError& e) {
+    return e.what();
   }
-  std::istringstream not_a_trace("a,b\n1,2\n");
-  EXPECT_THROW((void)read_trace_csv(not_a_trace, "x.csv"), std::runtime_error);
+  ADD_FAILURE() << "read a malformed trace:\n" << text;
+  return "";
+}
+
+TEST(TraceCsv, ReadRejectsEveryMalformedFileNamingLineFieldAndValue) {
+  // Issue 11: a garbled or truncated trace names the file, the line, the field and the value.
+  std::ostringstream out;
+  write_trace_csv(out, two_samples());
+  const std::string text = out.str();  // header (line 1), t = 0 (line 2), t = 0.01 (line 3)
+  const std::string header = text.substr(0, text.find('\n') + 1);
+  const std::string row2 = text.substr(header.size(), text.find('\n', header.size()) + 1 - header.size());
+  std::string garbled = text;
+  garbled.replace(garbled.rfind(",5.36607"), 8, ",x");
+  EXPECT_EQ(read_error(garbled), "t.csv:3: field 'cmd_thrust_N' (column 27): value 'x': not a number");
+  std::string in_the_middle = text;
+  in_the_middle.replace(in_the_middle.rfind(",2784.75,"), 9, ",2784.75e,");
+  EXPECT_EQ(read_error(in_the_middle), "t.csv:3: field 'rotor1_rpm' (column 14): value '2784.75e': not a number");
+  // Cut inside the last row: what is left may read as numbers, but the row has no line end.
+  EXPECT_EQ(read_error(text.substr(0, text.size() - 4)),
+            "t.csv:3: value '" + text.substr(header.size() + row2.size(), text.size() - 4 - header.size() - row2.size()) +
+                "': the row has no line end (a truncated file?)");
+  EXPECT_EQ(read_error(header + "0.5,1,2\n"), "t.csv:2: field 'ref_z_m' (column 4): value '': missing: the row has 3 of the 27 fields");
+  EXPECT_EQ(read_error(header + row2.substr(0, row2.size() - 1) + ",7,8\n"),
+            "t.csv:2: value ',7,8': more than the 27 fields of a trace row");
+  EXPECT_EQ(read_error(header + row2 + row2), "t.csv:3: field 't_s' (column 1): value '0': must be after the previous row's 0");
+  EXPECT_EQ(read_error(header + "nan" + row2.substr(1)), "t.csv:2: field 't_s' (column 1): value 'nan': must be finite");
+  EXPECT_EQ(read_error(header + "\n"), "t.csv:2: field 't_s' (column 1): value '': not a number");
+  EXPECT_EQ(read_error("a,b\n1,2\n"), "t.csv:1: value 'a,b': not a quadfault trace (the header differs from write_trace_csv's)");
+  EXPECT_EQ(read_error(header.substr(0, header.size() - 1)).substr(0, 9), "t.csv:1: ");  // a header cut short
+  // A long garbled value is echoed capped (core::shown), not in full.
+  const std::string huge(100000, '7');
+  const std::string message = read_error(header + "0," + huge + "x\n");
+  EXPECT_LT(message.size(), 400u) << message.substr(0, 400);
+  EXPECT_NE(message.find("field 'ref_x_m' (column 2): value '777"), std::string::npos) << message.substr(0, 400);
+  EXPECT_NE(message.find("(100001 bytes in all)"), std::string::npos) << message.substr(0, 400);
 }
 
 TEST(TraceCsv, IgnoresTheGlobalLocale) {

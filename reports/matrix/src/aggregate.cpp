@@ -1,7 +1,6 @@
 #include "quadfault/matrix/tracking_outputs.hpp"
 #include "quadfault/matrix/aggregate.hpp"
 
-#include <fstream>
 #include <map>
 #include <stdexcept>
 
@@ -16,7 +15,6 @@
 #include "quadfault/reports/atomic_file.hpp"
 #include "quadfault/reports/gnuplot.hpp"
 #include "quadfault/reports/metric_columns.hpp"
-#include "quadfault/plant/trace_csv.hpp"
 #include "quadfault/reports/report.hpp"
 #include "quadfault/reports/report_tables.hpp"
 
@@ -29,7 +27,8 @@ std::vector<CellResult> read_cell_results(const MatrixSpec& spec, const std::vec
   std::vector<CellResult> results;
   std::vector<std::string> missing;
   for (const Cell& cell : cells) {
-    if (const auto doc = current_cell_json(spec, out_dir, cell.id)) results.push_back(cell_result_from_json(*doc));
+    // Every cell file and stored trace is read here, before write_outputs writes anything.
+    if (auto result = read_finished_cell(spec, out_dir, cell.id)) results.push_back(std::move(*result));
     else missing.push_back(cell.id);
   }
   if (!missing.empty())
@@ -157,11 +156,7 @@ std::string paper_report(const MatrixSpec& spec, const std::vector<CellResult>& 
       const faults::Scenario& s = *by_name.at(r.scenario);
       inputs.push_back({r.variant_id, s.paper->figure + ": " + s.description, report_metric_spec(s), claims_of(s), {}});
     }
-    std::ifstream in(cell_trace_path(out_dir, r.id), std::ios::binary);
-    plant::FlightResult flight = plant::read_trace_csv(in, cell_trace_path(out_dir, r.id).string());
-    flight.outcome = flight_outcome(r.outcome);
-    flight.message = r.message;
-    inputs[it->second].runs.push_back({r.controller, std::move(flight)});
+    inputs[it->second].runs.push_back({r.controller, read_cell_trace(out_dir, r)});
   }
   if (inputs.empty()) return "";
   reports::ReportOptions options;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
@@ -93,7 +94,13 @@ std::vector<fs::path> check_shards(const MatrixSpec& spec, const std::vector<Cel
       if (!fs::exists(file)) throw MergeError("cell " + c.id + ": " + file.string() + " is missing (unfinished shard?)");
       copies.push_back(file);
     }
-    if (!current_cell_json(spec, it->second, c.id))
+    std::optional<CellResult> finished;
+    try {
+      finished = read_finished_cell(spec, it->second, c.id);  // the cell file and its trace read
+    } catch (const CorruptCellFile& e) {
+      throw MergeError(e.what());
+    }
+    if (!finished)
       throw MergeError("cell " + c.id + ": " + cell_json_path(it->second, c.id).string() +
                        " is not a cell of this version of the matrix (unreadable, or its digest differs)");
   }

@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "quadfault/matrix/cell_runner.hpp"
 #include "quadfault/matrix/progress.hpp"
 #include "quadfault/plant/trace_csv.hpp"
@@ -62,6 +64,52 @@ std::optional<nlohmann::json> current_cell_json(const MatrixSpec& spec, const fs
   return doc;
 }
 
+namespace {
+
+/// How to get past a corrupt cell: its files go, the next run flies it again.
+std::string fly_again_hint(const fs::path& out_dir, const std::string& id) {
+  return fmt::format(" (remove {} and {}, or run with --no-resume, to fly the cell again)",
+                     cell_json_path(out_dir, id).string(), cell_trace_path(out_dir, id).string());
+}
+
+}  // namespace
+
+std::optional<CellResult> read_finished_cell(const MatrixSpec& spec, const fs::path& out_dir, const std::string& id) {
+  const std::optional<nlohmann::json> doc = current_cell_json(spec, out_dir, id);
+  if (!doc) return std::nullopt;
+  CellResult result;
+  try {
+    result = cell_result_from_json(*doc);
+  } catch (const std::runtime_error& e) {
+    throw CorruptCellFile(fmt::format("{}: {}{}", cell_json_path(out_dir, id).string(), e.what(), fly_again_hint(out_dir, id)));
+  }
+  if (spec.store_traces) (void)read_cell_trace(out_dir, result);
+  return result;
+}
+
+plant::FlightResult read_cell_trace(const fs::path& out_dir, const CellResult& result) {
+  const fs::path file = cell_trace_path(out_dir, result.id);
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw CorruptCellFile(fmt::format("{}: missing or unreadable{}", file.string(), fly_again_hint(out_dir, result.id)));
+  plant::FlightResult flight;
+  try {
+    flight = plant::read_trace_csv(in, file.string());
+  } catch (const plant::TraceCsvError& e) {
+    throw CorruptCellFile(e.what() + fly_again_hint(out_dir, result.id));
+  }
+  const int samples = static_cast<int>(flight.trace.size());
+  const double last_t_s = flight.trace.empty() ? 0.0 : flight.trace.back().t_s;
+  if (samples != result.metrics.sample_count || last_t_s != result.metrics.end_time_s)
+    throw CorruptCellFile(fmt::format("{}:{}: value '{} samples, the last at t_s = {}': the cell file {} records {} samples, "
+                                      "the last at t_s = {} (a truncated file?){}",
+                                      file.string(), samples + 2, samples, last_t_s, cell_json_path(out_dir, result.id).string(),
+                                      result.metrics.sample_count, result.metrics.end_time_s,
+                                      fly_again_hint(out_dir, result.id)));
+  flight.outcome = flight_outcome(result.outcome);
+  flight.message = result.message;
+  return flight;
+}
+
 bool is_temporary_file_name(std::string_view name) {
   // "<file>.tmp-<pid>-<n>" (reports::temporary_path_for): two runs of digits after ".tmp-".
   const auto at = name.rfind(".tmp-");
@@ -86,10 +134,12 @@ void remove_temporary_files(const fs::path& out_dir) {
 
 namespace {
 
-/// A cell counts as finished when its JSON (written last) is current and its trace is there.
+/// A cell counts as finished when its JSON (written last) is current and its trace is there (a
+/// missing trace: the cell flies again); a finished cell's files must then read (CorruptCellFile).
 bool finished(const MatrixSpec& spec, const fs::path& out_dir, const Cell& cell) {
-  return current_cell_json(spec, out_dir, cell.id) &&
-         (!spec.store_traces || fs::exists(cell_trace_path(out_dir, cell.id)));
+  if (!current_cell_json(spec, out_dir, cell.id)) return false;
+  if (spec.store_traces && !fs::exists(cell_trace_path(out_dir, cell.id))) return false;
+  return read_finished_cell(spec, out_dir, cell.id).has_value();
 }
 
 void write_cell(const MatrixSpec& spec, const fs::path& out_dir, const CellRun& run) {

@@ -4,14 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <numeric>
 
 #include "quadfault/faults/invalid_field.hpp"
 #include "quadfault/matrix/cells.hpp"
 #include "quadfault/matrix/runner.hpp"
-#include "quadfault/plant/trace_csv.hpp"
 #include "quadfault/reports/atomic_file.hpp"
 #include "quadfault/reports/gnuplot.hpp"
 #include "quadfault/reports/metric_columns.hpp"
@@ -106,11 +104,6 @@ reports::Table seeds_table(const MatrixSpec& spec, const std::vector<CellResult>
   return t;
 }
 
-plant::FlightResult read_trace(const fs::path& out_dir, const CellResult& r) {
-  std::ifstream in(cell_trace_path(out_dir, r.id), std::ios::binary);
-  return plant::read_trace_csv(in, cell_trace_path(out_dir, r.id).string());
-}
-
 std::optional<double> onset_of(const MatrixSpec& spec, const std::string& scenario) {
   for (const auto& s : spec.scenarios) {
     if (s.name != scenario) continue;
@@ -145,7 +138,7 @@ std::string path_plots(const MatrixSpec& spec, const std::vector<CellResult>& re
     std::string data, xy, z, err;
     int block = 0;
     for (const CellResult* r : by_variant[variant]) {
-      const plant::FlightResult flight = read_trace(out_dir, *r);
+      const plant::FlightResult flight = read_cell_trace(out_dir, *r);
       data += fmt::format("# {}\n", r->controller);
       for (const auto& s : flight.trace)
         data += fmt::format("{} {} {} {} {} {} {} {}\n", s.t_s, s.pos_m.x(), s.pos_m.y(), s.pos_m.z(), s.ref_pos_m.x(),

@@ -7,6 +7,8 @@
 #include <string_view>
 #include <cstddef>
 
+#include "quadfault/core/shown_text.hpp"
+
 namespace quadfault::faults {
 
 struct SourcePosition {
@@ -14,10 +16,9 @@ struct SourcePosition {
   int column = 0;   ///< 1-based
 };
 
-/// The longest key or value a message echoes, in bytes (a 50 MB value must not flood stderr).
-inline constexpr std::size_t kMaxShownBytes = 200;
-/// text, or its first limit bytes (whole UTF-8 characters) and its length when it is longer.
-[[nodiscard]] std::string shown(std::string_view text, std::size_t limit = kMaxShownBytes);
+// The echo rule of every reader (core/shown_text.hpp), under the names the scenario readers use.
+using core::kMaxShownBytes;
+using core::shown;
 
 /// The message echoes file, key and value through shown(); the accessors return them whole.
 class ScenarioError : public std::runtime_error {

@@ -2,6 +2,7 @@
 // A flight's trace as CSV: one header row, then one row per TraceSample.
 #include <istream>
 #include <ostream>
+#include <stdexcept>
 #include <string>
 
 #include "quadfault/plant/trace.hpp"
@@ -14,9 +15,24 @@ namespace quadfault::plant {
 /// so the output is byte-stable for a given trace.
 void write_trace_csv(std::ostream& out, const FlightResult& result);
 
+/// A malformed trace file. what() is "source:line: field 'F' (column C): value 'V': reason" (the
+/// value echoed through core::shown), or without the field part when the line as a whole is wrong.
+class TraceCsvError : public std::runtime_error {
+ public:
+  TraceCsvError(const std::string& source, int line, std::string field, int column, const std::string& value,
+                const std::string& reason);
+  [[nodiscard]] int line() const noexcept { return line_; }            ///< 1-based; the header is line 1
+  [[nodiscard]] const std::string& field() const noexcept { return field_; }  ///< column name, or empty
+ private:
+  int line_;
+  std::string field_;
+};
+
 /// The inverse of write_trace_csv: the samples of a trace CSV (outcome and message are not in the
-/// file; the result says completed with end_time_s the last sample's time). Throws
-/// std::runtime_error naming source, the line and the column on a malformed file.
+/// file; the result says completed with end_time_s the last sample's time). Throws TraceCsvError on
+/// a file write_trace_csv cannot have written: another header, a row without its line end (a
+/// truncated file), a field that is not a number, too few or too many fields, a time that is not
+/// finite or not after the previous row's.
 [[nodiscard]] FlightResult read_trace_csv(std::istream& in, const std::string& source);
 
 }  // namespace quadfault::plant

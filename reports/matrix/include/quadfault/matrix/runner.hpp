@@ -4,13 +4,16 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "quadfault/matrix/cell_result.hpp"
 #include "quadfault/matrix/cells.hpp"
+#include "quadfault/plant/trace.hpp"
 
 namespace quadfault::matrix {
 
@@ -39,9 +42,19 @@ struct RunCounts {
 /// The cells of `shard` (all cells without one).
 [[nodiscard]] std::vector<const Cell*> select_shard(const std::vector<Cell>& cells, const std::optional<Shard>& shard);
 
+/// A file under OUT/cells that is not what the runner wrote (a truncated or garbled trace, a cell
+/// file with a malformed field): bad input (exit 2). The message names the file, the line, the field
+/// and the value, and says how to fly the cell again.
+class CorruptCellFile : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Runs the selected cells; writes OUT/cells/<id>.json (and <id>.trace.csv when the matrix stores
-/// traces) and, for a shard, OUT/shard-K-of-N.json listing its cell ids.
-/// Throws std::runtime_error if an output cannot be written (cells that fail to fly do not throw).
+/// traces) and, for a shard, OUT/shard-K-of-N.json listing its cell ids. Every finished cell it
+/// would skip is read first (read_finished_cell), so a corrupt one stops the run before anything is
+/// flown or written. Throws CorruptCellFile for such a cell, std::runtime_error if an output cannot
+/// be written (cells that fail to fly do not throw).
 RunCounts run_cells(const MatrixSpec& spec, const std::vector<Cell>& cells, const RunOptions& options);
 
 /// Directory of the cell files, and the files of one cell.
@@ -51,6 +64,14 @@ RunCounts run_cells(const MatrixSpec& spec, const std::vector<Cell>& cells, cons
 /// The cell's JSON when it is on disk, parses and carries spec's digest (a finished, current cell).
 [[nodiscard]] std::optional<nlohmann::json> current_cell_json(const MatrixSpec& spec, const std::filesystem::path& out_dir,
                                                               const std::string& id);
+/// The result in the cell's current file (nullopt when there is none: see current_cell_json), with
+/// its stored trace checked when the matrix stores traces (read_cell_trace). Throws CorruptCellFile.
+[[nodiscard]] std::optional<CellResult> read_finished_cell(const MatrixSpec& spec, const std::filesystem::path& out_dir,
+                                                           const std::string& id);
+/// The stored trace of the cell whose result is `result`. Throws CorruptCellFile when the file is
+/// missing, is not a trace (plant::TraceCsvError's located message) or holds other samples than the
+/// cell file records (its sample count and last sample time: a file cut after a whole row).
+[[nodiscard]] plant::FlightResult read_cell_trace(const std::filesystem::path& out_dir, const CellResult& result);
 /// Whether name is a temporary file of reports::temporary_path_for ("<file>.tmp-<pid>-<n>").
 [[nodiscard]] bool is_temporary_file_name(std::string_view name);
 /// Removes every temporary file under out_dir that an interrupted run left behind (cell files,
