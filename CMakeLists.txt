@@ -15,6 +15,26 @@ option(QUADFAULT_NATIVE "Compile everything with -march=native (explicit opt-in:
 if(QUADFAULT_NATIVE)
   add_compile_options(-march=native)
 endif()
+option(QUADFAULT_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (CI's sanitizer stage)" OFF)
+option(QUADFAULT_FUZZ "Also build the fuzz targets as libFuzzer executables (clang; implies QUADFAULT_SANITIZE)" OFF)
+if(QUADFAULT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "QUADFAULT_FUZZ needs clang (libFuzzer), e.g. CXX=clang++-14; this is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  set(QUADFAULT_SANITIZE ON)
+endif()
+if(QUADFAULT_SANITIZE)
+  # ASan and UBSan with clang's float-cast-overflow (a double out of an integer's range is UB);
+  # every report is fatal (no recovery), so a finding fails its test. The installed-package tests
+  # build their consumers with the same flags (QUADFAULT_SANITIZER_FLAGS).
+  set(QUADFAULT_SANITIZER_FLAGS -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+                                -fno-omit-frame-pointer)
+  add_compile_options(${QUADFAULT_SANITIZER_FLAGS})
+  add_link_options(${QUADFAULT_SANITIZER_FLAGS})
+endif()
+if(QUADFAULT_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback from every library
+endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(QuadfaultWarnings)

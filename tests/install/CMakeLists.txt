@@ -1,10 +1,12 @@
 # The installed package: `cmake --install` into a temporary prefix, move the prefix (the tree must be
 # relocatable), then configure, build and run a consumer project against it.
 set(work ${CMAKE_CURRENT_BINARY_DIR}/consumer-work)
+# A sanitizer build installs instrumented libraries: the consumers build with the same flags.
+list(JOIN QUADFAULT_SANITIZER_FLAGS " " consumer_flags)
 add_test(NAME install_consumer
          COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -DPROJECT=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK=${work} -DRUN=consumer
-                 -DCXX=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                 -DCXX=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" "-DCXX_FLAGS=${consumer_flags}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/build_against_install.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 RESOURCE_LOCK install_prefix)
 # The example of README's "Bring your own controller": a controller of its own, registered in-process
@@ -16,6 +18,6 @@ add_test(NAME install_example_custom_controller
                  -DPROJECT=${PROJECT_SOURCE_DIR}/examples/custom_controller -DWORK=${example_work} -DRUN=fly_matrix
                  "-DRUN_ARGS=${PROJECT_SOURCE_DIR}/examples/custom_controller/matrix.yaml;${example_work}/out;2"
                  -DPLUGIN=pd_plugin.so
-                 -DCXX=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}"
+                 -DCXX=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" "-DCXX_FLAGS=${consumer_flags}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/build_against_install.cmake)
 set_tests_properties(install_example_custom_controller PROPERTIES TIMEOUT 900 RESOURCE_LOCK install_prefix)

@@ -1,5 +1,6 @@
 # cmake -DBUILD_DIR=<quadfault build> -DSOURCE_DIR=<quadfault source> -DPROJECT=<consumer source>
 #       -DWORK=<scratch dir> -DRUN=<executable> [-DRUN_ARGS=a;b] -DCXX=<compiler> [-DLAUNCHER=ccache]
+#       [-DCXX_FLAGS=<flags the installed libraries need, e.g. the sanitizer build's>]
 #       [-DPLUGIN=<module PROJECT builds>] -P build_against_install.cmake
 # Installs BUILD_DIR into WORK/staged, moves it to WORK/moved (so nothing may point back at the
 # staged prefix), checks that no installed CMake file or header names the build or source tree, then
@@ -39,6 +40,9 @@ set(config_args -S ${PROJECT} -B ${WORK}/build -DCMAKE_BUILD_TYPE=Release -DCMAK
                 -DCMAKE_CXX_COMPILER=${CXX})
 if(LAUNCHER)
   list(APPEND config_args -DCMAKE_CXX_COMPILER_LAUNCHER=${LAUNCHER})
+endif()
+if(CXX_FLAGS)
+  list(APPEND config_args "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}")
 endif()
 run(${CMAKE_COMMAND} ${config_args})
 run(${CMAKE_COMMAND} --build ${WORK}/build -j2)

@@ -1,0 +1,5 @@
+name: t
+scenarios: [fig7a]
+controllers: [{name: "", base: dob}]
+---
+[

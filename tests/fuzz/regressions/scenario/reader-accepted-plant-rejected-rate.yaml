@@ -1,0 +1,9 @@
+# expect: 9:19 rates.mocap_hz
+# why: every loop ticks on whole physics steps (issue 11: the reader once accepted it, the plant rejected it)
+name: bad
+duration_s: 10
+seed: 1
+initial: {position_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 2], time_s: 0.5}
+metric: {axis: z, step_m: 1.0, window_from_s: 5, window_to_s: 10}
+rates: {mocap_hz: 300}
