@@ -50,7 +50,6 @@ using FaultTypes = std::variant<${fault_type_alternatives}>;
 
 add_library(quadfault_faults
   ${fault_type_sources}
-  src/invalid_field.cpp
   src/vector_checks.cpp
   src/schedule.cpp
   src/turbulence.cpp

@@ -73,7 +73,7 @@ void GainSet::validate() const {
     const bool is_gain = std::any_of(f.begin(), f.end(), [&](const GainField& g) { return g.name == e.field(); });
     if (!is_gain) throw;
     // A rule across fields of the struct, restated against the controller's name.
-    fail_parameter(controller_, e.field(), e.value(), e.rule());
+    throw InvalidParameter(controller_, e.field(), e.value(), e.rule());
   }
 }
 

@@ -1,24 +1,25 @@
 #include "quadfault/core/validation.hpp"
 
-#include <sstream>
-
 namespace quadfault::core {
 
 namespace {
-std::string message(std::string_view owner, std::string_view field, double value, std::string_view rule) {
-  std::ostringstream msg;
-  msg.precision(17);
-  msg << owner << "." << field << " = " << value << ": " << rule;
-  return msg.str();
+std::string joined_key(std::string_view owner, std::string_view field) {
+  return owner.empty() ? std::string(field) : std::string(owner) + "." + std::string(field);
 }
 }  // namespace
 
-InvalidParameter::InvalidParameter(std::string owner, std::string field, double value, std::string rule)
-    : std::invalid_argument(message(owner, field, value, rule)),
-      owner_(std::move(owner)), field_(std::move(field)), rule_(std::move(rule)), value_(value) {}
+InvalidParameter::InvalidParameter(std::string owner, std::string field, std::string value, std::string rule)
+    : std::invalid_argument(joined_key(owner, field) + " = " + value + ": " + rule),
+      owner_(std::move(owner)), field_(std::move(field)), value_(std::move(value)), rule_(std::move(rule)) {}
+
+std::string InvalidParameter::key() const { return joined_key(owner_, field_); }
+
+InvalidParameter InvalidParameter::within(std::string_view prefix) const {
+  return InvalidParameter(owner_, std::string(prefix) + field_, value_, rule_);
+}
 
 void fail_parameter(std::string_view owner, std::string_view field, double value, std::string_view rule) {
-  throw InvalidParameter(std::string(owner), std::string(field), value, std::string(rule));
+  throw InvalidParameter(std::string(owner), std::string(field), number_text(value), std::string(rule));
 }
 
 }  // namespace quadfault::core

@@ -4,7 +4,7 @@
 
 #include <limits>
 
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 
 namespace quadfault::faults {
 
@@ -12,14 +12,14 @@ void DelayJitterParams::validate(double duration_s) const {
   schedule.validate(duration_s);
   require_finite("max_extra_s", max_extra_s);
   if (!(max_extra_s > 0.0 && max_extra_s <= 1.0))
-    throw InvalidField("max_extra_s", number_text(max_extra_s), "must be in (0, 1] s");
+    throw InvalidParameter("max_extra_s", number_text(max_extra_s), "must be in (0, 1] s");
   require_finite("mean_extra_s", mean_extra_s);
   if (!(mean_extra_s > 0.0 && mean_extra_s < max_extra_s))
-    throw InvalidField("mean_extra_s", number_text(mean_extra_s),
+    throw InvalidParameter("mean_extra_s", number_text(mean_extra_s),
                        fmt::format("must be in (0, max_extra_s = {})", number_text(max_extra_s)));
   require_finite("loss_probability", loss_probability);
   if (!(loss_probability >= 0.0 && loss_probability < 1.0))
-    throw InvalidField("loss_probability", number_text(loss_probability), "must be in [0, 1)");
+    throw InvalidParameter("loss_probability", number_text(loss_probability), "must be in [0, 1)");
 }
 
 DelayJitter::DelayJitter(const DelayJitterParams& params) : params_(params), alpha_(1.0), beta_(1.0) {

@@ -7,7 +7,7 @@
 #include <limits>
 #include <numbers>
 
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/vector_checks.hpp"
 
 namespace quadfault::faults {
@@ -23,14 +23,14 @@ void FanWindParams::validate(double duration_s) const {
   require_finite("position_m", fan_position_W_m);
   require_finite("direction", direction_W);
   if (!(direction_W.norm() > 1e-9))
-    throw InvalidField("direction", vector_text(direction_W), "must not be the zero vector");
+    throw InvalidParameter("direction", vector_text(direction_W), "must not be the zero vector");
   require_finite("c0_mps", c0_mps);
   require_finite("c1_per_s", c1_per_s);
   require_finite("c2_per_ms", c2_per_ms);
   const double fan_x_m = fan_position_W_m.dot(direction_W.normalized());
   require_finite("fit_end_m", fit_end_m);
   if (!(fit_end_m > fan_x_m))
-    throw InvalidField("fit_end_m", number_text(fit_end_m),
+    throw InvalidParameter("fit_end_m", number_text(fit_end_m),
                        fmt::format("must be downstream of the fan (axial coordinate {})", number_text(fan_x_m)));
   // The speed must not be negative anywhere on [fan_x, fit_end]: check the ends and the vertex.
   double lowest_mps = std::min(quadratic(*this, fan_x_m), quadratic(*this, fit_end_m));
@@ -40,7 +40,7 @@ void FanWindParams::validate(double duration_s) const {
       lowest_mps = std::min(lowest_mps, quadratic(*this, vertex_m));
   }
   if (lowest_mps < 0.0)
-    throw InvalidField("c0_mps", number_text(c0_mps),
+    throw InvalidParameter("c0_mps", number_text(c0_mps),
                        fmt::format("the eq 40 profile goes negative ({} m/s) between the fan and fit_end_m",
                                    number_text(lowest_mps)));
   require_positive("half_width_m", half_width_m);

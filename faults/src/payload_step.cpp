@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/vector_checks.hpp"
 
 namespace quadfault::faults {
@@ -11,7 +11,7 @@ void PayloadStepParams::validate(double duration_s) const {
   schedule.validate(duration_s);
   require_finite("mass_kg", mass_kg);
   if (!(mass_kg > 0.0 && mass_kg <= 5.0))
-    throw InvalidField("mass_kg", number_text(mass_kg), "must be in (0, 5] kg");
+    throw InvalidParameter("mass_kg", number_text(mass_kg), "must be in (0, 5] kg");
   require_norm_at_most("offset_m", offset_B_m, 1.0);
 }
 

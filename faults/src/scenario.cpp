@@ -5,7 +5,7 @@
 #include <algorithm>
 
 #include "quadfault/core/controller_registry.hpp"
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/scenario_flight.hpp"
 #include "quadfault/faults/vector_checks.hpp"
 #include "quadfault/plant/perturbation.hpp"
@@ -14,24 +14,24 @@ namespace quadfault::faults {
 
 namespace {
 
-/// Runs check(); an InvalidField it throws gets prefix in front of its key.
+/// Runs check(); an InvalidParameter it throws gets prefix in front of its key.
 template <class F>
 void within(const std::string& prefix, F&& check) {
   try {
     check();
-  } catch (const InvalidField& e) {
-    throw InvalidField(prefix + e.key(), e.value(), e.reason());
+  } catch (const InvalidParameter& e) {
+    throw e.within(prefix);
   }
 }
 
 void validate_name(const std::string& name) {
-  if (const auto problem = name_problem(name)) throw InvalidField("name", name, *problem);
+  if (const auto problem = name_problem(name)) throw InvalidParameter("name", name, *problem);
 }
 
 void validate_time(std::string_view key, double t_s, double duration_s) {
   require_finite(key, t_s);
   if (!(t_s >= 0.0 && t_s <= duration_s))
-    throw InvalidField(std::string(key), number_text(t_s),
+    throw InvalidParameter(std::string(key), number_text(t_s),
                        fmt::format("must be in [0, duration_s = {}]", number_text(duration_s)));
 }
 
@@ -48,7 +48,7 @@ void validate_reference(const ReferenceSpec& reference, double duration_s) {
       require_finite("start_m", r.start_m);
       require_finite("target_m", r.target_m);
       if (!((r.target_m - r.start_m).norm() > 0.0))
-        throw InvalidField("target_m", vector_text(r.target_m), "must differ from start_m");
+        throw InvalidParameter("target_m", vector_text(r.target_m), "must differ from start_m");
       validate_time("start_s", r.start_s, duration_s);
       require_in_range("speed_mps", r.speed_mps, 1e-3, 20.0);
       require_finite("yaw_rad", r.yaw_rad);
@@ -99,29 +99,29 @@ std::string scenario_key_of(std::string_view message) {
 
 /// One set of rules (issue 11): whatever this reader accepts, the flight set-up accepts. The
 /// FlightModel the scenario maps to is validated with the plant's own rules (e.g. every loop rate
-/// divides physics_hz); a failure is the scenario's InvalidField.
+/// divides physics_hz); a failure is the scenario's InvalidParameter.
 void validate_flight_setup(const Scenario& s) {
   try {
     make_flight_model(s).validate();
   } catch (const std::invalid_argument& e) {
-    throw InvalidField(scenario_key_of(e.what()), "", e.what());
+    throw InvalidParameter(scenario_key_of(e.what()), "", e.what());
   }
 }
 
 void validate_metric(const MetricSpec& metric, double duration_s) {
   if (metric.step_m.has_value() == metric.step_mps.has_value())
-    throw InvalidField("step_m", metric.step_m ? number_text(*metric.step_m) : "",
+    throw InvalidParameter("step_m", metric.step_m ? number_text(*metric.step_m) : "",
                        "give exactly one of step_m (judge position) and step_mps (judge velocity)");
   if (metric.step_m) require_positive("step_m", *metric.step_m);
   if (metric.step_mps) require_positive("step_mps", *metric.step_mps);
   validate_time("window_from_s", metric.window_from_s, duration_s);
   validate_time("window_to_s", metric.window_to_s, duration_s);
   if (!(metric.window_to_s > metric.window_from_s))
-    throw InvalidField("window_to_s", number_text(metric.window_to_s),
+    throw InvalidParameter("window_to_s", number_text(metric.window_to_s),
                        fmt::format("must be after window_from_s ({})", number_text(metric.window_from_s)));
   require_finite("band_percent", metric.band_percent);
   if (!(metric.band_percent > 0.0 && metric.band_percent <= 100.0))
-    throw InvalidField("band_percent", number_text(metric.band_percent), "must be in (0, 100]");
+    throw InvalidParameter("band_percent", number_text(metric.band_percent), "must be in (0, 100]");
   if (metric.settle_from_s) validate_time("settle_from_s", *metric.settle_from_s, duration_s);
 }
 
@@ -131,7 +131,7 @@ void validate_paper(const PaperFigures& paper) {
     if (std::find(known.begin(), known.end(), controller) == known.end()) {
       std::string names;
       for (const auto& n : known) names += (names.empty() ? "" : ", ") + n;
-      throw InvalidField(fmt::format("results.{}", controller), controller,
+      throw InvalidParameter(fmt::format("results.{}", controller), controller,
                          fmt::format("is not a registered controller ({})", names));
     }
     if (result.sse_percent) require_non_negative(fmt::format("results.{}.sse_percent", controller), *result.sse_percent);
@@ -159,7 +159,7 @@ void validate(const Scenario& s) {
   validate_name(s.name);
   require_finite("duration_s", s.duration_s);
   if (!(s.duration_s > 0.0 && s.duration_s <= 600.0))
-    throw InvalidField("duration_s", number_text(s.duration_s), "must be in (0, 600] s");
+    throw InvalidParameter("duration_s", number_text(s.duration_s), "must be in (0, 600] s");
   within("initial.", [&] {
     require_finite("position_m", s.initial.position_m);
     require_finite("yaw_rad", s.initial.yaw_rad);
@@ -172,7 +172,7 @@ void validate(const Scenario& s) {
            [&] { std::visit([&](const auto& f) { f.validate(s.duration_s); }, s.faults[i]); });
     if (std::holds_alternative<PayloadStepParams>(s.faults[i]) &&
         ++payloads > plant::VehicleCondition::kMaxAttached)
-      throw InvalidField(fmt::format("faults[{}].type", i), "payload_step",
+      throw InvalidParameter(fmt::format("faults[{}].type", i), "payload_step",
                          fmt::format("more than {} payloads (VehicleCondition::kMaxAttached)",
                                      plant::VehicleCondition::kMaxAttached));
   }

@@ -5,7 +5,7 @@
 #include <functional>
 #include <span>
 
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/scenario_error.hpp"
 
 namespace quadfault::faults {
@@ -116,8 +116,8 @@ void set_parameter(Scenario& scenario, std::string_view name, double value) {
   *target = value;
   try {
     validate(copy);
-  } catch (const InvalidField& e) {
-    throw ScenarioError(file_of(scenario), std::nullopt, e.key(), e.value(), e.reason());
+  } catch (const InvalidParameter& e) {
+    throw ScenarioError(file_of(scenario), std::nullopt, e.key(), e.value(), e.rule());
   }
   scenario = std::move(copy);
 }

@@ -4,7 +4,7 @@
 
 
 #include "quadfault/faults/input_file.hpp"
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/yaml_reader.hpp"
 
 namespace quadfault::faults {
@@ -92,8 +92,8 @@ Scenario parse_scenario_text(std::string_view yaml_text, std::string_view file_n
   }
   try {
     validate(scenario);
-  } catch (const InvalidField& e) {
-    throw ScenarioError(ctx.file(), ctx.locate(e.key()), e.key(), e.value(), e.reason());
+  } catch (const InvalidParameter& e) {
+    throw ScenarioError(ctx.file(), ctx.locate(e.key()), e.key(), e.value(), e.rule());
   }
   return scenario;
 }

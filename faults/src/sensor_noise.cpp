@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 
 namespace quadfault::faults {
 

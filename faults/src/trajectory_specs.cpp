@@ -9,7 +9,7 @@
 #include "quadfault/core/lissajous_reference.hpp"
 #include "quadfault/core/min_snap_reference.hpp"
 #include "quadfault/core/reference_feasibility.hpp"
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/vector_checks.hpp"
 
 namespace quadfault::faults {
@@ -21,7 +21,7 @@ using Ptr = std::shared_ptr<const core::ReferenceTrajectory>;
 void validate_start(double start_s, double duration_s) {
   require_finite("start_s", start_s);
   if (!(start_s >= 0.0 && start_s < duration_s))
-    throw InvalidField("start_s", number_text(start_s),
+    throw InvalidParameter("start_s", number_text(start_s),
                        fmt::format("must be in [0, duration_s = {})", number_text(duration_s)));
 }
 
@@ -29,7 +29,7 @@ void validate_start(double start_s, double duration_s) {
 void one_positive(std::string_view a_key, const std::optional<double>& a, std::string_view b_key,
                   const std::optional<double>& b) {
   if (a.has_value() == b.has_value())
-    throw InvalidField(std::string(a_key), a ? number_text(*a) : "",
+    throw InvalidParameter(std::string(a_key), a ? number_text(*a) : "",
                        fmt::format("give exactly one of {} and {}", a_key, b_key));
   if (a) require_positive(a_key, *a);
   if (b) require_positive(b_key, *b);
@@ -42,7 +42,7 @@ void check_demand(const core::ReferenceTrajectory& ref, double duration_s, std::
   const core::InputLimits limits;
   const std::string why = core::infeasibility(core::reference_demand(ref, 0.0, duration_s, vehicle), vehicle, limits);
   if (!why.empty())
-    throw InvalidField(std::string(speed_key), number_text(speed_value), "the trajectory " + why);
+    throw InvalidParameter(std::string(speed_key), number_text(speed_value), "the trajectory " + why);
 }
 
 double circle_speed_mps(const CircleReferenceSpec& r) {
@@ -107,13 +107,13 @@ void validate_tracking(const TrackingJudgeSpec& t, double duration_s) {
   require_positive("tube_radius_m", t.tube_radius_m);
   require_positive("safety_radius_m", t.safety_radius_m);
   if (!(t.safety_radius_m > t.tube_radius_m))
-    throw InvalidField("safety_radius_m", number_text(t.safety_radius_m),
+    throw InvalidParameter("safety_radius_m", number_text(t.safety_radius_m),
                        fmt::format("must exceed tube_radius_m ({})", number_text(t.tube_radius_m)));
   for (const auto& [key, value] : {std::pair{"window_from_s", t.window_from_s}, std::pair{"window_to_s", t.window_to_s}})
     if (value && !(*value >= 0.0 && *value <= duration_s))
-      throw InvalidField(key, number_text(*value), fmt::format("must be in [0, duration_s = {}]", number_text(duration_s)));
+      throw InvalidParameter(key, number_text(*value), fmt::format("must be in [0, duration_s = {}]", number_text(duration_s)));
   if (t.window_from_s && t.window_to_s && !(*t.window_to_s > *t.window_from_s))
-    throw InvalidField("window_to_s", number_text(*t.window_to_s),
+    throw InvalidParameter("window_to_s", number_text(*t.window_to_s),
                        fmt::format("must be after window_from_s ({})", number_text(*t.window_from_s)));
 }
 
@@ -145,9 +145,9 @@ void validate_trajectory(const LissajousReferenceSpec& r, double duration_s) {
   require_finite("amplitude_m", r.amplitude_m);
   for (int i = 0; i < 3; ++i)
     if (r.amplitude_m[i] < 0.0)
-      throw InvalidField(fmt::format("amplitude_m[{}]", i), number_text(r.amplitude_m[i]), "must be >= 0");
+      throw InvalidParameter(fmt::format("amplitude_m[{}]", i), number_text(r.amplitude_m[i]), "must be >= 0");
   if (!(r.amplitude_m.maxCoeff() > 0.0))
-    throw InvalidField("amplitude_m", vector_text(r.amplitude_m), "needs one axis > 0");
+    throw InvalidParameter("amplitude_m", vector_text(r.amplitude_m), "needs one axis > 0");
   require_finite("harmonic", r.harmonic);
   require_finite("phase_rad", r.phase_rad);
   require_positive("period_s", r.period_s);
@@ -159,12 +159,12 @@ void validate_trajectory(const LissajousReferenceSpec& r, double duration_s) {
 
 void validate_trajectory(const MinSnapReferenceSpec& r, double duration_s) {
   if (r.waypoints_m.size() < 2)
-    throw InvalidField("waypoints_m", std::to_string(r.waypoints_m.size()) + " waypoint(s)",
+    throw InvalidParameter("waypoints_m", std::to_string(r.waypoints_m.size()) + " waypoint(s)",
                        "needs at least 2 distinct waypoints");
   for (std::size_t k = 0; k < r.waypoints_m.size(); ++k) {
     require_finite(fmt::format("waypoints_m[{}]", k), r.waypoints_m[k]);
     if (k > 0 && r.waypoints_m[k] == r.waypoints_m[k - 1])
-      throw InvalidField(fmt::format("waypoints_m[{}]", k), vector_text(r.waypoints_m[k]),
+      throw InvalidParameter(fmt::format("waypoints_m[{}]", k), vector_text(r.waypoints_m[k]),
                          "repeats the waypoint before it (a segment of zero length)");
   }
   require_positive("average_speed_mps", r.average_speed_mps);

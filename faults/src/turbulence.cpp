@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 
 namespace quadfault::faults {
 

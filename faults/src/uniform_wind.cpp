@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <limits>
 
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/vector_checks.hpp"
 
 namespace quadfault::faults {
@@ -17,8 +17,8 @@ void UniformWindParams::validate(double duration_s) const {
   if (turbulence) {
     try {
       turbulence->validate();
-    } catch (const InvalidField& e) {
-      throw InvalidField(fmt::format("turbulence.{}", e.key()), e.value(), e.reason());
+    } catch (const InvalidParameter& e) {
+      throw e.within("turbulence.");
     }
   }
 }

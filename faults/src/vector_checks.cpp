@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 
 namespace quadfault::faults {
 
@@ -11,13 +11,13 @@ std::string vector_text(const core::Vec3& v) {
 }
 
 void require_finite(std::string_view key, const core::Vec3& v) {
-  if (!v.allFinite()) throw InvalidField(std::string(key), vector_text(v), "must be finite");
+  if (!v.allFinite()) throw InvalidParameter(std::string(key), vector_text(v), "must be finite");
 }
 
 void require_norm_at_most(std::string_view key, const core::Vec3& v, double max_norm) {
   require_finite(key, v);
   if (v.norm() > max_norm)
-    throw InvalidField(std::string(key), vector_text(v),
+    throw InvalidParameter(std::string(key), vector_text(v),
                        fmt::format("magnitude must be <= {}", number_text(max_norm)));
 }
 

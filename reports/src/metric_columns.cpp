@@ -88,4 +88,11 @@ std::vector<std::string_view> all_metric_keys() {
   return keys;
 }
 
+std::vector<std::string_view> summary_metric_keys() {
+  std::vector<std::string_view> keys;
+  for (const MetricColumn& c : kMetricColumns)
+    if (c.in_summary) keys.push_back(c.key);
+  return keys;
+}
+
 }  // namespace quadfault::reports

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <vector>
 
+#include "quadfault/reports/metric_columns.hpp"
 #include "series.hpp"
 
 namespace quadfault::reports {
@@ -111,10 +112,7 @@ void measure_fault(const AxisSeries& s, const MetricSpec& spec, FlightMetrics& m
 }
 
 void set_all(FlightMetrics& m, MetricStatus status) {
-  const Metric none = Metric::missing(status);
-  m.settling_time_s = m.recovery_time_s = m.sse_abs_pct = m.sse_signed_pct = m.overshoot_pct = none;
-  m.rise_time_s = m.rmse_m = m.rmse_after_fault_m = none;
-  m.peak_deviation_after_fault_m = m.peak_deviation_after_fault_pct = none;
+  for (const MetricColumn& c : kMetricColumns) m.*c.member = Metric::missing(status);
 }
 
 }  // namespace

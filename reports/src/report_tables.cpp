@@ -8,8 +8,7 @@
 namespace quadfault::reports {
 namespace {
 
-const std::vector<std::string_view> kSummaryKeys{"settling_time_s", "recovery_time_s", "sse_abs_pct", "overshoot_pct",
-                                                 "peak_deviation_after_fault_pct"};
+const std::vector<std::string_view> kSummaryKeys = summary_metric_keys();
 
 /// The paper's figures about one controller in one scenario, joined with "; ".
 std::string paper_figures(const ScenarioComparison& scenario, const std::string& controller, std::string_view none) {

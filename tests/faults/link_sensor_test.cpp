@@ -5,7 +5,7 @@
 #include <cmath>
 #include <vector>
 
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/delay_jitter.hpp"
 #include "quadfault/faults/sensor_noise.hpp"
 
@@ -73,9 +73,9 @@ TEST(DelayJitter, SameSeedSameSequenceDifferentSeedDifferent) {
 }
 
 TEST(DelayJitter, RejectsAMeanOutsideTheBound) {
-  EXPECT_THROW(DelayJitter({Schedule{}, 0.03, 0.02, 0.0}), InvalidField);
-  EXPECT_THROW(DelayJitter({Schedule{}, 0.0, 0.02, 0.0}), InvalidField);
-  EXPECT_THROW(DelayJitter({Schedule{}, 0.01, 0.02, 1.0}), InvalidField);
+  EXPECT_THROW(DelayJitter({Schedule{}, 0.03, 0.02, 0.0}), InvalidParameter);
+  EXPECT_THROW(DelayJitter({Schedule{}, 0.0, 0.02, 0.0}), InvalidParameter);
+  EXPECT_THROW(DelayJitter({Schedule{}, 0.01, 0.02, 1.0}), InvalidParameter);
 }
 
 std::vector<double> noise_samples(std::uint64_t seed, int n) {

@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "fault_probe.hpp"
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/fault_spec.hpp"
 #include "quadfault/faults/scenario_parser.hpp"
 
@@ -81,14 +81,14 @@ TEST(Schedule, EveryFaultTypeStartsAndEndsWithinOnePhysicsStep) {
 }
 
 TEST(Schedule, RejectsImpossibleTimes) {
-  EXPECT_THROW((Schedule{-1.0, std::nullopt}.validate(10.0)), InvalidField);
-  EXPECT_THROW((Schedule{3.0, 3.0}.validate(10.0)), InvalidField);
-  EXPECT_THROW((Schedule{3.0, 2.0}.validate(10.0)), InvalidField);
-  EXPECT_THROW((Schedule{11.0, std::nullopt}.validate(10.0)), InvalidField);
+  EXPECT_THROW((Schedule{-1.0, std::nullopt}.validate(10.0)), InvalidParameter);
+  EXPECT_THROW((Schedule{3.0, 3.0}.validate(10.0)), InvalidParameter);
+  EXPECT_THROW((Schedule{3.0, 2.0}.validate(10.0)), InvalidParameter);
+  EXPECT_THROW((Schedule{11.0, std::nullopt}.validate(10.0)), InvalidParameter);
   EXPECT_NO_THROW((Schedule{3.0, 4.0}.validate(10.0)));
   try {
     Schedule{3.0, 2.0}.validate(10.0);
-  } catch (const InvalidField& e) {
+  } catch (const InvalidParameter& e) {
     EXPECT_EQ(e.key(), "end_s");
     EXPECT_EQ(e.value(), "2");
   }

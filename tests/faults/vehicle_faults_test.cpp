@@ -4,7 +4,7 @@
 
 #include "fault_probe.hpp"
 #include "quadfault/core/rotor_curve.hpp"
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/drag_board.hpp"
 #include "quadfault/faults/payload_step.hpp"
 #include "quadfault/faults/rotor_damage.hpp"
@@ -25,10 +25,10 @@ TEST(PayloadStep, AttachesItsMassAndOffsetWhileScheduled) {
 }
 
 TEST(PayloadStep, RejectsImpossibleMassAndOffset) {
-  EXPECT_THROW(PayloadStep({Schedule{}, -0.1, core::Vec3::Zero()}), InvalidField);
-  EXPECT_THROW(PayloadStep({Schedule{}, 0.0, core::Vec3::Zero()}), InvalidField);
-  EXPECT_THROW(PayloadStep({Schedule{}, 0.2, core::Vec3(2.0, 0.0, 0.0)}), InvalidField);
-  EXPECT_THROW(PayloadStep({Schedule{}, std::nan(""), core::Vec3::Zero()}), InvalidField);
+  EXPECT_THROW(PayloadStep({Schedule{}, -0.1, core::Vec3::Zero()}), InvalidParameter);
+  EXPECT_THROW(PayloadStep({Schedule{}, 0.0, core::Vec3::Zero()}), InvalidParameter);
+  EXPECT_THROW(PayloadStep({Schedule{}, 0.2, core::Vec3(2.0, 0.0, 0.0)}), InvalidParameter);
+  EXPECT_THROW(PayloadStep({Schedule{}, std::nan(""), core::Vec3::Zero()}), InvalidParameter);
 }
 
 /// U1 and U4 of eq 1 from the rotor speeds and the condition's efficiencies (eq 34-35):
@@ -83,10 +83,10 @@ TEST(RotorDamage, TwoDamagesOnOneRotorCompoundAndImbalanceAdds) {
 }
 
 TEST(RotorDamage, RejectsRotorFourAndTotalLoss) {
-  EXPECT_THROW(RotorDamage({Schedule{}, 4, 0.2, 0.0}), InvalidField);
-  EXPECT_THROW(RotorDamage({Schedule{}, -1, 0.2, 0.0}), InvalidField);
-  EXPECT_THROW(RotorDamage({Schedule{}, 0, 1.0, 0.0}), InvalidField);
-  EXPECT_THROW(RotorDamage({Schedule{}, 0, 0.2, -1.0}), InvalidField);
+  EXPECT_THROW(RotorDamage({Schedule{}, 4, 0.2, 0.0}), InvalidParameter);
+  EXPECT_THROW(RotorDamage({Schedule{}, -1, 0.2, 0.0}), InvalidParameter);
+  EXPECT_THROW(RotorDamage({Schedule{}, 0, 1.0, 0.0}), InvalidParameter);
+  EXPECT_THROW(RotorDamage({Schedule{}, 0, 0.2, -1.0}), InvalidParameter);
 }
 
 TEST(DragBoard, MultipliesDragWhileScheduled) {

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "fault_probe.hpp"
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/fan_wind.hpp"
 #include "quadfault/faults/uniform_wind.hpp"
 
@@ -77,10 +77,10 @@ TEST(FanWind, RampReachesFullSpeedAtItsEnd) {
 TEST(FanWind, RejectsANegativeProfileAndAZeroDirection) {
   FanWindParams negative = paper_fan();
   negative.c0_mps = 0.5;  // minimum at the vertex: 0.5 - 2.0^2 / (4 * 1.4) = -0.214 m/s
-  EXPECT_THROW(FanWind{negative}, InvalidField);
+  EXPECT_THROW(FanWind{negative}, InvalidParameter);
   FanWindParams still = paper_fan();
   still.direction_W = core::Vec3::Zero();
-  EXPECT_THROW(FanWind{still}, InvalidField);
+  EXPECT_THROW(FanWind{still}, InvalidParameter);
 }
 
 TEST(UniformWind, StepAndRampReachFullStrengthOnTime) {

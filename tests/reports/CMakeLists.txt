@@ -16,3 +16,6 @@ quadfault_add_test(reports_velocity_report_test
 quadfault_add_test(reports_tracking_metrics_test
   SOURCES tracking_metrics_test.cpp
   LIBS quadfault::reports)
+quadfault_add_test(reports_schema_test
+  SOURCES schema_test.cpp
+  LIBS quadfault::reports)

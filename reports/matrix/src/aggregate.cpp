@@ -6,7 +6,7 @@
 
 #include <fmt/format.h>
 
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/matrix/cell_runner.hpp"
 #include "quadfault/matrix/junit.hpp"
 #include "quadfault/matrix/ranking.hpp"
@@ -62,8 +62,7 @@ reports::Table results_csv(const std::vector<CellResult>& results) {
 }
 
 reports::Table results_markdown(const std::vector<CellResult>& results) {
-  const std::vector<std::string_view> keys = {"settling_time_s", "recovery_time_s", "sse_abs_pct", "overshoot_pct",
-                                              "peak_deviation_after_fault_pct"};
+  const std::vector<std::string_view> keys = reports::summary_metric_keys();
   reports::Table t;
   t.header = {"Cell", "Outcome"};
   for (auto& h : reports::markdown_headers(keys)) t.header.push_back(h);

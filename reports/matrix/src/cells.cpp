@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cctype>
 
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/scenario_parameters.hpp"
 
 namespace quadfault::matrix {

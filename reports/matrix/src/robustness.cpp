@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/reports/metric_columns.hpp"
 #include "quadfault/reports/number_format.hpp"
 

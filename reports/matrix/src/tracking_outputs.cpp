@@ -7,7 +7,7 @@
 #include <map>
 #include <numeric>
 
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/matrix/cells.hpp"
 #include "quadfault/matrix/runner.hpp"
 #include "quadfault/reports/atomic_file.hpp"

@@ -1,5 +1,9 @@
 #pragma once
-// Helpers for the validate() methods of the parameter structs: each names the field, the value and the rule.
+// The one validation family of every parameter struct (controller gains, vehicle, references, fault
+// and scenario sections): each helper names the field, the value and the broken rule.
+// A struct that knows its name passes it as owner ("VehicleParams", "pid"); a section of a
+// scenario file leaves it out, and the parser that knows where the section is adds the file, line
+// and column (faults/src/scenario_parser.cpp) or a prefix (InvalidParameter::within).
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -10,20 +14,26 @@
 
 namespace quadfault::core {
 
-/// Thrown by validate(): the message names the struct, the field, the value and the broken rule,
-/// "owner.field = value: rule". A free-text one (first constructor) has empty parts.
+/// Thrown by validate(): "owner.field = value: rule" ("field = value: rule" without an owner).
+/// A free-text one (first constructor) has empty parts.
 class InvalidParameter : public std::invalid_argument {
  public:
-  using std::invalid_argument::invalid_argument;
-  InvalidParameter(std::string owner, std::string field, double value, std::string rule);
+  explicit InvalidParameter(const std::string& what) : std::invalid_argument(what) {}
+  /// value is the text shown (number_text for a number).
+  InvalidParameter(std::string owner, std::string field, std::string value, std::string rule);
+  InvalidParameter(std::string field, std::string value, std::string rule)
+      : InvalidParameter({}, std::move(field), std::move(value), std::move(rule)) {}
   [[nodiscard]] const std::string& owner() const noexcept { return owner_; }
   [[nodiscard]] const std::string& field() const noexcept { return field_; }
-  [[nodiscard]] double value() const noexcept { return value_; }
+  [[nodiscard]] const std::string& value() const noexcept { return value_; }
   [[nodiscard]] const std::string& rule() const noexcept { return rule_; }
+  /// "owner.field", or "field" without an owner.
+  [[nodiscard]] std::string key() const;
+  /// The same error with prefix in front of its field ("turbulence." + "intensity_mps").
+  [[nodiscard]] InvalidParameter within(std::string_view prefix) const;
 
  private:
-  std::string owner_, field_, rule_;
-  double value_ = std::nan("");
+  std::string owner_, field_, value_, rule_;
 };
 
 [[noreturn]] void fail_parameter(std::string_view owner, std::string_view field, double value,
@@ -43,14 +53,20 @@ inline void require_non_negative(std::string_view owner, std::string_view field,
 inline void require_in_range(std::string_view owner, std::string_view field, double value, double lo,
                              double hi) {
   require_finite(owner, field, value);
-  if (!(value >= lo && value <= hi))
-    fail_parameter(owner, field, value,
-                   "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  if (!(value >= lo && value <= hi)) fail_parameter(owner, field, value, Range::closed(lo, hi).rule());
 }
 /// Throws unless value is finite and inside doc.range (the rule of fields.hpp).
 inline void require_field(std::string_view owner, std::string_view field, double value, const FieldDoc& doc) {
   require_finite(owner, field, value);
   if (!doc.range.contains(value)) fail_parameter(owner, field, value, doc.range.rule());
+}
+
+// The same rules for a section that does not know its name (the caller adds where it is).
+inline void require_finite(std::string_view field, double value) { require_finite({}, field, value); }
+inline void require_positive(std::string_view field, double value) { require_positive({}, field, value); }
+inline void require_non_negative(std::string_view field, double value) { require_non_negative({}, field, value); }
+inline void require_in_range(std::string_view field, double value, double lo, double hi) {
+  require_in_range({}, field, value, lo, hi);
 }
 
 /// Checks every number() and vector() field of a struct with visit() against its FieldDoc.

@@ -3,12 +3,22 @@
 // (quadfault/core/fields.hpp: the visitor protocol, Need, FieldDoc), as controller gains do: the
 // parser (faults/src/scenario_parser.cpp), the sweep setter (scenario_parameters.hpp) and the
 // parameter listing are its visitors.
+// A section's validate() checks with core's one validation family (quadfault/core/validation.hpp)
+// and throws core::InvalidParameter with the key relative to the section; the parser adds the
+// file, line and column.
 #include "quadfault/core/fields.hpp"
+#include "quadfault/core/validation.hpp"
 
 namespace quadfault::faults {
 
 using core::FieldDoc;
+using core::InvalidParameter;
 using core::Need;
+using core::number_text;
 using core::Range;
+using core::require_finite;
+using core::require_in_range;
+using core::require_non_negative;
+using core::require_positive;
 
 }  // namespace quadfault::faults

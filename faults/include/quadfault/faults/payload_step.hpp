@@ -32,7 +32,7 @@ struct PayloadStepParams {
 
 class PayloadStep final : public plant::VehiclePerturbation {
  public:
-  /// Throws InvalidField for invalid parameters.
+  /// Throws InvalidParameter for invalid parameters.
   explicit PayloadStep(const PayloadStepParams& params);
   void apply(const plant::PerturbationContext& ctx, std::mt19937_64& rng,
              plant::VehicleCondition& condition) noexcept override;

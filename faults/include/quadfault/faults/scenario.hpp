@@ -184,7 +184,7 @@ inline constexpr std::size_t kMaxNameBytes = 64;
 /// '-' and '_', longer than kMaxNameBytes), or nothing when it can.
 [[nodiscard]] std::optional<std::string> name_problem(std::string_view name);
 
-/// Checks every value and the rules between them; throws InvalidField whose key is the full dotted
+/// Checks every value and the rules between them; throws InvalidParameter whose key is the full dotted
 /// path ("faults[0].mass_kg").
 void validate(const Scenario& scenario);
 

@@ -18,7 +18,7 @@ struct Schedule {
   /// Time since onset (s); negative before it.
   [[nodiscard]] double elapsed_s(double t_s) const noexcept { return t_s - onset_s; }
 
-  /// Throws InvalidField for a negative or non-finite onset, an end not after the onset, or an
+  /// Throws InvalidParameter for a negative or non-finite onset, an end not after the onset, or an
   /// onset after the flight's duration_s (the fault would never act).
   void validate(double duration_s) const;
 

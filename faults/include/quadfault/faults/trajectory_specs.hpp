@@ -124,7 +124,7 @@ struct TrackingJudgeSpec {
   }
 };
 
-/// Throws InvalidField: radii > 0, safety > tube, the window inside [0, duration_s] and ordered.
+/// Throws InvalidParameter: radii > 0, safety > tube, the window inside [0, duration_s] and ordered.
 void validate_tracking(const TrackingJudgeSpec& t, double duration_s);
 
 /// The core reference of a spec (throws core::InvalidParameter on values validate would reject).
@@ -133,7 +133,7 @@ void validate_tracking(const TrackingJudgeSpec& t, double duration_s);
 [[nodiscard]] std::shared_ptr<const core::ReferenceTrajectory> make_trajectory(const LissajousReferenceSpec& r);
 [[nodiscard]] std::shared_ptr<const core::ReferenceTrajectory> make_trajectory(const MinSnapReferenceSpec& r);
 
-/// Throws InvalidField (key relative to the reference section) for an impossible trajectory: a value
+/// Throws InvalidParameter (key relative to the reference section) for an impossible trajectory: a value
 /// core rejects, a start outside [0, duration_s], or a demand beyond the default input limits of the
 /// controllers (core::InputLimits: tilt 0.5 rad, thrust 22 N) at any time of the flight; the error
 /// names the peak and the limit, at the key that sets the speed.

@@ -1,5 +1,5 @@
 #pragma once
-// Validation of vector fields, in the InvalidField style of invalid_field.hpp.
+// Validation of vector fields, in the style of core/validation.hpp (key, value text, rule).
 #include <string>
 #include <string_view>
 
@@ -9,7 +9,7 @@ namespace quadfault::faults {
 
 /// "[x, y, z]", as an error message shows a vector value.
 [[nodiscard]] std::string vector_text(const core::Vec3& v);
-/// Throws InvalidField unless every component is finite.
+/// Throws InvalidParameter unless every component is finite.
 void require_finite(std::string_view key, const core::Vec3& v);
 /// Throws unless finite with Euclidean norm <= max_norm.
 void require_norm_at_most(std::string_view key, const core::Vec3& v, double max_norm);

@@ -21,6 +21,9 @@ struct MetricColumn {
   /// Markdown header when the spec measures velocity, for the columns in m ("RMSE (m/s)");
   /// none when the header is the same for both quantities.
   std::optional<std::string_view> velocity_title;
+  std::string_view unit;     ///< as reports/SCHEMA.md states it: "s", "% of \\|step\\|", "m (m/s)"
+  std::string_view meaning;  ///< what it measures, one line (SCHEMA.md's metric table; metrics.hpp defines it)
+  bool in_summary;           ///< a column of the summary tables (summary.md, results.md)
 
   /// The Markdown header for a spec measuring `quantity`.
   [[nodiscard]] constexpr std::string_view title_for(MeasuredQuantity quantity) const noexcept {
@@ -28,19 +31,31 @@ struct MetricColumn {
   }
 };
 
-/// Every metric of FlightMetrics, in table order.
-inline constexpr std::array<MetricColumn, 10> kMetricColumns{{
-    {"settling_time_s", "Settling (s)", 2, &FlightMetrics::settling_time_s, std::nullopt},
-    {"recovery_time_s", "Recovery (s)", 2, &FlightMetrics::recovery_time_s, std::nullopt},
-    {"sse_abs_pct", "SSE (%)", 2, &FlightMetrics::sse_abs_pct, std::nullopt},
-    {"sse_signed_pct", "Signed SSE (%)", 2, &FlightMetrics::sse_signed_pct, std::nullopt},
-    {"overshoot_pct", "Overshoot (%)", 1, &FlightMetrics::overshoot_pct, std::nullopt},
-    {"rise_time_s", "Rise 10-90 (s)", 2, &FlightMetrics::rise_time_s, std::nullopt},
-    {"rmse_m", "RMSE (m)", 4, &FlightMetrics::rmse_m, "RMSE (m/s)"},
-    {"rmse_after_fault_m", "RMSE after fault (m)", 4, &FlightMetrics::rmse_after_fault_m, "RMSE after fault (m/s)"},
-    {"peak_deviation_after_fault_m", "Peak dev. (m)", 4, &FlightMetrics::peak_deviation_after_fault_m, "Peak dev. (m/s)"},
-    {"peak_deviation_after_fault_pct", "Peak dev. (%)", 1, &FlightMetrics::peak_deviation_after_fault_pct, std::nullopt},
-}};
+/// Every metric of FlightMetrics, in table order: the one list every output (Markdown, CSV, JSON,
+/// the summaries, gates' metric names, "aborted" and "n/a" for every metric) is generated from;
+/// tests/reports/schema_test.cpp checks that reports/SCHEMA.md's metric table says the same.
+inline constexpr auto kMetricColumns = std::to_array<MetricColumn>({
+    {"settling_time_s", "Settling (s)", 2, &FlightMetrics::settling_time_s, std::nullopt, "s",
+     "from the step until the response enters the band and stays there up to the fault onset (or the end)", true},
+    {"recovery_time_s", "Recovery (s)", 2, &FlightMetrics::recovery_time_s, std::nullopt, "s",
+     "from the fault onset until it enters the band and stays there to the end", true},
+    {"sse_abs_pct", "SSE (%)", 2, &FlightMetrics::sse_abs_pct, std::nullopt, "% of \\|step\\|",
+     "time average of \\|y - target\\| over the final window", true},
+    {"sse_signed_pct", "Signed SSE (%)", 2, &FlightMetrics::sse_signed_pct, std::nullopt, "% of step",
+     "time average of (y - target) / step over the final window: negative means short of the target", false},
+    {"overshoot_pct", "Overshoot (%)", 1, &FlightMetrics::overshoot_pct, std::nullopt, "% of \\|step\\|",
+     "largest excursion past the target before the fault", true},
+    {"rise_time_s", "Rise 10-90 (s)", 2, &FlightMetrics::rise_time_s, std::nullopt, "s",
+     "10 % to 90 % of the step, before the fault", false},
+    {"rmse_m", "RMSE (m)", 4, &FlightMetrics::rmse_m, "RMSE (m/s)", "m (m/s)",
+     "RMS of y - reference over the whole flight", false},
+    {"rmse_after_fault_m", "RMSE after fault (m)", 4, &FlightMetrics::rmse_after_fault_m, "RMSE after fault (m/s)",
+     "m (m/s)", "RMS of y - reference from the fault onset on", false},
+    {"peak_deviation_after_fault_m", "Peak dev. (m)", 4, &FlightMetrics::peak_deviation_after_fault_m,
+     "Peak dev. (m/s)", "m (m/s)", "largest \\|y - reference\\| from the fault onset on", false},
+    {"peak_deviation_after_fault_pct", "Peak dev. (%)", 1, &FlightMetrics::peak_deviation_after_fault_pct,
+     std::nullopt, "% of \\|step\\|", "the same in % of the step", true},
+});
 
 /// The column of `key`; throws std::invalid_argument for an unknown key.
 [[nodiscard]] const MetricColumn& metric_column(std::string_view key);
@@ -66,5 +81,7 @@ inline constexpr std::array<MetricColumn, 10> kMetricColumns{{
 
 /// Every key of kMetricColumns, in order.
 [[nodiscard]] std::vector<std::string_view> all_metric_keys();
+/// The keys of the summary tables (MetricColumn::in_summary), in order.
+[[nodiscard]] std::vector<std::string_view> summary_metric_keys();
 
 }  // namespace quadfault::reports

@@ -1,0 +1,74 @@
+// reports/SCHEMA.md documents the metric keys in a table (key, unit, meaning); kMetricColumns is the
+// one list every output is generated from. They must say the same, in the same order.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "quadfault/reports/metric_columns.hpp"
+
+namespace quadfault::reports {
+namespace {
+
+struct DocRow {
+  std::string key, unit, meaning;
+};
+
+/// The cells of one Markdown table row "| a | b | c |" (an escaped \| stays inside its cell).
+std::vector<std::string> cells(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cell;
+  for (std::size_t i = 1; i < line.size(); ++i) {
+    if (line[i] == '|' && line[i - 1] != '\\') {
+      const auto b = cell.find_first_not_of(' '), e = cell.find_last_not_of(' ');
+      out.push_back(b == std::string::npos ? "" : cell.substr(b, e - b + 1));
+      cell.clear();
+    } else {
+      cell += line[i];
+    }
+  }
+  return out;
+}
+
+/// The rows of the first table after the heading "## Metric keys".
+std::vector<DocRow> schema_metric_rows() {
+  std::ifstream in(std::string(QUADFAULT_SOURCE_DIR) + "/reports/SCHEMA.md");
+  std::string line;
+  while (std::getline(in, line) && line != "## Metric keys") {}
+  std::vector<DocRow> rows;
+  bool in_table = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("| ", 0) != 0) {
+      if (in_table) break;
+      continue;
+    }
+    in_table = true;
+    const std::vector<std::string> c = cells(line);
+    if (c.size() != 3 || c[0] == "key" || c[0] == "---") continue;
+    rows.push_back({c[0].substr(1, c[0].size() - 2), c[1], c[2]});  // `key` without the backticks
+  }
+  return rows;
+}
+
+TEST(SchemaDoc, MetricTableMatchesTheColumns) {
+  const std::vector<DocRow> rows = schema_metric_rows();
+  ASSERT_EQ(rows.size(), kMetricColumns.size()) << "reports/SCHEMA.md's metric table and kMetricColumns differ in length";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE(rows[i].key);
+    EXPECT_EQ(rows[i].key, kMetricColumns[i].key);
+    EXPECT_EQ(rows[i].unit, kMetricColumns[i].unit);
+    EXPECT_EQ(rows[i].meaning, kMetricColumns[i].meaning);
+  }
+}
+
+TEST(SchemaDoc, TheParserReadsEscapedPipesInsideACell) {
+  const std::vector<std::string> c = cells("| `a` | % of \\|step\\| | x |");
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[1], "% of \\|step\\|");
+}
+
+}  // namespace
+}  // namespace quadfault::reports
