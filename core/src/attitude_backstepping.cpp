@@ -31,7 +31,7 @@ Vec3 AttitudeBacksteppingController::torque_inputs(const AttitudeMeasurement& me
                   wrap_angle(meas.euler_rad.z() - cmd.yaw_rad));       // eq 23
   const Vec3 alpha_a1 = -params_.ka_per_s * z_a1;                     // eq 24
   const Vec3 z_a2 = meas.euler_rate_radps - alpha_a1;                 // eq 23
-  return -params_.kr * z_a2;                                          // eq 24: u_a
+  return -params_.kr_s_per_rad * z_a2;                                          // eq 24: u_a
 }
 
 bool AttitudeBacksteppingController::step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd,

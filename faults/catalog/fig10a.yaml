@@ -28,5 +28,5 @@ paper:
   figure: Fig 10a
   section: "5.3.2"
   results:
-    dob: {text: "SSE 2 %", sse_percent: 2, inside_band: true}
+    dob: {text: "SSE 2 %", sse_pct: 2, inside_band: true}
     bs: {text: "only a slight difference from DOB"}

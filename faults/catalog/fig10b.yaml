@@ -28,5 +28,5 @@ paper:
   figure: Fig 10b
   section: "5.3.2"
   results:
-    dob: {text: "SSE 2 %", sse_percent: 2, inside_band: true}
-    bs: {text: "SSE 4 %", sse_percent: 4, inside_band: false}
+    dob: {text: "SSE 2 %", sse_pct: 2, inside_band: true}
+    bs: {text: "SSE 4 %", sse_pct: 4, inside_band: false}

@@ -28,5 +28,5 @@ paper:
   figure: Fig 10c
   section: "5.3.2"
   results:
-    dob: {text: "SSE 2 %", sse_percent: 2, inside_band: true}
-    bs: {text: "SSE 10 %", sse_percent: 10, inside_band: false}
+    dob: {text: "SSE 2 %", sse_pct: 2, inside_band: true}
+    bs: {text: "SSE 10 %", sse_pct: 10, inside_band: false}

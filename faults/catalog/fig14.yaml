@@ -14,8 +14,8 @@ faults:
   - type: fan_wind
     onset_s: 0
     ramp_up_s: 1
-    position_m: [-0.6, 0, 0.85]
-    direction: [1, 0, 0]
+    position_W_m: [-0.6, 0, 0.85]
+    direction_W: [1, 0, 0]
   - type: drag_board
     onset_s: 0
     multiplier: 2.0
@@ -32,5 +32,5 @@ paper:
   figure: Fig 14
   section: "5.3.4"
   results:
-    dob: {text: "SSE 2 % within about 2 s, less vibration", sse_percent: 2, inside_band: true}
-    bs: {text: "SSE about 5 %", sse_percent: 5, inside_band: false}
+    dob: {text: "SSE 2 % within about 2 s, less vibration", sse_pct: 2, inside_band: true}
+    bs: {text: "SSE about 5 %", sse_pct: 5, inside_band: false}

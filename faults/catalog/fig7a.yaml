@@ -19,6 +19,6 @@ paper:
   figure: Fig 7a
   section: "5.2"
   results:
-    dob: {text: "SSE 2 %", sse_percent: 2, inside_band: true}
-    bs: {text: "SSE 10 %", sse_percent: 10, inside_band: false}
+    dob: {text: "SSE 2 %", sse_pct: 2, inside_band: true}
+    bs: {text: "SSE 10 %", sse_pct: 10, inside_band: false}
     bs-hi: {text: "well controlled with the payload; 15 % overshoot when it is removed", inside_band: true}

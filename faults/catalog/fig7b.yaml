@@ -16,5 +16,5 @@ paper:
   figure: Fig 7b
   section: "5.2"
   results:
-    dob: {text: "SSE 2 % in the whole process", sse_percent: 2, inside_band: true}
+    dob: {text: "SSE 2 % in the whole process", sse_pct: 2, inside_band: true}
     bs: {text: "quickly drops down, cannot be stabilized with SSE < 2 %", inside_band: false}

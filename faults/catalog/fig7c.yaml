@@ -11,11 +11,11 @@ reference: {type: step, start_m: [0, 0, 1], target_m: [1, 0, 1], time_s: 0.5}
 faults:
   - type: uniform_wind
     onset_s: 3
-    wind_mps: [-4, 0, 0]
+    wind_W_mps: [-4, 0, 0]
 metric: {axis: x, step_m: 1.0, window_from_s: 7, window_to_s: 12, settle_from_s: 3}
 paper:
   figure: Fig 7c
   section: "5.2"
   results:
-    dob: {text: "SSE 2 % within approximately 3 s", sse_percent: 2, inside_band: true}
+    dob: {text: "SSE 2 % within approximately 3 s", sse_pct: 2, inside_band: true}
     bs: {text: "cannot reach SSE 2 %", inside_band: false}

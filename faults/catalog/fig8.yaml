@@ -11,11 +11,11 @@ reference: {type: velocity, start_m: [0, 0, 1], velocity_mps: [1, 0, 0], start_s
 faults:
   - type: uniform_wind
     onset_s: 3
-    wind_mps: [-4, 0, 0]
+    wind_W_mps: [-4, 0, 0]
 metric: {axis: x, step_mps: 1.0, window_from_s: 5, window_to_s: 10, settle_from_s: 3}
 paper:
   figure: Fig 8
   section: "5.2"
   results:
     dob: {text: "desired speed within 1 s", inside_band: true}
-    bs: {text: "SSE 8 %", sse_percent: 8, inside_band: false}
+    bs: {text: "SSE 8 %", sse_pct: 8, inside_band: false}

@@ -20,14 +20,14 @@ double quadratic(const FanWindParams& p, double x_m) {
 
 void FanWindParams::validate(double duration_s) const {
   schedule.validate(duration_s);
-  require_finite("position_m", fan_position_W_m);
-  require_finite("direction", direction_W);
+  require_finite("position_W_m", position_W_m);
+  require_finite("direction_W", direction_W);
   if (!(direction_W.norm() > 1e-9))
-    throw InvalidParameter("direction", vector_text(direction_W), "must not be the zero vector");
+    throw InvalidParameter("direction_W", vector_text(direction_W), "must not be the zero vector");
   require_finite("c0_mps", c0_mps);
   require_finite("c1_per_s", c1_per_s);
   require_finite("c2_per_ms", c2_per_ms);
-  const double fan_x_m = fan_position_W_m.dot(direction_W.normalized());
+  const double fan_x_m = position_W_m.dot(direction_W.normalized());
   require_finite("fit_end_m", fit_end_m);
   if (!(fit_end_m > fan_x_m))
     throw InvalidParameter("fit_end_m", number_text(fit_end_m),
@@ -52,7 +52,7 @@ FanWind::FanWind(const FanWindParams& params)
     : params_(params), axis_W_(core::Vec3::UnitX()), fan_x_m_(0.0) {
   params_.validate(std::numeric_limits<double>::infinity());
   axis_W_ = params_.direction_W.normalized();
-  fan_x_m_ = params_.fan_position_W_m.dot(axis_W_);
+  fan_x_m_ = params_.position_W_m.dot(axis_W_);
 }
 
 double FanWind::axis_speed_mps(double x_m) const noexcept {
@@ -65,7 +65,7 @@ core::Vec3 FanWind::wind_at(double t_s, const core::Vec3& pos_W_m) const noexcep
   const double ramp = params_.ramp_up_s > 0.0
                           ? std::clamp(params_.schedule.elapsed_s(t_s) / params_.ramp_up_s, 0.0, 1.0)
                           : 1.0;
-  const core::Vec3 from_fan_m = pos_W_m - params_.fan_position_W_m;
+  const core::Vec3 from_fan_m = pos_W_m - params_.position_W_m;
   const double s_m = from_fan_m.dot(axis_W_);  // distance along the jet
   if (s_m < 0.0) return core::Vec3::Zero();
   const double r_m = (from_fan_m - s_m * axis_W_).norm();

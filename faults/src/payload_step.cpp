@@ -12,7 +12,7 @@ void PayloadStepParams::validate(double duration_s) const {
   require_finite("mass_kg", mass_kg);
   if (!(mass_kg > 0.0 && mass_kg <= 5.0))
     throw InvalidParameter("mass_kg", number_text(mass_kg), "must be in (0, 5] kg");
-  require_norm_at_most("offset_m", offset_B_m, 1.0);
+  require_norm_at_most("offset_B_m", offset_B_m, 1.0);
 }
 
 PayloadStep::PayloadStep(const PayloadStepParams& params) : params_(params) {

@@ -119,9 +119,9 @@ void validate_metric(const MetricSpec& metric, double duration_s) {
   if (!(metric.window_to_s > metric.window_from_s))
     throw InvalidParameter("window_to_s", number_text(metric.window_to_s),
                        fmt::format("must be after window_from_s ({})", number_text(metric.window_from_s)));
-  require_finite("band_percent", metric.band_percent);
-  if (!(metric.band_percent > 0.0 && metric.band_percent <= 100.0))
-    throw InvalidParameter("band_percent", number_text(metric.band_percent), "must be in (0, 100]");
+  require_finite("band_pct", metric.band_pct);
+  if (!(metric.band_pct > 0.0 && metric.band_pct <= 100.0))
+    throw InvalidParameter("band_pct", number_text(metric.band_pct), "must be in (0, 100]");
   if (metric.settle_from_s) validate_time("settle_from_s", *metric.settle_from_s, duration_s);
 }
 
@@ -134,7 +134,7 @@ void validate_paper(const PaperFigures& paper) {
       throw InvalidParameter(fmt::format("results.{}", controller), controller,
                          fmt::format("is not a registered controller ({})", names));
     }
-    if (result.sse_percent) require_non_negative(fmt::format("results.{}.sse_percent", controller), *result.sse_percent);
+    if (result.sse_pct) require_non_negative(fmt::format("results.{}.sse_pct", controller), *result.sse_pct);
   }
 }
 

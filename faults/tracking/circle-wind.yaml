@@ -13,7 +13,7 @@ reference: {type: circle, centre_m: [0, 0, 1], radius_m: 1, speed_mps: 2, start_
 faults:
   - type: uniform_wind
     onset_s: 8
-    wind_mps: [4, 0, 0]
+    wind_W_mps: [4, 0, 0]
     ramp_s: 1
     turbulence: {intensity_mps: 0.5, length_scale_m: 2.5}
 tracking: {tube_radius_m: 0.1, safety_radius_m: 1.0}

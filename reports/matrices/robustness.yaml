@@ -10,7 +10,7 @@ store_traces: false
 sweeps:
   - {parameter: "faults[0].mass_kg", values: [0.01, 0.05, 0.1, 0.15, 0.2, 0.25, 0.3], scenarios: [fig7a]}
   - {parameter: "faults[0].loss_fraction", range: {from: 0, to: 0.4, step: 0.05}, scenarios: [fig7b]}
-  - {parameter: "faults[0].wind_mps[0]", values: [0, -1, -2, -3, -4, -5, -6, -7, -8], scenarios: [fig7c]}
+  - {parameter: "faults[0].wind_W_mps[0]", values: [0, -1, -2, -3, -4, -5, -6, -7, -8], scenarios: [fig7c]}
   - {parameter: "faults[1].max_extra_s", values: [0.015, 0.02, 0.03, 0.04, 0.05, 0.06], scenarios: [fig10a]}
 gates:
   - {name: no-divergence, kind: no_divergence}

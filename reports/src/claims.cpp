@@ -16,14 +16,14 @@ std::string_view to_string(Verdict verdict) noexcept {
 }
 
 ClaimVerdict judge_claim(const PaperClaim& claim, const FlightMetrics& ours, const MetricSpec& spec) {
-  const std::string band = format_fixed(spec.band_pct(), 2);
+  const std::string band = format_fixed(spec.band_pct, 2);
   if (!ours.sse_abs_pct.ok()) {
     return {Verdict::not_reproduced,
             fmt::format("no steady-state error: {} ({})", to_string(ours.sse_abs_pct.status()), plant::to_string(ours.outcome))};
   }
   const double sse_pct = *ours.sse_abs_pct.value();
   const std::string sse = format_fixed(sse_pct, 2);
-  const bool inside = sse_pct <= spec.band_pct();
+  const bool inside = sse_pct <= spec.band_pct;
   if (!claim.inside_band) {
     if (inside) return {Verdict::not_reproduced, fmt::format("SSE {} % <= {} % band, the paper says outside", sse, band)};
     return {Verdict::reproduced, fmt::format("SSE {} % > {} % band", sse, band)};

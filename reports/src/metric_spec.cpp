@@ -19,7 +19,7 @@ void require_finite(std::string_view field, double value) {
 
 }  // namespace
 
-double MetricSpec::band_m() const noexcept { return band_fraction * std::abs(step_m()); }
+double MetricSpec::band_m() const noexcept { return band_pct / 100.0 * std::abs(step_m()); }
 
 std::string_view MetricSpec::unit() const noexcept { return quantity == MeasuredQuantity::velocity ? "m/s" : "m"; }
 
@@ -43,7 +43,7 @@ void MetricSpec::validate() const {
   if (!(std::abs(step_m()) > 0.0))
     reject("target_m", target_m, fmt::format("must differ from initial_m = {} (the step is zero)", initial_m));
   if (fault_onset_s) require_finite("fault_onset_s", *fault_onset_s);
-  if (!(band_fraction > 0.0 && band_fraction < 1.0)) reject("band_fraction", band_fraction, "must be in (0, 1)");
+  if (!(band_pct > 0.0 && band_pct < 100.0)) reject("band_pct", band_pct, "must be in (0, 100)");
   if (!(final_window_s > 0.0) || !std::isfinite(final_window_s))
     reject("final_window_s", final_window_s, "must be finite and > 0");
 }

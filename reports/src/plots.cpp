@@ -74,7 +74,7 @@ std::string response_body(const ScenarioReportInput& s, const std::string& data)
       "{} index 0 using {}:{} with lines dashtype 2 linewidth 1.5 linecolor rgb 'black' title 'reference', \\\n"
       "  {} with lines dashtype 3 linewidth 1.5 linecolor rgb 'gray40' title {}, \\\n"
       "  {} with lines dashtype 3 linewidth 1.5 linecolor rgb 'gray40' notitle",
-      gnuplot_string(data), kColumnTime, kColumnReference, upper, gnuplot_string(fmt::format("{} % band", format_fixed(spec.band_pct(), 1))), lower);
+      gnuplot_string(data), kColumnTime, kColumnReference, upper, gnuplot_string(fmt::format("{} % band", format_fixed(spec.band_pct, 1))), lower);
   for (std::size_t i = 0; i < s.runs.size(); ++i) {
     curves += fmt::format(", \\\n  {} index {} using {}:{} with lines linewidth 2 linecolor {} title {}", gnuplot_string(data), i,
                           kColumnTime, kColumnMeasured, i + 1, gnuplot_string(s.runs[i].controller));

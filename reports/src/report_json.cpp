@@ -21,7 +21,7 @@ Json spec_json(const MetricSpec& spec) {
   j["initial_m"] = number(spec.initial_m);
   j["target_m"] = number(spec.target_m);
   j["step_m"] = number(spec.step_m());
-  j["band_fraction"] = number(spec.band_fraction);
+  j["band_pct"] = number(spec.band_pct);
   j["band_m"] = number(spec.band_m());
   j["final_window_s"] = number(spec.final_window_s);
   j["fault_onset_s"] = optional_number(spec.fault_onset_s);

@@ -71,7 +71,7 @@ RowVerdict row_verdict(const ScenarioComparison& scenario, const std::string& co
 }
 
 std::string claim_text(const PaperClaim& claim, const MetricSpec& spec) {
-  const std::string band = format_fixed(spec.band_pct(), 2);
+  const std::string band = format_fixed(spec.band_pct, 2);
   if (!claim.inside_band) return fmt::format("outside {} % band", band);
   if (claim.within_s) return fmt::format("inside {} % band within {} s", band, format_fixed(*claim.within_s, 2));
   return fmt::format("inside {} % band", band);

@@ -78,7 +78,7 @@ TEST(Registry, PaperGainsAreReflected) {
   const qc::GainSet g = qc::default_gains("dob");
   const std::vector<std::string> expected = {"c1p_per_s", "c1i_per_s2", "c2_per_s", "observer_bandwidth_radps",
                                              "observer_limit_mps2", "max_tilt_rad", "min_thrust_N", "max_thrust_N",
-                                             "ka_per_s", "kr", "thrust_gain_rpm", "roll_gain_rpm", "pitch_gain_rpm",
+                                             "ka_per_s", "kr_s_per_rad", "thrust_gain_rpm", "roll_gain_rpm", "pitch_gain_rpm",
                                              "yaw_gain_rpm"};
   EXPECT_EQ(g.names(), expected);
   EXPECT_DOUBLE_EQ(g.fields()[0].default_value, 2.0);   // c1p, eq 39

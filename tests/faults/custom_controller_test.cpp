@@ -171,9 +171,9 @@ TEST(CustomController, FliesACatalogScenario) {
   const plant::FlightResult r = plant::fly(config, *pair.position, *pair.attitude);
   ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
   const testing::Judgement j = testing::judge(s, r, *config.reference);
-  std::printf("test-pd on no-payload: SSE %.3f %%, max |error| %.3f %% over [3, 12] s\n", j.sse_percent, j.max_error_percent);
+  std::printf("test-pd on no-payload: SSE %.3f %%, max |error| %.3f %% over [3, 12] s\n", j.sse_pct, j.max_error_percent);
   EXPECT_GT(j.samples, 100);
-  EXPECT_LT(j.sse_percent, 2.0);
+  EXPECT_LT(j.sse_pct, 2.0);
   EXPECT_LT(j.max_error_percent, 5.0);
 }
 

@@ -12,11 +12,11 @@ namespace quadfault::faults::testing {
 
 struct Judgement {
   plant::FlightOutcome outcome = plant::FlightOutcome::completed;
-  double sse_percent = 0.0;        ///< |mean error| over the window, % of the step
+  double sse_pct = 0.0;        ///< |mean error| over the window, % of the step
   double max_error_percent = 0.0;  ///< max |error| over the window, % of the step
   int samples = 0;
-  [[nodiscard]] bool inside_band(double band_percent) const {
-    return outcome == plant::FlightOutcome::completed && samples > 0 && max_error_percent <= band_percent;
+  [[nodiscard]] bool inside_band(double band_pct) const {
+    return outcome == plant::FlightOutcome::completed && samples > 0 && max_error_percent <= band_pct;
   }
 };
 
@@ -35,7 +35,7 @@ inline Judgement judge(const Scenario& s, const plant::FlightResult& r,
     j.max_error_percent = std::max(j.max_error_percent, std::abs(percent));
     ++j.samples;
   }
-  j.sse_percent = j.samples > 0 ? std::abs(sum / j.samples) : 0.0;
+  j.sse_pct = j.samples > 0 ? std::abs(sum / j.samples) : 0.0;
   return j;
 }
 

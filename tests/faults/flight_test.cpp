@@ -43,11 +43,11 @@ TEST(CatalogFlight, EveryScenarioFliesAndDobKeepsItsErrorBelowPlainBacksteppings
       for (const plant::TraceSample& t : r.trace) ASSERT_TRUE(t.pos_m.allFinite() && t.vel_mps.allFinite());
       j[c] = testing::judge(s, r, *make_flight_model(s).reference);
       std::printf("%-10s %-3s SSE %6.2f %%  max |error| %6.2f %% of the step over [%g, %g] s\n", s.name.c_str(),
-                  controller, j[c].sse_percent, j[c].max_error_percent, s.metric.window_from_s, s.metric.window_to_s);
+                  controller, j[c].sse_pct, j[c].max_error_percent, s.metric.window_from_s, s.metric.window_to_s);
     }
     ASSERT_GT(j[0].samples, 0);
-    EXPECT_LE(j[0].sse_percent, 2.5);
-    EXPECT_LT(j[0].sse_percent, j[1].sse_percent);
+    EXPECT_LE(j[0].sse_pct, 2.5);
+    EXPECT_LT(j[0].sse_pct, j[1].sse_pct);
   }
 }
 
@@ -169,9 +169,9 @@ TEST(PaperClaim, AbsoluteBandAsThePaperReportsIt) {
   }
   const Judgement dob = fly_and_judge(catalog_scenario("fig7a"), "dob");
   const Judgement bs = fly_and_judge(catalog_scenario("fig7a"), "bs");
-  std::printf("fig7a: DOB SSE %.2f %% (max %.2f %%), BS SSE %.2f %%\n", dob.sse_percent, dob.max_error_percent,
-              bs.sse_percent);
-  EXPECT_NEAR(dob.sse_percent, 2.0, 0.25);
+  std::printf("fig7a: DOB SSE %.2f %% (max %.2f %%), BS SSE %.2f %%\n", dob.sse_pct, dob.max_error_percent,
+              bs.sse_pct);
+  EXPECT_NEAR(dob.sse_pct, 2.0, 0.25);
   EXPECT_FALSE(bs.inside_band(2.0));
 }
 

@@ -18,7 +18,7 @@ faults:
   - {type: payload_step, onset_s: 3, mass_kg: 0.2}
   - type: uniform_wind
     onset_s: 3
-    wind_mps: [-4, 0, 0]
+    wind_W_mps: [-4, 0, 0]
     turbulence: {intensity_mps: 0.3, length_scale_m: 2}
 metric: {axis: z, step_m: 1.0, window_from_s: 5, window_to_s: 10}
 )";
@@ -30,8 +30,8 @@ bool has(const std::vector<std::string>& names, const std::string& name) {
 TEST(ScenarioParameters, NamesAreThePathsInTheFile) {
   const std::vector<std::string> names = parameter_names(parse_scenario_text(kText, "sweep.yaml"));
   for (const char* n : {"duration_s", "initial.position_m[2]", "reference.target_m[2]", "reference.time_s",
-                        "faults[0].onset_s", "faults[0].mass_kg", "faults[0].offset_m[0]",
-                        "faults[1].wind_mps[0]", "faults[1].ramp_s", "faults[1].turbulence.intensity_mps",
+                        "faults[0].onset_s", "faults[0].mass_kg", "faults[0].offset_B_m[0]",
+                        "faults[1].wind_W_mps[0]", "faults[1].ramp_s", "faults[1].turbulence.intensity_mps",
                         "metric.step_m", "metric.window_from_s"})
     EXPECT_TRUE(has(names, n)) << n;
   EXPECT_FALSE(has(names, "faults[0].end_s"));   // absent optional
@@ -43,7 +43,7 @@ TEST(ScenarioParameters, SetThenGetAndTheFlightUsesIt) {
   set_parameter(s, "faults[0].mass_kg", 0.3);
   EXPECT_EQ(parameter(s, "faults[0].mass_kg"), 0.3);
   EXPECT_EQ(std::get<PayloadStepParams>(s.faults[0]).mass_kg, 0.3);
-  set_parameter(s, "faults[1].wind_mps[0]", -8.0);
+  set_parameter(s, "faults[1].wind_W_mps[0]", -8.0);
   EXPECT_EQ(std::get<UniformWindParams>(s.faults[1]).wind_W_mps.x(), -8.0);
   set_parameter(s, "rates.link_delay_s", 0.06);  // absent optional: created
   EXPECT_EQ(s.rates.link_delay_s, 0.06);

@@ -14,24 +14,24 @@ initial: {position_m: [0.5, 0, 1], yaw_rad: 0.1, on_ground: false}
 reference: {type: ramp, start_m: [0.5, 0, 1], target_m: [-0.25, 0, 1], start_s: 1, speed_mps: 0.25}
 rates: {physics_hz: 2000, link_delay_s: 0.06}
 faults:
-  - {type: payload_step, onset_s: 3, end_s: 8, mass_kg: 0.1, offset_m: [0, 0, -0.02]}
+  - {type: payload_step, onset_s: 3, end_s: 8, mass_kg: 0.1, offset_B_m: [0, 0, -0.02]}
   - {type: rotor_damage, onset_s: 2, rotor_index: 3, loss_fraction: 0.2, imbalance_N: 0.5}
   - {type: rotor_damage, onset_s: 2, loss_fraction: 0.05}
   - {type: fan_wind, onset_s: 0, ramp_up_s: 1.5}
   - {type: drag_board, onset_s: 0, multiplier: 2}
   - type: uniform_wind
     onset_s: 3
-    wind_mps: [-4, 0, 0]
+    wind_W_mps: [-4, 0, 0]
     ramp_s: 0.5
     turbulence: {intensity_mps: 0.3, length_scale_m: 2.5}
   - {type: delay_jitter, onset_s: 0, mean_extra_s: 0.01, max_extra_s: 0.02, loss_probability: 0.01}
   - {type: sensor_noise, onset_s: 0, position_std_m: 0.001}
-metric: {axis: x, step_m: 0.75, window_from_s: 7, window_to_s: 12, band_percent: 2, settle_from_s: 4}
+metric: {axis: x, step_m: 0.75, window_from_s: 7, window_to_s: 12, band_pct: 2, settle_from_s: 4}
 paper:
   figure: Fig 14
   section: "5.3.4"
   results:
-    dob: {text: "SSE 2 %", sse_percent: 2, inside_band: true}
+    dob: {text: "SSE 2 %", sse_pct: 2, inside_band: true}
     bs: {text: "SSE about 5 %"}
 )";
 
@@ -72,7 +72,7 @@ TEST(ScenarioParser, ReadsEveryField) {
   EXPECT_EQ(s.paper->section, "5.3.4");
   EXPECT_EQ(s.paper->results.at("dob").inside_band, true);
   EXPECT_EQ(s.paper->results.at("bs").text, "SSE about 5 %");
-  EXPECT_FALSE(s.paper->results.at("bs").sse_percent.has_value());
+  EXPECT_FALSE(s.paper->results.at("bs").sse_pct.has_value());
 }
 
 TEST(ScenarioParser, ErrorNamesFileLineColumnKeyValueAndReason) {

@@ -175,7 +175,7 @@ TEST_F(MatrixRun, AFailingCellIsReportedAndIsolated) {
   // step is needed to excite the attitude loop at all. Its cells fail; the others are unaffected.
   qm::MatrixSpec spec = spec_;
   spec.controllers[1].resolved->set("ka_per_s", 300.0);
-  spec.controllers[1].resolved->set("kr", 300.0);
+  spec.controllers[1].resolved->set("kr_s_per_rad", 300.0);
   auto cells = qm::expand(spec);
   for (auto& cell : cells) quadfault::faults::set_parameter(cell.flown, "reference.target_m[0]", 1.0);
   const qm::CellRun bad = qm::run_cell(cells[1], spec.digest);

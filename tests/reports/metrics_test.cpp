@@ -249,7 +249,7 @@ TEST(MetricSpec, ValidateNamesTheField) {
   spec.axis = 3;
   EXPECT_THROW(spec.validate(), std::invalid_argument);
   spec = unit_step_spec();
-  spec.band_fraction = 0.0;
+  spec.band_pct = 0.0;
   EXPECT_THROW(spec.validate(), std::invalid_argument);
 }
 

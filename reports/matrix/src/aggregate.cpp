@@ -101,7 +101,7 @@ std::vector<reports::PaperClaim> claims_of(const faults::Scenario& s) {
     reports::PaperClaim c;
     c.controller = controller;
     c.paper_figure = result.text;
-    c.paper_sse_pct = result.sse_percent;
+    c.paper_sse_pct = result.sse_pct;
     c.inside_band = *result.inside_band;
     claims.push_back(std::move(c));
   }

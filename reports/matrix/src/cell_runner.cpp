@@ -68,7 +68,7 @@ reports::MetricSpec report_metric_spec(const faults::Scenario& scenario) {
   // after the step.
   if (m.settle_from_s && *m.settle_from_s > step.time_s) spec.fault_onset_s = m.settle_from_s;
   else spec.fault_onset_s = first_fault_onset_after(scenario, step.time_s);
-  spec.band_fraction = m.band_percent / 100.0;
+  spec.band_pct = m.band_pct;
   spec.final_window_s = m.window_to_s - m.window_from_s;
   spec.window_end_s = m.window_to_s;
   return spec;

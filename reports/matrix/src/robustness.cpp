@@ -28,7 +28,7 @@ std::vector<RobustnessCurve> robustness_curves(const MatrixSpec& spec, const std
       RobustnessCurve curve;
       curve.scenario = scenario.name;
       curve.parameter = sweep.parameter;
-      curve.band_pct = scenario.metric.band_percent;
+      curve.band_pct = scenario.metric.band_pct;
       curve.table.header = {"Controller", sweep.parameter, "Outcome", "SSE (%)", "Recovery (s)", "Peak dev. (%)"};
       for (const ControllerVariant& controller : spec.controllers) {
         BreakingPoint bp{scenario.name, controller.name, sweep.parameter, std::nullopt, ""};

@@ -11,4 +11,4 @@ metric: {axis: z, step_m: 0.5, window_from_s: 3, window_to_s: 4}
 paper:
   figure: "Test"
   results:
-    dob: {text: "SSE 2 %", sse_percent: 2, inside_band: true}
+    dob: {text: "SSE 2 %", sse_pct: 2, inside_band: true}

@@ -11,14 +11,14 @@ namespace quadfault::core {
 
 struct AttitudeParams {
   double ka_per_s = 10.0;   ///< ka of eq 24 (1/s), value of eq 38
-  double kr = 12.0;         ///< kr of eq 24 (scaled input per rad/s), value of eq 38
+  double kr_s_per_rad = 12.0;  ///< kr of eq 24 (scaled input per rad/s, so s/rad), value of eq 38
   MixerParams mixer;        ///< eq 25, 37
   void validate() const;
   /// ka and kr (the mixer's gains are visited by the mixer).
   template <class V>
   void visit(V& v) {
     v.number("ka_per_s", ka_per_s, Need::optional, {"1/s", Range::positive(), "ka of eq 24: attitude error to desired angular rate"});
-    v.number("kr", kr, Need::optional, {"scaled input per rad/s", Range::positive(), "kr of eq 24: angular rate error to scaled torque input"});
+    v.number("kr_s_per_rad", kr_s_per_rad, Need::optional, {"s/rad", Range::positive(), "kr of eq 24: angular rate error to scaled torque input"});
   }
 };
 

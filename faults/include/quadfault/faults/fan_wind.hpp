@@ -28,10 +28,10 @@ class FanWind;
 struct FanWindParams {
   static constexpr std::string_view kType = "fan_wind";
   static constexpr std::string_view kSummary = "a fan jet (eq 40 on its axis, Gaussian spreading off it) blowing on the vehicle where it is";
-  static constexpr std::string_view kExample = "{type: fan_wind, onset_s: 3, position_m: [-0.6, 0, 0.85], direction: [1, 0, 0]}";
+  static constexpr std::string_view kExample = "{type: fan_wind, onset_s: 3, position_W_m: [-0.6, 0, 0.85], direction_W: [1, 0, 0]}";
   using Perturbation = FanWind;  ///< what a flight makes of these parameters
   Schedule schedule;
-  core::Vec3 fan_position_W_m = core::Vec3(-0.6, 0.0, 0.85);  ///< fan centre, world frame
+  core::Vec3 position_W_m = core::Vec3(-0.6, 0.0, 0.85);  ///< fan centre, world frame
   core::Vec3 direction_W = core::Vec3(1.0, 0.0, 0.0);          ///< jet direction, normalised on use
   double c0_mps = 2.4;           ///< eq 40 constant term
   double c1_per_s = -2.0;        ///< eq 40 linear coefficient (m/s per m)
@@ -45,8 +45,8 @@ struct FanWindParams {
   template <class V>
   void visit(V& v) {
     schedule.visit(v);
-    v.vector("position_m", fan_position_W_m, Need::optional);
-    v.vector("direction", direction_W, Need::optional);
+    v.vector("position_W_m", position_W_m, Need::optional);
+    v.vector("direction_W", direction_W, Need::optional);
     v.number("c0_mps", c0_mps, Need::optional);
     v.number("c1_per_s", c1_per_s, Need::optional);
     v.number("c2_per_ms", c2_per_ms, Need::optional);

@@ -15,7 +15,7 @@ class PayloadStep;
 struct PayloadStepParams {
   static constexpr std::string_view kType = "payload_step";
   static constexpr std::string_view kSummary = "a point mass attached to the vehicle (mass, inertia and centre of mass change)";
-  static constexpr std::string_view kExample = "{type: payload_step, onset_s: 3, end_s: 14, mass_kg: 0.2, offset_m: [0, 0, -0.05]}";
+  static constexpr std::string_view kExample = "{type: payload_step, onset_s: 3, end_s: 14, mass_kg: 0.2, offset_B_m: [0, 0, -0.05]}";
   using Perturbation = PayloadStep;  ///< what a flight makes of these parameters
   Schedule schedule;
   double mass_kg = 0.0;                         ///< payload mass, (0, 5] kg; the paper: 0.05, 0.1, 0.2
@@ -26,7 +26,7 @@ struct PayloadStepParams {
   void visit(V& v) {
     schedule.visit(v);
     v.number("mass_kg", mass_kg, Need::required, {"kg", Range::any(), "payload mass, (0, 5] (validate())"});
-    v.vector("offset_m", offset_B_m, Need::optional, {"m", Range::closed(-1.0, 1.0), "payload centre of mass from the vehicle's, body frame, |.| <= 1"});
+    v.vector("offset_B_m", offset_B_m, Need::optional, {"m", Range::closed(-1.0, 1.0), "payload centre of mass from the vehicle's, body frame, |.| <= 1"});
   }
 };
 

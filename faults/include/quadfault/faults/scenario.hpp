@@ -121,7 +121,7 @@ struct MetricSpec {
   std::optional<double> step_mps;       ///< velocity step (speed-control studies)
   double window_from_s = 0.0;           ///< steady-state window start
   double window_to_s = 0.0;             ///< steady-state window end, <= duration_s
-  double band_percent = 2.0;            ///< the settling band (the paper's "2 % bounds")
+  double band_pct = 2.0;            ///< the settling band (the paper's "2 % bounds")
   std::optional<double> settle_from_s;  ///< settling time is measured from here (the disturbance onset)
 
   [[nodiscard]] bool judges_velocity() const noexcept { return step_mps.has_value(); }
@@ -134,7 +134,7 @@ struct MetricSpec {
     v.optional_number("step_mps", step_mps);
     v.number("window_from_s", window_from_s, Need::required);
     v.number("window_to_s", window_to_s, Need::required);
-    v.number("band_percent", band_percent, Need::optional);
+    v.number("band_pct", band_pct, Need::optional);
     v.optional_number("settle_from_s", settle_from_s);
   }
 };
@@ -142,12 +142,12 @@ struct MetricSpec {
 /// What the paper reports for one controller in this study (model.md section 6).
 struct PaperResult {
   std::string text;                  ///< as the paper says it, e.g. "SSE 10 %"
-  std::optional<double> sse_percent; ///< the steady-state error it reports, % of the step
+  std::optional<double> sse_pct; ///< the steady-state error it reports, % of the step
   std::optional<bool> inside_band;   ///< whether it claims the response settles inside the band
   template <class V>
   void visit(V& v) {
     v.text("text", text, Need::required);
-    v.optional_number("sse_percent", sse_percent);
+    v.optional_number("sse_pct", sse_pct);
     v.optional_flag("inside_band", inside_band);
   }
 };

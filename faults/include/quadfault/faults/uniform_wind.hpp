@@ -17,7 +17,7 @@ class UniformWind;
 struct UniformWindParams {
   static constexpr std::string_view kType = "uniform_wind";
   static constexpr std::string_view kSummary = "uniform wind, a step or a ramp, optional Dryden turbulence";
-  static constexpr std::string_view kExample = "{type: uniform_wind, onset_s: 3, wind_mps: [-4, 0, 0], turbulence: {intensity_mps: 0.5, length_scale_m: 2}}";
+  static constexpr std::string_view kExample = "{type: uniform_wind, onset_s: 3, wind_W_mps: [-4, 0, 0], turbulence: {intensity_mps: 0.5, length_scale_m: 2}}";
   using Perturbation = UniformWind;  ///< what a flight makes of these parameters
   Schedule schedule;
   core::Vec3 wind_W_mps = core::Vec3::Zero();   ///< mean air velocity, world frame, |.| <= 30 m/s
@@ -28,7 +28,7 @@ struct UniformWindParams {
   template <class V>
   void visit(V& v) {
     schedule.visit(v);
-    v.vector("wind_mps", wind_W_mps, Need::required);
+    v.vector("wind_W_mps", wind_W_mps, Need::required);
     v.number("ramp_s", ramp_s, Need::optional);
     v.optional_section("turbulence", turbulence);
   }
@@ -40,7 +40,7 @@ class UniformWind final : public plant::VehiclePerturbation {
   void apply(const plant::PerturbationContext& ctx, std::mt19937_64& rng,
              plant::VehicleCondition& condition) noexcept override;
   /// The mean wind at t_s (the step or ramp, no turbulence).
-  [[nodiscard]] core::Vec3 mean_wind_mps(double t_s) const noexcept;
+  [[nodiscard]] core::Vec3 mean_wind_W_mps(double t_s) const noexcept;
 
  private:
   UniformWindParams params_;

@@ -33,9 +33,9 @@ struct ClaimVerdict {
   std::string reason;  ///< one sentence with our numbers, e.g. "SSE 0.41 % <= 2.00 % band"
 };
 
-/// The claim's test. "Inside the band" means our sse_abs_pct <= spec.band_pct(); with within_s it
+/// The claim's test. "Inside the band" means our sse_abs_pct <= spec.band_pct; with within_s it
 /// also needs recovery_time_s <= within_s. A claim that the response stays outside the band is
-/// reproduced when sse_abs_pct > spec.band_pct(). An aborted flight (no SSE) reproduces no claim:
+/// reproduced when sse_abs_pct > spec.band_pct. An aborted flight (no SSE) reproduces no claim:
 /// the paper reports bounded responses for every controller.
 [[nodiscard]] ClaimVerdict judge_claim(const PaperClaim& claim, const FlightMetrics& ours, const MetricSpec& spec);
 

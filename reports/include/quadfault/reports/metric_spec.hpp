@@ -18,7 +18,7 @@ enum class MeasuredQuantity {
 
 /// The step the metrics of metrics.hpp are measured against. The step size is
 /// step_m = target_m - initial_m (non-zero); the settling band is
-/// target_m +- band_fraction * |step_m| (the paper's "2 % bounds", Fig 7).
+/// target_m +- band_pct / 100 * |step_m| (the paper's "2 % bounds", Fig 7).
 ///
 /// Units: with quantity == velocity the fields named _m (initial_m, target_m, step_m(), band_m())
 /// hold m/s, not m (the names are kept so that one spec type serves both studies); unit() names
@@ -29,7 +29,7 @@ struct MetricSpec {
   double initial_m = 0.0;                      ///< position (velocity: m/s) on `axis` before the step
   double target_m = 1.0;                       ///< position (velocity: m/s) on `axis` the reference settles at
   std::optional<double> fault_onset_s;         ///< first time a fault acts; none for a fault-free flight
-  double band_fraction = 0.02;                 ///< half-width of the settling band as a fraction of |step_m|
+  double band_pct = 2.0;                      ///< half-width of the settling band in % of |step_m|, (0, 100)
   double final_window_s = 2.0;                 ///< length of the final window of the steady-state error
   /// End of that window (s); none: the end of the flight. A scenario that judges the steady state
   /// before a later event (a payload removed at 14 s) ends the window there.
@@ -47,8 +47,6 @@ struct MetricSpec {
   }
   /// Half-width of the settling band (m; m/s for velocity).
   [[nodiscard]] double band_m() const noexcept;
-  /// Half-width of the settling band in % of the step (band_fraction * 100).
-  [[nodiscard]] double band_pct() const noexcept { return band_fraction * 100.0; }
   /// "m" for position, "m/s" for velocity: the unit of initial_m, target_m, step_m() and band_m().
   [[nodiscard]] std::string_view unit() const noexcept;
   /// The judged signal y_k of `sample` on `axis`: pos_m[axis] or vel_mps[axis].

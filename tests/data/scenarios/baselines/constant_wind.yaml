@@ -9,5 +9,5 @@ reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 1], time_s: 0.5}
 faults:
   - type: uniform_wind
     onset_s: 2
-    wind_mps: [-4, 0, 0]
+    wind_W_mps: [-4, 0, 0]
 metric: {axis: x, step_m: 1.0, window_from_s: 20, window_to_s: 30, settle_from_s: 2}

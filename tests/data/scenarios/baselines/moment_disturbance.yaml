@@ -16,5 +16,5 @@ faults:
   - type: payload_step
     onset_s: 2
     mass_kg: 0.1
-    offset_m: [0.05, 0.05, 0]
+    offset_B_m: [0.05, 0.05, 0]
 metric: {axis: z, step_m: 1.0, window_from_s: 5, window_to_s: 8, settle_from_s: 2}

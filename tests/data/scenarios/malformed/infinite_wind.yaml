@@ -1,4 +1,4 @@
-# expect: 12:16 faults[0].wind_mps[0]
+# expect: 12:18 faults[0].wind_W_mps[0]
 # why: non-finite vector component
 name: bad
 duration_s: 10
@@ -9,4 +9,4 @@ metric: {axis: z, step_m: 1.0, window_from_s: 5, window_to_s: 10}
 faults:
   - type: uniform_wind
     onset_s: 3
-    wind_mps: [-.inf, 0, 0]
+    wind_W_mps: [-.inf, 0, 0]

@@ -9,4 +9,4 @@ metric: {axis: z, step_m: 1.0, window_from_s: 5, window_to_s: 10}
 faults:
   - type: uniform_wind
     onset_s: 11
-    wind_mps: [-4, 0, 0]
+    wind_W_mps: [-4, 0, 0]

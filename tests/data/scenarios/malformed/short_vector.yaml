@@ -1,4 +1,4 @@
-# expect: 12:15 faults[0].wind_mps
+# expect: 12:17 faults[0].wind_W_mps
 # why: a vector needs three components
 name: bad
 duration_s: 10
@@ -9,4 +9,4 @@ metric: {axis: z, step_m: 1.0, window_from_s: 5, window_to_s: 10}
 faults:
   - type: uniform_wind
     onset_s: 3
-    wind_mps: [-4, 0]
+    wind_W_mps: [-4, 0]
