@@ -1,5 +1,9 @@
 #include "quadfault/faults/yaml_reader.hpp"
 
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
+
 namespace quadfault::faults::yaml {
 
 std::optional<SourcePosition> position_of(const YAML::Mark& mark) {
@@ -47,16 +51,55 @@ bool is_utf8(std::string_view text) noexcept {
   return true;
 }
 
+namespace {
+
+/// Where the root node of each document of a YAML stream starts (the mark YAML::Load gives it).
+class DocumentRoots : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> roots;
+  void OnDocumentStart(const YAML::Mark&) override { in_root_ = true; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { root(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { root(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t, const std::string&) override { root(mark); }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    root(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {
+    root(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void root(const YAML::Mark& mark) {
+    if (in_root_) roots.push_back(mark);
+    in_root_ = false;
+  }
+  bool in_root_ = false;
+};
+
+}  // namespace
+
 YAML::Node load_document(const Context& ctx, const std::string& text) {
-  std::vector<YAML::Node> documents;
   try {
-    documents = YAML::LoadAll(text);
+    // Not YAML::LoadAll: on some inputs (a ',' at the top level) yaml-cpp 0.7's parser yields empty
+    // documents forever without reading on. Two documents at most are read: a second one is an
+    // error, and one whose root is where the first's is means the parser is stuck there.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    DocumentRoots documents;
+    while (documents.roots.size() < 2 && parser.HandleNextDocument(documents)) {
+    }
+    if (documents.roots.size() == 2) {
+      if (documents.roots[1].pos == documents.roots[0].pos)
+        ctx.fail(documents.roots[1], "", "", "YAML: cannot parse from here (a ',' outside [...] or {...}?)");
+      ctx.fail(documents.roots[1], "", "", "a second YAML document ('---'): a file holds one document");
+    }
+    return YAML::Load(text);  // the one document
   } catch (const YAML::Exception& e) {
     throw ScenarioError(ctx.file(), position_of(e.mark), "", "", fmt::format("YAML: {}", e.msg));
   }
-  if (documents.size() > 1)
-    ctx.fail(documents[1].Mark(), "", "", "a second YAML document ('---'): a file holds one document");
-  return documents.empty() ? YAML::Node() : documents.front();
 }
 
 std::string joined(const std::vector<std::string>& names) {
