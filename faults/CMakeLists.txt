@@ -12,6 +12,17 @@ set(QUADFAULT_FAULT_TYPES
   uniform_wind  UniformWindParams
   delay_jitter  DelayJitterParams
   sensor_noise  SensorNoiseParams
+  rotor_off       RotorOffParams
+  rotor_stuck     RotorStuckParams
+  rotor_slow      RotorSlowParams
+  thrust_ceiling  ThrustCeilingParams
+  mocap_dropout   MocapDropoutParams
+  mocap_freeze    MocapFreezeParams
+  position_bias   PositionBiasParams
+  attitude_bias   AttitudeBiasParams
+  burst_loss      BurstLossParams
+  link_outage     LinkOutageParams
+  packet_garbage  PacketGarbageParams
 )
 
 # fault_types.hpp (generated from the list): the includes and the FaultTypes variant.
@@ -53,6 +64,7 @@ add_library(quadfault_faults
   src/vector_checks.cpp
   src/schedule.cpp
   src/turbulence.cpp
+  src/rotor_selection.cpp
   src/fault_spec.cpp
   src/scenario.cpp
   src/scenario_error.cpp

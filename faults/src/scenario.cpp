@@ -1,5 +1,7 @@
 #include "quadfault/faults/scenario.hpp"
 
+#include "quadfault/faults/field_checks.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -94,6 +96,7 @@ std::string scenario_key_of(std::string_view message) {
   const std::string_view owner = head.substr(0, dot), field = head.substr(dot + 1);
   if (owner == "LoopRates") return "rates." + std::string(field);
   if (owner == "InitialState") return "initial." + std::string(field);
+  if (owner == "CrashLimits") return "crash." + std::string(field);
   return "";
 }
 
@@ -166,6 +169,7 @@ void validate(const Scenario& s) {
   });
   within("reference.", [&] { validate_reference(s.reference, s.duration_s); });
   within("rates.", [&] { validate_rates(s.rates); });
+  if (s.crash) within("crash.", [&] { require_documented_fields(*s.crash); });
   int payloads = 0;
   for (std::size_t i = 0; i < s.faults.size(); ++i) {
     within(fmt::format("faults[{}].", i),

@@ -43,6 +43,7 @@ plant::FlightModel make_flight_model(const Scenario& scenario) {
   model.initial.on_ground = scenario.initial.on_ground;
   model.duration_s = scenario.duration_s;
   model.seed = scenario.seed;
+  if (scenario.crash) model.crash.impact_speed_mps = scenario.crash->impact_speed_mps;
   model.reference = make_reference(scenario.reference);
   for (const FaultSpec& fault : scenario.faults) install(fault, model);
   return model;

@@ -45,6 +45,7 @@ class NumberWalker {
     within("initial.", [&] { s.initial.visit(*this); });
     within("reference.", [&] { std::visit([&](auto& r) { r.visit(*this); }, s.reference); });
     within("rates.", [&] { s.rates.visit(*this); });
+    if (s.crash) within("crash.", [&] { s.crash->visit(*this); });
     for (std::size_t i = 0; i < s.faults.size(); ++i)
       within(fmt::format("faults[{}].", i),
              [&] { std::visit([&](auto& f) { f.visit(*this); }, s.faults[i]); });

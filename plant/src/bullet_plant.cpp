@@ -3,6 +3,7 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 
 #include "quadfault/plant/rotor_model.hpp"
@@ -176,10 +177,15 @@ void BulletPlant::step(const core::Vec4& rotor_cmd_rpm) noexcept { step(rotor_cm
 
 void BulletPlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleCondition& condition) noexcept {
   if (!same_payloads(condition, payloads_)) set_mass_properties(condition);
-  const core::Vec4 cmd_rpm = clamp_speed_rpm(config_.rotor, rotor_cmd_rpm);
-  const core::Vec4 lag_rpm = state_.rotor_speed_rpm - cmd_rpm;
-  const core::Vec4 mean_rpm = cmd_rpm + lag_mean_ * lag_rpm;  // eq 2, mean over the step
-  state_.rotor_speed_rpm = cmd_rpm + lag_decay_ * lag_rpm;    // eq 2, end of the step
+  core::Vec4 mean_rpm;
+  if (condition.rotor_failures) {
+    mean_rpm = failed_rotors_lag(rotor_cmd_rpm, condition);
+  } else {
+    const core::Vec4 cmd_rpm = clamp_speed_rpm(config_.rotor, rotor_cmd_rpm);
+    const core::Vec4 lag_rpm = state_.rotor_speed_rpm - cmd_rpm;
+    mean_rpm = cmd_rpm + lag_mean_ * lag_rpm;                 // eq 2, mean over the step
+    state_.rotor_speed_rpm = cmd_rpm + lag_decay_ * lag_rpm;  // eq 2, end of the step
+  }
   const RotorLoads loads = rotors_.loads(mean_rpm, condition.rotor_efficiency);
 
   // Eq 1: thrust at each hub (moment arm r_i - c from the combined CoM), drag torques about Z_B.
@@ -212,6 +218,47 @@ void BulletPlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleCondition& 
   world_->world.stepSimulation(config_.dt_s, 1, config_.dt_s);
   state_.t_s = static_cast<double>(++step_count_) * config_.dt_s;
   read_state();
+  state_.ground_contact = config_.ground_enabled && touches_ground();
+}
+
+core::Vec4 BulletPlant::failed_rotors_lag(const core::Vec4& rotor_cmd_rpm, const VehicleCondition& condition) noexcept {
+  // Per rotor: the command clamped to [min, min(max, ceiling)], replaced by a forced speed (stuck:
+  // its speed, off: 0) if any, then eq 2 with the rotor's own time constant tau f.
+  const core::RotorCurve& curve = config_.rotor;
+  core::Vec4 mean_rpm;
+  for (int i = 0; i < kRotorCount; ++i) {
+    const auto r = static_cast<std::size_t>(i);
+    const double ceiling_rpm = std::min(curve.max_speed_rpm, condition.rotor_max_speed_rpm[r]);
+    double cmd_rpm = std::clamp(rotor_cmd_rpm[i], curve.min_speed_rpm, std::max(curve.min_speed_rpm, ceiling_rpm));
+    if (!std::isnan(condition.rotor_forced_speed_rpm[r])) {
+      cmd_rpm = std::min(condition.rotor_forced_speed_rpm[r], ceiling_rpm);
+      if (condition.rotor_forced_at_once[r]) state_.rotor_speed_rpm[i] = cmd_rpm;
+    }
+    double decay = lag_decay_, mean = lag_mean_;
+    if (condition.rotor_lag_factor[r] != 1.0) {
+      const double tau_s = config_.rotor_time_constant_s * condition.rotor_lag_factor[r];
+      decay = std::exp(-config_.dt_s / tau_s);
+      mean = tau_s / config_.dt_s * (1.0 - decay);
+    }
+    const double lag_rpm = state_.rotor_speed_rpm[i] - cmd_rpm;
+    mean_rpm[i] = cmd_rpm + mean * lag_rpm;
+    state_.rotor_speed_rpm[i] = cmd_rpm + decay * lag_rpm;
+  }
+  return mean_rpm;
+}
+
+bool BulletPlant::touches_ground() const noexcept {
+  btCollisionDispatcher& dispatcher = world_->dispatcher;
+  for (int m = 0; m < dispatcher.getNumManifolds(); ++m) {
+    const btPersistentManifold* manifold = dispatcher.getManifoldByIndexInternal(m);
+    // The manifold holds the contacts found at the start of the step; one the solver pushed on
+    // (an impact stopped, a weight carried) or one already penetrating is a touch.
+    for (int c = 0; c < manifold->getNumContacts(); ++c) {
+      const btManifoldPoint& point = manifold->getContactPoint(c);
+      if (point.getAppliedImpulse() > 0.0 || point.getDistance() < 0.0) return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace quadfault::plant

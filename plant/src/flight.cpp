@@ -5,7 +5,7 @@
 //      the ground station updates its velocity estimate (MotionCapture);
 //   2. every position_hz: the ground-station position controller steps on the latest estimate and
 //      sends its AttitudeCommand over the link (delay link_delay_s + sum of extra_delay_s; lost if
-//      any LinkPerturbation says so; FIFO, see CommandLink);
+//      any LinkPerturbation says so; changed by their corrupt(); FIFO, see CommandLink);
 //   3. every attitude_hz: the vehicle takes the packets that have arrived and the on-board attitude
 //      controller steps on the TRUE attitude and Euler rates (q' = W omega_B, ZYX kinematics): an
 //      ideal on-board AHRS. Its rotor command is held until its next step;
@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "flight_data.hpp"
 #include "quadfault/core/nominal_model.hpp"
@@ -32,7 +33,7 @@ namespace {
 using detail::FlightData;
 using detail::TickPlan;
 
-/// Why the state counts as diverged, if it does.
+/// Why the state counts as diverged (non-finite or runaway), if it does; a flip is judged apart.
 std::optional<std::string> divergence(const PlantState& s, const DivergenceLimits& limits) {
   if (!s.pos_W_m.allFinite() || !s.vel_W_mps.allFinite() || !s.R_WB.allFinite() ||
       !s.omega_B_radps.allFinite())
@@ -41,9 +42,11 @@ std::optional<std::string> divergence(const PlantState& s, const DivergenceLimit
     return fmt::format("|pos| = {:.6g} m > max_distance_m = {:.6g}", s.pos_W_m.norm(), limits.max_distance_m);
   if (s.vel_W_mps.norm() > limits.max_speed_mps)
     return fmt::format("|vel| = {:.6g} m/s > max_speed_mps = {:.6g}", s.vel_W_mps.norm(), limits.max_speed_mps);
-  if (s.R_WB(2, 2) < 0.0)
-    return fmt::format("flipped: body Z axis points down (R_WB(2,2) = {:.6g})", s.R_WB(2, 2));
   return std::nullopt;
+}
+
+std::string flip_text(const PlantState& s) {
+  return fmt::format("flipped: body Z axis points down (R_WB(2,2) = {:.6g})", s.R_WB(2, 2));
 }
 
 /// w of eq 18 as the plant knows it, over one physics step: the mean acceleration of the tracked
@@ -88,6 +91,8 @@ class FlightLoop {
       if (!step_physics(k, t_s)) return;
     }
     data_.result.end_time_s = static_cast<double>(ticks_.total_steps) * ticks_.dt_s;
+    // Flipped but never reached the ground: the flip was the divergence.
+    if (flip_) fail(FlightOutcome::diverged, flip_->first, flip_->second);
   }
 
  private:
@@ -105,11 +110,13 @@ class FlightLoop {
                   fmt::format("position controller '{}' failed at t = {:.6g} s", position_.name(), t_s));
     double delay_s = model_.rates.link_delay_s;
     bool lost = false;
+    core::AttitudeCommand packet = data_.ground_command;
     for (const auto& p : data_.link_perturbations) {
       delay_s += p->extra_delay_s(t_s, data_.rng.link);
       lost = p->lost(t_s, data_.rng.link) || lost;
+      p->corrupt(t_s, data_.rng.link, packet);
     }
-    if (!lost) data_.link.send(t_s, delay_s, data_.ground_command);
+    if (!lost) data_.link.send(t_s, delay_s, packet);
     return true;
   }
 
@@ -135,6 +142,7 @@ class FlightLoop {
     sample.dist_est_mps2 = position_.disturbance_estimate_mps2();
     sample.dist_true_mps2 = data_.dist_true_mps2;
     sample.command = data_.link.current();
+    sample.mocap_age_s = data_.mocap.age_s(t_s);
   }
 
   /// 5. The faults' condition, one physics step, the divergence check, and eq 18's w over the step
@@ -142,7 +150,7 @@ class FlightLoop {
   bool step_physics(long k, double t_s) {
     const PlantState& s = plant_.state();
     data_.condition = VehicleCondition{};
-    const PerturbationContext ctx{t_s, ticks_.dt_s, s.pos_W_m, s.vel_W_mps};
+    const PerturbationContext ctx{t_s, ticks_.dt_s, s.pos_W_m, s.vel_W_mps, s.rotor_speed_rpm};
     for (const auto& p : data_.vehicle_perturbations) p->apply(ctx, data_.rng.vehicle, data_.condition);
     const core::Vec3 vel_before = s.vel_W_mps;
     const bool next_is_traced = (k + 1) % ticks_.trace_every == 0;
@@ -150,11 +158,32 @@ class FlightLoop {
     plant_.step(data_.rotor_cmd.speed_rpm, data_.condition);
 
     const double end_s = static_cast<double>(k + 1) * ticks_.dt_s;
-    if (auto why = divergence(plant_.state(), model_.divergence))
+    const PlantState& after = plant_.state();
+    if (auto why = divergence(after, model_.divergence))
       return fail(FlightOutcome::diverged, end_s, fmt::format("diverged at t = {:.6g} s: {}", end_s, *why));
+    if (!judge_ground(end_s, after, -vel_before.z())) return false;
     if (next_is_traced)
       data_.dist_true_mps2 = true_disturbance(model_.vehicle, vel_before, plant_.state().vel_W_mps, ticks_.dt_s,
                                               data_.link.current(), yaw_before_rad);
+    return true;
+  }
+
+  /// Crash detection (CrashLimits) and the flip rule: a ground contact while descending faster
+  /// than the limit, or after a flip, ends the flight crashed; a flip without a ground ends it
+  /// diverged at once, with a ground the flight goes on to the impact it leads to.
+  bool judge_ground(double end_s, const PlantState& after, double descent_mps) {
+    if (after.ground_contact && (descent_mps > model_.crash.impact_speed_mps || flip_)) {
+      data_.result.impact = Impact{end_s, descent_mps};
+      return fail(FlightOutcome::crashed, end_s,
+                  fmt::format("crashed at t = {:.6g} s: hit the ground at {:.3f} m/s{}", end_s, descent_mps,
+                              flip_ ? " after a flip" : fmt::format(" (> impact_speed_mps = {:.6g})",
+                                                                    model_.crash.impact_speed_mps)));
+    }
+    if (after.R_WB(2, 2) < 0.0 && !flip_) {
+      const std::string why = fmt::format("diverged at t = {:.6g} s: {}", end_s, flip_text(after));
+      if (!model_.ground_enabled) return fail(FlightOutcome::diverged, end_s, why);
+      flip_.emplace(end_s, why + "; never reached the ground");
+    }
     return true;
   }
 
@@ -171,6 +200,7 @@ class FlightLoop {
   FlightData& data_;
   core::PositionController& position_;
   core::AttitudeController& attitude_;
+  std::optional<std::pair<double, std::string>> flip_;  ///< when the vehicle flipped, and the message
 };
 
 /// The plant's configuration and starting state, and the command the vehicle starts holding.

@@ -50,12 +50,17 @@ void DivergenceLimits::validate() const {
   core::require_positive("DivergenceLimits", "max_speed_mps", max_speed_mps);
 }
 
+void CrashLimits::validate() const {
+  core::require_positive("CrashLimits", "impact_speed_mps", impact_speed_mps);
+}
+
 void FlightModel::validate() const {
   vehicle.validate();
   rotor.validate();
   rates.validate();
   sensors.validate();
   divergence.validate();
+  crash.validate();
   for (int i = 0; i < 3; ++i) core::require_finite("InitialState", "pos_m", initial.pos_m[i]);
   core::require_finite("InitialState", "yaw_rad", initial.yaw_rad);
   core::require_positive("FlightModel", "duration_s", duration_s);

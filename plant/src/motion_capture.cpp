@@ -23,11 +23,26 @@ void MotionCapture::reset() noexcept {
   count_ = 0;
   next_ = 0;
   meas_ = core::PositionMeasurement{};
+  stale_ = gap_ = false;
+  last_sample_s_ = 0.0;
 }
 
 void MotionCapture::sample(double t_s, const core::Vec3& pos_m, const core::Vec3& euler_rad,
                            std::mt19937_64& rng,
                            std::span<const std::unique_ptr<SensorPerturbation>> perturbations) noexcept {
+  bool dropped = false;
+  for (const auto& perturbation : perturbations) dropped = perturbation->drops_sample(t_s) || dropped;
+  if (dropped) {
+    stale_ = gap_ = true;
+    return;
+  }
+  stale_ = false;
+  last_sample_s_ = t_s;
+  const bool restarted = gap_;
+  if (gap_) {
+    gap_ = false;
+    count_ = next_ = 0;
+  }
   core::Vec3 pos = pos_m;
   core::Vec3 euler = euler_rad;
   if (pos_noise_std_m_ > 0.0)
@@ -40,8 +55,9 @@ void MotionCapture::sample(double t_s, const core::Vec3& pos_m, const core::Vec3
   next_ = (next_ + 1) % window_;
   if (count_ < window_) ++count_;
 
-  // Least-squares slope over the last count_ samples, oldest first (k = 0 .. n-1).
-  core::Vec3 vel = core::Vec3::Zero();
+  // Least-squares slope over the last count_ samples, oldest first (k = 0 .. n-1); right after a
+  // gap one sample holds the velocity from before it.
+  core::Vec3 vel = restarted && count_ < 2 ? meas_.vel_mps : core::Vec3::Zero();
   if (count_ >= 2) {
     const double kbar = 0.5 * (count_ - 1);
     double denominator = 0.0;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 namespace quadfault::plant {
@@ -155,17 +156,48 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
   }
   if (!same_payloads) set_mass(condition);
 
-  const double h = config_.dt_s, tau = config_.rotor_time_constant_s;
+  const double h = config_.dt_s;
   const core::RotorCurve& curve = config_.rotor;
-  const core::Vec4 cmd_rpm = rotor_cmd_rpm.cwiseMax(curve.min_speed_rpm).cwiseMin(curve.max_speed_rpm);
+  core::Vec4 cmd_rpm = rotor_cmd_rpm.cwiseMax(curve.min_speed_rpm).cwiseMin(curve.max_speed_rpm);
+  // Each rotor's lag: tau, e^(-h/2/tau), e^(-h/tau) (a slow rotor has its own tau).
+  double tau[4], decay_half[4], decay[4];
+  for (int i = 0; i < 4; ++i) {
+    tau[i] = config_.rotor_time_constant_s;
+    decay_half[i] = lag_decay_half_;
+    decay[i] = lag_decay_;
+  }
+  if (condition.rotor_failures) {
+    for (int i = 0; i < 4; ++i) {
+      const auto r = static_cast<std::size_t>(i);
+      // A ceiling lowers the top of the clamp; a forced speed (stuck, or 0: stopped) replaces the command.
+      const double top_rpm = std::min(curve.max_speed_rpm, condition.rotor_max_speed_rpm[r]);
+      cmd_rpm[i] = std::min(cmd_rpm[i], std::max(top_rpm, curve.min_speed_rpm));
+      const double forced_rpm = condition.rotor_forced_speed_rpm[r];
+      if (forced_rpm == forced_rpm) {  // not NaN
+        cmd_rpm[i] = std::min(forced_rpm, top_rpm);
+        if (condition.rotor_forced_at_once[r]) rotor_speed_rpm_[i] = cmd_rpm[i];
+      }
+      if (condition.rotor_lag_factor[r] != 1.0) {
+        tau[i] *= condition.rotor_lag_factor[r];
+        decay_half[i] = std::exp(-0.5 * h / tau[i]);
+        decay[i] = decay_half[i] * decay_half[i];
+      }
+    }
+  }
   const core::Vec4 gap_rpm = rotor_speed_rpm_ - cmd_rpm;
   // Eq 2 exactly: the mean of c + g e^(-t/tau) over [0, h] is c + g tau (1 - e^(-h/tau)) / h.
-  const core::Vec4 mean_rpm = cmd_rpm + (tau / h * (1.0 - lag_decay_)) * gap_rpm;
+  core::Vec4 mean_rpm;
+  for (int i = 0; i < 4; ++i) mean_rpm[i] = cmd_rpm[i] + (tau[i] / h * (1.0 - decay[i])) * gap_rpm[i];
 
-  // Eq 34-35 at the mean speed, one logarithm per rotor: Omega^e = exp(e ln Omega).
+  // Eq 34-35 at the mean speed, one logarithm per rotor: Omega^e = exp(e ln Omega); a stopped
+  // rotor (mean speed 0) carries nothing.
   double F[4], M[4];
   for (int i = 0; i < 4; ++i) {
     const double e = condition.rotor_efficiency[static_cast<std::size_t>(i)];
+    if (!(mean_rpm[i] > 0.0)) {
+      F[i] = M[i] = 0.0;
+      continue;
+    }
     const double ln_speed = std::log(mean_rpm[i]);
     F[i] = e * curve.thrust_coeff * std::exp(curve.thrust_exponent * ln_speed);
     M[i] = e * curve.torque_coeff * std::exp(curve.torque_exponent * ln_speed);
@@ -189,13 +221,13 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
   for (double a : condition.rotor_imbalance_N) imbalanced = imbalanced || a != 0.0;
   StepLoads stage_loads[3] = {loads, loads, loads};
   if (imbalanced) {
-    const double decays[3] = {1.0, lag_decay_half_, lag_decay_};
     const double times[3] = {0.0, 0.5 * h, h};
     for (int s = 0; s < 3; ++s)
       for (int i = 0; i < 4; ++i) {
         const double amplitude_N = condition.rotor_imbalance_N[static_cast<std::size_t>(i)];
         if (amplitude_N == 0.0) continue;
-        const double turned_rpm_s = cmd_rpm[i] * times[s] + gap_rpm[i] * tau * (1.0 - decays[s]);
+        const double decays[3] = {1.0, decay_half[i], decay[i]};
+        const double turned_rpm_s = cmd_rpm[i] * times[s] + gap_rpm[i] * tau[i] * (1.0 - decays[s]);
         const double phase = phase_rad_[static_cast<std::size_t>(i)] + kSpinAboutZ[i] * kRpmToRadps * turned_rpm_s;
         const core::Vec3 f_B = amplitude_N * core::Vec3(std::cos(phase), std::sin(phase), 0.0);
         const core::Vec3 tau_B = (core::Vec3(kHubX[i] * L, kHubY[i] * L, 0.0) - c).cross(f_B);
@@ -217,7 +249,8 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
   for (int i = 0; i < kStates; ++i) next[i] = body_[i] + (h / 6.0) * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
   Eigen::Map<core::Vec4>(next.data() + kQuat).normalize();
 
-  if (config_.ground_enabled && origin_height_m(next, c) < kBodyHalfHeight_m) {
+  floor_contact_ = config_.ground_enabled && origin_height_m(next, c) < kBodyHalfHeight_m;
+  if (floor_contact_) {
     // Resting (or landing): held on the floor as it was, the body origin at the floor's height.
     const double lift_m = kBodyHalfHeight_m - origin_height_m(body_, c);
     next = body_;
@@ -225,9 +258,9 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
     for (int i = 0; i < 3; ++i) next[kVel + i] = next[kOmega + i] = 0.0;
   }
   body_ = next;
-  rotor_speed_rpm_ = cmd_rpm + lag_decay_ * gap_rpm;
   for (int i = 0; i < 4; ++i) {
-    const double turned_rpm_s = cmd_rpm[i] * h + gap_rpm[i] * tau * (1.0 - lag_decay_);
+    rotor_speed_rpm_[i] = cmd_rpm[i] + decay[i] * gap_rpm[i];
+    const double turned_rpm_s = cmd_rpm[i] * h + gap_rpm[i] * tau[i] * (1.0 - decay[i]);
     auto& phase = phase_rad_[static_cast<std::size_t>(i)];
     phase = wrapped(phase + kSpinAboutZ[i] * kRpmToRadps * turned_rpm_s);
   }
@@ -241,6 +274,7 @@ void ReferencePlant::read_state() noexcept {
   state_.pos_W_m = segment3(body_, kPos);
   state_.vel_W_mps = segment3(body_, kVel);
   state_.rotor_speed_rpm = rotor_speed_rpm_;
+  state_.ground_contact = floor_contact_;
   if (mass_.com_B_m.isZero(0.0)) return;
   const core::Vec3 offset_W = state_.R_WB * mass_.com_B_m;
   state_.pos_W_m -= offset_W;

@@ -7,6 +7,7 @@ std::string_view to_string(FlightOutcome outcome) noexcept {
     case FlightOutcome::completed: return "completed";
     case FlightOutcome::diverged: return "diverged";
     case FlightOutcome::controller_failed: return "controller_failed";
+    case FlightOutcome::crashed: return "crashed";
   }
   return "unknown";
 }

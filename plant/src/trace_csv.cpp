@@ -18,14 +18,14 @@ namespace {
 constexpr const char* kHeader =
     "t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,vx_mps,vy_mps,vz_mps,roll_rad,pitch_rad,yaw_rad,"
     "rotor1_rpm,rotor2_rpm,rotor3_rpm,rotor4_rpm,west_x_mps2,west_y_mps2,west_z_mps2,"
-    "w_x_mps2,w_y_mps2,w_z_mps2,cmd_roll_rad,cmd_pitch_rad,cmd_yaw_rad,cmd_thrust_N\n";
+    "w_x_mps2,w_y_mps2,w_z_mps2,cmd_roll_rad,cmd_pitch_rad,cmd_yaw_rad,cmd_thrust_N,mocap_age_s\n";
 
 template <class Vector>
 void append(fmt::memory_buffer& buf, const Vector& v) {
   for (Eigen::Index i = 0; i < v.size(); ++i) fmt::format_to(std::back_inserter(buf), ",{}", v[i]);
 }
 
-constexpr int kColumns = 27;
+constexpr int kColumns = 28;
 
 /// The name of column c (0-based) in kHeader.
 std::string column_name(int c) {
@@ -35,7 +35,7 @@ std::string column_name(int c) {
   return std::string(header.substr(begin, header.find(',', begin) - begin));
 }
 
-/// Parses one CSV row into its 27 numbers.
+/// Parses one CSV row into its kColumns numbers.
 std::array<double, kColumns> parse_row(const std::string& line, const std::string& source, int line_no) {
   std::array<double, kColumns> v{};
   const char* p = line.data();
@@ -93,6 +93,7 @@ FlightResult read_trace_csv(std::istream& in, const std::string& source) {
     s.dist_est_mps2 = core::Vec3(v[17], v[18], v[19]);
     s.dist_true_mps2 = core::Vec3(v[20], v[21], v[22]);
     s.command = core::AttitudeCommand{v[23], v[24], v[25], v[26]};
+    s.mocap_age_s = v[27];
     result.trace.push_back(s);
   }
   result.end_time_s = result.trace.empty() ? 0.0 : result.trace.back().t_s;
@@ -111,8 +112,8 @@ void write_trace_csv(std::ostream& out, const FlightResult& result) {
     append(buf, s.rotor_speed_rpm);
     append(buf, s.dist_est_mps2);
     append(buf, s.dist_true_mps2);
-    fmt::format_to(std::back_inserter(buf), ",{},{},{},{}\n", s.command.roll_rad, s.command.pitch_rad,
-                   s.command.yaw_rad, s.command.thrust_N);
+    fmt::format_to(std::back_inserter(buf), ",{},{},{},{},{}\n", s.command.roll_rad, s.command.pitch_rad,
+                   s.command.yaw_rad, s.command.thrust_N, s.mocap_age_s);
   }
   out.write(buf.data(), static_cast<std::streamsize>(buf.size()));
 }

@@ -128,6 +128,15 @@ std::string_view to_string(MetricStatus status) noexcept {
   return "unknown";
 }
 
+void measure_impact(const plant::FlightResult& flight, const std::optional<double>& fault_onset_s,
+                    FlightMetrics& m) {
+  if (flight.outcome != plant::FlightOutcome::crashed || !flight.impact) return;
+  m.time_to_impact_s = Metric::missing(MetricStatus::not_applicable);
+  m.impact_speed_mps = Metric::of(flight.impact->speed_mps);
+  if (fault_onset_s && flight.impact->t_s >= *fault_onset_s)
+    m.time_to_impact_s = Metric::of(flight.impact->t_s - *fault_onset_s);
+}
+
 FlightMetrics compute_metrics(const plant::FlightResult& flight, const MetricSpec& spec) {
   spec.validate();
   FlightMetrics m;
@@ -138,6 +147,7 @@ FlightMetrics compute_metrics(const plant::FlightResult& flight, const MetricSpe
   const AxisSeries s = extract(flight, spec);
   if (flight.outcome != plant::FlightOutcome::completed || !trace_is_finite(s)) {
     set_all(m, MetricStatus::flight_aborted);
+    measure_impact(flight, spec.fault_onset_s, m);
     return m;
   }
   if (s.t_s.empty()) return m;  // every metric stays not_applicable

@@ -12,3 +12,7 @@ quadfault_add_test(faults_baselines_flight_test SOURCES baselines_flight_test.cp
 target_compile_definitions(faults_baselines_flight_test PRIVATE QUADFAULT_CATALOG_DIR="${QUADFAULT_CATALOG_DIR}")
 quadfault_add_test(faults_custom_controller_test SOURCES custom_controller_test.cpp LIBS quadfault::faults)
 target_compile_definitions(faults_custom_controller_test PRIVATE QUADFAULT_CATALOG_DIR="${QUADFAULT_CATALOG_DIR}")
+# Issue 16: the failure library (actuators, sensors, link) and crash detection.
+quadfault_add_test(faults_failures_test
+  SOURCES rotor_failures_test.cpp crash_test.cpp sensor_failures_test.cpp link_failures_test.cpp
+  LIBS quadfault::faults)

@@ -27,7 +27,7 @@ inline bool differs_from_nominal(const plant::VehicleCondition& c) {
   const plant::VehicleCondition nominal;
   return c.attached_count != nominal.attached_count || c.rotor_efficiency != nominal.rotor_efficiency ||
          c.rotor_imbalance_N != nominal.rotor_imbalance_N || c.drag_multiplier != nominal.drag_multiplier ||
-         c.wind_W_mps != nominal.wind_W_mps;
+         c.wind_W_mps != nominal.wind_W_mps || c.rotor_failures != nominal.rotor_failures;
 }
 
 }  // namespace quadfault::faults::testing

@@ -45,14 +45,31 @@ bool acts_at(const plant::FlightModel& model, double t_s) {
   std::mt19937_64 rng(7);
   if (!model.vehicle_faults.empty())
     return differs_from_nominal(condition_at(*model.vehicle_faults.front()(), t_s, core::Vec3(0.0, 0.0, 0.85)));
-  if (!model.link_faults.empty()) return model.link_faults.front()()->extra_delay_s(t_s, rng) > 0.0;
+  if (!model.link_faults.empty()) {
+    // Up to 200 packets at t_s: a random loss or corruption (burst loss, garbage) shows in one of
+    // them (the examples' 5 % corruption misses all 200 with probability 0.95^200 = 4e-5, the burst
+    // loss's p = 0.086 with 2e-8); a fault out of schedule draws nothing and changes nothing.
+    const auto link = model.link_faults.front()();
+    for (int k = 0; k < 200; ++k) {
+      core::AttitudeCommand packet;
+      link->corrupt(t_s, rng, packet);
+      const bool corrupted = packet.roll_rad != 0.0 || packet.pitch_rad != 0.0 || packet.yaw_rad != 0.0 || packet.thrust_N != 0.0;
+      if (link->extra_delay_s(t_s, rng) > 0.0 || link->lost(t_s, rng) || corrupted) return true;
+    }
+    return false;
+  }
   if (model.sensor_faults.empty()) {
     ADD_FAILURE() << "no perturbation installed";
     return false;
   }
+  // Two samples of different poses: a freeze shows only in the second.
+  const auto sensor = model.sensor_faults.front()();
   core::Vec3 pos = core::Vec3::Zero(), euler = core::Vec3::Zero();
-  model.sensor_faults.front()()->perturb(t_s, rng, pos, euler);
-  return !pos.isZero(0.0) || !euler.isZero(0.0);
+  sensor->perturb(t_s, rng, pos, euler);
+  const core::Vec3 moved(1.0, 1.0, 1.0);
+  core::Vec3 pos2 = moved, euler2 = moved;
+  sensor->perturb(t_s, rng, pos2, euler2);
+  return !pos.isZero(0.0) || !euler.isZero(0.0) || pos2 != moved || euler2 != moved || sensor->drops_sample(t_s);
 }
 
 TEST(Schedule, ActiveFromOnsetInclusiveToEndExclusive) {

@@ -171,15 +171,16 @@ TEST_F(MatrixRun, GatesHoldOrFailWithTheOffendingCells) {
 TEST_F(MatrixRun, AFailingCellIsReportedAndIsolated) {
   // A controller variant whose attitude gains make the 500 Hz loop unstable (ka = kr = 300: the
   // continuous loop of about 20 rad/s becomes ~1000 rad/s, far past the sampling limit): the
-  // vehicle flips (measured: at t = 0.83 s) and the flight diverges. A lateral component of the
-  // step is needed to excite the attitude loop at all. Its cells fail; the others are unaffected.
+  // vehicle flips (measured: at t = 0.83 s) and falls to the ground: the flight ends crashed. A
+  // lateral component of the step is needed to excite the attitude loop at all. Its cells fail;
+  // the others are unaffected.
   qm::MatrixSpec spec = spec_;
   spec.controllers[1].resolved->set("ka_per_s", 300.0);
   spec.controllers[1].resolved->set("kr_s_per_rad", 300.0);
   auto cells = qm::expand(spec);
   for (auto& cell : cells) quadfault::faults::set_parameter(cell.flown, "reference.target_m[0]", 1.0);
   const qm::CellRun bad = qm::run_cell(cells[1], spec.digest);
-  EXPECT_EQ(bad.result.outcome, "diverged");
+  EXPECT_EQ(bad.result.outcome, "crashed");
   EXPECT_FALSE(bad.result.message.empty());
   EXPECT_FALSE(bad.result.metrics.sse_abs_pct.ok());
   const qm::CellRun good = qm::run_cell(cells[0], spec.digest);

@@ -119,7 +119,7 @@ TEST(FlightLoop, ControllerFailureEndsTheFlightWithAReason) {
   EXPECT_EQ(to_string(r.outcome), "controller_failed");
 }
 
-TEST(FlightLoop, RunawayAndFlipAreReportedAsDivergence) {
+TEST(FlightLoop, RunawayIsADivergenceAndAFlipEndsInACrash) {
   // Full throttle: 22.8 N against 5.37 N of weight, 31.9 m/s^2 up; drag caps the climb at
   // sqrt(17.4 / 0.017) = 32 m/s, so the speed limit is lowered to 20 m/s to count it as runaway
   // (reached after ~0.8 s: 20 m/s at ~25 m/s^2 mean, with the rotor lag).
@@ -133,10 +133,11 @@ TEST(FlightLoop, RunawayAndFlipAreReportedAsDivergence) {
   EXPECT_LT(up.end_time_s, 1.5);
   EXPECT_GT(up.end_time_s, 0.6);
 
+  // A flip over the ground is let fall: the flight ends at the impact it leads to (crashed).
   RecordingAttitudeController one_rotor(core::Vec4(8000.0, 1.0, 1.0, 1.0));
   const FlightResult flip = fly(config, position, one_rotor);
-  EXPECT_EQ(flip.outcome, FlightOutcome::diverged);
-  EXPECT_NE(flip.message.find("flipped"), std::string::npos) << flip.message;
+  EXPECT_EQ(flip.outcome, FlightOutcome::crashed);
+  EXPECT_NE(flip.message.find("after a flip"), std::string::npos) << flip.message;
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   RecordingAttitudeController broken(core::Vec4(nan, nan, nan, nan));

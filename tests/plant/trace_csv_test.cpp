@@ -35,11 +35,11 @@ TEST(TraceCsv, HeaderAndRowsWithShortestRoundTripNumbers) {
   std::getline(in, row1);
   EXPECT_FALSE(std::getline(in, extra));
   EXPECT_EQ(header.substr(0, 27), "t_s,ref_x_m,ref_y_m,ref_z_m");
-  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 26);  // 27 columns
-  EXPECT_EQ(std::count(row1.begin(), row1.end(), ','), 26);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), 27);  // 28 columns
+  EXPECT_EQ(std::count(row1.begin(), row1.end(), ','), 27);
   EXPECT_EQ(row0.substr(0, 21), "0,0,0,0,0.1,-2.5,1e-0");
   EXPECT_NE(row1.find(",2784.75,1,8000,3000.5,"), std::string::npos) << row1;
-  EXPECT_EQ(row1.substr(row1.size() - 8), ",5.36607");
+  EXPECT_EQ(row1.substr(row1.size() - 10), ",5.36607,0");  // cmd_thrust_N, mocap_age_s
 }
 
 TEST(TraceCsv, ReadBackGivesTheSameDoublesAndBytes) {

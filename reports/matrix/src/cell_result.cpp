@@ -34,7 +34,7 @@ reports::Metric metric_from(const nlohmann::json& j) {
 
 plant::FlightOutcome flight_outcome(const std::string& outcome) noexcept {
   using O = plant::FlightOutcome;
-  for (O o : {O::completed, O::diverged, O::controller_failed})
+  for (O o : {O::completed, O::diverged, O::controller_failed, O::crashed})
     if (plant::to_string(o) == outcome) return o;
   return O::controller_failed;
 }

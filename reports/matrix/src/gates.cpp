@@ -91,14 +91,27 @@ GateResult no_divergence(const Gate& g, const std::vector<CellResult>& results) 
   return out;
 }
 
+GateResult no_crash(const Gate& g, const std::vector<CellResult>& results) {
+  GateResult out;
+  out.description = fmt::format("no cell of the {} crashes into the ground", scope_text(g.scope));
+  for (const CellResult& r : results) {
+    if (!in_scope(g.scope, r)) continue;
+    ++out.checked;
+    if (r.outcome == plant::to_string(plant::FlightOutcome::crashed))
+      out.failures.push_back(fmt::format("{}: crashed ({})", r.id, r.message));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::vector<GateResult> evaluate_gates(const MatrixSpec& spec, const std::vector<CellResult>& results) {
   std::vector<GateResult> out;
   for (const Gate& g : spec.gates) {
-    GateResult r = g.kind == GateKind::threshold ? threshold(g, results)
-                   : g.kind == GateKind::compare ? compare(g, results)
-                                                 : no_divergence(g, results);
+    GateResult r = g.kind == GateKind::threshold       ? threshold(g, results)
+                   : g.kind == GateKind::compare       ? compare(g, results)
+                   : g.kind == GateKind::no_divergence ? no_divergence(g, results)
+                                                       : no_crash(g, results);
     r.name = g.name;
     // A gate that looked at nothing proves nothing: it fails rather than passing vacuously.
     if (r.checked == 0) r.failures.push_back("no cell in scope");

@@ -242,7 +242,7 @@ bool is_tracking_gate_metric(const std::string& metric) {
 }
 
 void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
-  static constexpr std::string_view kKinds[] = {"threshold", "compare", "no_divergence"};
+  static constexpr std::string_view kKinds[] = {"threshold", "compare", "no_divergence", "no_crash"};
   const YAML::Node list = sequence(ctx, top, "gates", Need::optional);
   std::set<std::string> seen;
   auto known_controller = [&](const std::string& n) {
@@ -259,7 +259,7 @@ void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
     int kind = 0;
     map.choice("kind", kind, kKinds, Need::required);
     g.kind = static_cast<GateKind>(kind);
-    if (g.kind != GateKind::no_divergence) {
+    if (g.kind == GateKind::threshold || g.kind == GateKind::compare) {
       map.text("metric", g.metric, Need::required);
       try {
         if (!is_tracking_gate_metric(g.metric)) (void)reports::metric_column(g.metric);

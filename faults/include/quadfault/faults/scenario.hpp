@@ -112,6 +112,16 @@ struct RatesSpec {
   }
 };
 
+/// When a ground contact is a crash (plant::CrashLimits); absent: the plant's default.
+struct CrashSpec {
+  double impact_speed_mps = 1.0;
+  template <class V>
+  void visit(V& v) {
+    v.number("impact_speed_mps", impact_speed_mps, Need::optional,
+             {"m/s", Range::positive(), "a ground contact descending faster than this ends the flight crashed"});
+  }
+};
+
 /// What the metrics judge: one axis of position (step_m given) or of velocity (step_mps given),
 /// normalised by the step, over the window [window_from_s, window_to_s].
 struct MetricSpec {
@@ -167,6 +177,7 @@ struct Scenario {
   InitialSpec initial;
   ReferenceSpec reference;
   RatesSpec rates;
+  std::optional<CrashSpec> crash;
   std::vector<FaultSpec> faults;
   MetricSpec metric;               ///< unused (defaults) for a trajectory reference
   std::optional<TrackingJudgeSpec> tracking;  ///< required for a trajectory reference

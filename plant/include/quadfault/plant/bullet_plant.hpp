@@ -19,6 +19,9 @@ namespace quadfault::plant {
 /// - thrust F_i (eq 34) along +Z_B at rotor i's hub (eq 1 layout, rotor_position_B_m), times the
 ///   rotor's efficiency; drag torque M_i (eq 35) about Z_B with the signs of U4 = M1-M2+M3-M4;
 ///   an optional imbalance force of the condition's amplitude in the rotor plane, turning with the rotor;
+/// - rotor failures (VehicleCondition::rotor_failures): a lowered speed ceiling clamps the command,
+///   a forced speed replaces it (stuck rotor; 0 for a stopped one, at once or through the lag), and
+///   the lag's time constant is tau times the rotor's factor;
 /// - drag -k m_d v_rel |v_rel| per axis at the centre of mass, v_rel = v - wind, m_d the condition's
 ///   drag multiplier; gravity from the world.
 ///
@@ -55,6 +58,11 @@ class BulletPlant {
   struct World;
   void set_mass_properties(const VehicleCondition& condition) noexcept;
   void read_state() noexcept;
+  /// Eq 2 for rotors with failures (VehicleCondition's rotor fields); returns the mean speeds.
+  core::Vec4 failed_rotors_lag(const core::Vec4& rotor_cmd_rpm, const VehicleCondition& condition) noexcept;
+  /// A contact point of the body with the ground that the solver pushed on in the last step, or
+  /// that penetrates.
+  [[nodiscard]] bool touches_ground() const noexcept;
 
   PlantConfig config_;
   RotorModel rotors_;

@@ -53,11 +53,22 @@ enum class PlantKind { bullet, reference };
 
 [[nodiscard]] std::string_view to_string(PlantKind kind) noexcept;
 
-/// When a flight counts as diverged (FlightOutcome::diverged); also on a non-finite state or a
-/// flipped attitude (body Z axis pointing down).
+/// When a flight counts as diverged (FlightOutcome::diverged); also on a non-finite state, or a
+/// flipped attitude (body Z axis pointing down) that never reaches the ground (see CrashLimits).
 struct DivergenceLimits {
   double max_distance_m = 1000.0;   ///< |pos| beyond this is absurd
   double max_speed_mps = 100.0;     ///< |vel| beyond this is absurd
+  void validate() const;
+};
+
+/// When a ground contact ends the flight as FlightOutcome::crashed: the vehicle touches the ground
+/// while descending faster than impact_speed_mps (vertical speed of the body origin at the start
+/// of the contact step), or touches it at any speed after flipping over (body Z axis down).
+/// A slower touch (a start on the ground, a landing) is not a crash. Without a ground
+/// (ground_enabled false) a flip is a divergence at once.
+struct CrashLimits {
+  /// 1 m/s: a skid landing gear absorbs a touch-down at about 0.5-1 m/s; faster is a hard impact.
+  double impact_speed_mps = 1.0;
   void validate() const;
 };
 
@@ -72,11 +83,12 @@ struct FlightModel {
   std::uint64_t seed = 1;
   /// Record one sample every N physics steps. 20: 50 Hz at the default physics_hz, the rate of the
   /// ground-station loop (every command the position controller sends is in the trace), and a
-  /// 20 s flight's trace is 1001 samples of 224 B (219 KiB).
+  /// 20 s flight's trace is 1001 samples of 232 B (227 KiB).
   int trace_decimation = 20;
   bool ground_enabled = true;             ///< the ground at z = 0 (both plants; see PlantConfig)
   PlantKind plant = PlantKind::bullet;    ///< which plant flies (the reference: the fast sweep plant)
   DivergenceLimits divergence;
+  CrashLimits crash;
   std::shared_ptr<const core::ReferenceTrajectory> reference;
   /// The faults, by the interface they act through; each flight makes its own instances, in this
   /// order (the order in which they draw from the flight's random streams).

@@ -19,7 +19,9 @@ inline constexpr int kMaxVelocityWindow = 16;
 /// exact for motion at constant velocity, a lag of (N - 1) h / 2 otherwise, and it divides white
 /// position noise by h sqrt(N (N^2 - 1) / 12). N = 2 is the backward difference; the default N = 3
 /// is the central difference (x_k - x_{k-2}) / 2h, 5 ms of lag at 200 Hz. Until N samples exist it
-/// uses those it has (zero velocity from a single sample).
+/// uses those it has (zero velocity from a single sample). After a dropout the window starts again
+/// from the first new sample (the gap would break the uniform spacing) and the velocity held from
+/// before the gap is kept until two new samples exist.
 class MotionCapture {
  public:
   /// Throws std::invalid_argument when window is outside [2, kMaxVelocityWindow] or period_s <= 0.
@@ -32,6 +34,11 @@ class MotionCapture {
               std::span<const std::unique_ptr<SensorPerturbation>> perturbations) noexcept;
   /// The ground station's latest estimate.
   [[nodiscard]] const core::PositionMeasurement& measurement() const noexcept { return meas_; }
+  /// Whether the last sample due was dropped (SensorPerturbation::drops_sample): the ground station
+  /// then holds its last estimate, and says so here.
+  [[nodiscard]] bool stale() const noexcept { return stale_; }
+  /// Age (s) at now_s of the sample the estimate was made from (0 right after a sample).
+  [[nodiscard]] double age_s(double now_s) const noexcept { return now_s - last_sample_s_; }
 
  private:
   double period_s_;
@@ -43,6 +50,9 @@ class MotionCapture {
   int count_ = 0;
   int next_ = 0;
   core::PositionMeasurement meas_;
+  bool stale_ = false;        ///< the last sample due was dropped
+  bool gap_ = false;          ///< samples were dropped since the window was last filled
+  double last_sample_s_ = 0.0;
 };
 
 }  // namespace quadfault::plant

@@ -6,6 +6,7 @@
 // A perturbation may keep state (filters); each flight makes its own from a PerturbationFactory.
 #include <array>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <random>
 
@@ -29,6 +30,21 @@ struct VehicleCondition {
   std::array<double, 4> rotor_imbalance_N{0.0, 0.0, 0.0, 0.0};  ///< amplitude of an in-plane force turning at rotor i's speed
   double drag_multiplier = 1.0;                                  ///< multiplies the quadratic drag k (the fan study's board)
   core::Vec3 wind_W_mps = core::Vec3::Zero();                    ///< air velocity at the vehicle, world frame
+  /// Rotor failures (PX4's `failure motor off|stuck|slow`, battery sag). Read by the plants only when
+  /// rotor_failures is set, so a flight without them runs exactly the nominal arithmetic.
+  bool rotor_failures = false;
+  /// Upper speed limit of rotor i (RPM): its command is clamped to min(max_speed_rpm, this).
+  std::array<double, 4> rotor_max_speed_rpm{kNoLimit, kNoLimit, kNoLimit, kNoLimit};
+  /// Multiplies the time constant tau of rotor i's lag (eq 2): > 1 is a slow motor or ESC.
+  std::array<double, 4> rotor_lag_factor{1.0, 1.0, 1.0, 1.0};
+  /// The speed (RPM, >= 0) rotor i is driven to instead of its command, through its lag; NaN: none.
+  /// 0 is a stopped rotor (below the 1 RPM floor of a running one), another value a stuck one.
+  std::array<double, 4> rotor_forced_speed_rpm{kNone, kNone, kNone, kNone};
+  /// Rotor i's speed jumps to its forced speed at once instead of through the lag (a blade lost).
+  std::array<bool, 4> rotor_forced_at_once{false, false, false, false};
+
+  static constexpr double kNoLimit = std::numeric_limits<double>::infinity();
+  static constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
   /// Adds a payload; returns false (and ignores it) if kMaxAttached are already on board.
   bool attach(const AttachedMass& m) noexcept {
@@ -44,6 +60,7 @@ struct PerturbationContext {
   double dt_s = 0.0;
   core::Vec3 pos_W_m = core::Vec3::Zero();
   core::Vec3 vel_W_mps = core::Vec3::Zero();
+  core::Vec4 rotor_speed_rpm = core::Vec4::Zero();  ///< the rotors' actual speeds (eq 2) at t_s
 };
 
 /// A change of the vehicle or its air (payload, rotor damage, wind, board).
@@ -63,6 +80,8 @@ class LinkPerturbation {
   virtual double extra_delay_s(double send_time_s, std::mt19937_64& rng) noexcept = 0;
   /// Whether the packet sent at send_time_s is lost.
   virtual bool lost(double /*send_time_s*/, std::mt19937_64& /*rng*/) noexcept { return false; }
+  /// Changes the packet sent at send_time_s on its way (a corrupted field); most links leave it.
+  virtual void corrupt(double /*send_time_s*/, std::mt19937_64& /*rng*/, core::AttitudeCommand& /*command*/) noexcept {}
 };
 
 /// Measurement errors of motion capture (position, attitude) before the ground station sees them.
@@ -71,6 +90,9 @@ class SensorPerturbation {
   virtual ~SensorPerturbation() = default;
   virtual void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m,
                        core::Vec3& euler_rad) noexcept = 0;
+  /// Whether the sample due at t_s never reaches the ground station (a dropout); asked before
+  /// anything is measured.
+  virtual bool drops_sample(double /*t_s*/) noexcept { return false; }
 };
 
 /// How a fault makes a fresh perturbation for one flight. fly() calls it once per flight, possibly

@@ -34,6 +34,9 @@ struct PlantState {
   Mat3 R_WB = Mat3::Identity();                      ///< body to world
   core::Vec3 omega_B_radps = core::Vec3::Zero();     ///< body angular velocity, body frame
   core::Vec4 rotor_speed_rpm = core::Vec4::Zero();   ///< actual speeds after the lag (eq 2)
+  /// The ground held the vehicle in this step (Bullet: the solver applied an impulse at a contact
+  /// of the body box with the ground box, or the boxes overlap; reference: its floor stopped it).
+  bool ground_contact = false;
 };
 
 /// Half height of the vehicle's collision box (landing gear): resting on the ground, the body

@@ -24,6 +24,9 @@ namespace quadfault::plant {
 ///   q' = q (x) (0, omega_B) / 2,
 ///   J omega_B' = (U2, U3, U4) - c x (0, 0, U1) + sum_i (r_i - c) x F_imb_i - omega_B x J omega_B,
 /// the imbalance force turning with its rotor at the exact phase of each RK4 stage.
+/// Rotor failures (VehicleCondition::rotor_failures): the command's upper clamp lowered to the
+/// rotor's ceiling, the command replaced by a forced speed (stuck; 0 stops it, then it carries no
+/// load), the speed set to it at once if so asked, and tau multiplied by the rotor's factor.
 /// A payload change keeps the rigid velocity field (as BulletPlant does).
 /// Ground (config.ground_enabled): a level floor with the body origin resting kBodyHalfHeight_m
 /// above z = 0. A step that would take the origin below it ends resting there, level as it was,
@@ -64,6 +67,7 @@ class ReferencePlant {
   std::array<AttachedMass, VehicleCondition::kMaxAttached> payloads_{};
   int payload_count_ = 0;
   PlantState state_;
+  bool floor_contact_ = false;                      ///< the floor held the vehicle up in the last step
   std::int64_t step_count_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #pragma once
 // The record of one flight: what reports/ turns into metrics and plots.
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,21 +25,32 @@ struct TraceSample {
   /// small-angle error of G0 (eq 9), which this leaves out: about 0.2 m/s^2 laterally at 0.5 rad.
   core::Vec3 dist_true_mps2 = core::Vec3::Zero();
   core::AttitudeCommand command;                    ///< last command the vehicle received
+  /// Age of the motion-capture sample the ground station's estimate rests on (0 when a sample
+  /// arrived at t_s; it grows through a dropout, when the ground station's state is stale).
+  double mocap_age_s = 0.0;
 };
 
 enum class FlightOutcome {
   completed,          ///< flew the whole duration
   diverged,           ///< the state became non-finite or absurd; the trace ends there
   controller_failed,  ///< a controller step reported failure
+  crashed,            ///< hit the ground faster than CrashLimits::impact_speed_mps (or upside down); the trace ends there
 };
 
 [[nodiscard]] std::string_view to_string(FlightOutcome outcome) noexcept;
+
+/// The ground contact that ended a crashed flight.
+struct Impact {
+  double t_s = 0.0;        ///< end of the physics step in which the vehicle touched the ground
+  double speed_mps = 0.0;  ///< descent speed -v_z of the body origin at the start of that step
+};
 
 struct FlightResult {
   std::vector<TraceSample> trace;
   FlightOutcome outcome = FlightOutcome::completed;
   std::string message;      ///< why the flight ended early; empty when completed
   double end_time_s = 0.0;  ///< time the flight ended
+  std::optional<Impact> impact;  ///< set exactly when outcome == crashed
 };
 
 }  // namespace quadfault::plant

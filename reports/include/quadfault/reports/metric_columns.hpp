@@ -55,6 +55,10 @@ inline constexpr auto kMetricColumns = std::to_array<MetricColumn>({
      "Peak dev. (m/s)", "m (m/s)", "largest \\|y - reference\\| from the fault onset on", false},
     {"peak_deviation_after_fault_pct", "Peak dev. (%)", 1, &FlightMetrics::peak_deviation_after_fault_pct,
      std::nullopt, "% of \\|step\\|", "the same in % of the step", true},
+    {"impact_speed_mps", "Impact (m/s)", 2, &FlightMetrics::impact_speed_mps, std::nullopt, "m/s",
+     "a crashed flight's descent speed when it touched the ground", false},
+    {"time_to_impact_s", "Time to impact (s)", 2, &FlightMetrics::time_to_impact_s, std::nullopt, "s",
+     "a crashed flight's impact time minus the first fault's onset", false},
 });
 
 /// The column of `key`; throws std::invalid_argument for an unknown key.

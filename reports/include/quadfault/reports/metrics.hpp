@@ -31,7 +31,7 @@ enum class MetricStatus {
   never_settled,   ///< settling/recovery: the last sample lies outside the band, so there is no
                    ///< time after which the signal stays inside it
   never_reached,   ///< rise time: the signal never reached 10 % or 90 % of the step
-  flight_aborted,  ///< the flight diverged or its controller failed (or the trace holds a
+  flight_aborted,  ///< the flight diverged, crashed or its controller failed (or the trace holds a
                    ///< non-finite value): the trace is incomplete, no metric is measured on it
   not_applicable,  ///< the metric needs what this flight lacks: no fault onset, or no sample in
                    ///< its time window
@@ -105,11 +105,24 @@ struct FlightMetrics {
   Metric peak_deviation_after_fault_m;
   /// The same peak deviation in % of |S|.
   Metric peak_deviation_after_fault_pct;
+  /// Impact speed (m/s): the descent speed at the ground contact that crashed the flight
+  /// (plant::Impact::speed_mps); not_applicable for a completed flight, flight_aborted for one
+  /// that diverged or failed.
+  Metric impact_speed_mps;
+  /// Time to impact (s): the impact's time minus fault_onset_s (the first fault onset after the
+  /// step); not_applicable for a crash without one, otherwise as impact_speed_mps.
+  Metric time_to_impact_s;
 };
+
+/// Sets m's impact metrics from a crashed flight (see FlightMetrics::impact_speed_mps,
+/// time_to_impact_s); leaves them as they are for any other outcome.
+void measure_impact(const plant::FlightResult& flight, const std::optional<double>& fault_onset_s,
+                    FlightMetrics& m);
 
 /// Computes every metric of `flight` on spec.axis and spec.quantity. Validates `spec` (throws
 /// std::invalid_argument naming the field). A flight whose outcome is not completed, or whose trace
-/// holds a non-finite measured value or reference on the axis, gets every metric as flight_aborted.
+/// holds a non-finite measured value or reference on the axis, gets every metric as flight_aborted
+/// but the impact metrics (measure_impact).
 /// Outcomes are written in CSV and JSON as plant::to_string(outcome).
 [[nodiscard]] FlightMetrics compute_metrics(const plant::FlightResult& flight, const MetricSpec& spec);
 

@@ -40,6 +40,7 @@ enum class GateKind {
   threshold,      ///< every scoped cell's metric within [min, max]
   compare,        ///< in every scoped variant, metric(better) <= metric(worse)
   no_divergence,  ///< every scoped cell completes its flight
+  no_crash,       ///< no scoped cell ends crashed (plant::FlightOutcome::crashed)
 };
 
 struct Gate {

@@ -1,0 +1,49 @@
+#pragma once
+// Checks every number() and vector() field of a fault's parameters against its FieldDoc range (the
+// parser checks the same at the field's node; this serves validate(), i.e. sweeps and code that
+// builds parameters directly). Fields of other kinds are the struct's own validate()'s business.
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "quadfault/core/types.hpp"
+#include "quadfault/faults/fields.hpp"
+#include "quadfault/faults/invalid_field.hpp"
+
+namespace quadfault::faults {
+
+namespace detail {
+struct FieldRangeChecker {
+  static void check(std::string_view key, double x, const FieldDoc& doc) {
+    require_finite(key, x);
+    if (!doc.range.contains(x)) throw InvalidField(std::string(key), number_text(x), doc.range.rule());
+  }
+  void number(std::string_view key, double& x, Need, const FieldDoc& doc = {}) { check(key, x, doc); }
+  void vector(std::string_view key, core::Vec3& v, Need, const FieldDoc& doc = {}) {
+    for (int i = 0; i < 3; ++i) check(std::string(key) + "[" + std::to_string(i) + "]", v[i], doc);
+  }
+  void vector_list(std::string_view, std::vector<core::Vec3>&, Need, const FieldDoc& = {}) {}
+  void optional_number(std::string_view, std::optional<double>&) {}
+  void optional_index(std::string_view, std::optional<int>&) {}
+  void flag(std::string_view, bool&, Need) {}
+  void optional_flag(std::string_view, std::optional<bool>&) {}
+  void text(std::string_view, std::string&, Need) {}
+  void choice(std::string_view, int&, std::span<const std::string_view>, Need) {}
+  void count(std::string_view, std::uint64_t&, Need) {}
+  template <class T>
+  void optional_section(std::string_view, std::optional<T>&) {}
+};
+}  // namespace detail
+
+/// Throws InvalidField (key relative to the struct) for the first number outside its FieldDoc range.
+template <class T>
+void require_documented_fields(const T& params) {
+  detail::FieldRangeChecker checker;
+  T copy = params;
+  copy.visit(checker);
+}
+
+}  // namespace quadfault::faults
