@@ -30,7 +30,7 @@ foreach(target IN LISTS exported)
 endforeach()
 if(TARGET quadfault)
   install(TARGETS quadfault RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  install(DIRECTORY ${PROJECT_SOURCE_DIR}/faults/catalog ${PROJECT_SOURCE_DIR}/faults/tracking
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/faults/catalog ${PROJECT_SOURCE_DIR}/faults/tracking ${PROJECT_SOURCE_DIR}/faults/failures
           DESTINATION ${QUADFAULT_INSTALL_DATADIR}/faults)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/reports/matrices DESTINATION ${QUADFAULT_INSTALL_DATADIR}/reports)
 endif()

@@ -1,4 +1,4 @@
-# Corrupted packets (PX4 `garbage`): from t = 2 s to 4 s, 2 % of the command packets carry one field
+# Corrupted packets (PX4 `garbage`): from t = 2 s to 4 s, 5 % of the command packets carry one field
 # (roll, pitch, yaw or thrust) replaced by a value drawn over its whole range, while the vehicle
 # hovers at 2 m. A wild roll or pitch held for 20 ms tips the vehicle hard.
 name: packet-garbage
@@ -8,5 +8,5 @@ seed: 1
 initial: {position_m: [0, 0, 2], on_ground: false}
 reference: {type: hold, position_m: [0, 0, 2]}
 faults:
-  - {type: packet_garbage, onset_s: 2, end_s: 4, probability: 0.02}
+  - {type: packet_garbage, onset_s: 2, end_s: 4, probability: 0.05}
 metric: {axis: z, step_m: 1.0, window_from_s: 7, window_to_s: 10}

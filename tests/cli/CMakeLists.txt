@@ -82,3 +82,7 @@ set_tests_properties(cli_kill_resume_and_concurrent_runs PROPERTIES TIMEOUT 600)
 add_test(NAME cli_corrupt_cell_trace
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:quadfault> -DMATRIX=${data}/matrix/holds.yaml
                  -DCATALOG=${data}/matrix -DWORK=${out}/corrupt-trace -P ${CMAKE_CURRENT_SOURCE_DIR}/corrupt_trace.cmake)
+# Issue 16: the failures matrix is deterministic across worker counts and resume.
+add_test(NAME cli_failures_matrix_deterministic
+         COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:quadfault> -DMATRIX=${PROJECT_SOURCE_DIR}/reports/matrices/failures.yaml
+                 -DOUT=${out}/failures-determinism -P ${CMAKE_CURRENT_SOURCE_DIR}/failures_determinism.cmake)

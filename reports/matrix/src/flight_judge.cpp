@@ -21,7 +21,7 @@ std::optional<double> first_fault_onset(const faults::Scenario& s) {
 }
 
 /// A trajectory's flight has no step: every step metric is not applicable (aborted when the flight is).
-reports::FlightMetrics no_step_metrics(const plant::FlightResult& flight, const std::optional<double>& onset) {
+reports::FlightMetrics no_step_metrics(const plant::FlightResult& flight) {
   reports::FlightMetrics m;
   m.outcome = flight.outcome;
   m.message = flight.message;
@@ -30,7 +30,6 @@ reports::FlightMetrics no_step_metrics(const plant::FlightResult& flight, const 
   if (flight.outcome != plant::FlightOutcome::completed)
     for (const auto& column : reports::kMetricColumns)
       m.*column.member = reports::Metric::missing(reports::MetricStatus::flight_aborted);
-  reports::measure_impact(flight, onset, m);
   return m;
 }
 
@@ -43,8 +42,12 @@ plant::FlightResult fly_one(const faults::Scenario& scenario, const std::string&
 }
 
 reports::FlightMetrics step_metrics(const faults::Scenario& judged_as, const plant::FlightResult& flight) {
-  return faults::is_trajectory(judged_as.reference) ? no_step_metrics(flight, first_fault_onset(judged_as))
-                                                    : reports::compute_metrics(flight, report_metric_spec(judged_as));
+  reports::FlightMetrics m = faults::is_trajectory(judged_as.reference)
+                                 ? no_step_metrics(flight)
+                                 : reports::compute_metrics(flight, report_metric_spec(judged_as));
+  // The time to impact counts from the first fault's onset, also one before the step.
+  reports::measure_impact(flight, first_fault_onset(judged_as), m);
+  return m;
 }
 
 }  // namespace

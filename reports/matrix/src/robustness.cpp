@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "quadfault/faults/fields.hpp"
 #include "quadfault/reports/metric_columns.hpp"
 #include "quadfault/reports/number_format.hpp"
@@ -25,6 +27,10 @@ std::vector<RobustnessCurve> robustness_curves(const MatrixSpec& spec, const std
   std::vector<RobustnessCurve> curves;
   for (const faults::Scenario& scenario : spec.scenarios) {
     for (const Sweep& sweep : spec.sweeps) {
+      // Two sweeps of one parameter name on different scenarios make one curve each, not two each.
+      if (!sweep.scenarios.empty() &&
+          std::find(sweep.scenarios.begin(), sweep.scenarios.end(), scenario.name) == sweep.scenarios.end())
+        continue;
       RobustnessCurve curve;
       curve.scenario = scenario.name;
       curve.parameter = sweep.parameter;
