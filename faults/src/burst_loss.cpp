@@ -13,7 +13,7 @@ void BurstLossParams::validate(double duration_s) const {
   require_documented_fields(*this);
   const double shortest = loss_rate / (1.0 - loss_rate);
   if (mean_burst_packets < shortest)
-    throw InvalidField("mean_burst_packets", number_text(mean_burst_packets),
+    throw InvalidParameter("mean_burst_packets", number_text(mean_burst_packets),
                        fmt::format("must be >= loss_rate / (1 - loss_rate) = {:.6g} for loss_rate {} (else P(Good -> Bad) > 1)",
                                    shortest, number_text(loss_rate)));
 }

@@ -9,7 +9,7 @@
 #include "quadfault/core/hover_reference.hpp"
 #include "quadfault/faults/burst_loss.hpp"
 #include "quadfault/faults/fault_spec.hpp"
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/link_outage.hpp"
 #include "quadfault/faults/packet_garbage.hpp"
 #include "quadfault/plant/flight.hpp"
@@ -46,8 +46,8 @@ TEST(BurstLoss, LosesNothingOutsideItsScheduleAndRejectsAnImpossibleBurst) {
   for (int k = 0; k < 50; ++k) EXPECT_FALSE(link.lost(0.02 * k, rng));
   for (int k = 100; k < 200; ++k) EXPECT_FALSE(link.lost(0.02 * k, rng));
   // L = 0.9 needs bursts of at least L / (1 - L) = 9 packets (else p > 1).
-  EXPECT_THROW(BurstLoss({Schedule{0.0, std::nullopt}, 0.9, 5.0}), InvalidField);
-  EXPECT_THROW(BurstLoss({Schedule{0.0, std::nullopt}, 1.0, 5.0}), InvalidField);
+  EXPECT_THROW(BurstLoss({Schedule{0.0, std::nullopt}, 0.9, 5.0}), InvalidParameter);
+  EXPECT_THROW(BurstLoss({Schedule{0.0, std::nullopt}, 1.0, 5.0}), InvalidParameter);
 }
 
 TEST(LinkOutage, DeliversNothingSentInItsWindowAndTheVehicleKeepsItsLastCommand) {

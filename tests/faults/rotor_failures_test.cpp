@@ -7,7 +7,7 @@
 #include <random>
 
 #include "quadfault/core/rotor_curve.hpp"
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/rotor_off.hpp"
 #include "quadfault/faults/rotor_slow.hpp"
 #include "quadfault/faults/rotor_stuck.hpp"
@@ -136,11 +136,11 @@ TYPED_TEST(RotorFailures, RotorOffSpinsDownThroughTheLagOrStopsAtOnce) {
 }
 
 TEST(RotorFailureParams, RejectOutOfRangeValues) {
-  EXPECT_THROW(RotorOff({Schedule{0.0, std::nullopt}, 4, false}), InvalidField);
-  EXPECT_THROW(RotorStuck({Schedule{0.0, std::nullopt}, 0, 9000.0}), InvalidField);
-  EXPECT_THROW(RotorSlow({Schedule{0.0, std::nullopt}, 0, 0.5}), InvalidField);
-  EXPECT_THROW(ThrustCeiling({Schedule{0.0, std::nullopt}, std::nullopt, 0.0, 0.0}), InvalidField);
-  EXPECT_THROW(ThrustCeiling({Schedule{0.0, std::nullopt}, std::nullopt, 5000.0, -1.0}), InvalidField);
+  EXPECT_THROW(RotorOff({Schedule{0.0, std::nullopt}, 4, false}), InvalidParameter);
+  EXPECT_THROW(RotorStuck({Schedule{0.0, std::nullopt}, 0, 9000.0}), InvalidParameter);
+  EXPECT_THROW(RotorSlow({Schedule{0.0, std::nullopt}, 0, 0.5}), InvalidParameter);
+  EXPECT_THROW(ThrustCeiling({Schedule{0.0, std::nullopt}, std::nullopt, 0.0, 0.0}), InvalidParameter);
+  EXPECT_THROW(ThrustCeiling({Schedule{0.0, std::nullopt}, std::nullopt, 5000.0, -1.0}), InvalidParameter);
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 #include "quadfault/core/hover_reference.hpp"
 #include "quadfault/faults/attitude_bias.hpp"
 #include "quadfault/faults/fault_spec.hpp"
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/mocap_dropout.hpp"
 #include "quadfault/faults/mocap_freeze.hpp"
 #include "quadfault/faults/position_bias.hpp"
@@ -144,9 +144,9 @@ TEST(MocapDropout, FlightTraceShowsTheStaleWindow) {
 }
 
 TEST(SensorFailureParams, RejectOutOfRangeValues) {
-  EXPECT_THROW(PositionBias({Schedule{0.0, std::nullopt}, core::Vec3(20.0, 0.0, 0.0), core::Vec3::Zero()}), InvalidField);
-  EXPECT_THROW(AttitudeBias({Schedule{0.0, std::nullopt}, core::Vec3(0.0, 1.0, 0.0)}), InvalidField);
-  EXPECT_THROW(MocapDropout({Schedule{1.0, 0.5}}), InvalidField);
+  EXPECT_THROW(PositionBias({Schedule{0.0, std::nullopt}, core::Vec3(20.0, 0.0, 0.0), core::Vec3::Zero()}), InvalidParameter);
+  EXPECT_THROW(AttitudeBias({Schedule{0.0, std::nullopt}, core::Vec3(0.0, 1.0, 0.0)}), InvalidParameter);
+  EXPECT_THROW(MocapDropout({Schedule{1.0, 0.5}}), InvalidParameter);
 }
 
 }  // namespace

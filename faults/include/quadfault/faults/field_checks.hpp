@@ -11,7 +11,7 @@
 
 #include "quadfault/core/types.hpp"
 #include "quadfault/faults/fields.hpp"
-#include "quadfault/faults/invalid_field.hpp"
+#include "quadfault/faults/fields.hpp"
 
 namespace quadfault::faults {
 
@@ -19,7 +19,7 @@ namespace detail {
 struct FieldRangeChecker {
   static void check(std::string_view key, double x, const FieldDoc& doc) {
     require_finite(key, x);
-    if (!doc.range.contains(x)) throw InvalidField(std::string(key), number_text(x), doc.range.rule());
+    if (!doc.range.contains(x)) throw InvalidParameter(std::string(key), number_text(x), doc.range.rule());
   }
   void number(std::string_view key, double& x, Need, const FieldDoc& doc = {}) { check(key, x, doc); }
   void vector(std::string_view key, core::Vec3& v, Need, const FieldDoc& doc = {}) {
@@ -38,7 +38,7 @@ struct FieldRangeChecker {
 };
 }  // namespace detail
 
-/// Throws InvalidField (key relative to the struct) for the first number outside its FieldDoc range.
+/// Throws InvalidParameter (key relative to the struct) for the first number outside its FieldDoc range.
 template <class T>
 void require_documented_fields(const T& params) {
   detail::FieldRangeChecker checker;

@@ -9,7 +9,7 @@ namespace quadfault::faults {
   return !rotor_index || static_cast<std::size_t>(*rotor_index) == i;
 }
 
-/// Throws InvalidField("rotor_index", ...) unless it is absent or 0..3.
+/// Throws InvalidParameter("rotor_index", ...) unless it is absent or 0..3.
 void validate_rotor_index(const std::optional<int>& rotor_index);
 
 }  // namespace quadfault::faults
