@@ -91,9 +91,9 @@ TEST(TraceCsv, ReadRejectsEveryMalformedFileNamingLineFieldAndValue) {
   EXPECT_EQ(read_error(text.substr(0, text.size() - 4)),
             "t.csv:3: value '" + text.substr(header.size() + row2.size(), text.size() - 4 - header.size() - row2.size()) +
                 "': the row has no line end (a truncated file?)");
-  EXPECT_EQ(read_error(header + "0.5,1,2\n"), "t.csv:2: field 'ref_z_m' (column 4): value '': missing: the row has 3 of the 27 fields");
+  EXPECT_EQ(read_error(header + "0.5,1,2\n"), "t.csv:2: field 'ref_z_m' (column 4): value '': missing: the row has 3 of the 28 fields");
   EXPECT_EQ(read_error(header + row2.substr(0, row2.size() - 1) + ",7,8\n"),
-            "t.csv:2: value ',7,8': more than the 27 fields of a trace row");
+            "t.csv:2: value ',7,8': more than the 28 fields of a trace row");
   EXPECT_EQ(read_error(header + row2 + row2), "t.csv:3: field 't_s' (column 1): value '0': must be after the previous row's 0");
   EXPECT_EQ(read_error(header + "nan" + row2.substr(1)), "t.csv:2: field 't_s' (column 1): value 'nan': must be finite");
   EXPECT_EQ(read_error(header + "\n"), "t.csv:2: field 't_s' (column 1): value '': not a number");
