@@ -11,7 +11,18 @@ function(quadfault_add_bench name)
   set_property(GLOBAL APPEND PROPERTY QUADFAULT_BENCHES ${name})
 endfunction()
 
-quadfault_add_bench(controller_bench SOURCES controller_bench.cpp bench_inputs.cpp LIBS quadfault::core)
+if(TARGET quadfault::matrix)
+  # The registry-wide benchmarks take --plugin PATH.so (plugin_args.hpp): they load plugins as the
+  # CLI does, so they link the loader and export core's symbols to the plugin.
+  add_library(quadfault_bench_plugins STATIC plugin_args.cpp)
+  target_link_libraries(quadfault_bench_plugins PUBLIC quadfault::matrix PRIVATE quadfault::warnings)
+  quadfault_add_bench(controller_bench SOURCES controller_bench.cpp bench_inputs.cpp
+                      LIBS quadfault::core quadfault_bench_plugins)
+  quadfault_enable_plugins(controller_bench)
+  target_compile_definitions(controller_bench PRIVATE QUADFAULT_BENCH_PLUGINS=1)
+else()
+  quadfault_add_bench(controller_bench SOURCES controller_bench.cpp bench_inputs.cpp LIBS quadfault::core)
+endif()
 if(TARGET quadfault::plant)
   quadfault_add_bench(plant_bench SOURCES plant_bench.cpp bench_inputs.cpp heap_counter.cpp
                       LIBS quadfault::plant quadfault::core quadfault::bullet)
@@ -28,6 +39,11 @@ if(TARGET quadfault::faults)
   add_executable(controller_latency latency/controller_latency.cpp latency/recorded_inputs.cpp)
   target_link_libraries(controller_latency PRIVATE quadfault::faults quadfault::core nlohmann_json::nlohmann_json
                         CLI11::CLI11 fmt::fmt Threads::Threads quadfault::warnings)
+  if(TARGET quadfault_bench_plugins)
+    target_link_libraries(controller_latency PRIVATE quadfault_bench_plugins)
+    quadfault_enable_plugins(controller_latency)
+    target_compile_definitions(controller_latency PRIVATE QUADFAULT_BENCH_PLUGINS=1)
+  endif()
 endif()
 
 # The Markdown table of medians against the targets (run.sh calls it).

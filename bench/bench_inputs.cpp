@@ -2,6 +2,8 @@
 
 #include <random>
 
+#include "quadfault/core/attitude_kinematics.hpp"
+
 namespace quadfault::bench {
 
 
@@ -26,6 +28,14 @@ const std::array<ControllerInputs, kInputCount>& controller_inputs() {
       in.position.euler_rad = core::Vec3(tilt_rad(rng), tilt_rad(rng), yaw_rad(rng));
       in.attitude.euler_rad = in.position.euler_rad;
       in.attitude.euler_rate_radps = core::Vec3(rate_radps(rng), rate_radps(rng), rate_radps(rng));
+      // The same attitude and rates as the vehicle's sensors give them; telemetry near hover.
+      in.attitude.q_WB = core::quaternion_from_euler(in.attitude.euler_rad);
+      in.attitude.gyro_B_radps = core::body_rates_from_euler_rates(in.attitude.euler_rad, in.attitude.euler_rate_radps);
+      in.attitude.specific_force_B_mps2 = core::rotation_from_euler(in.attitude.euler_rad).row(2).transpose() * 9.81;
+      in.attitude_command = core::AttitudeCommand::from_euler(
+          core::Vec3(in.attitude.euler_rad.x(), in.attitude.euler_rad.y(), in.reference.yaw_rad),
+          5.366 + 0.05 * in.position.vel_mps.x());
+      in.attitude.rotor_speed_rpm = core::Vec4::Constant(2784.7) + 20.0 * in.attitude.euler_rate_radps.x() * core::Vec4(1.0, -1.0, 1.0, -1.0);
     }
     return t;
   }();

@@ -15,6 +15,9 @@ struct ControllerInputs {
   core::PositionMeasurement position;
   core::Reference reference;
   core::AttitudeMeasurement attitude;
+  /// A command near hover for an attitude step on another input: this input's tilt and heading
+  /// (ZYX Euler form, AttitudeCommand::from_euler), thrust within 1 % of m g.
+  core::AttitudeCommand attitude_command;
 };
 
 /// Near-hover states around a reference at (0, 0, 1) m: position errors within 0.3 m, speeds

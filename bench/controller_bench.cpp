@@ -5,7 +5,8 @@
 // of the whole machine (half the 1-thread value when two cores scale perfectly).
 // BM_Registered/<name>/{position,attitude,full} time every controller of the registry the same way
 // through its interfaces (main() registers them from core::controller_names(), so new laws and
-// baselines are timed without a line here); controller_latency gives their tail latencies.
+// baselines are timed without a line here, and so are a plugin's with `--plugin PATH.so`,
+// repeatable); controller_latency gives their tail latencies.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -13,6 +14,9 @@
 #include <string>
 
 #include "bench_inputs.hpp"
+#ifdef QUADFAULT_BENCH_PLUGINS
+#include "plugin_args.hpp"
+#endif
 #include "quadfault/core/attitude_backstepping.hpp"
 #include "quadfault/core/backstepping_gains.hpp"
 #include "quadfault/core/backstepping_position.hpp"
@@ -62,9 +66,7 @@ void BM_AttitudeMixerStep(benchmark::State& state) {
     // A command near hover that changes every call: thrust within 1 % of m g, the target angles
     // of another input.
     const qb::ControllerInputs& other = inputs[(i + 17) & (qb::kInputCount - 1)];
-    const qc::AttitudeCommand cmd{other.attitude.euler_rad.x(), other.attitude.euler_rad.y(),
-                                  other.reference.yaw_rad,
-                                  5.366 + 0.05 * other.position.vel_mps.x()};
+    const qc::AttitudeCommand& cmd = other.attitude_command;
     ++i;
     const bool ok = ctl.step(in.attitude, cmd, kAttitudeDt_s, rotors);
     benchmark::DoNotOptimize(ok);
@@ -129,11 +131,7 @@ void registered_step(benchmark::State& state, const std::string& name, Registere
       ok = pair.position->step(in.position, in.reference, kPositionDt_s, cmd);
     } else {
       const qb::ControllerInputs& other = inputs[(i + 17) & (qb::kInputCount - 1)];
-      cmd.roll_rad = other.attitude.euler_rad.x();
-      cmd.pitch_rad = other.attitude.euler_rad.y();
-      cmd.yaw_rad = other.reference.yaw_rad;
-      cmd.thrust_N = 5.366 + 0.05 * other.position.vel_mps.x();
-      ok = pair.attitude->step(in.attitude, cmd, kAttitudeDt_s, rotors);
+      ok = pair.attitude->step(in.attitude, other.attitude_command, kAttitudeDt_s, rotors);
     }
     ++i;
     benchmark::DoNotOptimize(ok);
@@ -197,6 +195,9 @@ BENCHMARK(BM_FullStep)->Threads(1)->Threads(2);
 BENCHMARK(BM_FullStepRegistry)->Threads(1)->Threads(2);
 
 int main(int argc, char** argv) {
+#ifdef QUADFAULT_BENCH_PLUGINS
+  if (!qb::load_plugin_args(argc, argv)) return 2;  // --plugin PATH.so: its controllers join BM_Registered
+#endif
   for (const std::string& name : qc::controller_names()) {
     const std::pair<const char*, RegisteredStep> steps[] = {
         {"position", RegisteredStep::position}, {"attitude", RegisteredStep::attitude}, {"full", RegisteredStep::full}};

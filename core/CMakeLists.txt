@@ -14,8 +14,9 @@ add_library(quadfault_core
   src/baselines/px4_attitude_control.cpp
   src/baselines/se3_geometric.cpp
   src/baselines/indi_attitude.cpp
-  src/baselines/vehicle_frames.cpp
-  src/baselines/torque_allocation.cpp
+  src/attitude_kinematics.cpp
+  src/attitude_command.cpp
+  src/torque_allocation.cpp
   src/baselines/baseline_controllers.cpp
   src/phase_ramp.cpp
   src/hover_reference.cpp

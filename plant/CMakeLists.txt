@@ -1,7 +1,7 @@
 add_library(quadfault_plant
-  src/attitude_kinematics.cpp
   src/mass_properties.cpp
   src/rotor_model.cpp
+  src/rotor_telemetry.cpp
   src/plant_config.cpp
   src/bullet_plant.cpp
   src/reference_plant.cpp

@@ -13,7 +13,7 @@
 // The timer's own cost (an empty timed region) is measured the same way and reported; the step
 // times include it. Writes JSON and a Markdown table (bench/run.sh appends it to bench.md).
 //
-//   controller_latency --catalog faults/catalog --json latency.json --md latency.md [--steps N]
+//   controller_latency --catalog faults/catalog --json latency.json --md latency.md [--steps N] [--plugin PATH.so]...
 #include <pthread.h>
 #include <sched.h>
 
@@ -34,6 +34,9 @@
 #include <nlohmann/json.hpp>
 
 #include "quadfault/core/controller_registry.hpp"
+#ifdef QUADFAULT_BENCH_PLUGINS
+#include "quadfault/matrix/plugin_loader.hpp"
+#endif
 #include "recorded_inputs.hpp"
 #include "step_timer.hpp"
 
@@ -232,7 +235,19 @@ int main(int argc, char** argv) {
   app.add_option("--json", json_path, "JSON output")->required();
   app.add_option("--md", md_path, "Markdown output")->required();
   app.add_option("--steps", steps, "Timed steps per distribution (>= 10^6 for a p99.9 worth reading)")->capture_default_str();
+#ifdef QUADFAULT_BENCH_PLUGINS
+  std::vector<std::string> plugins;
+  app.add_option("--plugin", plugins, "Load controllers from a plugin (a shared library; repeatable): timed like the tree's");
+#endif
   CLI11_PARSE(app, argc, argv);
+#ifdef QUADFAULT_BENCH_PLUGINS
+  try {
+    quadfault::matrix::load_plugins(std::vector<std::filesystem::path>(plugins.begin(), plugins.end()));
+  } catch (const quadfault::matrix::PluginError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  }
+#endif
   try {
     const std::vector<qb::RecordedFlight> flights = qb::record_catalog(catalog);
     std::size_t position_ticks = 0, attitude_ticks = 0;

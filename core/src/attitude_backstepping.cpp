@@ -27,8 +27,10 @@ AttitudeBacksteppingController::AttitudeBacksteppingController(const AttitudePar
 
 Vec3 AttitudeBacksteppingController::torque_inputs(const AttitudeMeasurement& meas,
                                                    const AttitudeCommand& cmd) const noexcept {
-  const Vec3 z_a1(meas.euler_rad.x() - cmd.roll_rad, meas.euler_rad.y() - cmd.pitch_rad,
-                  wrap_angle(meas.euler_rad.z() - cmd.yaw_rad));       // eq 23
+  // Eq 23 on the command's ZYX Euler form (AttitudeCommand keeps the angles the position law made).
+  const Vec3& q_d = cmd.euler_rad();
+  const Vec3 z_a1(meas.euler_rad.x() - q_d.x(), meas.euler_rad.y() - q_d.y(),
+                  wrap_angle(meas.euler_rad.z() - q_d.z()));           // eq 23
   const Vec3 alpha_a1 = -params_.ka_per_s * z_a1;                     // eq 24
   const Vec3 z_a2 = meas.euler_rate_radps - alpha_a1;                 // eq 23
   return -params_.kr_s_per_rad * z_a2;                                          // eq 24: u_a
@@ -37,8 +39,7 @@ Vec3 AttitudeBacksteppingController::torque_inputs(const AttitudeMeasurement& me
 bool AttitudeBacksteppingController::step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd,
                                           double dt_s, RotorSpeedCommand& out) noexcept {
   if (!(dt_s > 0.0) || !meas.euler_rad.allFinite() || !meas.euler_rate_radps.allFinite() ||
-      !std::isfinite(cmd.roll_rad) || !std::isfinite(cmd.pitch_rad) || !std::isfinite(cmd.yaw_rad) ||
-      !std::isfinite(cmd.thrust_N))
+      !cmd.euler_rad().allFinite() || !std::isfinite(cmd.thrust_N))
     return false;
   ScaledInputs u;
   u.thrust = mixer_.scaled_thrust(cmd.thrust_N);

@@ -49,10 +49,10 @@ bool PdPositionController::step(const qc::PositionMeasurement& meas, const qc::R
   const double c = std::cos(ref.yaw_rad), s = std::sin(ref.yaw_rad);
   const double forward_N = c * force_N.x() + s * force_N.y();
   const double left_N = -s * force_N.x() + c * force_N.y();
-  cmd.roll_rad = std::atan2(-left_N, std::hypot(forward_N, force_N.z()));
-  cmd.pitch_rad = std::atan2(forward_N, force_N.z());
-  cmd.yaw_rad = ref.yaw_rad;
-  cmd.thrust_N = std::min(force_N.norm(), gains_.max_thrust_N);
+  const double roll_rad = std::atan2(-left_N, std::hypot(forward_N, force_N.z()));
+  const double pitch_rad = std::atan2(forward_N, force_N.z());
+  cmd = qc::AttitudeCommand::from_euler(qc::Vec3(roll_rad, pitch_rad, ref.yaw_rad),
+                                        std::min(force_N.norm(), gains_.max_thrust_N));
   return true;
 }
 
@@ -60,11 +60,12 @@ PdAttitudeController::PdAttitudeController(const PdGains& gains) : gains_(gains)
 
 bool PdAttitudeController::step(const qc::AttitudeMeasurement& meas, const qc::AttitudeCommand& cmd, double dt_s,
                                 qc::RotorSpeedCommand& out) noexcept {
-  if (!(dt_s > 0.0) || !finite(meas.euler_rad) || !finite(meas.euler_rate_radps) || !std::isfinite(cmd.roll_rad) ||
-      !std::isfinite(cmd.pitch_rad) || !std::isfinite(cmd.yaw_rad) || !std::isfinite(cmd.thrust_N))
+  const qc::Vec3& euler_d_rad = cmd.euler_rad();  // the command's ZYX Euler form
+  if (!(dt_s > 0.0) || !finite(meas.euler_rad) || !finite(meas.euler_rate_radps) || !finite(euler_d_rad) ||
+      !std::isfinite(cmd.thrust_N))
     return false;
-  const qc::Vec3 error_rad(cmd.roll_rad - meas.euler_rad.x(), cmd.pitch_rad - meas.euler_rad.y(),
-                           wrapped(cmd.yaw_rad - meas.euler_rad.z()));
+  const qc::Vec3 error_rad(euler_d_rad.x() - meas.euler_rad.x(), euler_d_rad.y() - meas.euler_rad.y(),
+                           wrapped(euler_d_rad.z() - meas.euler_rad.z()));
   qc::ScaledInputs u;
   u.thrust = mixer_.scaled_thrust(cmd.thrust_N);
   u.torque = gains_.kp_att * error_rad - gains_.kd_att * meas.euler_rate_radps;

@@ -33,12 +33,18 @@ void PacketGarbage::corrupt(double send_time_s, std::mt19937_64& rng, core::Atti
   if (f == PacketGarbageParams::any) f = std::uniform_int_distribution<int>(PacketGarbageParams::roll, PacketGarbageParams::thrust)(rng);
   const auto [lo, hi] = params_.range_of(f);
   const double value = std::uniform_real_distribution<double>(lo, hi)(rng);
-  switch (f) {
-    case PacketGarbageParams::roll: command.roll_rad = value; break;
-    case PacketGarbageParams::pitch: command.pitch_rad = value; break;
-    case PacketGarbageParams::yaw: command.yaw_rad = value; break;
-    default: command.thrust_N = value; break;
+  if (f == PacketGarbageParams::thrust) {
+    command.thrust_N = value;
+    return;
   }
+  // An attitude field: the packet's ZYX angles with one replaced, as one rotation again; the
+  // thrust and the feed-forward are the packet's.
+  core::Vec3 euler_rad = command.euler_rad();
+  euler_rad[f == PacketGarbageParams::roll ? 0 : f == PacketGarbageParams::pitch ? 1 : 2] = value;
+  core::AttitudeCommand garbled = core::AttitudeCommand::from_euler(euler_rad, command.thrust_N);
+  garbled.body_rate_ff_radps = command.body_rate_ff_radps;
+  garbled.angular_accel_ff_radps2 = command.angular_accel_ff_radps2;
+  command = garbled;
 }
 
 }  // namespace quadfault::faults

@@ -10,6 +10,9 @@ void SensorNoiseParams::validate(double duration_s) const {
   schedule.validate(duration_s);
   require_in_range("position_std_m", position_std_m, 0.0, 1.0);
   require_in_range("attitude_std_rad", attitude_std_rad, 0.0, 0.5);
+  require_in_range("gyro_std_radps", gyro_std_radps, 0.0, 1.0);
+  for (int i = 0; i < 3; ++i) require_in_range("gyro_bias_B_radps", gyro_bias_B_radps[i], -1.0, 1.0);
+  require_in_range("accel_std_mps2", accel_std_mps2, 0.0, 20.0);
 }
 
 SensorNoise::SensorNoise(const SensorNoiseParams& params) : params_(params) {
@@ -24,6 +27,21 @@ void SensorNoise::perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m,
     for (int i = 0; i < 3; ++i) pos_m[i] += params_.position_std_m * unit(rng);
   if (params_.attitude_std_rad > 0.0)
     for (int i = 0; i < 3; ++i) euler_rad[i] += params_.attitude_std_rad * unit(rng);
+}
+
+}  // namespace quadfault::faults
+
+namespace quadfault::faults {
+
+void SensorNoise::perturb_imu(double t_s, std::mt19937_64& rng, core::Vec3& gyro_B_radps,
+                              core::Vec3& specific_force_B_mps2) noexcept {
+  if (!params_.schedule.active(t_s)) return;
+  std::normal_distribution<double> unit(0.0, 1.0);
+  gyro_B_radps += params_.gyro_bias_B_radps;
+  if (params_.gyro_std_radps > 0.0)
+    for (int i = 0; i < 3; ++i) gyro_B_radps[i] += params_.gyro_std_radps * unit(rng);
+  if (params_.accel_std_mps2 > 0.0)
+    for (int i = 0; i < 3; ++i) specific_force_B_mps2[i] += params_.accel_std_mps2 * unit(rng);
 }
 
 }  // namespace quadfault::faults

@@ -113,6 +113,7 @@ BulletPlant::BulletPlant(const PlantConfig& config, const PlantInitialState& ini
   state_.rotor_speed_rpm = clamp_speed_rpm(config_.rotor, initial.rotor_speed_rpm);
   set_mass_properties(nominal_);
   read_state();
+  state_.specific_force_B_mps2 = state_.R_WB.transpose() * core::Vec3(0.0, 0.0, config_.vehicle.gravity_mps2);
 }
 
 BulletPlant::~BulletPlant() = default;
@@ -176,6 +177,8 @@ void BulletPlant::read_state() noexcept {
 void BulletPlant::step(const core::Vec4& rotor_cmd_rpm) noexcept { step(rotor_cmd_rpm, nominal_); }
 
 void BulletPlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleCondition& condition) noexcept {
+  const core::Vec3 vel_before_W_mps = state_.vel_W_mps;
+  const Mat3 R_WB_before = state_.R_WB;
   if (!same_payloads(condition, payloads_)) set_mass_properties(condition);
   core::Vec4 mean_rpm;
   if (condition.rotor_failures) {
@@ -218,6 +221,11 @@ void BulletPlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleCondition& 
   world_->world.stepSimulation(config_.dt_s, 1, config_.dt_s);
   state_.t_s = static_cast<double>(++step_count_) * config_.dt_s;
   read_state();
+  // The accelerometer: the origin's velocity change over the step plus g, in the mid-step body
+  // frame (PlantState).
+  const core::Vec3 accel_W_mps2 = (state_.vel_W_mps - vel_before_W_mps) / config_.dt_s;
+  state_.specific_force_B_mps2 = (0.5 * (R_WB_before + state_.R_WB)).transpose() *
+                                 (accel_W_mps2 + core::Vec3(0.0, 0.0, config_.vehicle.gravity_mps2));
   state_.ground_contact = config_.ground_enabled && touches_ground();
 }
 

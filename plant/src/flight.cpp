@@ -7,11 +7,13 @@
 //      sends its AttitudeCommand over the link (delay link_delay_s + sum of extra_delay_s; lost if
 //      any LinkPerturbation says so; changed by their corrupt(); FIFO, see CommandLink);
 //   3. every attitude_hz: the vehicle takes the packets that have arrived and the on-board attitude
-//      controller steps on the TRUE attitude and Euler rates (q' = W omega_B, ZYX kinematics): an
-//      ideal on-board AHRS. Its rotor command is held until its next step;
+//      controller steps on its measurement: the TRUE attitude (an ideal AHRS, quaternion and ZYX
+//      Euler), the gyro and accelerometer (the plant's body rates and specific force, then every
+//      SensorPerturbation's perturb_imu), the Euler rates the gyro implies (q' = W gyro) and the
+//      rotor telemetry. Its rotor command is held until its next step;
 //   4. every trace_decimation steps: a TraceSample of the state at t;
 //   5. the VehicleCondition is reset to nominal, every VehiclePerturbation adds to it, the plant
-//      steps, the new state is checked for divergence.
+//      steps, the new state is checked for divergence, the rotor telemetry takes the new speeds.
 // Randomness: the streams of RandomStreams (flight_data.hpp), one per kind of perturbation.
 #include <cmath>
 #include <fmt/format.h>
@@ -59,7 +61,7 @@ core::Vec3 true_disturbance(const core::VehicleParams& nominal, const core::Vec3
                             const core::AttitudeCommand& executing, double yaw_rad) noexcept {
   const core::Vec3 acc = (vel_after - vel_before) / dt_s;
   const core::Vec3 z_axis =
-      rotation_from_euler(core::Vec3(executing.roll_rad, executing.pitch_rad, yaw_rad)).col(2);
+      rotation_from_euler(core::Vec3(executing.euler_rad().x(), executing.euler_rad().y(), yaw_rad)).col(2);
   return acc - core::nominal_drift_mps2(nominal, 0.5 * (vel_before + vel_after)) -
          executing.thrust_N / nominal.mass_kg * z_axis;
 }
@@ -120,11 +122,19 @@ class FlightLoop {
     return true;
   }
 
-  /// 3. The packets that have arrived, and the attitude controller on the ideal AHRS.
+  /// 3. The packets that have arrived, and the attitude controller on its measurement.
   bool step_vehicle(double t_s, const PlantState& s, const core::Vec3& euler_rad) {
     data_.link.deliver(t_s);
-    const core::AttitudeMeasurement ahrs{euler_rad, euler_rates_from_body_rates(euler_rad, s.omega_B_radps)};
-    if (!attitude_.step(ahrs, data_.link.current(), ticks_.attitude_dt_s, data_.rotor_cmd))
+    core::AttitudeMeasurement meas;
+    meas.euler_rad = euler_rad;
+    meas.q_WB = Eigen::Quaterniond(s.R_WB);
+    meas.gyro_B_radps = s.omega_B_radps;
+    meas.specific_force_B_mps2 = s.specific_force_B_mps2;
+    for (const auto& p : data_.sensor_perturbations)
+      p->perturb_imu(t_s, data_.rng.imu, meas.gyro_B_radps, meas.specific_force_B_mps2);
+    meas.euler_rate_radps = euler_rates_from_body_rates(euler_rad, meas.gyro_B_radps);
+    meas.rotor_speed_rpm = data_.telemetry.speed_rpm();
+    if (!attitude_.step(meas, data_.link.current(), ticks_.attitude_dt_s, data_.rotor_cmd))
       return fail(FlightOutcome::controller_failed, t_s,
                   fmt::format("attitude controller '{}' failed at t = {:.6g} s", attitude_.name(), t_s));
     return true;
@@ -141,7 +151,7 @@ class FlightLoop {
     sample.rotor_speed_rpm = s.rotor_speed_rpm;
     sample.dist_est_mps2 = position_.disturbance_estimate_mps2();
     sample.dist_true_mps2 = data_.dist_true_mps2;
-    sample.command = data_.link.current();
+    sample.command = CommandSample::of(data_.link.current());
     sample.mocap_age_s = data_.mocap.age_s(t_s);
   }
 
@@ -161,6 +171,7 @@ class FlightLoop {
     const PlantState& after = plant_.state();
     if (auto why = divergence(after, model_.divergence))
       return fail(FlightOutcome::diverged, end_s, fmt::format("diverged at t = {:.6g} s: {}", end_s, *why));
+    data_.telemetry.update(plant_.state().rotor_speed_rpm);
     if (!judge_ground(end_s, after, -vel_before.z())) return false;
     if (next_is_traced)
       data_.dist_true_mps2 = true_disturbance(model_.vehicle, vel_before, plant_.state().vel_W_mps, ticks_.dt_s,
@@ -219,15 +230,16 @@ Start start_of(const FlightModel& model) {
   start.plant.ground_enabled = model.ground_enabled;
   start.state.pos_W_m = model.initial.pos_m;
   start.state.yaw_rad = model.initial.yaw_rad;
-  start.command.yaw_rad = model.initial.yaw_rad;
+  double hold_thrust_N = 0.0;
   if (model.initial.on_ground) {
     start.state.pos_W_m.z() = kBodyHalfHeight_m;
     start.state.rotor_speed_rpm.setConstant(model.rotor.min_speed_rpm);
   } else {
     start.state.rotor_speed_rpm.setConstant(
         hover_speed_rpm(model.rotor, model.vehicle.mass_kg, model.vehicle.gravity_mps2));
-    start.command.thrust_N = model.vehicle.mass_kg * model.vehicle.gravity_mps2;
+    hold_thrust_N = model.vehicle.mass_kg * model.vehicle.gravity_mps2;
   }
+  start.command = core::AttitudeCommand::from_euler(core::Vec3(0.0, 0.0, model.initial.yaw_rad), hold_thrust_N);
   return start;
 }
 

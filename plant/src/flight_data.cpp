@@ -33,7 +33,7 @@ std::vector<std::unique_ptr<Perturbation>> instances(const std::vector<Perturbat
 }  // namespace
 
 RandomStreams::RandomStreams(std::uint64_t seed)
-    : sensors(splitmix64(seed)), link(splitmix64(seed)), vehicle(splitmix64(seed)) {}
+    : sensors(splitmix64(seed)), link(splitmix64(seed)), vehicle(splitmix64(seed)), imu(splitmix64(seed)) {}
 
 TickPlan::TickPlan(const FlightModel& model) noexcept
     : dt_s(1.0 / model.rates.physics_hz),
@@ -55,7 +55,9 @@ FlightData::FlightData(const FlightModel& model, const core::AttitudeCommand& in
             model.sensors.mocap_pos_noise_std_m, model.sensors.mocap_att_noise_std_rad),
       link(kLinkCapacity),
       ground_command(initial_command),
-      rotor_cmd{initial_rotor_speed_rpm} {
+      rotor_cmd{initial_rotor_speed_rpm},
+      telemetry(model.sensors.rotor_telemetry_time_constant_s, 1.0 / model.rates.physics_hz,
+                initial_rotor_speed_rpm) {
   link.reset(initial_command);
   result.trace.reserve(static_cast<std::size_t>(TickPlan(model).total_steps / model.trace_decimation + 1));
 }

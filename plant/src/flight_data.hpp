@@ -12,15 +12,17 @@
 #include "quadfault/plant/flight.hpp"
 #include "quadfault/plant/motion_capture.hpp"
 #include "quadfault/plant/perturbation.hpp"
+#include "quadfault/plant/rotor_telemetry.hpp"
 #include "quadfault/plant/trace.hpp"
 
 namespace quadfault::plant::detail {
 
-/// Three std::mt19937_64 streams seeded with successive splitmix64 outputs of the flight's seed, so
+/// Four std::mt19937_64 streams seeded with successive splitmix64 outputs of the flight's seed, so
 /// adding noise to one kind never shifts another kind's draws (within the sensors stream,
-/// motion-capture noise and every SensorPerturbation share the stream).
+/// motion-capture noise and every SensorPerturbation's perturb share the stream; the on-board IMU
+/// errors, perturb_imu, draw from imu, seeded last so the first three are as they always were).
 struct RandomStreams {
-  std::mt19937_64 sensors, link, vehicle;
+  std::mt19937_64 sensors, link, vehicle, imu;
   explicit RandomStreams(std::uint64_t seed);
 };
 
@@ -51,6 +53,7 @@ struct FlightData {
   CommandLink link;
   core::AttitudeCommand ground_command;          ///< the ground station's latest command
   core::RotorSpeedCommand rotor_cmd;             ///< held between attitude steps
+  RotorTelemetry telemetry;                      ///< the rotor speeds the vehicle measures
   core::Vec3 dist_true_mps2 = core::Vec3::Zero(); ///< eq 18's w over the last physics step
   VehicleCondition condition;                    ///< what the faults make of the vehicle this step
   FlightResult result;

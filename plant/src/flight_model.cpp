@@ -40,6 +40,7 @@ void LoopRates::validate() const {
 void SensorParams::validate() const {
   core::require_non_negative("SensorParams", "mocap_pos_noise_std_m", mocap_pos_noise_std_m);
   core::require_non_negative("SensorParams", "mocap_att_noise_std_rad", mocap_att_noise_std_rad);
+  core::require_non_negative("SensorParams", "rotor_telemetry_time_constant_s", rotor_telemetry_time_constant_s);
   if (velocity_window_samples < 2 || velocity_window_samples > kMaxVelocityWindow)
     core::fail_parameter("SensorParams", "velocity_window_samples", velocity_window_samples,
                          "must be in [2, " + std::to_string(kMaxVelocityWindow) + "]");

@@ -115,6 +115,7 @@ ReferencePlant::ReferencePlant(const PlantConfig& config, const PlantInitialStat
   rotor_speed_rpm_ = initial.rotor_speed_rpm.cwiseMax(config_.rotor.min_speed_rpm).cwiseMin(config_.rotor.max_speed_rpm);
   set_mass(VehicleCondition{});
   read_state();
+  state_.specific_force_B_mps2 = state_.R_WB.row(2).transpose() * config_.vehicle.gravity_mps2;
 }
 
 void ReferencePlant::set_mass(const VehicleCondition& condition) noexcept {
@@ -264,8 +265,14 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
     auto& phase = phase_rad_[static_cast<std::size_t>(i)];
     phase = wrapped(phase + kSpinAboutZ[i] * kRpmToRadps * turned_rpm_s);
   }
+  const core::Vec3 origin_vel_before_W = state_.vel_W_mps;
+  const Mat3 R_WB_before = state_.R_WB;
   state_.t_s = static_cast<double>(++step_count_) * h;
   read_state();
+  // Accelerometer at the body origin: (delta v / h + g e_z) in the mid-step frame (R0 + R1) / 2.
+  core::Vec3 specific_W = (state_.vel_W_mps - origin_vel_before_W) / h;
+  specific_W.z() += g;
+  state_.specific_force_B_mps2 = (0.5 * (R_WB_before + state_.R_WB)).transpose() * specific_W;
 }
 
 void ReferencePlant::read_state() noexcept {

@@ -92,7 +92,7 @@ FlightResult read_trace_csv(std::istream& in, const std::string& source) {
     s.rotor_speed_rpm = core::Vec4(v[13], v[14], v[15], v[16]);
     s.dist_est_mps2 = core::Vec3(v[17], v[18], v[19]);
     s.dist_true_mps2 = core::Vec3(v[20], v[21], v[22]);
-    s.command = core::AttitudeCommand{v[23], v[24], v[25], v[26]};
+    s.command = CommandSample{v[23], v[24], v[25], v[26]};
     s.mocap_age_s = v[27];
     result.trace.push_back(s);
   }

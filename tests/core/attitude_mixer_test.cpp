@@ -33,7 +33,7 @@ TEST(AttitudeBackstepping, MatchesEq23And24AndMixer) {
   qc::AttitudeMeasurement m;
   m.euler_rad = qc::Vec3(0.1, -0.05, 0.2);
   m.euler_rate_radps = qc::Vec3(0.5, 0.0, -0.1);
-  const qc::AttitudeCommand cmd{0.0, 0.0, 0.1, 4.0 * 2.56e-5 * std::pow(2800.0, 1.37)};
+  const qc::AttitudeCommand cmd = qc::AttitudeCommand::from_euler(qc::Vec3(0.0, 0.0, 0.1), 4.0 * 2.56e-5 * std::pow(2800.0, 1.37));
   EXPECT_NEAR((ctl.torque_inputs(m, cmd) - qc::Vec3(-18, 6, -10.8)).norm(), 0.0, 1e-12);
   qc::RotorSpeedCommand out;
   ASSERT_TRUE(ctl.step(m, cmd, 0.002, out));
@@ -46,7 +46,7 @@ TEST(AttitudeBackstepping, YawErrorTurnsTheShortWay) {
   qc::AttitudeBacksteppingController ctl{qc::AttitudeParams{}};
   qc::AttitudeMeasurement m;
   m.euler_rad.z() = 3.1;
-  const qc::AttitudeCommand cmd{0.0, 0.0, -3.1, 5.0};
+  const qc::AttitudeCommand cmd = qc::AttitudeCommand::from_euler(qc::Vec3(0.0, 0.0, -3.1), 5.0);
   // u_a = -kr (q' + ka z_a1) = -120 (6.2 - 2 pi) = +9.98: a positive yaw input, towards psi_d.
   EXPECT_NEAR(ctl.torque_inputs(m, cmd).z(), -12.0 * 10.0 * (6.2 - 2.0 * M_PI), 1e-9);
 }
@@ -57,8 +57,8 @@ TEST(AttitudeBackstepping, RejectsNonFinite) {
   m.euler_rate_radps.x() = std::nan("");
   qc::RotorSpeedCommand out;
   out.speed_rpm.setConstant(7.0);
-  EXPECT_FALSE(ctl.step(m, qc::AttitudeCommand{0, 0, 0, 5.0}, 0.002, out));
-  EXPECT_FALSE(ctl.step(qc::AttitudeMeasurement{}, qc::AttitudeCommand{0, 0, 0, std::nan("")}, 0.002, out));
+  EXPECT_FALSE(ctl.step(m, qc::AttitudeCommand::from_euler(qc::Vec3(0, 0, 0), 5.0), 0.002, out));
+  EXPECT_FALSE(ctl.step(qc::AttitudeMeasurement{}, qc::AttitudeCommand::from_euler(qc::Vec3(0, 0, 0), std::nan("")), 0.002, out));
   EXPECT_EQ(out.speed_rpm, qc::Vec4::Constant(7.0));
 }
 

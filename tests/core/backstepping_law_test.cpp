@@ -37,8 +37,8 @@ TEST(BacksteppingLaw, FirstStepMatchesEq13To21) {
   const double ax = 4.0 - 0.375 + 0.017 * 0.04 / 0.547;
   const double az = 5.5 + 0.225 - 0.017 * 0.01 / 0.547 + 9.81;
   EXPECT_NEAR(cmd.thrust_N, 0.547 * az, 1e-9);
-  EXPECT_NEAR(cmd.pitch_rad, ax / az, 1e-9);
-  EXPECT_NEAR(cmd.roll_rad, 0.0, 1e-12);
+  EXPECT_NEAR(cmd.euler_rad().y(), ax / az, 1e-9);
+  EXPECT_NEAR(cmd.euler_rad().x(), 0.0, 1e-12);
   EXPECT_NEAR((ctl.last_velocity_error_mps() - qc::Vec3(-0.8, 0, -1.1)).norm(), 0.0, 1e-12);
 }
 
@@ -64,7 +64,7 @@ TEST(BacksteppingLaw, RejectsNonFiniteInputWithoutTouchingState) {
   qc::PositionMeasurement m;
   ctl.reset(m);
   qc::Reference r;
-  qc::AttitudeCommand cmd{0.1, 0.2, 0.3, 4.0};
+  qc::AttitudeCommand cmd = qc::AttitudeCommand::from_euler(qc::Vec3(0.1, 0.2, 0.3), 4.0);
   qc::PositionMeasurement bad = m;
   bad.vel_mps.y() = std::nan("");
   EXPECT_FALSE(ctl.step(bad, r, 0.02, cmd));
@@ -73,6 +73,6 @@ TEST(BacksteppingLaw, RejectsNonFiniteInputWithoutTouchingState) {
   bad_ref.pos_m.x() = std::numeric_limits<double>::infinity();
   EXPECT_FALSE(ctl.step(m, bad_ref, 0.02, cmd));
   EXPECT_FALSE(ctl.step(m, r, 0.0, cmd));
-  EXPECT_DOUBLE_EQ(cmd.roll_rad, 0.1);
+  EXPECT_DOUBLE_EQ(cmd.euler_rad().x(), 0.1);
   EXPECT_EQ(ctl.disturbance_estimate_mps2(), qc::Vec3::Zero());
 }

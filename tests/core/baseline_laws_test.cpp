@@ -420,8 +420,8 @@ TEST(BaselineGains, ValidationNamesTheLawAndTheField) {
 }
 
 // ---------------------------------------------------------------- allocation and frames
-#include "quadfault/core/baselines/torque_allocation.hpp"
-#include "quadfault/core/baselines/vehicle_frames.hpp"
+#include "quadfault/core/torque_allocation.hpp"
+#include "quadfault/core/attitude_kinematics.hpp"
 
 namespace {
 /// Eq 1 forward: thrust and torques of four rotor speeds through eq 34-35.
@@ -433,9 +433,9 @@ std::pair<double, qc::Vec3> forward_eq1(const qc::Vec4& w) {
 }  // namespace
 
 TEST(TorqueAllocation, InvertsEq1AndEq34) {
-  const qb::TorqueAllocation alloc(qc::VehicleParams{}, kRotor);
+  const qc::TorqueAllocation alloc(qc::VehicleParams{}, kRotor);
   // Hover: four times m g / 4 -> 2784.7466 RPM each, no torque.
-  const qb::AllocationResult hover = alloc.allocate(kMass * kG, qc::Vec3::Zero());
+  const qc::AllocationResult hover = alloc.allocate(kMass * kG, qc::Vec3::Zero());
   EXPECT_NEAR((hover.speed_rpm.array() - kRotor.speed_for_thrust_rpm(kMass * kG / 4)).abs().maxCoeff(), 0.0, 1e-9);
   // Roll and pitch torques are exact through the forward model; yaw to first order through
   // kappa = dM/dF at hover ((1.25 M) / (1.37 F) at 2784.7 RPM): 1 % tolerance for 0.01 N m.
@@ -447,7 +447,7 @@ TEST(TorqueAllocation, InvertsEq1AndEq34) {
   EXPECT_NEAR(torque.z(), 0.01, 0.01 * 0.01);
   EXPECT_FALSE(hover.saturated_positive.any() || hover.saturated_negative.any());
   // A roll torque of 2 N m stops rotor 2 (index 1) and saturates rotor 4: +roll is saturated.
-  const qb::AllocationResult big = alloc.allocate(kMass * kG, qc::Vec3(2.0, 0, 0));
+  const qc::AllocationResult big = alloc.allocate(kMass * kG, qc::Vec3(2.0, 0, 0));
   EXPECT_TRUE(big.saturated_positive.x());
   EXPECT_FALSE(big.saturated_negative.x());
   EXPECT_EQ(big.speed_rpm[1], kRotor.min_speed_rpm);
@@ -455,11 +455,11 @@ TEST(TorqueAllocation, InvertsEq1AndEq34) {
 
 TEST(VehicleFrames, EulerQuaternionRoundTripAndBodyRates) {
   const qc::Vec3 e(0.3, -0.2, 2.5);
-  EXPECT_NEAR((qb::euler_from_quaternion(qb::quaternion_from_euler(e)) - e).norm(), 0.0, 1e-14);
+  EXPECT_NEAR((qc::euler_from_quaternion(qc::quaternion_from_euler(e)) - e).norm(), 0.0, 1e-14);
   // R = Rz Ry Rx: a pure roll is a rotation about X.
-  EXPECT_NEAR(qb::quaternion_from_euler(qc::Vec3(0.1, 0, 0)).angularDistance(about(qc::Vec3::UnitX(), 0.1)), 0.0, 1e-15);
+  EXPECT_NEAR(qc::quaternion_from_euler(qc::Vec3(0.1, 0, 0)).angularDistance(about(qc::Vec3::UnitX(), 0.1)), 0.0, 1e-15);
   // A pure yaw rate 1 rad/s at roll 0.3, pitch -0.2: omega_B = (-sin(-0.2), sin 0.3 cos 0.2, cos 0.3 cos 0.2).
-  const qc::Vec3 w = qb::body_rates_from_euler_rates(e, qc::Vec3(0, 0, 1));
+  const qc::Vec3 w = qc::body_rates_from_euler_rates(e, qc::Vec3(0, 0, 1));
   EXPECT_NEAR((w - qc::Vec3(std::sin(0.2), std::sin(0.3) * std::cos(0.2), std::cos(0.3) * std::cos(0.2))).norm(), 0.0, 1e-15);
 }
 
@@ -485,15 +485,15 @@ TEST(RegisteredBaselines, RejectNonFiniteInputsLeavingTheCommandAndState) {
     bad_ref.acc_mps2.z() = std::numeric_limits<double>::infinity();
     EXPECT_FALSE(c.position->step(pm, bad_ref, 0.02, cmd));
     EXPECT_EQ(cmd.thrust_N, good.thrust_N);
-    EXPECT_EQ(cmd.pitch_rad, good.pitch_rad);
+    EXPECT_EQ(cmd.attitude().coeffs(), good.attitude().coeffs());
 
     qc::AttitudeMeasurement am;
     qc::RotorSpeedCommand rotors;
     ASSERT_TRUE(c.attitude->step(am, cmd, 0.002, rotors));
     const qc::Vec4 speeds = rotors.speed_rpm;
-    am.euler_rate_radps.x() = std::nan("");
+    am.gyro_B_radps.x() = std::nan("");
     EXPECT_FALSE(c.attitude->step(am, cmd, 0.002, rotors));
-    am.euler_rate_radps.x() = 0.0;
+    am.gyro_B_radps.x() = 0.0;
     qc::AttitudeCommand bad_cmd = cmd;
     bad_cmd.thrust_N = std::nan("");
     EXPECT_FALSE(c.attitude->step(am, bad_cmd, 0.002, rotors));

@@ -31,7 +31,7 @@ TEST(BacksteppingFiniteInputs, RejectsEachNonFiniteFieldAndAcceptsLargeFiniteOne
       }
       slots[18] = &r.yaw_rad;
       *slots[field] = value;
-      qc::AttitudeCommand cmd{1.0, 2.0, 3.0, 4.0};
+      qc::AttitudeCommand cmd = qc::AttitudeCommand::from_euler(qc::Vec3(1.0, 2.0, 3.0), 4.0);
       EXPECT_FALSE(ctl.step(m, r, 0.02, cmd)) << "field " << field << " = " << value;
       EXPECT_EQ(cmd.thrust_N, 4.0);
       EXPECT_EQ(ctl.disturbance_estimate_mps2(), qc::Vec3::Zero());

@@ -23,9 +23,9 @@ TEST(NominalModel, InverseAtHoverIsWeight) {
   const qc::VehicleParams v;
   const auto inv = qc::invert_nominal(v, qc::InputLimits{}, qc::Vec3(0, 0, 9.81), 0.0, 1.0, 1.0, 0.3);
   EXPECT_NEAR(inv.command.thrust_N, 0.547 * 9.81, 1e-12);
-  EXPECT_DOUBLE_EQ(inv.command.roll_rad, 0.0);
-  EXPECT_DOUBLE_EQ(inv.command.pitch_rad, 0.0);
-  EXPECT_DOUBLE_EQ(inv.command.yaw_rad, 0.3);
+  EXPECT_DOUBLE_EQ(inv.command.euler_rad().x(), 0.0);
+  EXPECT_DOUBLE_EQ(inv.command.euler_rad().y(), 0.0);
+  EXPECT_DOUBLE_EQ(inv.command.euler_rad().z(), 0.3);
   EXPECT_FALSE(inv.saturated);
 }
 
@@ -37,8 +37,8 @@ TEST(NominalModel, InverseSolvesEq9WithHeading) {
   const qc::Vec3 a(1.0, 0.5, 10.0);
   const auto inv = qc::invert_nominal(v, qc::InputLimits{}, a, 1.0, 0.0, 0.9, 0.0);
   EXPECT_NEAR(inv.command.thrust_N, 0.547 * 10.0 / 0.9, 1e-12);
-  EXPECT_NEAR(inv.command.pitch_rad, 0.045, 1e-12);
-  EXPECT_NEAR(inv.command.roll_rad, 0.09, 1e-12);
+  EXPECT_NEAR(inv.command.euler_rad().y(), 0.045, 1e-12);
+  EXPECT_NEAR(inv.command.euler_rad().x(), 0.09, 1e-12);
   EXPECT_NEAR((inv.applied_acc_mps2 - a).norm(), 0.0, 1e-12);
 }
 
@@ -48,7 +48,7 @@ TEST(NominalModel, LimitsClampAndApplyToThePrediction) {
   const qc::VehicleParams v;
   const auto inv = qc::invert_nominal(v, qc::InputLimits{}, qc::Vec3(20, 0, 9.81), 0.0, 1.0, 1.0, 0.0);
   EXPECT_TRUE(inv.saturated);
-  EXPECT_DOUBLE_EQ(inv.command.pitch_rad, 0.5);
+  EXPECT_DOUBLE_EQ(inv.command.euler_rad().y(), 0.5);
   EXPECT_NEAR(inv.applied_acc_mps2.x(), 9.81 * 0.5, 1e-12);
   // Thrust limit: a_z = 100 -> U1 = 54.7 N clamps to 22 N; a_z applied = 22/0.547.
   const auto hi = qc::invert_nominal(v, qc::InputLimits{}, qc::Vec3(0, 0, 100), 0.0, 1.0, 1.0, 0.0);

@@ -19,12 +19,13 @@ std::vector<LoopSample> PointMassLoop::run(PositionController& ctl, const Refere
     meas.vel_mps = vel;
     AttitudeCommand cmd;
     if (!ctl.step(meas, ref.at(t), control_dt_s, cmd)) break;
-    meas.euler_rad = Vec3(cmd.roll_rad, cmd.pitch_rad, cmd.yaw_rad);  // ideal attitude loop
+    meas.euler_rad = cmd.euler_rad();  // ideal attitude loop
     const Vec3 w = disturbance(t);
     out.push_back({t, pos, vel, ctl.disturbance_estimate_mps2(), w});
-    const double cp = std::cos(cmd.roll_rad), sp = std::sin(cmd.roll_rad);
-    const double ct = std::cos(cmd.pitch_rad), st = std::sin(cmd.pitch_rad);
-    const double cy = std::cos(cmd.yaw_rad), sy = std::sin(cmd.yaw_rad);
+    const Vec3& q_d = cmd.euler_rad();
+    const double cp = std::cos(q_d.x()), sp = std::sin(q_d.x());
+    const double ct = std::cos(q_d.y()), st = std::sin(q_d.y());
+    const double cy = std::cos(q_d.z()), sy = std::sin(q_d.z());
     // Eq 4: body Z axis of the ZYX rotation times U1 / m.
     const Vec3 thrust_acc = cmd.thrust_N / vehicle.mass_kg *
                             Vec3(cp * st * cy + sp * sy, cp * st * sy - sp * cy, cp * ct);

@@ -105,7 +105,7 @@ TEST(BaselineFlight, Se3AttitudeStepHasThePredictedRiseTimeAndNoOvershoot) {
   const double roll_d = 0.05;
   plant::FlightModel config = hover_config(plant::PlantKind::bullet, 0.8);
   config.trace_decimation = 1;
-  FixedCommand ground(core::AttitudeCommand{roll_d, 0.0, 0.0, 0.547 * 9.81 / std::cos(roll_d)});
+  FixedCommand ground(core::AttitudeCommand::from_euler(core::Vec3(roll_d, 0.0, 0.0), 0.547 * 9.81 / std::cos(roll_d)));
   core::ControllerPair se3 = core::make_controller("se3", core::default_gains("se3"), config.vehicle);
   const plant::FlightResult r = plant::fly(config, ground, *se3.attitude);
   ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;

@@ -50,10 +50,10 @@ class PdPosition final : public core::PositionController {
     a.z() += gravity_mps2_;
     const double c = std::cos(r.yaw_rad), s = std::sin(r.yaw_rad);
     // Z-Y-X Euler angles whose thrust axis points along a (small-angle form of eq 11's inverse).
-    cmd.pitch_rad = std::clamp(std::atan2(a.x() * c + a.y() * s, a.z()), -g_.max_tilt_rad, g_.max_tilt_rad);
-    cmd.roll_rad = std::clamp(std::atan2(a.x() * s - a.y() * c, a.z()), -g_.max_tilt_rad, g_.max_tilt_rad);
-    cmd.yaw_rad = r.yaw_rad;
-    cmd.thrust_N = std::max(0.0, mass_kg_ * a.z() / (std::cos(cmd.roll_rad) * std::cos(cmd.pitch_rad)));
+    const double pitch_rad = std::clamp(std::atan2(a.x() * c + a.y() * s, a.z()), -g_.max_tilt_rad, g_.max_tilt_rad);
+    const double roll_rad = std::clamp(std::atan2(a.x() * s - a.y() * c, a.z()), -g_.max_tilt_rad, g_.max_tilt_rad);
+    cmd = core::AttitudeCommand::from_euler(core::Vec3(roll_rad, pitch_rad, r.yaw_rad),
+                                            std::max(0.0, mass_kg_ * a.z() / (std::cos(roll_rad) * std::cos(pitch_rad))));
     return true;
   }
   core::Vec3 disturbance_estimate_mps2() const noexcept override { return core::Vec3::Zero(); }
@@ -71,7 +71,7 @@ class PdAttitude final : public core::AttitudeController {
   bool step(const core::AttitudeMeasurement& m, const core::AttitudeCommand& cmd, double,
             core::RotorSpeedCommand& out) noexcept override {
     if (!m.euler_rad.allFinite() || !m.euler_rate_radps.allFinite() || !std::isfinite(cmd.thrust_N)) return false;
-    const core::Vec3 q_d(cmd.roll_rad, cmd.pitch_rad, cmd.yaw_rad);
+    const core::Vec3& q_d = cmd.euler_rad();
     core::Vec3 e = m.euler_rad - q_d;
     e.z() = std::remainder(e.z(), 2.0 * M_PI);
     core::ScaledInputs u;

@@ -110,5 +110,68 @@ TEST(SensorNoise, SameSeedSameSequenceDifferentSeedDifferent) {
   EXPECT_NE(noise_samples(4, 100), noise_samples(5, 100));
 }
 
+TEST(SensorNoise, GyroAndAccelerometerHaveTheConfiguredBiasAndSpread) {
+  // Seeded run of 50000 attitude steps on a vehicle at rest (true gyro 0, accelerometer (0, 0, g)):
+  // gyro - truth has mean = bias (standard error 0.01 / sqrt(50000) = 4.5e-5 rad/s, tolerance
+  // 2e-4) and sigma 0.01 rad/s; accelerometer - truth mean 0 and sigma 0.05 m/s^2 (the sample
+  // sigma's relative standard error 0.3 %, tolerance 2 %).
+  SensorNoiseParams p{Schedule{0.0, std::nullopt}, 0.0, 0.0};
+  p.gyro_std_radps = 0.01;
+  p.gyro_bias_B_radps = core::Vec3(0.02, -0.01, 0.005);
+  p.accel_std_mps2 = 0.05;
+  SensorNoise noise(p);
+  std::mt19937_64 rng(6);
+  std::vector<double> gyro[3], accel[3];
+  for (int k = 0; k < 50000; ++k) {
+    core::Vec3 g = core::Vec3::Zero(), f(0.0, 0.0, 9.81);
+    noise.perturb_imu(0.002 * k, rng, g, f);
+    for (int i = 0; i < 3; ++i) {
+      gyro[i].push_back(g[i]);
+      accel[i].push_back(f[i] - (i == 2 ? 9.81 : 0.0));
+    }
+  }
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(moments(gyro[i]).mean, p.gyro_bias_B_radps[i], 2e-4) << i;
+    EXPECT_NEAR(moments(gyro[i]).std, 0.01, 0.02 * 0.01) << i;
+    EXPECT_NEAR(moments(accel[i]).mean, 0.0, 1e-3) << i;
+    EXPECT_NEAR(moments(accel[i]).std, 0.05, 0.02 * 0.05) << i;
+  }
+}
+
+TEST(SensorNoise, ImuErrorsOnlyWhileScheduledAndNoneWithoutTheFields) {
+  SensorNoiseParams p{Schedule{1.0, 2.0}, 0.0, 0.0};
+  p.gyro_std_radps = 0.01;
+  p.gyro_bias_B_radps = core::Vec3(0.1, 0.0, 0.0);
+  SensorNoise noise(p);
+  std::mt19937_64 rng(1), untouched(1);
+  core::Vec3 g = core::Vec3::Zero(), f(0.0, 0.0, 9.81);
+  noise.perturb_imu(0.5, rng, g, f);
+  EXPECT_EQ(g, core::Vec3::Zero());
+  EXPECT_EQ(rng, untouched);  // nothing drawn outside the schedule
+  noise.perturb_imu(1.5, rng, g, f);
+  EXPECT_NEAR(g.x(), 0.1, 0.06);  // bias + one 0.01 draw (6 sigma)
+  EXPECT_EQ(f, core::Vec3(0.0, 0.0, 9.81));  // no accelerometer noise configured
+  // A file without the on-board fields (the catalog's): the IMU is untouched and nothing drawn.
+  SensorNoise mocap_only({Schedule{0.0, std::nullopt}, 0.002, 0.01});
+  core::Vec3 g2 = core::Vec3::Zero(), f2(0.0, 0.0, 9.81);
+  std::mt19937_64 rng2(3), same(3);
+  mocap_only.perturb_imu(0.5, rng2, g2, f2);
+  EXPECT_EQ(g2, core::Vec3::Zero());
+  EXPECT_EQ(f2, core::Vec3(0.0, 0.0, 9.81));
+  EXPECT_EQ(rng2, same);
+}
+
+TEST(SensorNoise, RejectsOutOfRangeImuFields) {
+  SensorNoiseParams p{Schedule{0.0, std::nullopt}, 0.0, 0.0};
+  p.gyro_std_radps = -0.1;
+  EXPECT_THROW(SensorNoise{p}, InvalidField);
+  p.gyro_std_radps = 0.0;
+  p.gyro_bias_B_radps.y() = 2.0;
+  EXPECT_THROW(SensorNoise{p}, InvalidField);
+  p.gyro_bias_B_radps.y() = 0.0;
+  p.accel_std_mps2 = std::nan("");
+  EXPECT_THROW(SensorNoise{p}, InvalidField);
+}
+
 }  // namespace
 }  // namespace quadfault::faults

@@ -25,7 +25,7 @@ faults:
     ramp_s: 0.5
     turbulence: {intensity_mps: 0.3, length_scale_m: 2.5}
   - {type: delay_jitter, onset_s: 0, mean_extra_s: 0.01, max_extra_s: 0.02, loss_probability: 0.01}
-  - {type: sensor_noise, onset_s: 0, position_std_m: 0.001}
+  - {type: sensor_noise, onset_s: 0, position_std_m: 0.001, gyro_std_radps: 0.003, gyro_bias_B_radps: [0.01, 0, -0.02]}
 metric: {axis: x, step_m: 0.75, window_from_s: 7, window_to_s: 12, band_pct: 2, settle_from_s: 4}
 paper:
   figure: Fig 14
@@ -64,6 +64,9 @@ TEST(ScenarioParser, ReadsEveryField) {
   EXPECT_EQ(wind.turbulence->min_advection_mps, 1.0);
   EXPECT_EQ(std::get<DelayJitterParams>(s.faults[6]).loss_probability, 0.01);
   EXPECT_EQ(std::get<SensorNoiseParams>(s.faults[7]).attitude_std_rad, 0.0);
+  EXPECT_EQ(std::get<SensorNoiseParams>(s.faults[7]).gyro_std_radps, 0.003);
+  EXPECT_EQ(std::get<SensorNoiseParams>(s.faults[7]).gyro_bias_B_radps, core::Vec3(0.01, 0.0, -0.02));
+  EXPECT_EQ(std::get<SensorNoiseParams>(s.faults[7]).accel_std_mps2, 0.0);  // absent: no accelerometer noise
   EXPECT_EQ(s.metric.axis, 0);
   EXPECT_EQ(s.metric.step_m, 0.75);
   EXPECT_FALSE(s.metric.judges_velocity());

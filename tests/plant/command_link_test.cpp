@@ -7,9 +7,7 @@ namespace quadfault::plant {
 namespace {
 
 core::AttitudeCommand tagged(double tag) {
-  core::AttitudeCommand c;
-  c.roll_rad = tag;
-  return c;
+  return core::AttitudeCommand::from_euler(core::Vec3(tag, 0.0, 0.0), 0.0);
 }
 
 TEST(CommandLink, DeliversAfterExactlyTheDelay) {
@@ -18,9 +16,9 @@ TEST(CommandLink, DeliversAfterExactlyTheDelay) {
   link.reset(tagged(-1.0));
   link.send(0.10, 0.04, tagged(1.0));
   link.deliver(0.139);
-  EXPECT_EQ(link.current().roll_rad, -1.0);
+  EXPECT_EQ(link.current().euler_rad().x(), -1.0);
   link.deliver(0.14);
-  EXPECT_EQ(link.current().roll_rad, 1.0);
+  EXPECT_EQ(link.current().euler_rad().x(), 1.0);
   EXPECT_EQ(link.in_flight(), 0u);
 }
 
@@ -32,9 +30,9 @@ TEST(CommandLink, NewerPacketNeverOvertakesAnOlderOne) {
   link.send(0.00, 0.10, tagged(1.0));
   link.send(0.02, 0.00, tagged(2.0));
   link.deliver(0.05);
-  EXPECT_EQ(link.current().roll_rad, 0.0);
+  EXPECT_EQ(link.current().euler_rad().x(), 0.0);
   link.deliver(0.10);
-  EXPECT_EQ(link.current().roll_rad, 2.0);  // both arrived; the newest is current
+  EXPECT_EQ(link.current().euler_rad().x(), 2.0);  // both arrived; the newest is current
 }
 
 TEST(CommandLink, FullBufferDropsAndCounts) {
@@ -45,10 +43,10 @@ TEST(CommandLink, FullBufferDropsAndCounts) {
   EXPECT_FALSE(link.send(0.2, 1.0, tagged(3.0)));
   EXPECT_EQ(link.dropped(), 1u);
   link.deliver(1.1);
-  EXPECT_EQ(link.current().roll_rad, 2.0);
+  EXPECT_EQ(link.current().euler_rad().x(), 2.0);
   EXPECT_TRUE(link.send(1.2, 0.0, tagged(4.0)));  // ring wraps
   link.deliver(1.2);
-  EXPECT_EQ(link.current().roll_rad, 4.0);
+  EXPECT_EQ(link.current().euler_rad().x(), 4.0);
 }
 
 TEST(CommandLink, ZeroCapacityIsASetupError) { EXPECT_THROW(CommandLink(0), std::invalid_argument); }

@@ -20,9 +20,7 @@ class ClockPositionController final : public core::PositionController {
   bool step(const core::PositionMeasurement&, const core::Reference&, double dt_s,
             core::AttitudeCommand& cmd) noexcept override {
     if (t_s_ >= fail_at_s_ - 1e-9) return false;
-    cmd = core::AttitudeCommand{};
-    cmd.roll_rad = t_s_ + 1.0;
-    cmd.thrust_N = thrust_N_;
+    cmd = core::AttitudeCommand::from_euler(core::Vec3(t_s_ + 1.0, 0.0, 0.0), thrust_N_);
     t_s_ += dt_s;
     return true;
   }
@@ -42,7 +40,7 @@ class RecordingAttitudeController final : public core::AttitudeController {
   void reset() noexcept override { calls_ = 0; }
   bool step(const core::AttitudeMeasurement&, const core::AttitudeCommand& cmd, double,
             core::RotorSpeedCommand& out) noexcept override {
-    if (calls_ < kMaxCalls) tags_[static_cast<std::size_t>(calls_)] = cmd.roll_rad;
+    if (calls_ < kMaxCalls) tags_[static_cast<std::size_t>(calls_)] = cmd.euler_rad().x();
     ++calls_;
     out.speed_rpm = speed_rpm_;
     return true;

@@ -59,3 +59,16 @@ add_test(NAME plugin_resume_digest
 add_test(NAME plugin_holds_no_core_state
          COMMAND ${CMAKE_COMMAND} -DPLUGIN=$<TARGET_FILE:pd_plugin> -DEXE=$<TARGET_FILE:quadfault>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/no_core_state.cmake)
+
+# The benchmarks time a plugin's controllers like the registered ones (controller_bench --plugin).
+if(TARGET controller_bench)
+  add_test(NAME plugin_bench_times_its_controllers
+           COMMAND ${CMAKE_COMMAND}
+                   "-DCOMMAND=$<TARGET_FILE:controller_bench>;--plugin;${plugins}/pd_plugin.so;--benchmark_filter=BM_Registered/pd/full;--benchmark_min_time=0.001;--benchmark_repetitions=1"
+                   -DEXPECTED=0 "-DEXPECT_TEXT=BM_Registered/pd/full/threads:1.*BM_Registered/pd/full/threads:2"
+                   -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
+  add_test(NAME plugin_bench_missing_file
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:controller_bench>;--plugin=${plugins}/nowhere.so"
+                   -DEXPECTED=2 "-DEXPECT_TEXT=plugin .*/nowhere.so: no such file"
+                   -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
+endif()

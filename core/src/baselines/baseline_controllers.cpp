@@ -2,22 +2,22 @@
 
 #include <cmath>
 
-#include "quadfault/core/baselines/vehicle_frames.hpp"
+#include "quadfault/core/attitude_kinematics.hpp"
 #include "quadfault/core/validation.hpp"
 
 namespace quadfault::core::baselines {
 
 namespace {
-bool finite(const AttitudeCommand& c) noexcept {
-  return std::isfinite(c.roll_rad) && std::isfinite(c.pitch_rad) && std::isfinite(c.yaw_rad) && std::isfinite(c.thrust_N);
+/// What the torque laws read of the measurement: the attitude and the gyro.
+bool finite(const AttitudeMeasurement& m) noexcept {
+  return m.q_WB.coeffs().allFinite() && m.q_WB.squaredNorm() > 0.0 && m.gyro_B_radps.allFinite();
 }
-bool finite(const AttitudeMeasurement& m) noexcept { return m.euler_rad.allFinite() && m.euler_rate_radps.allFinite(); }
 
-/// The command over the link: the attitude as ZYX Euler angles, the collective thrust.
+/// The command over the link: the attitude set-point as given, the collective thrust.
 bool to_command(const Eigen::Quaterniond& q, double thrust_N, AttitudeCommand& cmd) noexcept {
-  const Vec3 e = euler_from_quaternion(q);
-  if (!e.allFinite() || !std::isfinite(thrust_N)) return false;
-  cmd = AttitudeCommand{e.x(), e.y(), e.z(), thrust_N};
+  const AttitudeCommand c = AttitudeCommand::from_attitude(q, thrust_N);
+  if (!c.all_finite()) return false;
+  cmd = c;
   return true;
 }
 
@@ -65,11 +65,11 @@ void PidAttitudeController::reset() noexcept {
 
 bool PidAttitudeController::step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd, double dt_s,
                                  RotorSpeedCommand& out) noexcept {
-  if (!finite(meas) || !finite(cmd)) return false;
+  if (!finite(meas) || !cmd.all_finite()) return false;
   Px4AttitudeInput in;
-  in.q_WB = quaternion_from_euler(meas.euler_rad);
-  in.gyro_B_radps = body_rates_from_euler_rates(meas.euler_rad, meas.euler_rate_radps);
-  in.q_sp_WB = quaternion_from_euler(Vec3(cmd.roll_rad, cmd.pitch_rad, cmd.yaw_rad));
+  in.q_WB = meas.q_WB;
+  in.gyro_B_radps = meas.gyro_B_radps;
+  in.q_sp_WB = cmd.attitude();
   in.saturated_positive = last_.saturated_positive;
   in.saturated_negative = last_.saturated_negative;
   Px4AttitudeOutput torque;
@@ -105,11 +105,11 @@ Se3AttitudeController::Se3AttitudeController(const Se3Gains& gains, const Vehicl
 
 bool Se3AttitudeController::step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd, double dt_s,
                                  RotorSpeedCommand& out) noexcept {
-  if (!(dt_s > 0.0) || !std::isfinite(dt_s) || !finite(meas) || !finite(cmd)) return false;
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s) || !finite(meas) || !cmd.all_finite()) return false;
   Se3AttitudeInput in;
-  in.q_WB = quaternion_from_euler(meas.euler_rad);
-  in.gyro_B_radps = body_rates_from_euler_rates(meas.euler_rad, meas.euler_rate_radps);
-  in.q_d_WB = quaternion_from_euler(Vec3(cmd.roll_rad, cmd.pitch_rad, cmd.yaw_rad));
+  in.q_WB = meas.q_WB;
+  in.gyro_B_radps = meas.gyro_B_radps;
+  in.q_d_WB = cmd.attitude();
   in.thrust_N = cmd.thrust_N;
   Se3AttitudeOutput u;
   if (!law_.update(in, u)) return false;
@@ -134,14 +134,14 @@ void IndiAttitudeController::reset() noexcept {
 
 bool IndiAttitudeController::step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd, double dt_s,
                                   RotorSpeedCommand& out) noexcept {
-  if (!(dt_s > 0.0) || !std::isfinite(dt_s) || !finite(meas) || !finite(cmd)) return false;
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s) || !finite(meas) || !cmd.all_finite()) return false;
   // Eq 2 over the last step with the held command: exact for a first-order lag.
   const Vec4 actuator = actuator_rpm_ + (1.0 - std::exp(-dt_s / actuator_time_constant_s_)) * (command_rpm_ - actuator_rpm_);
   IndiInput in;
-  in.q_WB = quaternion_from_euler(meas.euler_rad);
-  in.gyro_B_radps = body_rates_from_euler_rates(meas.euler_rad, meas.euler_rate_radps);
+  in.q_WB = meas.q_WB;
+  in.gyro_B_radps = meas.gyro_B_radps;
   in.rotor_speed_rpm = actuator;
-  in.q_d_WB = quaternion_from_euler(Vec3(cmd.roll_rad, cmd.pitch_rad, cmd.yaw_rad));
+  in.q_d_WB = cmd.attitude();
   in.thrust_N = cmd.thrust_N;
   IndiOutput u;
   if (!law_.update(in, dt_s, u)) return false;

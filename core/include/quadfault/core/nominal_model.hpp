@@ -70,7 +70,7 @@ struct NominalInverse {
   const double roll_raw = inv_thrust * (thrust_acc_mps2.x() * sin_psi - thrust_acc_mps2.y() * cos_psi);
   const double pitch = std::clamp(pitch_raw, -limits.max_tilt_rad, limits.max_tilt_rad);
   const double roll = std::clamp(roll_raw, -limits.max_tilt_rad, limits.max_tilt_rad);
-  out.command = AttitudeCommand{roll, pitch, yaw_cmd_rad, thrust_N};
+  out.command = AttitudeCommand::from_euler(Vec3(roll, pitch, yaw_cmd_rad), thrust_N);
   out.saturated = thrust_N != thrust_raw_N || pitch != pitch_raw || roll != roll_raw;
   // Eq 9 evaluated with the clamped input: the acceleration the nominal model predicts.
   out.applied_acc_mps2 = Vec3(thrust_acc * (pitch * cos_psi + roll * sin_psi),

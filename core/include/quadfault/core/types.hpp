@@ -1,6 +1,7 @@
 #pragma once
 // Value types that cross the boundary between the loops of the paper's cascade (Fig 3).
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 namespace quadfault::core {
 
@@ -28,18 +29,54 @@ struct PositionMeasurement {
   Vec3 euler_rad = Vec3::Zero();    ///< (phi, theta, psi), ZYX
 };
 
-/// Output of the trajectory controller: u = (phi_d, theta_d, U1) of eq 11, plus psi_d.
+/// Output of the trajectory controller (over the radio link), input of the on-board loop: the
+/// desired attitude R_WB_des (body to world), the collective thrust and optional feed-forward.
+/// The attitude is held in two forms that always describe the same rotation: a unit quaternion
+/// and its ZYX Euler angles (phi_d, theta_d, psi_d). from_euler() keeps the Euler angles a law
+/// computed exactly as given (eq 11's u with psi_d; the paper's attitude law of eq 23 works on
+/// them) and makes the quaternion from them; from_attitude() keeps the quaternion as given and
+/// computes the angles. Default: level, heading 0, no thrust, no feed-forward.
 struct AttitudeCommand {
-  double roll_rad = 0.0;            ///< phi_d
-  double pitch_rad = 0.0;           ///< theta_d
-  double yaw_rad = 0.0;             ///< psi_d
-  double thrust_N = 0.0;            ///< U1, total thrust
+  [[nodiscard]] static AttitudeCommand from_euler(const Vec3& euler_des_rad, double thrust_N) noexcept;
+  /// body_rate_ff / angular_accel_ff: Omega_d and Omega_d' (see the members), zero when unknown.
+  [[nodiscard]] static AttitudeCommand from_attitude(const Eigen::Quaterniond& q_WB_des, double thrust_N,
+                                                     const Vec3& body_rate_ff_radps = Vec3::Zero(),
+                                                     const Vec3& angular_accel_ff_radps2 = Vec3::Zero()) noexcept;
+
+  /// R_WB_des as a unit quaternion (from_attitude: as given).
+  [[nodiscard]] const Eigen::Quaterniond& attitude() const noexcept { return q_WB_des_; }
+  /// R_WB_des as ZYX Euler angles (phi_d, theta_d, psi_d), rad (from_euler: as given).
+  [[nodiscard]] const Vec3& euler_rad() const noexcept { return euler_des_rad_; }
+  /// Every number finite (a non-finite command is rejected by the attitude loops).
+  [[nodiscard]] bool all_finite() const noexcept;
+
+  double thrust_N = 0.0;  ///< U1 of eq 11: collective thrust along the body Z axis, N
+  /// Omega_d: the desired body rates, rad/s, in the desired body frame (R_WB_des' = R_WB_des
+  /// [Omega_d]x, Lee et al. 2010 eq 20); a law tracking them at attitude R_WB uses
+  /// R_WB^T R_WB_des Omega_d (Lee eq 22).
+  Vec3 body_rate_ff_radps = Vec3::Zero();
+  /// Omega_d': its time derivative, rad/s^2, same frame.
+  Vec3 angular_accel_ff_radps2 = Vec3::Zero();
+
+ private:
+  Eigen::Quaterniond q_WB_des_ = Eigen::Quaterniond::Identity();
+  Vec3 euler_des_rad_ = Vec3::Zero();
 };
 
-/// What the on-board attitude controller knows (IMU / attitude estimate).
+/// What the on-board attitude controller knows, all sampled at its step (attitude_hz):
+/// the attitude estimate in both forms, the IMU (gyro, accelerometer) and the rotor telemetry.
 struct AttitudeMeasurement {
-  Vec3 euler_rad = Vec3::Zero();       ///< q = (phi, theta, psi)
-  Vec3 euler_rate_radps = Vec3::Zero();///< q'
+  Vec3 euler_rad = Vec3::Zero();        ///< q = (phi, theta, psi), ZYX, rad
+  /// q' = W(phi, theta) gyro (attitude_kinematics.hpp), rad/s: the Euler rates the gyro implies.
+  Vec3 euler_rate_radps = Vec3::Zero();
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();  ///< the same attitude, body to world
+  Vec3 gyro_B_radps = Vec3::Zero();     ///< body angular rates, body frame, rad/s (noise and bias included)
+  /// Specific force (accelerometer) at the body origin, body frame, m/s^2: acceleration minus
+  /// gravity, so +g along body Z in hover and 0 in free fall.
+  Vec3 specific_force_B_mps2 = Vec3::Zero();
+  /// Measured rotor speeds (ESC telemetry), RPM, eq 1 order: the rotors' actual speeds behind
+  /// the telemetry's own first-order lag (plant::SensorParams::rotor_telemetry_time_constant_s).
+  Vec4 rotor_speed_rpm = Vec4::Zero();
 };
 
 /// Rotor speed commands Omega_id (eq 25), RPM, rotor order of eq 1.

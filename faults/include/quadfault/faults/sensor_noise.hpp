@@ -1,6 +1,9 @@
 #pragma once
-// Motion-capture noise: seeded zero-mean Gaussian noise on each measured position and attitude
-// component, added per sample while scheduled (Vicon at 200 Hz, section 5.3.1).
+// Sensor noise, seeded, while scheduled: zero-mean Gaussian noise on each motion-capture position
+// and attitude component per sample (Vicon at 200 Hz, section 5.3.1), and on board, per
+// attitude-controller step (500 Hz), Gaussian noise on each gyro and accelerometer axis plus a
+// constant gyro bias (body frame). The on-board fields are optional and default to 0, so a file
+// without them means what it meant before (and draws nothing from the IMU stream).
 #include <string_view>
 
 #include "quadfault/faults/schedule.hpp"
@@ -18,6 +21,9 @@ struct SensorNoiseParams {
   Schedule schedule;
   double position_std_m = 0.0;    ///< per-axis standard deviation of position, [0, 1] m
   double attitude_std_rad = 0.0;  ///< per-angle standard deviation of (phi, theta, psi), [0, 0.5] rad
+  double gyro_std_radps = 0.0;    ///< per-axis standard deviation of the gyro, per sample
+  core::Vec3 gyro_bias_B_radps = core::Vec3::Zero();  ///< constant gyro bias, body frame
+  double accel_std_mps2 = 0.0;    ///< per-axis standard deviation of the accelerometer, per sample
 
   void validate(double duration_s) const;
   template <class V>
@@ -25,6 +31,12 @@ struct SensorNoiseParams {
     schedule.visit(v);
     v.number("position_std_m", position_std_m, Need::optional);
     v.number("attitude_std_rad", attitude_std_rad, Need::optional);
+    v.number("gyro_std_radps", gyro_std_radps, Need::optional,
+             {"rad/s", Range::closed(0, 1), "gyro white noise, standard deviation per axis and attitude step"});
+    v.vector("gyro_bias_B_radps", gyro_bias_B_radps, Need::optional,
+             {"rad/s", Range::closed(-1, 1), "constant gyro bias, body frame (x, y, z)"});
+    v.number("accel_std_mps2", accel_std_mps2, Need::optional,
+             {"m/s^2", Range::closed(0, 20), "accelerometer white noise, standard deviation per axis and attitude step"});
   }
 };
 
@@ -33,6 +45,8 @@ class SensorNoise final : public plant::SensorPerturbation {
   explicit SensorNoise(const SensorNoiseParams& params);
   void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m,
                core::Vec3& euler_rad) noexcept override;
+  void perturb_imu(double t_s, std::mt19937_64& rng, core::Vec3& gyro_B_radps,
+                   core::Vec3& specific_force_B_mps2) noexcept override;
 
  private:
   SensorNoiseParams params_;

@@ -44,6 +44,10 @@ struct SensorParams {
   /// Samples in the ground station's least-squares velocity estimate (2 = backward difference,
   /// 3 = central difference); see MotionCapture.
   int velocity_window_samples = 3;
+  /// First-order lag of the on-board rotor-speed telemetry (RotorTelemetry), s; 0 = the actual
+  /// speeds. Default 5 ms (our choice: a few commutation periods of an ESC's speed estimate plus
+  /// its report, a quarter of the rotors' own 17 ms lag of eq 2).
+  double rotor_telemetry_time_constant_s = 0.005;
   void validate() const;
 };
 
@@ -106,7 +110,9 @@ struct FlightModel {
 /// SensorPerturbations) and the ground station estimates velocity from those samples (least-squares
 /// slope, MotionCapture); the position controller runs at position_hz on that estimate; its command
 /// crosses a FIFO link (CommandLink) with delay link_delay_s + sum of extra_delay_s; the on-board
-/// attitude controller runs at attitude_hz on the TRUE attitude and Euler rates (an ideal AHRS).
+/// attitude controller runs at attitude_hz on the TRUE attitude (an ideal AHRS), the gyro and the
+/// accelerometer (the plant's body rates and specific force, then every SensorPerturbation's
+/// perturb_imu), the Euler rates the gyro implies, and the rotor telemetry (RotorTelemetry).
 /// A flight in the air starts in hover trim; one on the ground starts idle. The trace records the
 /// body origin (the vehicle's own centre of mass, which motion capture tracks) and, as
 /// dist_true_mps2, w of eq 18 over the last physics step before each sample.

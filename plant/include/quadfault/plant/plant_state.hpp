@@ -37,6 +37,13 @@ struct PlantState {
   /// The ground held the vehicle in this step (Bullet: the solver applied an impulse at a contact
   /// of the body box with the ground box, or the boxes overlap; reference: its floor stopped it).
   bool ground_contact = false;
+  /// What an accelerometer at the body origin reads, body frame (m/s^2): the specific force
+  /// (acceleration minus gravity) over the last step, as an IMU's delta-velocity gives it, in the
+  /// mid-step body frame (the mean of the two rotations, second-order accurate),
+  ///   ((R_WB(t - dt) + R_WB(t)) / 2)^T ((v_W(t) - v_W(t - dt)) / dt + g e_z),
+  /// so +g along body Z at rest or in hover and 0 in free fall; before the first step the
+  /// at-rest value R_WB^T g e_z. Each plant computes it from its own state.
+  core::Vec3 specific_force_B_mps2 = core::Vec3::Zero();
 };
 
 /// Half height of the vehicle's collision box (landing gear): resting on the ground, the body

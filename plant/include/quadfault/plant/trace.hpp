@@ -9,6 +9,17 @@
 
 namespace quadfault::plant {
 
+/// The command a trace records: its ZYX Euler form and thrust (the trace CSV's cmd_* columns).
+struct CommandSample {
+  double roll_rad = 0.0;   ///< phi_d
+  double pitch_rad = 0.0;  ///< theta_d
+  double yaw_rad = 0.0;    ///< psi_d
+  double thrust_N = 0.0;   ///< U1
+  [[nodiscard]] static CommandSample of(const core::AttitudeCommand& c) noexcept {
+    return {c.euler_rad().x(), c.euler_rad().y(), c.euler_rad().z(), c.thrust_N};
+  }
+};
+
 /// One recorded instant of a flight (world frame, Z up).
 struct TraceSample {
   double t_s = 0.0;
@@ -24,7 +35,7 @@ struct TraceSample {
   /// commanded thrust U1/m along the commanded body axis (exact rotation). Eq 18's w also holds the
   /// small-angle error of G0 (eq 9), which this leaves out: about 0.2 m/s^2 laterally at 0.5 rad.
   core::Vec3 dist_true_mps2 = core::Vec3::Zero();
-  core::AttitudeCommand command;                    ///< last command the vehicle received
+  CommandSample command;                             ///< last command the vehicle received
   /// Age of the motion-capture sample the ground station's estimate rests on (0 when a sample
   /// arrived at t_s; it grows through a dropout, when the ground station's state is stale).
   double mocap_age_s = 0.0;

@@ -1,16 +1,16 @@
 #pragma once
 // The baseline laws behind the suite's controller interface (controller.hpp), split as the vehicle
 // flies them: the position part at the ground station over the radio link, the attitude part on
-// board. Until the interface carries quaternions and body rates, each adapter converts the Euler
-// command and measurement (vehicle_frames.hpp); the torque laws allocate through
-// torque_allocation.hpp.
+// board. The adapters pass the attitude set-point as a quaternion (AttitudeCommand::from_attitude)
+// and read the measurement's quaternion and gyro; the torque laws allocate through
+// core/torque_allocation.hpp.
 #include <memory>
 
 #include "quadfault/core/baselines/indi_attitude.hpp"
 #include "quadfault/core/baselines/px4_attitude_control.hpp"
 #include "quadfault/core/baselines/px4_position_control.hpp"
 #include "quadfault/core/baselines/se3_geometric.hpp"
-#include "quadfault/core/baselines/torque_allocation.hpp"
+#include "quadfault/core/torque_allocation.hpp"
 #include "quadfault/core/controller.hpp"
 
 namespace quadfault::core::baselines {

@@ -1,9 +1,9 @@
-#include "quadfault/core/baselines/torque_allocation.hpp"
+#include "quadfault/core/torque_allocation.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace quadfault::core::baselines {
+namespace quadfault::core {
 
 TorqueAllocation::TorqueAllocation(const VehicleParams& nominal, const RotorCurve& rotor)
     : rotor_((rotor.validate(), rotor)), arm_m_((nominal.validate(), nominal.arm_m)) {
@@ -30,4 +30,4 @@ AllocationResult TorqueAllocation::allocate(double thrust_N, const Vec3& tau) co
   return out;
 }
 
-}  // namespace quadfault::core::baselines
+}  // namespace quadfault::core

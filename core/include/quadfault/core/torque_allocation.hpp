@@ -1,6 +1,8 @@
 #pragma once
-// Physical-units allocation for the laws that output torques (pid, se3): collective thrust (N) and
-// body torques (N m) to rotor speeds (RPM) through eq 1's geometry and the inverse of eq 34:
+// Physical-units allocation, the suite's one place for laws that output torques (pid, se3, a
+// plugin's own law), beside the paper's scaled mixer (eq 25, 37): collective thrust (N) and body
+// torques (N m, body frame) to rotor speeds (RPM, eq 1 rotor order) through eq 1's geometry and
+// the inverse of eq 34:
 //   T = F1 + F2 + F3 + F4, tau_x = L (F4 - F2), tau_y = L (F3 - F1), tau_z = M1 - M2 + M3 - M4,
 // with the yaw torque increments linear in the thrust increments, kappa = dM/dF at the hover speed
 // (eq 35 against eq 34: (eM M) / (eF F); the yaw column is the only one eq 34-35 do not make
@@ -13,7 +15,7 @@
 #include "quadfault/core/types.hpp"
 #include "quadfault/core/vehicle_params.hpp"
 
-namespace quadfault::core::baselines {
+namespace quadfault::core {
 
 struct AllocationResult {
   Vec4 speed_rpm = Vec4::Zero();
@@ -23,6 +25,7 @@ struct AllocationResult {
 
 class TorqueAllocation {
  public:
+  /// Throws InvalidParameter for an invalid vehicle or rotor curve.
   TorqueAllocation(const VehicleParams& nominal, const RotorCurve& rotor);
   [[nodiscard]] AllocationResult allocate(double thrust_N, const Vec3& torque_B_Nm) const noexcept;
   [[nodiscard]] double yaw_torque_per_thrust_m() const noexcept { return kappa_m_; }
@@ -33,4 +36,4 @@ class TorqueAllocation {
   double kappa_m_;
 };
 
-}  // namespace quadfault::core::baselines
+}  // namespace quadfault::core

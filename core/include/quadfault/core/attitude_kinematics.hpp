@@ -1,0 +1,40 @@
+#pragma once
+// Attitude kinematics, the one place for the whole suite (plants, flight loop, controllers):
+// ZYX Euler angles q = (phi, theta, psi) of eq 4, R_WB = Rz(psi) Ry(theta) Rx(phi) (body to world,
+// world Z up), unit quaternions of the same rotation, and the maps between body rates and q'.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "quadfault/core/types.hpp"
+
+namespace quadfault::core {
+
+using Mat3 = Eigen::Matrix3d;
+
+/// R_WB = Rz(psi) Ry(theta) Rx(phi), written out in sines and cosines.
+[[nodiscard]] Mat3 rotation_from_euler(const Vec3& euler_rad) noexcept;
+
+/// The inverse of rotation_from_euler for |theta| < pi/2: phi = atan2(R21, R22),
+/// theta = asin(-R20), psi = atan2(R10, R00) in (-pi, pi].
+[[nodiscard]] Vec3 euler_from_rotation(const Mat3& R_WB) noexcept;
+
+/// R_WB of ZYX Euler angles as a unit quaternion: the product qz(psi) qy(theta) qx(phi) of the
+/// elementary half-angle quaternions, multiplied out,
+///   w = cf ct cp + sf st sp, x = sf ct cp - cf st sp, y = cf st cp + sf ct sp, z = cf ct sp - sf st cp
+/// (cf = cos(phi/2), ...; fast_trig.hpp's sin_cos, within 2 ulp).
+[[nodiscard]] Eigen::Quaterniond quaternion_from_euler(const Vec3& euler_rad) noexcept;
+
+/// ZYX Euler angles of a quaternion (normalised first), through euler_from_rotation.
+[[nodiscard]] Vec3 euler_from_quaternion(const Eigen::Quaterniond& q_WB) noexcept;
+
+/// q' = W(phi, theta) omega_B, the ZYX kinematic matrix:
+///   W = [1, sin(phi) tan(theta), cos(phi) tan(theta);
+///        0, cos(phi),           -sin(phi);
+///        0, sin(phi)/cos(theta), cos(phi)/cos(theta)].
+[[nodiscard]] Vec3 euler_rates_from_body_rates(const Vec3& euler_rad, const Vec3& omega_B_radps) noexcept;
+
+/// The inverse map, omega_B = W^-1 q' = (phi' - psi' s_theta, theta' c_phi + psi' s_phi c_theta,
+/// -theta' s_phi + psi' c_phi c_theta).
+[[nodiscard]] Vec3 body_rates_from_euler_rates(const Vec3& euler_rad, const Vec3& euler_rate_radps) noexcept;
+
+}  // namespace quadfault::core

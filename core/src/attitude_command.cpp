@@ -1,0 +1,33 @@
+#include <cmath>
+
+#include "quadfault/core/attitude_kinematics.hpp"
+#include "quadfault/core/types.hpp"
+
+namespace quadfault::core {
+
+AttitudeCommand AttitudeCommand::from_euler(const Vec3& euler_des_rad, double thrust_N) noexcept {
+  AttitudeCommand c;
+  c.euler_des_rad_ = euler_des_rad;
+  c.q_WB_des_ = quaternion_from_euler(euler_des_rad);
+  c.thrust_N = thrust_N;
+  return c;
+}
+
+AttitudeCommand AttitudeCommand::from_attitude(const Eigen::Quaterniond& q_WB_des, double thrust_N,
+                                               const Vec3& body_rate_ff_radps,
+                                               const Vec3& angular_accel_ff_radps2) noexcept {
+  AttitudeCommand c;
+  c.q_WB_des_ = q_WB_des;
+  c.euler_des_rad_ = euler_from_quaternion(q_WB_des);
+  c.thrust_N = thrust_N;
+  c.body_rate_ff_radps = body_rate_ff_radps;
+  c.angular_accel_ff_radps2 = angular_accel_ff_radps2;
+  return c;
+}
+
+bool AttitudeCommand::all_finite() const noexcept {
+  return q_WB_des_.coeffs().allFinite() && q_WB_des_.squaredNorm() > 0.0 && euler_des_rad_.allFinite() &&
+         std::isfinite(thrust_N) && body_rate_ff_radps.allFinite() && angular_accel_ff_radps2.allFinite();
+}
+
+}  // namespace quadfault::core
