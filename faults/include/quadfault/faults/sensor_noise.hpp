@@ -15,7 +15,8 @@ class SensorNoise;
 
 struct SensorNoiseParams {
   static constexpr std::string_view kType = "sensor_noise";
-  static constexpr std::string_view kSummary = "Gaussian noise on the motion-capture position and attitude";
+  static constexpr std::string_view kSummary =
+      "Gaussian noise on the motion-capture position and attitude; on board, gyro noise and bias, accelerometer noise";
   static constexpr std::string_view kExample = "{type: sensor_noise, onset_s: 0, position_std_m: 0.0003, attitude_std_rad: 0.002}";
   using Perturbation = SensorNoise;  ///< what a flight makes of these parameters
   Schedule schedule;
