@@ -164,13 +164,13 @@ TEST(SensorNoise, ImuErrorsOnlyWhileScheduledAndNoneWithoutTheFields) {
 TEST(SensorNoise, RejectsOutOfRangeImuFields) {
   SensorNoiseParams p{Schedule{0.0, std::nullopt}, 0.0, 0.0};
   p.gyro_std_radps = -0.1;
-  EXPECT_THROW(SensorNoise{p}, InvalidField);
+  EXPECT_THROW(SensorNoise{p}, InvalidParameter);
   p.gyro_std_radps = 0.0;
   p.gyro_bias_B_radps.y() = 2.0;
-  EXPECT_THROW(SensorNoise{p}, InvalidField);
+  EXPECT_THROW(SensorNoise{p}, InvalidParameter);
   p.gyro_bias_B_radps.y() = 0.0;
   p.accel_std_mps2 = std::nan("");
-  EXPECT_THROW(SensorNoise{p}, InvalidField);
+  EXPECT_THROW(SensorNoise{p}, InvalidParameter);
 }
 
 }  // namespace
