@@ -79,7 +79,7 @@ TEST(PacketGarbage, EveryCorruptedFieldStaysWithinItsTypesRange) {
   // extremes come within 0.5 % of the range's ends.
   PacketGarbage garbage({Schedule{0.0, std::nullopt}, 0.3, PacketGarbageParams::any, 22.76});
   std::mt19937_64 rng(7);
-  const core::AttitudeCommand clean{0.01, -0.02, 0.3, 5.3};
+  const core::AttitudeCommand clean = core::AttitudeCommand::from_euler(core::Vec3(0.01, -0.02, 0.3), 5.3);
   constexpr int kPackets = 100000;
   int corrupted = 0;
   double lo[4] = {1e9, 1e9, 1e9, 1e9}, hi[4] = {-1e9, -1e9, -1e9, -1e9};
@@ -88,8 +88,8 @@ TEST(PacketGarbage, EveryCorruptedFieldStaysWithinItsTypesRange) {
   for (int k = 0; k < kPackets; ++k) {
     core::AttitudeCommand c = clean;
     garbage.corrupt(0.02 * k, rng, c);
-    const double now[4] = {c.roll_rad, c.pitch_rad, c.yaw_rad, c.thrust_N};
-    const double was[4] = {clean.roll_rad, clean.pitch_rad, clean.yaw_rad, clean.thrust_N};
+    const double now[4] = {c.euler_rad()[0], c.euler_rad()[1], c.euler_rad()[2], c.thrust_N};
+    const double was[4] = {clean.euler_rad()[0], clean.euler_rad()[1], clean.euler_rad()[2], clean.thrust_N};
     int changed = 0;
     for (int f = 0; f < 4; ++f) {
       if (now[f] == was[f]) continue;
@@ -113,14 +113,14 @@ TEST(PacketGarbage, EveryCorruptedFieldStaysWithinItsTypesRange) {
 TEST(PacketGarbage, OnlyTheChosenFieldAndOnlyWhileScheduled) {
   PacketGarbage garbage({Schedule{1.0, 2.0}, 1.0, PacketGarbageParams::thrust, 22.76});
   std::mt19937_64 rng(3);
-  core::AttitudeCommand c{0.01, -0.02, 0.3, 5.3};
+  core::AttitudeCommand c = core::AttitudeCommand::from_euler(core::Vec3(0.01, -0.02, 0.3), 5.3);
   garbage.corrupt(0.5, rng, c);
   EXPECT_EQ(c.thrust_N, 5.3);
   garbage.corrupt(1.5, rng, c);
   EXPECT_NE(c.thrust_N, 5.3);
-  EXPECT_EQ(c.roll_rad, 0.01);
-  EXPECT_EQ(c.pitch_rad, -0.02);
-  EXPECT_EQ(c.yaw_rad, 0.3);
+  EXPECT_EQ(c.euler_rad()[0], 0.01);
+  EXPECT_EQ(c.euler_rad()[1], -0.02);
+  EXPECT_EQ(c.euler_rad()[2], 0.3);
 }
 
 }  // namespace

@@ -53,7 +53,7 @@ bool acts_at(const plant::FlightModel& model, double t_s) {
     for (int k = 0; k < 200; ++k) {
       core::AttitudeCommand packet;
       link->corrupt(t_s, rng, packet);
-      const bool corrupted = packet.roll_rad != 0.0 || packet.pitch_rad != 0.0 || packet.yaw_rad != 0.0 || packet.thrust_N != 0.0;
+      const bool corrupted = !packet.euler_rad().isZero(0.0) || packet.thrust_N != 0.0;
       if (link->extra_delay_s(t_s, rng) > 0.0 || link->lost(t_s, rng) || corrupted) return true;
     }
     return false;
