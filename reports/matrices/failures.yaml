@@ -15,7 +15,7 @@ sweeps:
   - {parameter: "faults[0].end_s", values: [2.05, 2.1, 2.2, 2.3, 2.5, 3], scenarios: [mocap-dropout]}
   - {parameter: "faults[0].end_s", values: [2.05, 2.1, 2.2, 2.3, 2.5, 3], scenarios: [link-outage]}
   - {parameter: "faults[0].mean_burst_packets", values: [1, 2, 5, 10, 20, 50], scenarios: [burst-loss]}
-  - {parameter: "faults[0].bias_m[0]", values: [0, 0.005, 0.01, 0.02, 0.03, 0.05], scenarios: [position-bias]}
+  - {parameter: "faults[0].bias_W_m[0]", values: [0, 0.005, 0.01, 0.02, 0.03, 0.05], scenarios: [position-bias]}
   - {parameter: "faults[0].bias_rad[2]", values: [0, 0.05, 0.1, 0.2, 0.3, 0.5], scenarios: [attitude-bias]}
 gates:
   # Losing a rotor, all power, a rotor stuck through a climb or the battery: every controller crashes
