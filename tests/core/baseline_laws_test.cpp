@@ -509,3 +509,85 @@ TEST(RegisteredBaselines, RejectNonFiniteInputsLeavingTheCommandAndState) {
     EXPECT_EQ(a.speed_rpm, b.speed_rpm);
   }
 }
+
+// ---------------------------------------------------------------- feed-forward and telemetry through the interface
+TEST(RegisteredBaselines, Se3SendsItsFlatnessRatesAndTracksThemOnBoard) {
+  // The registered se3 on the perfectly tracked circle of Se3.FlatnessRates... (radius 1 m,
+  // 1.5 rad/s, yaw rate 0.3 rad/s): the command carries Omega_d, which must be the rate of the
+  // commanded attitude itself (central differences of R_d over h = 1e-4 s, as above: 1e-7), and
+  // Omega_d'. On board, at the commanded attitude and rates (e_R = e_Omega = 0), eq 16 leaves
+  // only the feed-forward: tau = J Omega_d' + Omega_d x J Omega_d, allocated by TorqueAllocation.
+  const qc::VehicleParams v;
+  const qc::ControllerPair se3 = qc::make_controller("se3", qc::default_gains("se3"), v);
+  const double w = 1.5, yaw_rate = 0.3;
+  auto command_at = [&](double t) {
+    const double c = std::cos(w * t), s = std::sin(w * t);
+    qc::Reference ref;
+    ref.pos_m = qc::Vec3(c, s, 1.0);
+    ref.vel_mps = qc::Vec3(-w * s, w * c, 0.0);
+    ref.acc_mps2 = qc::Vec3(-w * w * c, -w * w * s, 0.0);
+    ref.jerk_mps3 = qc::Vec3(w * w * w * s, -w * w * w * c, 0.0);
+    ref.snap_mps4 = qc::Vec3(w * w * w * w * c, w * w * w * w * s, 0.0);
+    ref.yaw_rad = yaw_rate * t;
+    ref.yaw_rate_radps = yaw_rate;
+    qc::PositionMeasurement m;
+    m.pos_m = ref.pos_m;
+    m.vel_mps = ref.vel_mps;
+    qc::AttitudeCommand cmd;
+    EXPECT_TRUE(se3.position->step(m, ref, 0.02, cmd));
+    return cmd;
+  };
+  const double t = 0.7, h = 1e-4;
+  const qc::AttitudeCommand now = command_at(t);
+  const Eigen::Matrix3d r = now.attitude().toRotationMatrix();
+  const Eigen::Matrix3d s = r.transpose() * (command_at(t + h).attitude().toRotationMatrix() -
+                                             command_at(t - h).attitude().toRotationMatrix()) / (2 * h);
+  EXPECT_NEAR((now.body_rate_ff_radps - qc::Vec3(s(2, 1), s(0, 2), s(1, 0))).norm(), 0.0, 1e-7);
+  const qc::Vec3 alpha_numeric = (command_at(t + h).body_rate_ff_radps - command_at(t - h).body_rate_ff_radps) / (2 * h);
+  EXPECT_NEAR((now.angular_accel_ff_radps2 - alpha_numeric).norm(), 0.0, 1e-6);
+  EXPECT_GT(now.body_rate_ff_radps.norm(), 0.2);
+
+  qc::AttitudeMeasurement at_command;
+  at_command.q_WB = now.attitude();
+  at_command.gyro_B_radps = now.body_rate_ff_radps;
+  qc::RotorSpeedCommand rotors;
+  ASSERT_TRUE(se3.attitude->step(at_command, now, 0.002, rotors));
+  const qc::Vec3& om = now.body_rate_ff_radps;
+  const qc::Vec3 tau = v.inertia_kgm2.cwiseProduct(now.angular_accel_ff_radps2) + om.cross(v.inertia_kgm2.cwiseProduct(om));
+  const qc::Vec4 expected = qc::TorqueAllocation(v, kRotor).allocate(now.thrust_N, tau).speed_rpm;
+  EXPECT_LT((rotors.speed_rpm - expected).cwiseAbs().maxCoeff(), 1e-9) << rotors.speed_rpm.transpose();
+}
+
+TEST(RegisteredBaselines, IndiIncrementsFromTheMeasuredRotorSpeeds) {
+  // INDI's first step (filters start at the measurement): level, at rest, a level command of
+  // U1 = m g. With telemetry at hover the demand is zero and the output is the telemetry itself;
+  // with rotor 2 (index 1) reported 100 RPM slow the increment u_c - u_f solves G(u_f) du =
+  // (0, 0, 0, m g - sum F(u_f)) (eq 11): it adds thrust but no torque to first order, so the
+  // output differs from the telemetry and is not the hover speed either (the law reads the
+  // telemetry, no model of its own); a non-finite telemetry is rejected.
+  const qc::VehicleParams v;
+  const double hover = kRotor.speed_for_thrust_rpm(0.25 * v.mass_kg * v.gravity_mps2);
+  const qc::AttitudeCommand level = qc::AttitudeCommand::from_euler(qc::Vec3::Zero(), v.mass_kg * v.gravity_mps2);
+  qc::AttitudeMeasurement m;
+  m.rotor_speed_rpm = qc::Vec4::Constant(hover);
+  qc::RotorSpeedCommand out;
+  {
+    const qc::ControllerPair indi = qc::make_controller("indi", qc::default_gains("indi"), v);
+    ASSERT_TRUE(indi.attitude->step(m, level, 0.002, out));
+    EXPECT_LT((out.speed_rpm - m.rotor_speed_rpm).cwiseAbs().maxCoeff(), 1e-6);  // the filter's DC gain, rounded
+  }
+  m.rotor_speed_rpm[1] = hover - 100.0;
+  const qc::ControllerPair indi = qc::make_controller("indi", qc::default_gains("indi"), v);
+  ASSERT_TRUE(indi.attitude->step(m, level, 0.002, out));
+  const qb::IndiAttitude law(qb::IndiGains{}, v, kRotor, 0.002);
+  const Eigen::Matrix4d g = law.effectiveness(m.rotor_speed_rpm);
+  double thrust_f = 0.0;
+  for (int i = 0; i < 4; ++i) thrust_f += kRotor.thrust_N(m.rotor_speed_rpm[i]);
+  const qc::Vec4 du = g.inverse() * qc::Vec4(0.0, 0.0, 0.0, v.mass_kg * v.gravity_mps2 - thrust_f);
+  EXPECT_LT((out.speed_rpm - (m.rotor_speed_rpm + du)).cwiseAbs().maxCoeff(), 1e-6) << out.speed_rpm.transpose();
+  EXPECT_GT((out.speed_rpm - qc::Vec4::Constant(hover)).cwiseAbs().maxCoeff(), 1.0);
+  const qc::RotorSpeedCommand kept = out;
+  m.rotor_speed_rpm[2] = std::nan("");
+  EXPECT_FALSE(indi.attitude->step(m, level, 0.002, out));
+  EXPECT_EQ(out.speed_rpm, kept.speed_rpm);
+}

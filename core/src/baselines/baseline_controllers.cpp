@@ -13,9 +13,11 @@ bool finite(const AttitudeMeasurement& m) noexcept {
   return m.q_WB.coeffs().allFinite() && m.q_WB.squaredNorm() > 0.0 && m.gyro_B_radps.allFinite();
 }
 
-/// The command over the link: the attitude set-point as given, the collective thrust.
-bool to_command(const Eigen::Quaterniond& q, double thrust_N, AttitudeCommand& cmd) noexcept {
-  const AttitudeCommand c = AttitudeCommand::from_attitude(q, thrust_N);
+/// The command over the link: the attitude set-point as given, the collective thrust and the
+/// body-rate / angular-acceleration feed-forward (zero when the law has none).
+bool to_command(const Eigen::Quaterniond& q, double thrust_N, AttitudeCommand& cmd,
+                const Vec3& rate_ff_radps = Vec3::Zero(), const Vec3& accel_ff_radps2 = Vec3::Zero()) noexcept {
+  const AttitudeCommand c = AttitudeCommand::from_attitude(q, thrust_N, rate_ff_radps, accel_ff_radps2);
   if (!c.all_finite()) return false;
   cmd = c;
   return true;
@@ -92,10 +94,16 @@ bool Se3PositionController::step(const PositionMeasurement& meas, const Referenc
   in.pos_d_m = position_set_point(meas, ref);
   in.vel_d_mps = ref.vel_mps;
   in.acc_d_mps2 = ref.acc_mps2;
+  in.jerk_d_mps3 = ref.jerk_mps3;
+  in.snap_d_mps4 = ref.snap_mps4;
   in.yaw_d_rad = ref.yaw_rad;
+  in.yaw_rate_d_radps = ref.yaw_rate_radps;
   Se3PositionOutput out;
   AttitudeCommand c;
-  if (!law_.update(in, out) || !to_command(out.q_d_WB, out.thrust_N, c)) return false;
+  // R_d with its body rates and their rate from the reference's jerk and snap (eq 20).
+  if (!law_.update(in, out) ||
+      !to_command(out.q_d_WB, out.thrust_N, c, out.omega_d_B_radps, out.omega_dot_d_B_radps2))
+    return false;
   cmd = c;
   return true;
 }
@@ -111,42 +119,35 @@ bool Se3AttitudeController::step(const AttitudeMeasurement& meas, const Attitude
   in.gyro_B_radps = meas.gyro_B_radps;
   in.q_d_WB = cmd.attitude();
   in.thrust_N = cmd.thrust_N;
+  in.omega_d_B_radps = cmd.body_rate_ff_radps;
+  in.omega_dot_d_B_radps2 = cmd.angular_accel_ff_radps2;
   Se3AttitudeOutput u;
   if (!law_.update(in, u)) return false;
   out.speed_rpm = allocation_.allocate(u.thrust_N, u.torque_B_Nm).speed_rpm;
   return true;
 }
 
-IndiAttitudeController::IndiAttitudeController(const IndiGains& gains, double actuator_time_constant_s,
-                                               const VehicleParams& nominal, const RotorCurve& rotor)
-    : law_(gains, nominal, rotor, kOnBoardPeriod_s),
-      actuator_time_constant_s_(actuator_time_constant_s),
-      hover_rpm_(rotor.speed_for_thrust_rpm(0.25 * nominal.mass_kg * nominal.gravity_mps2)) {
-  require_positive("indi", "actuator_time_constant_s", actuator_time_constant_s);
-  reset();
-}
-
-void IndiAttitudeController::reset() noexcept {
-  law_.reset();
-  actuator_rpm_.setConstant(hover_rpm_);
-  command_rpm_.setConstant(hover_rpm_);
-}
+IndiAttitudeController::IndiAttitudeController(const IndiGains& gains, const VehicleParams& nominal,
+                                               const RotorCurve& rotor)
+    : law_(gains, nominal, rotor, kOnBoardPeriod_s) {}
 
 bool IndiAttitudeController::step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd, double dt_s,
                                   RotorSpeedCommand& out) noexcept {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s) || !finite(meas) || !cmd.all_finite()) return false;
-  // Eq 2 over the last step with the held command: exact for a first-order lag.
-  const Vec4 actuator = actuator_rpm_ + (1.0 - std::exp(-dt_s / actuator_time_constant_s_)) * (command_rpm_ - actuator_rpm_);
   IndiInput in;
   in.q_WB = meas.q_WB;
   in.gyro_B_radps = meas.gyro_B_radps;
-  in.rotor_speed_rpm = actuator;
+  in.rotor_speed_rpm = meas.rotor_speed_rpm;  // telemetry (IndiAttitude::update rejects a non-finite one)
   in.q_d_WB = cmd.attitude();
   in.thrust_N = cmd.thrust_N;
+  // Omega_d and its rate in the current body frame: R^T R_d Omega_d, and its derivative
+  // R^T R_d Omega_d' - Omega x (R^T R_d Omega_d) (Lee et al. 2010 eq 16's feed-forward terms).
+  const Eigen::Matrix3d rt_rd = meas.q_WB.normalized().toRotationMatrix().transpose() *
+                                cmd.attitude().normalized().toRotationMatrix();
+  in.omega_ff_B_radps = rt_rd * cmd.body_rate_ff_radps;
+  in.omega_dot_ff_B_radps2 = rt_rd * cmd.angular_accel_ff_radps2 - meas.gyro_B_radps.cross(in.omega_ff_B_radps);
   IndiOutput u;
   if (!law_.update(in, dt_s, u)) return false;
-  actuator_rpm_ = actuator;
-  command_rpm_ = u.rotor_speed_rpm;
   out.speed_rpm = u.rotor_speed_rpm;
   return true;
 }

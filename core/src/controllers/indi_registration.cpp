@@ -21,8 +21,7 @@ const ControllerRegistration kIndi{
      "vehicles, JGCD 39(3)"},
     IndiRegisteredGains{}, [](const IndiRegisteredGains& g, const VehicleParams& nominal) {
       return ControllerPair{std::make_unique<Se3PositionController>("indi", g.outer, nominal),
-                            std::make_unique<IndiAttitudeController>(g.inner, g.actuator_time_constant_s, nominal,
-                                                                     RotorCurve{})};
+                            std::make_unique<IndiAttitudeController>(g.inner, nominal, RotorCurve{})};
     }};
 
 }  // namespace

@@ -73,24 +73,20 @@ class Se3AttitudeController final : public AttitudeController {
   TorqueAllocation allocation_;
 };
 
-/// INDI on board. The rotor state u_0 is the vehicle's rotor lag (eq 2) driven by the commands,
-/// integrated exactly (Paparazzi's actuator model, STABILIZATION_INDI_ACT_DYN), since the
-/// interface carries no rotor telemetry yet.
+/// INDI on board, on what the vehicle measures (Smeur et al. 2016 section III.B; Tal and Karaman
+/// 2021): the gyro and the rotor speeds of the ESC telemetry (AttitudeMeasurement), both through
+/// the same Butterworth; the command's body-rate and angular-acceleration feed-forward (Lee's
+/// Omega_d, Omega_d' from the se3 outer loop) enter nu of eq 19 in the current body frame.
 class IndiAttitudeController final : public AttitudeController {
  public:
-  IndiAttitudeController(const IndiGains& gains, double actuator_time_constant_s, const VehicleParams& nominal,
-                         const RotorCurve& rotor);
+  IndiAttitudeController(const IndiGains& gains, const VehicleParams& nominal, const RotorCurve& rotor);
   [[nodiscard]] std::string_view name() const noexcept override { return "indi-attitude"; }
-  void reset() noexcept override;
+  void reset() noexcept override { law_.reset(); }
   [[nodiscard]] bool step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd, double dt_s,
                           RotorSpeedCommand& out) noexcept override;
 
  private:
   IndiAttitude law_;
-  double actuator_time_constant_s_;
-  double hover_rpm_;
-  Vec4 actuator_rpm_;   ///< modelled rotor speeds
-  Vec4 command_rpm_;    ///< the command the rotors follow until the next step
 };
 
 }  // namespace quadfault::core::baselines

@@ -117,7 +117,6 @@ struct Se3RegisteredGains {
 struct IndiRegisteredGains {
   Se3Gains outer;
   IndiGains inner;
-  double actuator_time_constant_s = 0.017;
   void validate() const {
     outer.validate();
     inner.validate();
@@ -129,7 +128,6 @@ struct IndiRegisteredGains {
     v.vector("att_p_per_s2", inner.att_p_per_s2, Need::optional, {"1/s^2", Range::positive(), "nu: attitude-error gain (Smeur eq 19)"});
     v.vector("rate_d_per_s", inner.rate_d_per_s, Need::optional, {"1/s", Range::non_negative(), "nu: rate-damping gain (Smeur eq 19)"});
     v.number("filter_cutoff_hz", inner.filter_cutoff_hz, Need::optional, {"Hz", Range::left_open(0, 200), "Butterworth cutoff on gyro and rotor speeds"});
-    v.number("actuator_time_constant_s", actuator_time_constant_s, Need::optional, {"s", Range::positive(), "rotor lag of the actuator model (eq 2)"});
   }
 };
 
