@@ -97,6 +97,7 @@ std::string scenario_key_of(std::string_view message) {
   if (owner == "LoopRates") return "rates." + std::string(field);
   if (owner == "InitialState") return "initial." + std::string(field);
   if (owner == "CrashLimits") return "crash." + std::string(field);
+  if (owner == "SensorParams") return "sensors." + std::string(field);
   return "";
 }
 
@@ -170,6 +171,7 @@ void validate(const Scenario& s) {
   within("reference.", [&] { validate_reference(s.reference, s.duration_s); });
   within("rates.", [&] { validate_rates(s.rates); });
   if (s.crash) within("crash.", [&] { require_documented_fields(*s.crash); });
+  if (s.sensors) within("sensors.", [&] { require_documented_fields(*s.sensors); });
   int payloads = 0;
   for (std::size_t i = 0; i < s.faults.size(); ++i) {
     within(fmt::format("faults[{}].", i),

@@ -44,6 +44,8 @@ plant::FlightModel make_flight_model(const Scenario& scenario) {
   model.duration_s = scenario.duration_s;
   model.seed = scenario.seed;
   if (scenario.crash) model.crash.impact_speed_mps = scenario.crash->impact_speed_mps;
+  if (scenario.sensors)
+    model.sensors.rotor_telemetry_time_constant_s = scenario.sensors->rotor_telemetry_time_constant_s;
   model.reference = make_reference(scenario.reference);
   for (const FaultSpec& fault : scenario.faults) install(fault, model);
   return model;

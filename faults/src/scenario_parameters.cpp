@@ -46,6 +46,7 @@ class NumberWalker {
     within("reference.", [&] { std::visit([&](auto& r) { r.visit(*this); }, s.reference); });
     within("rates.", [&] { s.rates.visit(*this); });
     if (s.crash) within("crash.", [&] { s.crash->visit(*this); });
+    if (s.sensors) within("sensors.", [&] { s.sensors->visit(*this); });
     for (std::size_t i = 0; i < s.faults.size(); ++i)
       within(fmt::format("faults[{}].", i),
              [&] { std::visit([&](auto& f) { f.visit(*this); }, s.faults[i]); });

@@ -57,7 +57,7 @@ Scenario read_scenario(Context& ctx, const YAML::Node& root) {
     ctx.fail(at, "", value_text(root), fmt::format("a scenario file must be a mapping of keys, got {}", kind_of(root)));
   }
   MapReader top(ctx, root, "");
-  top.check_keys({"name", "description", "duration_s", "seed", "initial", "reference", "rates", "crash", "faults",
+  top.check_keys({"name", "description", "duration_s", "seed", "initial", "reference", "rates", "crash", "sensors", "faults",
                   "metric", "tracking", "paper"});
   Scenario s;
   s.source_file = ctx.file();
@@ -69,6 +69,7 @@ Scenario read_scenario(Context& ctx, const YAML::Node& root) {
   top.typed(*top.get("reference", Need::required), "reference", s.reference);
   top.section("rates", s.rates, Need::optional);
   top.optional_section("crash", s.crash);
+  top.optional_section("sensors", s.sensors);
   read_faults(ctx, top, s.faults);
   // A trajectory has no step to judge: its tracking: section says how it is judged instead.
   const bool trajectory = is_trajectory(s.reference);

@@ -591,3 +591,33 @@ TEST(RegisteredBaselines, IndiIncrementsFromTheMeasuredRotorSpeeds) {
   EXPECT_FALSE(indi.attitude->step(m, level, 0.002, out));
   EXPECT_EQ(out.speed_rpm, kept.speed_rpm);
 }
+
+TEST(RegisteredBaselines, PidSendsTheYawRateAndAddsItAboutWorldZOnBoard) {
+  // PX4's yaw-rate feed-forward through the interface: the registered pid's position part sends
+  // psi_d' = 0.5 rad/s as the body-rate feed-forward R_d^T e_z psi_d' (0.5 m off in x, so R_d is
+  // tilted and the vector is not body z). On board, at the commanded attitude with zero rates,
+  // (A3) leaves Omega_sp = R^T e_z psi_d' (e_q = 0, within the rate limits) and (R1)'s first step
+  // tau = K_P Omega_sp (no derivative yet, no integral), allocated in N m through the torque scale.
+  const qc::VehicleParams v;
+  const qc::ControllerPair pid = qc::make_controller("pid", qc::default_gains("pid"), v);
+  qc::Reference ref;
+  ref.pos_m = qc::Vec3(0.0, 0.0, 1.0);
+  ref.yaw_rad = 0.3;
+  ref.yaw_rate_radps = 0.5;
+  qc::PositionMeasurement m;
+  m.pos_m = qc::Vec3(0.5, 0.0, 1.0);
+  qc::AttitudeCommand cmd;
+  ASSERT_TRUE(pid.position->step(m, ref, 0.02, cmd));
+  const qc::Vec3 expected_ff = cmd.attitude().conjugate() * qc::Vec3(0.0, 0.0, 0.5);
+  EXPECT_LT((cmd.body_rate_ff_radps - expected_ff).norm(), 1e-15);
+  EXPECT_GT(expected_ff.head<2>().norm(), 0.01);  // tilted: not only body z
+
+  qc::AttitudeMeasurement at_command;
+  at_command.q_WB = cmd.attitude();
+  qc::RotorSpeedCommand rotors;
+  ASSERT_TRUE(pid.attitude->step(at_command, cmd, 0.002, rotors));
+  const qb::Px4AttitudeGains g;
+  const qc::Vec3 tau = qb::px4_torque_scale_Nm(v, kRotor).cwiseProduct(g.rate_p.cwiseProduct(expected_ff));
+  const qc::Vec4 expected = qc::TorqueAllocation(v, kRotor).allocate(cmd.thrust_N, tau).speed_rpm;
+  EXPECT_LT((rotors.speed_rpm - expected).cwiseAbs().maxCoeff(), 1e-9) << rotors.speed_rpm.transpose();
+}

@@ -1,6 +1,10 @@
 // The scenario format: a complete file reads back field by field, errors have the promised form.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+
+#include "quadfault/faults/scenario_flight.hpp"
 #include "quadfault/faults/scenario_parser.hpp"
 
 namespace quadfault::faults {
@@ -89,6 +93,27 @@ TEST(ScenarioParser, ErrorNamesFileLineColumnKeyValueAndReason) {
     EXPECT_STREQ(e.what(), "full.yaml:9:57: key 'faults[0].mass_kg': value '-0.1': must be in (0, 5] kg");
     EXPECT_EQ(e.key(), "faults[0].mass_kg");
     EXPECT_EQ(e.value(), "-0.1");
+  }
+}
+
+TEST(ScenarioParser, SensorsSectionSetsTheTelemetryLagOfTheFlight) {
+  // Absent, the flight keeps the plant's 5 ms; given, the value reaches the flight model; out of
+  // [0, 1] s it is an error at its line (the appended last line) and column (after the 43
+  // characters of "sensors: {rotor_telemetry_time_constant_s: ").
+  EXPECT_FALSE(parse_scenario_text(kFull, "full.yaml").sensors.has_value());
+  EXPECT_EQ(make_flight_model(parse_scenario_text(kFull, "full.yaml")).sensors.rotor_telemetry_time_constant_s, 0.005);
+  const std::string with_lag = std::string(kFull) + "sensors: {rotor_telemetry_time_constant_s: 0.02}\n";
+  const Scenario s = parse_scenario_text(with_lag, "full.yaml");
+  ASSERT_TRUE(s.sensors.has_value());
+  EXPECT_EQ(make_flight_model(s).sensors.rotor_telemetry_time_constant_s, 0.02);
+  const std::string text = std::string(kFull) + "sensors: {rotor_telemetry_time_constant_s: 1.5}\n";
+  const auto line = std::count(kFull, kFull + std::char_traits<char>::length(kFull), '\n') + 1;
+  try {
+    (void)parse_scenario_text(text, "full.yaml");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.what(), "full.yaml:" + std::to_string(line) +
+                            ":44: key 'sensors.rotor_telemetry_time_constant_s': value '1.5': must be in [0, 1]");
   }
 }
 

@@ -50,7 +50,11 @@ bool PidPositionController::step(const PositionMeasurement& meas, const Referenc
   Px4PositionControl next = law_;
   Px4PositionOutput out;
   AttitudeCommand c;
-  if (!next.update(in, dt_s, out) || !to_command(out.q_sp_WB, out.thrust_N, c)) return false;
+  if (!next.update(in, dt_s, out)) return false;
+  // PX4 sends the trajectory's yaw rate beside the attitude set-point (yaw_sp_move_rate); over
+  // this interface it is the body-rate feed-forward of a rotation about world z, R_d^T e_z psi_d'.
+  const Vec3 yaw_rate_ff_B_radps = out.q_sp_WB.conjugate() * (Vec3::UnitZ() * ref.yaw_rate_radps);
+  if (!to_command(out.q_sp_WB, out.thrust_N, c, yaw_rate_ff_B_radps)) return false;
   law_ = next;
   cmd = c;
   return true;
@@ -72,6 +76,9 @@ bool PidAttitudeController::step(const AttitudeMeasurement& meas, const Attitude
   in.q_WB = meas.q_WB;
   in.gyro_B_radps = meas.gyro_B_radps;
   in.q_sp_WB = cmd.attitude();
+  // The world-z yaw rate back from the feed-forward (the z component of R_d Omega_ff; exact for
+  // what PidPositionController sends), as PX4's (A3) takes it.
+  in.yawspeed_ff_radps = (cmd.attitude() * cmd.body_rate_ff_radps).z();
   in.saturated_positive = last_.saturated_positive;
   in.saturated_negative = last_.saturated_negative;
   Px4AttitudeOutput torque;

@@ -13,6 +13,7 @@
 
 #include "quadfault/core/types.hpp"
 #include "quadfault/faults/fault_spec.hpp"
+#include "quadfault/plant/flight.hpp"
 #include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/trajectory_specs.hpp"
 
@@ -122,6 +123,16 @@ struct CrashSpec {
   }
 };
 
+/// The on-board sensors' own dynamics (plant::SensorParams); absent: the plant's defaults.
+struct SensorsSpec {
+  double rotor_telemetry_time_constant_s = plant::SensorParams{}.rotor_telemetry_time_constant_s;
+  template <class V>
+  void visit(V& v) {
+    v.number("rotor_telemetry_time_constant_s", rotor_telemetry_time_constant_s, Need::optional,
+             {"s", Range::closed(0.0, 1.0), "first-order lag of the rotor-speed telemetry (0: the actual speeds)"});
+  }
+};
+
 /// What the metrics judge: one axis of position (step_m given) or of velocity (step_mps given),
 /// normalised by the step, over the window [window_from_s, window_to_s].
 struct MetricSpec {
@@ -178,6 +189,7 @@ struct Scenario {
   ReferenceSpec reference;
   RatesSpec rates;
   std::optional<CrashSpec> crash;
+  std::optional<SensorsSpec> sensors;
   std::vector<FaultSpec> faults;
   MetricSpec metric;               ///< unused (defaults) for a trajectory reference
   std::optional<TrackingJudgeSpec> tracking;  ///< required for a trajectory reference
