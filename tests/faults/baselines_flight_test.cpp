@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <numbers>
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/core/reference_trajectory.hpp"
@@ -123,6 +126,87 @@ TEST(BaselineFlight, Se3AttitudeStepHasThePredictedRiseTimeAndNoOvershoot) {
   EXPECT_NEAR(t90 - t10, model_rise_s, 0.005);
   EXPECT_LT(peak, 1.005);  // no overshoot (0.5 %: the step's own sampling and the thrust nonlinearity)
   EXPECT_GT(peak, 0.98);
+}
+
+TEST(BaselineFlight, PidRateLoopBandwidthAndRollStepMatchTheLinearModel) {
+  // PX4's roll cascade in N m (px4_attitude_control.hpp): Omega_sp = 6.5 e (A3), normalised torque
+  // 0.15 (Omega_sp - Omega) + i - 0.003 Omega'_f (R1, i' = 0.2 (Omega_sp - Omega)), times the torque
+  // scale L F(Omega_max) = 0.2 * 5.6947 = 1.13895 N m, on Ixx = 0.0033 behind the rotor lag of eq 2
+  // (tau = 0.017 s, on the torque for a small step), Omega'_f the gyro's derivative through the
+  // 30 Hz second-order Butterworth (IMU_DGYRO_CUTOFF). Broken at the torque, the rate loop is
+  // L(jw) = (P + I/s + D s H(s)) G(s) with G(s) = scale / (Ixx s (1 + tau s)) and H the filter;
+  // its crossover, found below on a grid, is 69.1 rad/s (11 Hz) with 74.6 deg of phase margin (P
+  // alone: 41.9 rad/s, 54.5 deg). Closed, the rate loop's 10-90 % rise is 0.0659 s (4.3 %
+  // overshoot): twice as fast as PX4's autotune default target (MC_AT_RISE_TIME 0.14 s, range
+  // 0.01-0.5 s), since the torque scale is the vehicle's full authority.
+  const double scale = 0.2 * core::RotorCurve{}.thrust_N(core::RotorCurve{}.max_speed_rpm), ixx = 0.0033,
+               lag_s = 0.017, kp = 0.15, ki = 0.2, kd = 0.003, wc = 2.0 * std::numbers::pi * 30.0;
+  double crossover = 0.0, margin_deg = 0.0;
+  for (double w = 1.0; w < 500.0; w += 0.01) {
+    const std::complex<double> s(0.0, w);
+    const std::complex<double> h = wc * wc / (s * s + std::sqrt(2.0) * wc * s + wc * wc);
+    const std::complex<double> l = (kp + ki / s + kd * s * h) * scale / (ixx * s * (1.0 + lag_s * s));
+    if (std::abs(l) < 1.0) {
+      crossover = w;
+      margin_deg = 180.0 + std::arg(l) * 180.0 / std::numbers::pi;
+      break;
+    }
+  }
+  EXPECT_NEAR(crossover, 69.1, 0.05);
+  EXPECT_NEAR(margin_deg, 74.6, 0.05);
+
+  // The roll cascade as the linear model above, integrated (Euler, 1e-5 s): a unit rate step
+  // (rate_sp held) and a 0.05 rad attitude step (rate_sp = 6.5 e, within the rate limit).
+  const double roll_d = 0.05;
+  auto simulate = [&](bool attitude_step) {
+    double phi = 0.0, w = 0.0, torque = 0.0, integral = 0.0, wf = 0.0, wf_dot = 0.0, t = 0.0, t10 = -1.0, t90 = -1.0,
+           peak = 0.0;
+    const double dt = 1e-5, target = attitude_step ? roll_d : 1.0;
+    for (int k = 0; k < 100000; ++k) {
+      const double rate_sp = attitude_step ? 6.5 * (roll_d - phi) : 1.0;
+      const double command = scale * (kp * (rate_sp - w) + integral - kd * wf_dot);
+      integral += dt * ki * (rate_sp - w);
+      const double wf_ddot = wc * wc * (w - wf) - std::sqrt(2.0) * wc * wf_dot;
+      wf += dt * wf_dot;
+      wf_dot += dt * wf_ddot;
+      torque += dt * (command - torque) / lag_s;
+      w += dt * torque / ixx;
+      phi += dt * w;
+      t += dt;
+      const double y = (attitude_step ? phi : w) / target;
+      if (t10 < 0.0 && y >= 0.1) t10 = t;
+      if (t90 < 0.0 && y >= 0.9) t90 = t;
+      peak = std::max(peak, y);
+    }
+    return std::pair{t90 - t10, peak};
+  };
+  const auto [rate_rise_s, rate_peak] = simulate(false);
+  EXPECT_NEAR(rate_rise_s, 0.0659, 0.0005);
+  EXPECT_NEAR(rate_peak, 1.043, 0.001);
+  const auto [model_rise_s, model_peak] = simulate(true);
+
+  EXPECT_NEAR(model_rise_s, 0.2374, 0.0005);  // and no overshoot: model_peak 0.9958
+
+  plant::FlightModel config = hover_config(plant::PlantKind::bullet, 1.0);
+  config.trace_decimation = 1;
+  FixedCommand ground(core::AttitudeCommand::from_euler(core::Vec3(roll_d, 0.0, 0.0), 0.547 * 9.81 / std::cos(roll_d)));
+  core::ControllerPair pid = core::make_controller("pid", core::default_gains("pid"), config.vehicle);
+  const plant::FlightResult r = plant::fly(config, ground, *pid.attitude);
+  ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
+  double t10 = -1.0, t90 = -1.0, peak = 0.0;
+  for (const plant::TraceSample& t : r.trace) {
+    const double p = t.euler_rad.x() / roll_d;
+    if (t10 < 0.0 && p >= 0.1) t10 = t.t_s;
+    if (t90 < 0.0 && p >= 0.9) t90 = t.t_s;
+    peak = std::max(peak, p);
+  }
+  ASSERT_GT(t10, 0.0);
+  ASSERT_GT(t90, 0.0);
+  std::printf("pid roll step: rise %.4f s (model %.4f s), peak %.4f (model %.4f)\n", t90 - t10, model_rise_s, peak,
+              model_peak);
+  // Tolerance as for se3: the 1 ms trace sampling and the 2 ms on-board hold, 5 ms.
+  EXPECT_NEAR(t90 - t10, model_rise_s, 0.005);
+  EXPECT_NEAR(peak, model_peak, 0.01);
 }
 
 TEST(BaselineFlight, PidIntegralRemovesAConstantWindErrorThatPAloneKeeps) {

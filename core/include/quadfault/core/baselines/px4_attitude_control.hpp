@@ -19,8 +19,11 @@
 // can make about each axis from the identified curves (eq 1, 34-35): L F(Omega_max) about roll
 // and pitch (one rotor at full speed, its opposite stopped), 2 M(Omega_max) about yaw. For the
 // paper's vehicle: 1.138 N m and 0.182 N m, so MC_ROLLRATE_P = 0.15 is 0.171 N m per rad/s,
-// 51.7 rad/s^2 per rad/s with Ixx = 0.0033; with the rotor lag of eq 2 (17 ms) the rate loop
-// crosses over at about 42 rad/s with 54 deg phase margin, within PX4's usual 30-60 rad/s.
+// 51.7 rad/s^2 per rad/s with Ixx = 0.0033; with the rotor lag of eq 2 (17 ms), the rate D on
+// the 30 Hz derivative filter and the I, the rate loop crosses over at 69 rad/s with 75 deg of
+// phase margin and rises (10-90 %) in 0.066 s: twice as fast as PX4's autotune default target
+// (MC_AT_RISE_TIME 0.14 s), within its range (tests/faults/baselines_flight_test.cpp checks the
+// numbers and a flown roll step against them).
 #include <Eigen/Geometry>
 
 #include "quadfault/core/baselines/butterworth2.hpp"
