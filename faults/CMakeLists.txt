@@ -23,6 +23,10 @@ set(QUADFAULT_FAULT_TYPES
   burst_loss      BurstLossParams
   link_outage     LinkOutageParams
   packet_garbage  PacketGarbageParams
+  gyro_bias                GyroBiasParams
+  accel_bias               AccelBiasParams
+  rotor_telemetry_dropout  RotorTelemetryDropoutParams
+  attitude_estimate_bias   AttitudeEstimateBiasParams
 )
 
 # fault_types.hpp (generated from the list): the includes and the FaultTypes variant.

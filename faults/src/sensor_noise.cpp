@@ -33,15 +33,14 @@ void SensorNoise::perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m,
 
 namespace quadfault::faults {
 
-void SensorNoise::perturb_imu(double t_s, std::mt19937_64& rng, core::Vec3& gyro_B_radps,
-                              core::Vec3& specific_force_B_mps2) noexcept {
+void SensorNoise::perturb_onboard(double t_s, std::mt19937_64& rng, core::AttitudeMeasurement& meas) noexcept {
   if (!params_.schedule.active(t_s)) return;
   std::normal_distribution<double> unit(0.0, 1.0);
-  gyro_B_radps += params_.gyro_bias_B_radps;
+  meas.gyro_B_radps += params_.gyro_bias_B_radps;
   if (params_.gyro_std_radps > 0.0)
-    for (int i = 0; i < 3; ++i) gyro_B_radps[i] += params_.gyro_std_radps * unit(rng);
+    for (int i = 0; i < 3; ++i) meas.gyro_B_radps[i] += params_.gyro_std_radps * unit(rng);
   if (params_.accel_std_mps2 > 0.0)
-    for (int i = 0; i < 3; ++i) specific_force_B_mps2[i] += params_.accel_std_mps2 * unit(rng);
+    for (int i = 0; i < 3; ++i) meas.specific_force_B_mps2[i] += params_.accel_std_mps2 * unit(rng);
 }
 
 }  // namespace quadfault::faults

@@ -8,9 +8,10 @@
 //      any LinkPerturbation says so; changed by their corrupt(); FIFO, see CommandLink);
 //   3. every attitude_hz: the vehicle takes the packets that have arrived and the on-board attitude
 //      controller steps on its measurement: the TRUE attitude (an ideal AHRS, quaternion and ZYX
-//      Euler), the gyro and accelerometer (the plant's body rates and specific force, then every
-//      SensorPerturbation's perturb_imu), the Euler rates the gyro implies (q' = W gyro) and the
-//      rotor telemetry. Its rotor command is held until its next step;
+//      Euler), the gyro and accelerometer (the plant's body rates and specific force) and the
+//      rotor telemetry, then every SensorPerturbation's perturb_onboard, then the Euler rates the
+//      gyro implies at the measured attitude (q' = W gyro). Its rotor command is held until its
+//      next step;
 //   4. every trace_decimation steps: a TraceSample of the state at t;
 //   5. the VehicleCondition is reset to nominal, every VehiclePerturbation adds to it, the plant
 //      steps, the new state is checked for divergence, the rotor telemetry takes the new speeds.
@@ -130,10 +131,9 @@ class FlightLoop {
     meas.q_WB = Eigen::Quaterniond(s.R_WB);
     meas.gyro_B_radps = s.omega_B_radps;
     meas.specific_force_B_mps2 = s.specific_force_B_mps2;
-    for (const auto& p : data_.sensor_perturbations)
-      p->perturb_imu(t_s, data_.rng.imu, meas.gyro_B_radps, meas.specific_force_B_mps2);
-    meas.euler_rate_radps = euler_rates_from_body_rates(euler_rad, meas.gyro_B_radps);
     meas.rotor_speed_rpm = data_.telemetry.speed_rpm();
+    for (const auto& p : data_.sensor_perturbations) p->perturb_onboard(t_s, data_.rng.imu, meas);
+    meas.euler_rate_radps = euler_rates_from_body_rates(meas.euler_rad, meas.gyro_B_radps);
     if (!attitude_.step(meas, data_.link.current(), ticks_.attitude_dt_s, data_.rotor_cmd))
       return fail(FlightOutcome::controller_failed, t_s,
                   fmt::format("attitude controller '{}' failed at t = {:.6g} s", attitude_.name(), t_s));

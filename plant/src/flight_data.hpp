@@ -19,8 +19,8 @@ namespace quadfault::plant::detail {
 
 /// Four std::mt19937_64 streams seeded with successive splitmix64 outputs of the flight's seed, so
 /// adding noise to one kind never shifts another kind's draws (within the sensors stream,
-/// motion-capture noise and every SensorPerturbation's perturb share the stream; the on-board IMU
-/// errors, perturb_imu, draw from imu, seeded last so the first three are as they always were).
+/// motion-capture noise and every SensorPerturbation's perturb share the stream; the on-board
+/// errors, perturb_onboard, draw from imu, seeded last so the first three are as they always were).
 struct RandomStreams {
   std::mt19937_64 sensors, link, vehicle, imu;
   explicit RandomStreams(std::uint64_t seed);

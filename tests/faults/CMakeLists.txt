@@ -15,4 +15,5 @@ target_compile_definitions(faults_custom_controller_test PRIVATE QUADFAULT_CATAL
 # Issue 16: the failure library (actuators, sensors, link) and crash detection.
 quadfault_add_test(faults_failures_test
   SOURCES rotor_failures_test.cpp crash_test.cpp sensor_failures_test.cpp link_failures_test.cpp
+          onboard_failures_test.cpp
   LIBS quadfault::faults)

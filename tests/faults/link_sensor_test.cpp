@@ -123,11 +123,12 @@ TEST(SensorNoise, GyroAndAccelerometerHaveTheConfiguredBiasAndSpread) {
   std::mt19937_64 rng(6);
   std::vector<double> gyro[3], accel[3];
   for (int k = 0; k < 50000; ++k) {
-    core::Vec3 g = core::Vec3::Zero(), f(0.0, 0.0, 9.81);
-    noise.perturb_imu(0.002 * k, rng, g, f);
+    core::AttitudeMeasurement m;
+    m.specific_force_B_mps2 = core::Vec3(0.0, 0.0, 9.81);
+    noise.perturb_onboard(0.002 * k, rng, m);
     for (int i = 0; i < 3; ++i) {
-      gyro[i].push_back(g[i]);
-      accel[i].push_back(f[i] - (i == 2 ? 9.81 : 0.0));
+      gyro[i].push_back(m.gyro_B_radps[i]);
+      accel[i].push_back(m.specific_force_B_mps2[i] - (i == 2 ? 9.81 : 0.0));
     }
   }
   for (int i = 0; i < 3; ++i) {
@@ -144,20 +145,22 @@ TEST(SensorNoise, ImuErrorsOnlyWhileScheduledAndNoneWithoutTheFields) {
   p.gyro_bias_B_radps = core::Vec3(0.1, 0.0, 0.0);
   SensorNoise noise(p);
   std::mt19937_64 rng(1), untouched(1);
-  core::Vec3 g = core::Vec3::Zero(), f(0.0, 0.0, 9.81);
-  noise.perturb_imu(0.5, rng, g, f);
-  EXPECT_EQ(g, core::Vec3::Zero());
+  core::AttitudeMeasurement m;
+  m.specific_force_B_mps2 = core::Vec3(0.0, 0.0, 9.81);
+  noise.perturb_onboard(0.5, rng, m);
+  EXPECT_EQ(m.gyro_B_radps, core::Vec3::Zero());
   EXPECT_EQ(rng, untouched);  // nothing drawn outside the schedule
-  noise.perturb_imu(1.5, rng, g, f);
-  EXPECT_NEAR(g.x(), 0.1, 0.06);  // bias + one 0.01 draw (6 sigma)
-  EXPECT_EQ(f, core::Vec3(0.0, 0.0, 9.81));  // no accelerometer noise configured
+  noise.perturb_onboard(1.5, rng, m);
+  EXPECT_NEAR(m.gyro_B_radps.x(), 0.1, 0.06);  // bias + one 0.01 draw (6 sigma)
+  EXPECT_EQ(m.specific_force_B_mps2, core::Vec3(0.0, 0.0, 9.81));  // no accelerometer noise configured
   // A file without the on-board fields (the catalog's): the IMU is untouched and nothing drawn.
   SensorNoise mocap_only({Schedule{0.0, std::nullopt}, 0.002, 0.01});
-  core::Vec3 g2 = core::Vec3::Zero(), f2(0.0, 0.0, 9.81);
+  core::AttitudeMeasurement m2;
+  m2.specific_force_B_mps2 = core::Vec3(0.0, 0.0, 9.81);
   std::mt19937_64 rng2(3), same(3);
-  mocap_only.perturb_imu(0.5, rng2, g2, f2);
-  EXPECT_EQ(g2, core::Vec3::Zero());
-  EXPECT_EQ(f2, core::Vec3(0.0, 0.0, 9.81));
+  mocap_only.perturb_onboard(0.5, rng2, m2);
+  EXPECT_EQ(m2.gyro_B_radps, core::Vec3::Zero());
+  EXPECT_EQ(m2.specific_force_B_mps2, core::Vec3(0.0, 0.0, 9.81));
   EXPECT_EQ(rng2, same);
 }
 

@@ -40,6 +40,13 @@ std::vector<FaultSpec> one_of_each() {
   return specs;
 }
 
+/// Whether two on-board measurements are the same in every field.
+bool same(const core::AttitudeMeasurement& a, const core::AttitudeMeasurement& b) {
+  return a.euler_rad == b.euler_rad && a.euler_rate_radps == b.euler_rate_radps && a.q_WB.coeffs() == b.q_WB.coeffs() &&
+         a.gyro_B_radps == b.gyro_B_radps && a.specific_force_B_mps2 == b.specific_force_B_mps2 &&
+         a.rotor_speed_rpm == b.rotor_speed_rpm && a.rotor_speed_age_s == b.rotor_speed_age_s;
+}
+
 /// Whether the single perturbation installed in model acts at t_s (a fresh instance of it).
 bool acts_at(const plant::FlightModel& model, double t_s) {
   std::mt19937_64 rng(7);
@@ -69,7 +76,19 @@ bool acts_at(const plant::FlightModel& model, double t_s) {
   const core::Vec3 moved(1.0, 1.0, 1.0);
   core::Vec3 pos2 = moved, euler2 = moved;
   sensor->perturb(t_s, rng, pos2, euler2);
-  return !pos.isZero(0.0) || !euler.isZero(0.0) || pos2 != moved || euler2 != moved || sensor->drops_sample(t_s);
+  // The on-board measurement likewise, twice with different readings: a held report (telemetry
+  // dropout) shows only in the second.
+  const auto onboard = model.sensor_faults.front()();
+  const core::AttitudeMeasurement at_rest;
+  core::AttitudeMeasurement read = at_rest;
+  onboard->perturb_onboard(t_s, rng, read);
+  core::AttitudeMeasurement turning = at_rest;
+  turning.gyro_B_radps = turning.specific_force_B_mps2 = moved;
+  turning.rotor_speed_rpm = core::Vec4::Constant(3000.0);
+  core::AttitudeMeasurement read2 = turning;
+  onboard->perturb_onboard(t_s, rng, read2);
+  return !pos.isZero(0.0) || !euler.isZero(0.0) || pos2 != moved || euler2 != moved || sensor->drops_sample(t_s) ||
+         !same(read, at_rest) || !same(read2, turning);
 }
 
 TEST(Schedule, ActiveFromOnsetInclusiveToEndExclusive) {

@@ -54,4 +54,36 @@ class RecordingAttitudeController final : public core::AttitudeController {
   int calls_ = 0;
 };
 
+/// Commands fixed rotor speeds and keeps every measurement it is given (at most kMax).
+class MeasurementRecorder final : public core::AttitudeController {
+ public:
+  static constexpr int kMax = 2048;
+  explicit MeasurementRecorder(const core::Vec4& speed_rpm) : speed_rpm_(speed_rpm) {}
+  std::string_view name() const noexcept override { return "measurement-recorder"; }
+  void reset() noexcept override { count_ = 0; }
+  bool step(const core::AttitudeMeasurement& meas, const core::AttitudeCommand&, double,
+            core::RotorSpeedCommand& out) noexcept override {
+    if (count_ < kMax) seen_[static_cast<std::size_t>(count_++)] = meas;
+    out.speed_rpm = speed_rpm_;
+    return true;
+  }
+  int count() const { return count_; }
+  const core::AttitudeMeasurement& at(int i) const { return seen_[static_cast<std::size_t>(i)]; }
+
+ private:
+  core::Vec4 speed_rpm_;
+  std::array<core::AttitudeMeasurement, kMax> seen_{};
+  int count_ = 0;
+};
+
+class IdlePosition final : public core::PositionController {
+ public:
+  std::string_view name() const noexcept override { return "idle"; }
+  void reset(const core::PositionMeasurement&) noexcept override {}
+  bool step(const core::PositionMeasurement&, const core::Reference&, double, core::AttitudeCommand&) noexcept override {
+    return true;
+  }
+  core::Vec3 disturbance_estimate_mps2() const noexcept override { return core::Vec3::Zero(); }
+};
+
 }  // namespace quadfault::plant::testing

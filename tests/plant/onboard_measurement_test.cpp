@@ -13,9 +13,13 @@
 #include "quadfault/plant/flight.hpp"
 #include "quadfault/plant/rotor_model.hpp"
 #include "quadfault/plant/rotor_telemetry.hpp"
+#include "fake_controllers.hpp"
 
 namespace quadfault::plant {
 namespace {
+
+using testing::IdlePosition;
+using testing::MeasurementRecorder;
 
 TEST(RotorTelemetry, RisesTo63PercentOfAStepAtItsTimeConstant) {
   // tau_t = 5 ms at dt = 1 ms: after 5 steps of a held step from 0 to 1000 RPM the report is
@@ -31,44 +35,13 @@ TEST(RotorTelemetry, RisesTo63PercentOfAStepAtItsTimeConstant) {
   EXPECT_EQ(ideal.speed_rpm(), core::Vec4(1.0, 2.0, 3.0, 4.0));
 }
 
-/// Commands fixed rotor speeds and keeps every measurement it is given (at most kMax).
-class MeasurementRecorder final : public core::AttitudeController {
- public:
-  static constexpr int kMax = 2048;
-  explicit MeasurementRecorder(const core::Vec4& speed_rpm) : speed_rpm_(speed_rpm) {}
-  std::string_view name() const noexcept override { return "measurement-recorder"; }
-  void reset() noexcept override { count_ = 0; }
-  bool step(const core::AttitudeMeasurement& meas, const core::AttitudeCommand&, double,
-            core::RotorSpeedCommand& out) noexcept override {
-    if (count_ < kMax) seen_[static_cast<std::size_t>(count_++)] = meas;
-    out.speed_rpm = speed_rpm_;
-    return true;
-  }
-  int count() const { return count_; }
-  const core::AttitudeMeasurement& at(int i) const { return seen_[static_cast<std::size_t>(i)]; }
-
- private:
-  core::Vec4 speed_rpm_;
-  std::array<core::AttitudeMeasurement, kMax> seen_{};
-  int count_ = 0;
-};
-
-class IdlePosition final : public core::PositionController {
- public:
-  std::string_view name() const noexcept override { return "idle"; }
-  void reset(const core::PositionMeasurement&) noexcept override {}
-  bool step(const core::PositionMeasurement&, const core::Reference&, double, core::AttitudeCommand&) noexcept override {
-    return true;
-  }
-  core::Vec3 disturbance_estimate_mps2() const noexcept override { return core::Vec3::Zero(); }
-};
-
 /// A constant gyro bias through the SensorPerturbation interface (a stand-in for sensor_noise).
 class GyroBias final : public SensorPerturbation {
  public:
   explicit GyroBias(const core::Vec3& b) : b_(b) {}
-  void perturb(double, std::mt19937_64&, core::Vec3&, core::Vec3&) noexcept override {}
-  void perturb_imu(double, std::mt19937_64&, core::Vec3& gyro, core::Vec3&) noexcept override { gyro += b_; }
+  void perturb_onboard(double, std::mt19937_64&, core::AttitudeMeasurement& meas) noexcept override {
+    meas.gyro_B_radps += b_;
+  }
 
  private:
   core::Vec3 b_;

@@ -77,6 +77,9 @@ struct AttitudeMeasurement {
   /// Measured rotor speeds (ESC telemetry), RPM, eq 1 order: the rotors' actual speeds behind
   /// the telemetry's own first-order lag (plant::SensorParams::rotor_telemetry_time_constant_s).
   Vec4 rotor_speed_rpm = Vec4::Zero();
+  /// Age of rotor_speed_rpm (s): 0 while the telemetry reports every physics step; in a telemetry
+  /// dropout (faults' rotor_telemetry_dropout) the time since the report it still holds: stale.
+  double rotor_speed_age_s = 0.0;
 };
 
 /// Rotor speed commands Omega_id (eq 25), RPM, rotor order of eq 1.

@@ -2,7 +2,7 @@
 // Attitude-estimate bias of motion capture (a rigid body defined with a rotated marker frame): from
 // onset_s every sample's Euler angles (phi, theta, psi) are off by bias_rad. The ground station's
 // position loop reads the heading (and the baselines the tilt) from it; the on-board attitude loop
-// keeps its own ideal AHRS.
+// keeps its own ideal AHRS (an error of that one is attitude_estimate_bias).
 #include <string_view>
 
 #include "quadfault/core/types.hpp"

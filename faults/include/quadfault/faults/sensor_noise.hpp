@@ -46,8 +46,7 @@ class SensorNoise final : public plant::SensorPerturbation {
   explicit SensorNoise(const SensorNoiseParams& params);
   void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m,
                core::Vec3& euler_rad) noexcept override;
-  void perturb_imu(double t_s, std::mt19937_64& rng, core::Vec3& gyro_B_radps,
-                   core::Vec3& specific_force_B_mps2) noexcept override;
+  void perturb_onboard(double t_s, std::mt19937_64& rng, core::AttitudeMeasurement& meas) noexcept override;
 
  private:
   SensorNoiseParams params_;

@@ -111,8 +111,9 @@ struct FlightModel {
 /// slope, MotionCapture); the position controller runs at position_hz on that estimate; its command
 /// crosses a FIFO link (CommandLink) with delay link_delay_s + sum of extra_delay_s; the on-board
 /// attitude controller runs at attitude_hz on the TRUE attitude (an ideal AHRS), the gyro and the
-/// accelerometer (the plant's body rates and specific force, then every SensorPerturbation's
-/// perturb_imu), the Euler rates the gyro implies, and the rotor telemetry (RotorTelemetry).
+/// accelerometer (the plant's body rates and specific force) and the rotor telemetry
+/// (RotorTelemetry), each after every SensorPerturbation's perturb_onboard, and the Euler rates the
+/// gyro implies.
 /// A flight in the air starts in hover trim; one on the ground starts idle. The trace records the
 /// body origin (the vehicle's own centre of mass, which motion capture tracks) and, as
 /// dist_true_mps2, w of eq 18 over the last physics step before each sample.

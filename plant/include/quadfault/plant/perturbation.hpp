@@ -85,20 +85,23 @@ class LinkPerturbation {
 };
 
 /// Measurement errors: of motion capture (position, attitude) before the ground station sees them,
-/// and of the on-board IMU before the attitude controller sees it.
+/// and of the on-board measurement before the attitude controller sees it.
 class SensorPerturbation {
  public:
   virtual ~SensorPerturbation() = default;
-  /// Per motion-capture sample (world frame), from the flight's sensors stream.
-  virtual void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m,
-                       core::Vec3& euler_rad) noexcept = 0;
+  /// Per motion-capture sample (world frame), from the flight's sensors stream. Default: no error.
+  virtual void perturb(double /*t_s*/, std::mt19937_64& /*rng*/, core::Vec3& /*pos_m*/,
+                       core::Vec3& /*euler_rad*/) noexcept {}
   /// Whether the sample due at t_s never reaches the ground station (a dropout); asked before
   /// anything is measured.
   virtual bool drops_sample(double /*t_s*/) noexcept { return false; }
-  /// Per attitude-controller step, from the flight's own IMU stream: the gyro (body rates, rad/s)
-  /// and the accelerometer (specific force, m/s^2), both body frame. Default: no IMU error.
-  virtual void perturb_imu(double /*t_s*/, std::mt19937_64& /*rng*/, core::Vec3& /*gyro_B_radps*/,
-                           core::Vec3& /*specific_force_B_mps2*/) noexcept {}
+  /// Per attitude-controller step, from the flight's own on-board stream: what the on-board
+  /// controller reads, the gyro (body rates, rad/s) and accelerometer (specific force, m/s^2), both
+  /// body frame, the attitude estimate (q_WB and euler_rad: a perturbation that changes one changes
+  /// both, one rotation) and the rotor telemetry with its age. euler_rate_radps is set after every
+  /// perturbation, from the perturbed attitude and gyro. Default: no error.
+  virtual void perturb_onboard(double /*t_s*/, std::mt19937_64& /*rng*/,
+                               core::AttitudeMeasurement& /*meas*/) noexcept {}
 };
 
 /// How a fault makes a fresh perturbation for one flight. fly() calls it once per flight, possibly

@@ -1,0 +1,12 @@
+# expect: 12:23 faults[0].bias_B_radps[1]
+# why: a gyro bias is at most 1 rad/s per axis
+name: bad
+duration_s: 10
+seed: 1
+initial: {position_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 2], time_s: 0.5}
+metric: {axis: z, step_m: 1.0, window_from_s: 5, window_to_s: 10}
+faults:
+  - type: gyro_bias
+    onset_s: 3
+    bias_B_radps: [0, 1.5, 0]

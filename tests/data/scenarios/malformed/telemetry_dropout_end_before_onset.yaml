@@ -1,0 +1,12 @@
+# expect: 12:12 faults[0].end_s
+# why: a dropout window ends after it starts
+name: bad
+duration_s: 10
+seed: 1
+initial: {position_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 2], time_s: 0.5}
+metric: {axis: z, step_m: 1.0, window_from_s: 5, window_to_s: 10}
+faults:
+  - type: rotor_telemetry_dropout
+    onset_s: 3
+    end_s: 2
