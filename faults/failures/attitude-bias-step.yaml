@@ -1,7 +1,7 @@
 # Motion-capture attitude bias: the heading reads 0.1 rad off from t = 0.5 s, then a 1 m step in x
 # at t = 1 s. The position loop turns its tilt command through the wrong heading, so the step is
 # flown at 0.1 rad to the side before the loop corrects it. The sweep grows the bias.
-name: attitude-bias
+name: attitude-bias-step
 description: yaw reads +0.1 rad from 0.5 s, 1 m step in x at 1 s
 duration_s: 10
 seed: 1

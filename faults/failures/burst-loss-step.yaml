@@ -1,6 +1,6 @@
 # Burst loss (Gilbert-Elliott): from t = 0.5 s, 30 % of the command packets are lost in bursts of 5
 # packets (0.1 s at 50 Hz) on average; a 1 m step in x at t = 1 s. The sweep lengthens the bursts.
-name: burst-loss
+name: burst-loss-step
 description: 30 % packet loss in bursts of 5 from 0.5 s, 1 m step in x at 1 s
 duration_s: 10
 seed: 1

@@ -1,6 +1,6 @@
 # Link outage: nothing gets through from t = 2 s to 2.3 s while a 1 m step in x starts at 2 s; the
 # vehicle holds its last (hover) command, then gets the wound-up commands. The sweep lengthens it.
-name: link-outage
+name: link-outage-step
 description: 1 m step in x at 2 s, link down 2.0-2.3 s
 duration_s: 10
 seed: 1

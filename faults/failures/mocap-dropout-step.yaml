@@ -1,7 +1,7 @@
 # Motion-capture dropout: a 1 m step in x at t = 2 s, and no sample from 2 s until 2.2 s (0.2 s):
 # the ground station flies the step on its last, stale estimate. The sweep lengthens the window
 # (end_s) to the breaking point. Judged on x over [7, 10] s.
-name: mocap-dropout
+name: mocap-dropout-step
 description: 1 m step in x at 2 s, motion capture dropped 2.0-2.2 s
 duration_s: 10
 seed: 1

@@ -1,6 +1,6 @@
 # Motion-capture freeze: the same step, with every sample from 2 s to 2.2 s repeating the one at
 # 2 s (the ground station sees a vehicle at rest and is not told it is stale).
-name: mocap-freeze
+name: mocap-freeze-step
 description: 1 m step in x at 2 s, motion capture frozen 2.0-2.2 s
 duration_s: 10
 seed: 1

@@ -1,8 +1,8 @@
 # Corrupted packets (PX4 `garbage`): from t = 2 s to 4 s, 5 % of the command packets carry one field
 # (roll, pitch, yaw or thrust) replaced by a value drawn over its whole range, while the vehicle
 # hovers at 2 m. A wild roll or pitch held for 20 ms tips the vehicle hard.
-name: packet-garbage
-description: hover at 2 m, 2 % of packets with a garbage field 2-4 s
+name: packet-garbage-hover
+description: hover at 2 m, 5 % of packets with a garbage field 2-4 s
 duration_s: 10
 seed: 1
 initial: {position_m: [0, 0, 2], on_ground: false}

@@ -1,7 +1,7 @@
 # Motion-capture position bias: after a 1 m step in x at t = 1 s, the position reads 0.01 m too far
 # in x from t = 4 s. Every controller regulates the measured position, so the true one settles
 # 0.01 m short: 1 % of the step; the sweep's breaking point is where the bias passes the 2 % band.
-name: position-bias
+name: position-bias-step
 description: 1 m step in x at 1 s, x reads +0.01 m from 4 s
 duration_s: 10
 seed: 1

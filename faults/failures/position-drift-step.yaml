@@ -1,6 +1,6 @@
 # Motion-capture drift: after a 1 m step in x at t = 1 s, the x reading drifts by 2 mm/s from
 # t = 4 s (12 mm by the end of the window at 10 s). The vehicle follows the drift backwards.
-name: position-drift
+name: position-drift-step
 description: 1 m step in x at 1 s, x reading drifts 2 mm/s from 4 s
 duration_s: 10
 seed: 1

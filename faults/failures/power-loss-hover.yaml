@@ -1,7 +1,7 @@
 # All four rotors off at once (power loss) from a 3 m hover at t = 2 s: a free fall with drag from
 # h = 2.95 m, impact at vt sqrt(1 - exp(-2 g h / vt^2)) = 7.27 m/s (vt = 17.8 m/s) 0.78 s later.
 # Expected: every controller crashes with that impact speed (the controller has nothing to act on).
-name: power-loss
+name: power-loss-hover
 description: hover at 3 m, all rotors off at once at 2 s
 duration_s: 4
 seed: 1

@@ -1,7 +1,7 @@
 # Rotor off (PX4 `failure motor off`): hover at 3 m, rotor 1 (index 0) stops at t = 2 s through its
 # lag. Expected: every registered controller crashes (none is failure-tolerant; the unbalanced
 # opposite rotor rolls the vehicle over); judged by the time to impact and the impact speed.
-name: rotor-off
+name: rotor-off-hover
 description: hover at 3 m, rotor 0 off at 2 s
 duration_s: 6
 seed: 1

@@ -1,7 +1,7 @@
 # Rotor slow (PX4 `failure motor slow`): rotor 1 (index 0) with 5 x the time constant (85 ms) from
 # t = 0.5 s, then a 1 m lateral step at t = 1 s (the attitude loop needs every rotor's speed to tilt).
 # The sweep raises the factor to the breaking point. Judged on x over [6, 10] s.
-name: rotor-slow
+name: rotor-slow-step
 description: rotor 0 with 5 x tau from 0.5 s, 1 m step in x at 1 s
 duration_s: 10
 seed: 1

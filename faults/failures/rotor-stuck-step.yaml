@@ -1,7 +1,7 @@
 # Rotor stuck (PX4 `failure motor stuck`): hovering at 1 m, rotor 2 (index 1) holds its hover speed
 # from t = 2 s while a 1 m altitude step follows at t = 3 s. The other three must carry the climb
 # and the stuck rotor's yaw torque stays at hover. Judged on z over [7, 10] s.
-name: rotor-stuck
+name: rotor-stuck-step
 description: rotor 1 stuck at its hover speed from 2 s, 1 m climb at 3 s
 duration_s: 10
 seed: 1

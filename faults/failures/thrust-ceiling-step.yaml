@@ -1,7 +1,7 @@
 # Thrust ceiling: from t = 0.5 s every rotor tops out at 4000 RPM (4 x 2.56e-5 x 4000^1.37 = 8.9 N
 # of the 5.37 N weight, 1.65 g) before a 1 m climb at t = 1 s. The sweep lowers the ceiling towards
 # the hover speed (2781 RPM), where the vehicle can no longer climb, then no longer hover.
-name: thrust-ceiling
+name: thrust-ceiling-step
 description: rotor top speed 4000 RPM from 0.5 s, 1 m climb at 1 s
 duration_s: 10
 seed: 1
