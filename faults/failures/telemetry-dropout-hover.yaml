@@ -1,7 +1,7 @@
 # Rotor-telemetry dropout in hover: hover at 1 m, no ESC report reaches the attitude controller
-# 2.0-2.5 s (sweep to 1 s); it holds the last one (rotor_speed_age_s says stale). Expected: only a
-# law that reads the telemetry sees it (INDI's rotor-speed feedback, eq 8-11, once it closes on
-# the telemetry); in hover the held speeds are close to the true ones.
+# 2.0-2.5 s (sweep to 2 s); it holds the last one (rotor_speed_age_s says stale). Expected: only a
+# law that reads the telemetry sees it (indi: its increments, eq 8-11, start from the reported
+# speeds); in hover at trim the held speeds are the true ones.
 name: telemetry-dropout-hover
 description: hover at 1 m, rotor telemetry stale 2.0-2.5 s
 duration_s: 10

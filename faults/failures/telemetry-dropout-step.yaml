@@ -1,6 +1,6 @@
 # Rotor-telemetry dropout during a step: a 1 m step in x at 2 s, no ESC report 2.0-2.5 s (sweep to
-# 1 s). Expected: the step moves the rotors away from the held speeds, so a law that closes on the
-# telemetry (INDI) computes its increments from stale speeds; the others do not see it.
+# 2 s). Expected: the step moves the rotors away from the held speeds, so a law that reads the
+# telemetry (indi) computes its increments from stale speeds; the others do not see it.
 name: telemetry-dropout-step
 description: 1 m step in x at 2 s, rotor telemetry stale 2.0-2.5 s
 duration_s: 10

@@ -18,11 +18,11 @@ gates:
      scenarios: [mocap-freeze-hover, mocap-freeze-step, position-bias-hover, position-bias-step, position-drift-hover,
                  position-drift-step, attitude-bias-hover, attitude-bias-step, link-outage-hover, link-outage-step,
                  packet-garbage-hover, packet-garbage-step, thrust-ceiling-step, mocap-dropout-hover, burst-loss-hover]}
-  # On-board sensor errors at the studies' sizes bring no controller down (the rotor telemetry is
-  # left out: no law reads it yet, INDI is moving to it).
+  # On-board sensor errors at the studies' sizes bring no controller down.
   - {name: onboard-sensor-faults-do-not-crash, kind: no_crash, nominal_only: true,
      scenarios: [gyro-bias-hover, gyro-bias-step, gyro-drift-hover, gyro-drift-step, gyro-noise-hover, gyro-noise-step,
-                 accel-bias-hover, accel-bias-step, attitude-estimate-bias-hover, attitude-estimate-bias-step]}
+                 accel-bias-hover, accel-bias-step, attitude-estimate-bias-hover, attitude-estimate-bias-step,
+                 telemetry-dropout-hover, telemetry-dropout-step]}
   # The equilibria derived in the studies' files, for the PD position loop of se3 and indi
   # (Kx/m = 6.5/s^2): a pitch-rate bias b = 0.05 rad/s tilts the attitude loop by -b kOmega/kR,
   # x = -g sin(0.05 x 46.64 / 544) / 6.5 = -6.47 mm (0.647 %); an attitude estimate 0.02 rad off

@@ -47,11 +47,11 @@ gates:
      scenarios: [mocap-freeze-hover, mocap-freeze-step, position-bias-hover, position-bias-step, position-drift-hover,
                  position-drift-step, attitude-bias-hover, attitude-bias-step, link-outage-hover, link-outage-step,
                  packet-garbage-hover, packet-garbage-step, thrust-ceiling-step, mocap-dropout-hover, burst-loss-hover]}
-  # On-board sensor errors at the studies' sizes bring no controller down (the rotor telemetry is
-  # left out: no law reads it yet, INDI is moving to it).
+  # On-board sensor errors at the studies' sizes bring no controller down.
   - {name: onboard-sensor-faults-do-not-crash, kind: no_crash, nominal_only: true,
      scenarios: [gyro-bias-hover, gyro-bias-step, gyro-drift-hover, gyro-drift-step, gyro-noise-hover, gyro-noise-step,
-                 accel-bias-hover, accel-bias-step, attitude-estimate-bias-hover, attitude-estimate-bias-step]}
+                 accel-bias-hover, accel-bias-step, attitude-estimate-bias-hover, attitude-estimate-bias-step,
+                 telemetry-dropout-hover, telemetry-dropout-step]}
   # The derived equilibria of the gyro-bias and attitude-estimate studies and DOB's cancelling
   # of them are gated at the studies' own sizes in failures-bullet.yaml (here those studies are
   # sweep points only).

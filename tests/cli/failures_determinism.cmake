@@ -1,10 +1,13 @@
 # The failures matrix (issue 16: stateful and random faults: Gilbert-Elliott bursts, garbage
 # packets, latched stuck rotors and frozen samples) gives the same bytes on 1 and 2 workers and
-# after a resume that flies again the cells of one controller: results.csv and every cell file.
+# after a resume that flies again the cells of one controller: every cell file (the outputs are a
+# pure function of them). On the shard 1/5 (202 of the 1008 cells; 5 is prime to the 6
+# controllers, so the shard has every controller and every scenario), so the three runs cost less
+# than one full one.
 # -DCLI=<quadfault> -DMATRIX=<failures.yaml> -DOUT=<scratch dir>
 file(REMOVE_RECURSE ${OUT})
 function(run_matrix dir)
-  execute_process(COMMAND ${CLI} matrix run ${MATRIX} --out ${dir} ${ARGN} RESULT_VARIABLE code OUTPUT_QUIET ERROR_VARIABLE err)
+  execute_process(COMMAND ${CLI} matrix run ${MATRIX} --out ${dir} --shard 1/5 ${ARGN} RESULT_VARIABLE code OUTPUT_QUIET ERROR_VARIABLE err)
   if(NOT code EQUAL 0)
     message(FATAL_ERROR "matrix run into ${dir} exited ${code}: ${err}")
   endif()
@@ -17,7 +20,6 @@ function(expect_same_bytes a b)
   endif()
 endfunction()
 function(expect_same_outputs a b)
-  expect_same_bytes(${a}/results.csv ${b}/results.csv)
   file(GLOB cells RELATIVE ${a}/cells ${a}/cells/*.json)
   list(LENGTH cells n)
   if(n LESS 100)

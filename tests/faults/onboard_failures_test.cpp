@@ -5,6 +5,7 @@
 // an attitude-hold law settles at.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -200,11 +201,12 @@ TEST(GyroBias, AnAttitudeHoldLawSettlesAtTheTiltItsGainsPredict) {
   }
 }
 
-TEST(OnboardFailure, LawsThatDoNotReadTheAccelerometerOrTheTelemetryFlyAsWithoutTheFault) {
+TEST(OnboardFailure, AccelerometerAndTelemetryFaultsReachOnlyTheLawsThatReadThem) {
   // The failures catalog's expectation for accel-bias and telemetry-dropout: dob and bs read the
   // Euler angles and rates, pid and se3 the quaternion and gyro, none the specific force or the
   // rotor telemetry, so their flights (reference plant) are the fault-free flight's, sample for
-  // sample. (indi is left out: it is moving to the telemetry.)
+  // sample. indi reads the telemetry (its increments start from the reported speeds, eq 8-11): its
+  // rotor speeds through the dropout differ (by hundreds of RPM).
   const std::string dir = std::string(QUADFAULT_SOURCE_DIR) + "/faults/failures/";
   for (const char* study : {"accel-bias-step", "telemetry-dropout-step"}) {
     Scenario scenario = parse_scenario_file(dir + study + ".yaml");
@@ -227,6 +229,21 @@ TEST(OnboardFailure, LawsThatDoNotReadTheAccelerometerOrTheTelemetryFlyAsWithout
       }
     }
   }
+  Scenario scenario = parse_scenario_file(dir + "telemetry-dropout-step.yaml");
+  plant::FlightModel faulted = make_flight_model(scenario);
+  scenario.faults.clear();
+  plant::FlightModel clean = make_flight_model(scenario);
+  faulted.plant = clean.plant = plant::PlantKind::reference;
+  core::ControllerPair a = core::make_controller("indi", core::default_gains("indi"), faulted.vehicle);
+  core::ControllerPair b = core::make_controller("indi", core::default_gains("indi"), clean.vehicle);
+  const plant::FlightResult with = plant::fly(faulted, *a.position, *a.attitude);
+  const plant::FlightResult without = plant::fly(clean, *b.position, *b.attitude);
+  ASSERT_EQ(with.trace.size(), without.trace.size());
+  double max_rpm = 0.0;
+  for (std::size_t i = 0; i < with.trace.size(); ++i)
+    max_rpm = std::max(max_rpm, (with.trace[i].rotor_speed_rpm - without.trace[i].rotor_speed_rpm).cwiseAbs().maxCoeff());
+  std::printf("indi through the telemetry dropout: rotor speeds differ by up to %.3f RPM\n", max_rpm);
+  EXPECT_GT(max_rpm, 100.0);  // measured 848 RPM
 }
 
 TEST(OnboardFailureParams, RejectOutOfRangeValues) {
