@@ -201,49 +201,51 @@ TEST(GyroBias, AnAttitudeHoldLawSettlesAtTheTiltItsGainsPredict) {
   }
 }
 
-TEST(OnboardFailure, AccelerometerAndTelemetryFaultsReachOnlyTheLawsThatReadThem) {
-  // The failures catalog's expectation for accel-bias and telemetry-dropout: dob and bs read the
-  // Euler angles and rates, pid and se3 the quaternion and gyro, none the specific force or the
-  // rotor telemetry, so their flights (reference plant) are the fault-free flight's, sample for
-  // sample. indi reads the telemetry (its increments start from the reported speeds, eq 8-11): its
-  // rotor speeds through the dropout differ (by hundreds of RPM).
-  const std::string dir = std::string(QUADFAULT_SOURCE_DIR) + "/faults/failures/";
-  for (const char* study : {"accel-bias-step", "telemetry-dropout-step"}) {
-    Scenario scenario = parse_scenario_file(dir + study + ".yaml");
-    ASSERT_EQ(scenario.faults.size(), 1u);
-    plant::FlightModel faulted = make_flight_model(scenario);
-    scenario.faults.clear();
-    plant::FlightModel clean = make_flight_model(scenario);
-    faulted.plant = clean.plant = plant::PlantKind::reference;
-    for (const std::string controller : {"dob", "bs", "pid", "se3"}) {
-      SCOPED_TRACE(std::string(study) + " " + controller);
-      core::ControllerPair a = core::make_controller(controller, core::default_gains(controller), faulted.vehicle);
-      core::ControllerPair b = core::make_controller(controller, core::default_gains(controller), clean.vehicle);
-      const plant::FlightResult with = plant::fly(faulted, *a.position, *a.attitude);
-      const plant::FlightResult without = plant::fly(clean, *b.position, *b.attitude);
-      ASSERT_EQ(with.outcome, plant::FlightOutcome::completed) << with.message;
-      ASSERT_EQ(with.trace.size(), without.trace.size());
-      for (std::size_t i = 0; i < with.trace.size(); ++i) {
-        ASSERT_EQ(with.trace[i].pos_m, without.trace[i].pos_m) << i;
-        ASSERT_EQ(with.trace[i].rotor_speed_rpm, without.trace[i].rotor_speed_rpm) << i;
-      }
-    }
-  }
-  Scenario scenario = parse_scenario_file(dir + "telemetry-dropout-step.yaml");
+/// The largest difference of the rotor speeds (RPM) and whether the positions are identical at
+/// every sample, between a failures-catalog study flown with `controller` in the reference plant
+/// and the same study without its faults.
+struct AgainstFaultFree {
+  double max_rotor_rpm = 0.0;
+  bool same_positions = true;
+};
+
+AgainstFaultFree against_fault_free(const std::string& study, const std::string& controller) {
+  Scenario scenario = parse_scenario_file(std::string(QUADFAULT_SOURCE_DIR) + "/faults/failures/" + study + ".yaml");
+  EXPECT_EQ(scenario.faults.size(), 1u);
   plant::FlightModel faulted = make_flight_model(scenario);
   scenario.faults.clear();
   plant::FlightModel clean = make_flight_model(scenario);
   faulted.plant = clean.plant = plant::PlantKind::reference;
-  core::ControllerPair a = core::make_controller("indi", core::default_gains("indi"), faulted.vehicle);
-  core::ControllerPair b = core::make_controller("indi", core::default_gains("indi"), clean.vehicle);
+  core::ControllerPair a = core::make_controller(controller, core::default_gains(controller), faulted.vehicle);
+  core::ControllerPair b = core::make_controller(controller, core::default_gains(controller), clean.vehicle);
   const plant::FlightResult with = plant::fly(faulted, *a.position, *a.attitude);
   const plant::FlightResult without = plant::fly(clean, *b.position, *b.attitude);
-  ASSERT_EQ(with.trace.size(), without.trace.size());
-  double max_rpm = 0.0;
-  for (std::size_t i = 0; i < with.trace.size(); ++i)
-    max_rpm = std::max(max_rpm, (with.trace[i].rotor_speed_rpm - without.trace[i].rotor_speed_rpm).cwiseAbs().maxCoeff());
-  std::printf("indi through the telemetry dropout: rotor speeds differ by up to %.3f RPM\n", max_rpm);
-  EXPECT_GT(max_rpm, 100.0);  // measured 848 RPM
+  EXPECT_EQ(with.outcome, plant::FlightOutcome::completed) << with.message;
+  AgainstFaultFree out;
+  EXPECT_EQ(with.trace.size(), without.trace.size());
+  for (std::size_t i = 0; i < std::min(with.trace.size(), without.trace.size()); ++i) {
+    out.same_positions = out.same_positions && with.trace[i].pos_m == without.trace[i].pos_m;
+    out.max_rotor_rpm = std::max(
+        out.max_rotor_rpm, (with.trace[i].rotor_speed_rpm - without.trace[i].rotor_speed_rpm).cwiseAbs().maxCoeff());
+  }
+  return out;
+}
+
+TEST(OnboardFailure, AccelerometerAndTelemetryFaultsReachOnlyTheLawsThatReadThem) {
+  // The failures catalog's expectation for accel-bias and telemetry-dropout: dob and bs read the
+  // Euler angles and rates, pid and se3 the quaternion and gyro, none the specific force or the
+  // rotor telemetry, so their flights are the fault-free flight's, sample for sample. indi reads
+  // the telemetry (its increments start from the reported speeds, eq 8-11): its rotor speeds
+  // through the dropout differ by hundreds of RPM (measured 848).
+  for (const std::string study : {"accel-bias-step", "telemetry-dropout-step"})
+    for (const std::string controller : {"dob", "bs", "pid", "se3"}) {
+      const AgainstFaultFree d = against_fault_free(study, controller);
+      EXPECT_TRUE(d.same_positions) << study << " " << controller;
+      EXPECT_EQ(d.max_rotor_rpm, 0.0) << study << " " << controller;
+    }
+  const AgainstFaultFree indi = against_fault_free("telemetry-dropout-step", "indi");
+  std::printf("indi through the telemetry dropout: rotor speeds differ by up to %.3f RPM\n", indi.max_rotor_rpm);
+  EXPECT_GT(indi.max_rotor_rpm, 100.0);
 }
 
 TEST(OnboardFailureParams, RejectOutOfRangeValues) {
