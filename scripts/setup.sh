@@ -6,6 +6,8 @@
 #   scripts/setup.sh bench   build, then run the Google Benchmark suites and the latency distributions
 #                            (bench --compare BASELINE_DIR: which benchmarks moved against an earlier run)
 #   scripts/setup.sh build   build only
+#   scripts/setup.sh sanitize  the sanitizer stage of CI (scripts/sanitize.sh): a clang 14 ASan + UBSan
+#                            build in build-asan runs the ctest suite, then fuzzes each reader
 # Idempotent and quiet when everything is present; build logs go to $BUILD_DIR/setup-*.log.
 set -euo pipefail
 
@@ -17,6 +19,8 @@ jobs=$(nproc)
 
 packages=(build-essential cmake g++ libeigen3-dev libbullet-dev libyaml-cpp-dev nlohmann-json3-dev
           libcli11-dev libfmt-dev libgtest-dev googletest libbenchmark-dev gnuplot-nox locales)
+# The sanitizer stage also needs clang 14 with its sanitizer and libFuzzer runtimes and the symbolizer.
+[[ "$mode" == "sanitize" ]] && packages+=(clang-14 libclang-rt-14-dev llvm-14)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -35,6 +39,14 @@ if ! locale -a 2>/dev/null | grep -qix 'de_DE.utf8'; then
   grep -q '^de_DE\.UTF-8 UTF-8$' /etc/locale.gen || echo 'de_DE.UTF-8 UTF-8' >>/etc/locale.gen
   locale-gen >/dev/null
 fi
+
+# A ccache on the machine caches every build tree's compilations (the first configure of a tree
+# picks the launcher up from the environment).
+if command -v ccache >/dev/null; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER:-ccache}
+  export CMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER:-ccache}
+fi
+[[ "$mode" == "sanitize" ]] && exec bash "$root/scripts/sanitize.sh" "$@"
 
 werror=OFF
 [[ "${CI:-}" == "true" ]] && werror=ON
@@ -58,5 +70,5 @@ case "$mode" in
   run) exec "$cli" paper --out "${QUADFAULT_REPORT_DIR:-$root/report}" "$@" ;;
   test) exec ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" "$@" ;;
   bench) exec "$root/bench/run.sh" "$build_dir" "${QUADFAULT_REPORT_DIR:-$root/report}" "$@" ;;
-  *) echo "usage: scripts/setup.sh run|test|bench|build" >&2; exit 2 ;;
+  *) echo "usage: scripts/setup.sh run|test|bench|build|sanitize" >&2; exit 2 ;;
 esac
