@@ -1,5 +1,6 @@
 #include "quadfault/faults/yaml_reader.hpp"
 
+#include <algorithm>
 #include <sstream>
 
 #include <yaml-cpp/eventhandler.h>
@@ -53,11 +54,15 @@ bool is_utf8(std::string_view text) noexcept {
 
 namespace {
 
-/// Where the root node of each document of a YAML stream starts (the mark YAML::Load gives it).
+/// Where each document of a YAML stream starts (its first token: '---' when it has one) and where
+/// its root node starts (the mark YAML::Load gives it).
 class DocumentRoots : public YAML::EventHandler {
  public:
-  std::vector<YAML::Mark> roots;
-  void OnDocumentStart(const YAML::Mark&) override { in_root_ = true; }
+  std::vector<YAML::Mark> starts, roots;
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    starts.push_back(mark);
+    in_root_ = true;
+  }
   void OnDocumentEnd() override {}
   void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { root(mark); }
   void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { root(mark); }
@@ -85,7 +90,9 @@ YAML::Node load_document(const Context& ctx, const std::string& text) {
   try {
     // Not YAML::LoadAll: on some inputs (a ',' at the top level) yaml-cpp 0.7's parser yields empty
     // documents forever without reading on. Two documents at most are read: a second one is an
-    // error, and one whose root is where the first's is means the parser is stuck there.
+    // error, and one whose root is where the first's is means the parser is stuck there. yaml-cpp
+    // also starts a document at what follows a complete flow root ('{a: 1},' or '[1]\n{b: 2}'):
+    // a second document only when it starts with '---'.
     std::istringstream in(text);
     YAML::Parser parser(in);
     DocumentRoots documents;
@@ -94,7 +101,10 @@ YAML::Node load_document(const Context& ctx, const std::string& text) {
     if (documents.roots.size() == 2) {
       if (documents.roots[1].pos == documents.roots[0].pos)
         ctx.fail(documents.roots[1], "", "", "YAML: cannot parse from here (a ',' outside [...] or {...}?)");
-      ctx.fail(documents.roots[1], "", "", "a second YAML document ('---'): a file holds one document");
+      const auto start = static_cast<std::size_t>(std::max(documents.starts[1].pos, 0));
+      if (start < text.size() && text.compare(start, 3, "---") == 0)
+        ctx.fail(documents.roots[1], "", "", "a second YAML document ('---'): a file holds one document");
+      ctx.fail(documents.starts[1], "", "", "YAML: content after the end of the document (a ',' outside [...] or {...}?)");
     }
     return YAML::Load(text);  // the one document
   } catch (const YAML::Exception& e) {

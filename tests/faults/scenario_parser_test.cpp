@@ -117,6 +117,35 @@ TEST(ScenarioParser, SensorsSectionSetsTheTelemetryLagOfTheFlight) {
   }
 }
 
+TEST(ScenarioParser, ContentAfterTheDocumentIsNotCalledASecondDocument) {
+  // yaml-cpp starts a new document after a complete flow root; only one that starts with '---' is
+  // a second document. A ',' after the root (column 26 here) is stray content, named as such.
+  const auto error_of = [](const std::string& text) -> ScenarioError {
+    try {
+      (void)parse_scenario_text(text, "s.yaml");
+    } catch (const ScenarioError& e) {
+      return e;
+    }
+    ADD_FAILURE() << "accepted: " << text;
+    return ScenarioError("s.yaml", std::nullopt, "", "", "accepted");
+  };
+  const ScenarioError comma = error_of("{name: x, duration_s: 10},\n");
+  ASSERT_TRUE(comma.position().has_value());
+  EXPECT_EQ(comma.position()->line, 1);
+  EXPECT_EQ(comma.position()->column, 26);
+  EXPECT_NE(std::string(comma.what()).find("content after the end of the document"), std::string::npos) << comma.what();
+  EXPECT_EQ(std::string(comma.what()).find("second YAML document"), std::string::npos) << comma.what();
+  const ScenarioError next_line = error_of("{name: x, duration_s: 10}\n{name: y}\n");
+  ASSERT_TRUE(next_line.position().has_value());
+  EXPECT_EQ(next_line.position()->line, 2);
+  EXPECT_NE(std::string(next_line.what()).find("content after the end of the document"), std::string::npos);
+  // A real second document is reported as one, at its root (line 3).
+  const ScenarioError second = error_of("name: x\n---\nname: y\n");
+  ASSERT_TRUE(second.position().has_value());
+  EXPECT_EQ(second.position()->line, 3);
+  EXPECT_NE(std::string(second.what()).find("a second YAML document ('---')"), std::string::npos) << second.what();
+}
+
 TEST(ScenarioParser, MissingFileIsAScenarioError) {
   EXPECT_THROW((void)parse_scenario_file("/nonexistent/scenario.yaml"), ScenarioError);
 }
