@@ -31,6 +31,10 @@ std::vector<CellResult> read_cell_results(const MatrixSpec& spec, const std::vec
     if (auto result = read_finished_cell(spec, out_dir, cell.id)) results.push_back(std::move(*result));
     else missing.push_back(cell.id);
   }
+  // An internal error (exit 3), not bad input: run_cells has just flown or read every cell (a
+  // corrupt one is CorruptCellFile, exit 2, and a missing or outdated one is flown again) and merge
+  // has checked and copied every cell, all under the folder's lock; a cell can only be missing
+  // here if something outside quadfault removed it meanwhile, or through a bug.
   if (!missing.empty())
     throw std::runtime_error(fmt::format("{} of {} cells missing or from another matrix version in {}: {}{}",
                                          missing.size(), cells.size(), cells_dir(out_dir).string(),

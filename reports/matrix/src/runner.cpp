@@ -83,6 +83,10 @@ std::optional<CellResult> read_finished_cell(const MatrixSpec& spec, const fs::p
   } catch (const std::runtime_error& e) {
     throw CorruptCellFile(fmt::format("{}: {}{}", cell_json_path(out_dir, id).string(), e.what(), fly_again_hint(out_dir, id)));
   }
+  // A cell file copied under another cell's name: the runner names each file by its cell's id.
+  if (result.id != id)
+    throw CorruptCellFile(fmt::format("{}: key 'id': value '{}': the file of cell {} records another cell{}",
+                                      cell_json_path(out_dir, id).string(), result.id, id, fly_again_hint(out_dir, id)));
   if (spec.store_traces) (void)read_cell_trace(out_dir, result);
   return result;
 }
