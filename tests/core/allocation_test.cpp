@@ -1,6 +1,7 @@
 // The controller steps allocate nothing: this binary interposes the C allocator (malloc, calloc,
 // realloc, aligned_alloc, posix_memalign), under every operator new and Eigen's dynamic-size
-// storage alike, and counts the calls.
+// storage alike, and counts the calls. Under AddressSanitizer, which owns the C allocator, it
+// counts through the sanitizer's allocation hook instead, which sees the same calls.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -18,10 +19,32 @@
 #include "quadfault/core/hover_reference.hpp"
 #include "quadfault/core/min_snap_reference.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+#define QUADFAULT_ALLOCATOR_IS_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define QUADFAULT_ALLOCATOR_IS_ASAN 1
+#endif
+#endif
+
+#ifdef QUADFAULT_ALLOCATOR_IS_ASAN
+#include <sanitizer/allocator_interface.h>
+#endif
+
 namespace {
 std::atomic<long> g_allocations{0};
 }  // namespace
 
+#ifdef QUADFAULT_ALLOCATOR_IS_ASAN
+// Interposing malloc here would hand AddressSanitizer memory it did not allocate (its free then
+// reports a bad free): its hook runs on every allocation it makes, malloc to operator new.
+namespace {
+void count_allocation(const volatile void*, std::size_t) { g_allocations.fetch_add(1, std::memory_order_relaxed); }
+void ignore_free(const volatile void*) {}
+// The runtime installs a pair only (both hooks non-null); CounterSeesAllocations checks it took.
+[[maybe_unused]] const int g_hook_installed = __sanitizer_install_malloc_and_free_hooks(count_allocation, ignore_free);
+}  // namespace
+#else
 extern "C" {
 void* __libc_malloc(std::size_t);
 void* __libc_calloc(std::size_t, std::size_t);
@@ -50,6 +73,7 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t n) {
   return *out ? 0 : ENOMEM;
 }
 }
+#endif
 
 namespace qc = quadfault::core;
 
