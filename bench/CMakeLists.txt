@@ -67,6 +67,13 @@ if(QUADFAULT_BUILD_TESTS)
                      --benchmark_out=${CMAKE_CURRENT_BINARY_DIR}/${bench}_smoke.json --benchmark_out_format=json)
     set_tests_properties(bench_smoke_${bench} PROPERTIES TIMEOUT 120 LABELS bench)
   endforeach()
+  # Under the sanitizers (ASan and UBSan keep Eigen from inlining: flights run 30-40x slower)
+  # the matrix benchmark's smoke run flies the two-cell test matrix, not the paper matrix four
+  # times (which the golden and CLI tests fly under the sanitizers anyway).
+  if(QUADFAULT_SANITIZE AND TARGET matrix_bench)
+    set_tests_properties(bench_smoke_matrix_bench PROPERTIES ENVIRONMENT
+      "QUADFAULT_BENCH_MATRIX=${PROJECT_SOURCE_DIR}/tests/data/matrix/holds.yaml;QUADFAULT_BENCH_CATALOG=${PROJECT_SOURCE_DIR}/tests/data/matrix")
+  endif()
   add_test(NAME bench_smoke_table
            COMMAND bench_table --targets ${CMAKE_CURRENT_SOURCE_DIR}/targets.json
                    --out ${CMAKE_CURRENT_BINARY_DIR}/smoke_table.md

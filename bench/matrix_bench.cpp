@@ -4,10 +4,13 @@
 // Bullet plant (BM_Matrix) and on the reference plant (BM_MatrixReference, as `matrix run --plant
 // reference` flies it). The counter cells_per_s is cells / wall-clock seconds of run_cells; the
 // speed-ups are medians of the same run (bench_table's ratio rows, bench/targets.json).
+// QUADFAULT_BENCH_MATRIX and QUADFAULT_BENCH_CATALOG name another matrix and catalog (the sanitizer
+// build's smoke run flies a two-cell matrix: bench/CMakeLists.txt).
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <string>
@@ -21,6 +24,12 @@ namespace qm = quadfault::matrix;
 namespace fs = std::filesystem;
 
 namespace {
+
+/// The environment variable's value, or fallback when it is unset or empty.
+std::string env_or(const char* name, const char* fallback) {
+  const char* value = std::getenv(name);
+  return value != nullptr && *value != '\0' ? value : fallback;
+}
 
 /// A folder of this process under the system's temporary folder, removed when it goes.
 struct TempDir {
@@ -39,7 +48,8 @@ void matrix_throughput(benchmark::State& state, quadfault::plant::PlantKind plan
   std::vector<qm::Cell> cells;
   qm::MatrixSpec spec;
   try {
-    spec = qm::parse_matrix_file(QUADFAULT_PAPER_MATRIX, QUADFAULT_CATALOG_DIR);
+    spec = qm::parse_matrix_file(env_or("QUADFAULT_BENCH_MATRIX", QUADFAULT_PAPER_MATRIX),
+                                 env_or("QUADFAULT_BENCH_CATALOG", QUADFAULT_CATALOG_DIR));
     qm::choose_plant(spec, plant);
     cells = qm::expand(spec);
   } catch (const std::exception& e) {
