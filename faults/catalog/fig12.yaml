@@ -28,5 +28,5 @@ paper:
   figure: Fig 12
   section: "5.3.3"
   results:
-    dob: {text: "SSE 2 % within 2.5 s", sse_pct: 2, inside_band: true}
+    dob: {text: "SSE 2 % within 2.5 s", sse_pct: 2, inside_band: true, within_s: 2.5}
     bs: {text: "unlikely to reach the desired altitude", inside_band: false}

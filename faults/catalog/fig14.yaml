@@ -32,5 +32,6 @@ paper:
   figure: Fig 14
   section: "5.3.4"
   results:
-    dob: {text: "SSE 2 % within about 2 s, less vibration", sse_pct: 2, inside_band: true}
+    dob: {text: "SSE 2 % within about 2 s, less vibration", sse_pct: 2, inside_band: true, within_s: 2,
+          less_vibration_than: bs}
     bs: {text: "SSE about 5 %", sse_pct: 5, inside_band: false}

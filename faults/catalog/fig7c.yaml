@@ -17,5 +17,5 @@ paper:
   figure: Fig 7c
   section: "5.2"
   results:
-    dob: {text: "SSE 2 % within approximately 3 s", sse_pct: 2, inside_band: true}
+    dob: {text: "SSE 2 % within approximately 3 s", sse_pct: 2, inside_band: true, within_s: 3}
     bs: {text: "cannot reach SSE 2 %", inside_band: false}

@@ -17,5 +17,5 @@ paper:
   figure: Fig 8
   section: "5.2"
   results:
-    dob: {text: "desired speed within 1 s", inside_band: true}
+    dob: {text: "desired speed within 1 s", inside_band: true, within_s: 1}
     bs: {text: "SSE 8 %", sse_pct: 8, inside_band: false}

@@ -22,4 +22,4 @@ paper:
   figure: section 5.3.2 (no payload)
   section: "5.3.2"
   results:
-    dob: {text: "SSE < 2 cm within 2 s", sse_pct: 2, inside_band: true}
+    dob: {text: "SSE < 2 cm within 2 s", sse_pct: 2, inside_band: true, within_s: 2}

@@ -139,6 +139,16 @@ void validate_paper(const PaperFigures& paper) {
                          fmt::format("is not a registered controller ({})", names));
     }
     if (result.sse_pct) require_non_negative(fmt::format("results.{}.sse_pct", controller), *result.sse_pct);
+    if (result.within_s) {
+      require_positive(fmt::format("results.{}.within_s", controller), *result.within_s);
+      if (result.inside_band != true)
+        throw InvalidParameter(fmt::format("results.{}.within_s", controller), number_text(*result.within_s),
+                               "a time to reach the band needs inside_band: true");
+    }
+    const std::string& rival = result.less_vibration_than;
+    if (!rival.empty() && (rival == controller || std::find(known.begin(), known.end(), rival) == known.end()))
+      throw InvalidParameter(fmt::format("results.{}.less_vibration_than", controller), rival,
+                             "must name another registered controller");
   }
 }
 

@@ -15,7 +15,10 @@ std::string_view to_string(Verdict verdict) noexcept {
   return "unknown";
 }
 
-ClaimVerdict judge_claim(const PaperClaim& claim, const FlightMetrics& ours, const MetricSpec& spec) {
+namespace {
+
+/// The band part of the claim (and its time), as judge_claim documents it.
+ClaimVerdict judge_band(const PaperClaim& claim, const FlightMetrics& ours, const MetricSpec& spec) {
   const std::string band = format_fixed(spec.band_pct, 2);
   if (!ours.sse_abs_pct.ok()) {
     return {Verdict::not_reproduced,
@@ -31,17 +34,43 @@ ClaimVerdict judge_claim(const PaperClaim& claim, const FlightMetrics& ours, con
   if (!inside) return {Verdict::not_reproduced, fmt::format("SSE {} % > {} % band", sse, band)};
   if (!claim.within_s) return {Verdict::reproduced, fmt::format("SSE {} % <= {} % band", sse, band)};
   const std::string bound = format_fixed(*claim.within_s, 2);
-  if (!ours.recovery_time_s.ok()) {
-    return {Verdict::not_reproduced, fmt::format("SSE {} % <= {} % band, but recovery time {} (paper: within {} s)",
-                                                 sse, band, to_string(ours.recovery_time_s.status()), bound)};
+  // The time to the band for good: from the disturbance when there is one, else from the step.
+  const bool from_fault = spec.fault_onset_s.has_value();
+  const Metric& timed = from_fault ? ours.recovery_time_s : ours.settling_time_s;
+  const std::string_view what = from_fault ? "recovery" : "settling";
+  if (!timed.ok()) {
+    return {Verdict::not_reproduced, fmt::format("SSE {} % <= {} % band, but {} time {} (paper: within {} s)", sse,
+                                                 band, what, to_string(timed.status()), bound)};
   }
-  const double recovery_s = *ours.recovery_time_s.value();
-  const std::string recovery = format_fixed(recovery_s, 2);
-  if (recovery_s > *claim.within_s) {
-    return {Verdict::not_reproduced,
-            fmt::format("SSE {} % <= {} % band, but recovery {} s > {} s", sse, band, recovery, bound)};
-  }
-  return {Verdict::reproduced, fmt::format("SSE {} % <= {} % band, recovery {} s <= {} s", sse, band, recovery, bound)};
+  const std::string time = format_fixed(*timed.value(), 2);
+  if (*timed.value() > *claim.within_s)
+    return {Verdict::not_reproduced, fmt::format("SSE {} % <= {} % band, but {} {} s > {} s", sse, band, what, time, bound)};
+  return {Verdict::reproduced, fmt::format("SSE {} % <= {} % band, {} {} s <= {} s", sse, band, what, time, bound)};
+}
+
+const Metric& vibration_of(const FlightMetrics& m, const MetricSpec& spec) {
+  return spec.quantity == MeasuredQuantity::velocity ? m.vibration_mps : m.vibration_m;
+}
+
+}  // namespace
+
+ClaimVerdict judge_claim(const PaperClaim& claim, const FlightMetrics& ours, const MetricSpec& spec,
+                         const FlightMetrics* rival) {
+  ClaimVerdict verdict = judge_band(claim, ours, spec);
+  if (claim.less_vibration_than.empty() || verdict.verdict != Verdict::reproduced) return verdict;
+  if (!rival) return {Verdict::not_run, fmt::format("{} not run in this scenario", claim.less_vibration_than)};
+  const Metric& mine = vibration_of(ours, spec);
+  const Metric& theirs = vibration_of(*rival, spec);
+  if (!mine.ok() || !theirs.ok())
+    return {Verdict::not_reproduced, fmt::format("{}; no vibration to compare ({} against {})", verdict.reason,
+                                                 to_string(mine.status()), to_string(theirs.status()))};
+  const std::string unit(spec.unit());
+  const std::string comparison = fmt::format("vibration {} {} {} {}'s {} {}", format_fixed(*mine.value(), 4), unit,
+                                             *mine.value() < *theirs.value() ? "<" : ">=", claim.less_vibration_than,
+                                             format_fixed(*theirs.value(), 4), unit);
+  const bool less = *mine.value() < *theirs.value();
+  return {less ? Verdict::reproduced : Verdict::not_reproduced,
+          fmt::format("{}{} {}", verdict.reason, less ? "," : ", but", comparison)};
 }
 
 }  // namespace quadfault::reports

@@ -15,7 +15,8 @@ ScenarioComparison compare(const ScenarioReportInput& scenario) {
   for (const ControllerRun& run : scenario.runs) out.runs.push_back({run.controller, compute_metrics(run.flight, scenario.spec)});
   for (const PaperClaim& claim : scenario.claims) {
     const RunComparison* run = out.find_run(claim.controller);
-    ClaimVerdict verdict = run ? judge_claim(claim, run->metrics, scenario.spec)
+    const RunComparison* rival = claim.less_vibration_than.empty() ? nullptr : out.find_run(claim.less_vibration_than);
+    ClaimVerdict verdict = run ? judge_claim(claim, run->metrics, scenario.spec, rival ? &rival->metrics : nullptr)
                                : ClaimVerdict{Verdict::not_run, "controller not run in this scenario"};
     out.claims.push_back({claim, std::move(verdict)});
   }

@@ -39,12 +39,8 @@ nlohmann::ordered_json metric_json(const Metric& metric) {
 }
 
 std::vector<std::string> markdown_headers(const std::vector<std::string_view>& keys) {
-  return markdown_headers(keys, MeasuredQuantity::position);
-}
-
-std::vector<std::string> markdown_headers(const std::vector<std::string_view>& keys, MeasuredQuantity quantity) {
   std::vector<std::string> out;
-  for (const std::string_view key : keys) out.emplace_back(metric_column(key).title_for(quantity));
+  for (const std::string_view key : keys) out.emplace_back(metric_column(key).title);
   return out;
 }
 
@@ -85,6 +81,13 @@ nlohmann::ordered_json metrics_json(const FlightMetrics& m) {
 std::vector<std::string_view> all_metric_keys() {
   std::vector<std::string_view> keys;
   for (const MetricColumn& c : kMetricColumns) keys.push_back(c.key);
+  return keys;
+}
+
+std::vector<std::string_view> metric_keys_for(MeasuredQuantity quantity) {
+  std::vector<std::string_view> keys;
+  for (const MetricColumn& c : kMetricColumns)
+    if (!c.only_for || *c.only_for == quantity) keys.push_back(c.key);
   return keys;
 }
 

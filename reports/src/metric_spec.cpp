@@ -19,7 +19,7 @@ void require_finite(std::string_view field, double value) {
 
 }  // namespace
 
-double MetricSpec::band_m() const noexcept { return band_pct / 100.0 * std::abs(step_m()); }
+double MetricSpec::band() const noexcept { return band_pct / 100.0 * std::abs(step()); }
 
 std::string_view MetricSpec::unit() const noexcept { return quantity == MeasuredQuantity::velocity ? "m/s" : "m"; }
 
@@ -30,7 +30,7 @@ double MetricSpec::measured(const plant::TraceSample& sample) const noexcept {
 
 double MetricSpec::reference(const plant::TraceSample& sample) const noexcept {
   if (quantity == MeasuredQuantity::position) return sample.ref_pos_m[static_cast<Eigen::Index>(axis)];
-  return sample.t_s < step_time_s ? initial_m : target_m;
+  return sample.t_s < step_time_s ? initial : target;
 }
 
 void MetricSpec::validate() const {
@@ -38,10 +38,10 @@ void MetricSpec::validate() const {
   if (quantity != MeasuredQuantity::position && quantity != MeasuredQuantity::velocity)
     reject("quantity", static_cast<int>(quantity), "must be position (0) or velocity (1)");
   require_finite("step_time_s", step_time_s);
-  require_finite("initial_m", initial_m);
-  require_finite("target_m", target_m);
-  if (!(std::abs(step_m()) > 0.0))
-    reject("target_m", target_m, fmt::format("must differ from initial_m = {} (the step is zero)", initial_m));
+  require_finite("initial", initial);
+  require_finite("target", target);
+  if (!(std::abs(step()) > 0.0))
+    reject("target", target, fmt::format("must differ from initial = {} (the step is zero)", initial));
   if (fault_onset_s) require_finite("fault_onset_s", *fault_onset_s);
   if (!(band_pct > 0.0 && band_pct < 100.0)) reject("band_pct", band_pct, "must be in (0, 100)");
   if (!(final_window_s > 0.0) || !std::isfinite(final_window_s))

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
+#include <utility>
 #include <vector>
 
 #include "quadfault/reports/metric_columns.hpp"
@@ -28,9 +30,9 @@ AxisSeries extract(const plant::FlightResult& flight, const MetricSpec& spec) {
   for (const plant::TraceSample& sample : flight.trace) {
     const double y = spec.measured(sample);
     s.t_s.push_back(sample.t_s);
-    s.e.push_back(y - spec.target_m);
+    s.e.push_back(y - spec.target);
     s.d.push_back(y - spec.reference(sample));
-    s.progress.push_back((y - spec.initial_m) / spec.step_m());
+    s.progress.push_back((y - spec.initial) / spec.step());
   }
   return s;
 }
@@ -68,7 +70,7 @@ Metric rms_from(const AxisSeries& s, double t0_s) {
 
 /// Settling, SSE, overshoot and rise time: the step-response part.
 void measure_step(const AxisSeries& s, const MetricSpec& spec, FlightMetrics& m) {
-  const double step = spec.step_m();
+  const double step = spec.step();
   const double step_abs = std::abs(step);
 
   const double window_start_s = spec.window_start(s.t_s.back());
@@ -82,12 +84,19 @@ void measure_step(const AxisSeries& s, const MetricSpec& spec, FlightMetrics& m)
       detail::time_average(std::span(s.t_s).first(window_n), std::span(s.e).first(window_n), window_start_s);
   m.sse_abs_pct = mean_abs ? Metric::of(*mean_abs / step_abs * 100.0) : Metric::missing(MetricStatus::not_applicable);
   m.sse_signed_pct = mean_signed ? Metric::of(*mean_signed / step * 100.0) : Metric::missing(MetricStatus::not_applicable);
+  if (mean_signed) {
+    std::vector<double> spread2(window_n);
+    for (std::size_t k = 0; k < window_n; ++k) spread2[k] = square(s.e[k] - *mean_signed);
+    const std::optional<double> variance =
+        detail::time_average(std::span(s.t_s).first(window_n), std::span(spread2), window_start_s);
+    m.vibration_m = variance ? Metric::of(std::sqrt(*variance)) : Metric::missing(MetricStatus::not_applicable);
+  }
 
   const std::size_t from = first_at_or_after(s.t_s, spec.step_time_s);
   std::size_t to = s.t_s.size();
   if (spec.fault_onset_s && *spec.fault_onset_s > spec.step_time_s) to = first_at_or_after(s.t_s, *spec.fault_onset_s);
   if (from >= to) return;  // no pre-fault sample: settling, overshoot and rise stay not_applicable
-  m.settling_time_s = settling_from(s, spec.step_time_s, to, spec.band_m());
+  m.settling_time_s = settling_from(s, spec.step_time_s, to, spec.band());
   const double peak_progress = *std::max_element(s.progress.begin() + static_cast<std::ptrdiff_t>(from),
                                                  s.progress.begin() + static_cast<std::ptrdiff_t>(to));
   // e_k / S = progress_k - 1.
@@ -101,18 +110,35 @@ void measure_step(const AxisSeries& s, const MetricSpec& spec, FlightMetrics& m)
 void measure_fault(const AxisSeries& s, const MetricSpec& spec, FlightMetrics& m) {
   if (!spec.fault_onset_s) return;
   const double onset_s = *spec.fault_onset_s;
-  m.recovery_time_s = settling_from(s, onset_s, s.t_s.size(), spec.band_m());
+  m.recovery_time_s = settling_from(s, onset_s, s.t_s.size(), spec.band());
   m.rmse_after_fault_m = rms_from(s, onset_s);
   const std::size_t from = first_at_or_after(s.t_s, onset_s);
   if (from >= s.t_s.size()) return;
   double peak = 0.0;
   for (std::size_t k = from; k < s.d.size(); ++k) peak = std::max(peak, std::abs(s.d[k]));
   m.peak_deviation_after_fault_m = Metric::of(peak);
-  m.peak_deviation_after_fault_pct = Metric::of(peak / std::abs(spec.step_m()) * 100.0);
+  m.peak_deviation_after_fault_pct = Metric::of(peak / std::abs(spec.step()) * 100.0);
 }
 
 void set_all(FlightMetrics& m, MetricStatus status) {
   for (const MetricColumn& c : kMetricColumns) m.*c.member = Metric::missing(status);
+}
+
+/// The metrics in the spec's unit, as (position member, velocity member).
+constexpr std::pair<Metric FlightMetrics::*, Metric FlightMetrics::*> kUnitPairs[] = {
+    {&FlightMetrics::vibration_m, &FlightMetrics::vibration_mps},
+    {&FlightMetrics::rmse_m, &FlightMetrics::rmse_mps},
+    {&FlightMetrics::rmse_after_fault_m, &FlightMetrics::rmse_after_fault_mps},
+    {&FlightMetrics::peak_deviation_after_fault_m, &FlightMetrics::peak_deviation_after_fault_mps},
+};
+
+/// Measured into the _m members; a velocity study's values move to the _mps members, and the
+/// other quantity's members say not_applicable.
+void assign_units(const MetricSpec& spec, FlightMetrics& m) {
+  for (const auto& [position, velocity] : kUnitPairs) {
+    if (spec.quantity == MeasuredQuantity::velocity) m.*velocity = m.*position;
+    (spec.quantity == MeasuredQuantity::velocity ? m.*position : m.*velocity) = Metric();
+  }
 }
 
 }  // namespace
@@ -147,6 +173,7 @@ FlightMetrics compute_metrics(const plant::FlightResult& flight, const MetricSpe
   const AxisSeries s = extract(flight, spec);
   if (flight.outcome != plant::FlightOutcome::completed || !trace_is_finite(s)) {
     set_all(m, MetricStatus::flight_aborted);
+    assign_units(spec, m);
     measure_impact(flight, spec.fault_onset_s, m);
     return m;
   }
@@ -154,6 +181,7 @@ FlightMetrics compute_metrics(const plant::FlightResult& flight, const MetricSpe
   measure_step(s, spec, m);
   measure_fault(s, spec, m);
   m.rmse_m = rms_from(s, s.t_s.front());
+  assign_units(spec, m);
   return m;
 }
 

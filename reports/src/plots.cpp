@@ -43,13 +43,13 @@ bool has_estimate(const ControllerRun& run, int axis) {
 /// Half-height of the zoom panel (the spec's unit): five band widths, or more so that every run's
 /// final window fits.
 double zoom_half_height(const ScenarioReportInput& s) {
-  double half = 5.0 * s.spec.band_m();
+  double half = 5.0 * s.spec.band();
   for (const ControllerRun& run : s.runs) {
     if (run.flight.trace.empty()) continue;
     const double window_start_s = s.spec.window_start(run.flight.trace.back().t_s);
     const double window_end_s = s.spec.window_end(run.flight.trace.back().t_s);
     for (const plant::TraceSample& t : run.flight.trace) {
-      const double error = std::abs(s.spec.measured(t) - s.spec.target_m);
+      const double error = std::abs(s.spec.measured(t) - s.spec.target);
       if (t.t_s >= window_start_s && t.t_s <= window_end_s && std::isfinite(error)) half = std::max(half, 1.2 * error);
     }
   }
@@ -68,8 +68,8 @@ std::string fault_marker(const MetricSpec& spec) {
 /// The plot commands of the response figure (two panels), without terminal and output.
 std::string response_body(const ScenarioReportInput& s, const std::string& data) {
   const MetricSpec& spec = s.spec;
-  const std::string upper = format_fixed(spec.target_m + spec.band_m(), 6);
-  const std::string lower = format_fixed(spec.target_m - spec.band_m(), 6);
+  const std::string upper = format_fixed(spec.target + spec.band(), 6);
+  const std::string lower = format_fixed(spec.target - spec.band(), 6);
   std::string curves = fmt::format(
       "{} index 0 using {}:{} with lines dashtype 2 linewidth 1.5 linecolor rgb 'black' title 'reference', \\\n"
       "  {} with lines dashtype 3 linewidth 1.5 linecolor rgb 'gray40' title {}, \\\n"
@@ -89,8 +89,8 @@ std::string response_body(const ScenarioReportInput& s, const std::string& data)
       "set yrange [{lo}:{hi}]\nset title 'zoom on the band'\nplot {curves}\n"
       "unset multiplot\n",
       fmt::arg("title", gnuplot_string(s.title)), fmt::arg("ylabel", ylabel), fmt::arg("fault", fault_marker(spec)),
-      fmt::arg("curves", curves), fmt::arg("lo", format_fixed(spec.target_m - zoom, 6)),
-      fmt::arg("hi", format_fixed(spec.target_m + zoom, 6)));
+      fmt::arg("curves", curves), fmt::arg("lo", format_fixed(spec.target - zoom, 6)),
+      fmt::arg("hi", format_fixed(spec.target + zoom, 6)));
 }
 
 std::string observer_body(const ScenarioReportInput& s, const std::string& data, const std::vector<std::size_t>& runs) {

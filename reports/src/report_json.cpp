@@ -18,11 +18,14 @@ Json spec_json(const MetricSpec& spec) {
   Json j;
   j["axis"] = axis_name(spec.axis);
   j["step_time_s"] = number(spec.step_time_s);
-  j["initial_m"] = number(spec.initial_m);
-  j["target_m"] = number(spec.target_m);
-  j["step_m"] = number(spec.step_m());
+  // initial, target, step and band are in `unit`: m, or m/s for a velocity study (issue 14: no
+  // velocity in a key named _m).
+  j["unit"] = spec.unit();
+  j["initial"] = number(spec.initial);
+  j["target"] = number(spec.target);
+  j["step"] = number(spec.step());
   j["band_pct"] = number(spec.band_pct);
-  j["band_m"] = number(spec.band_m());
+  j["band"] = number(spec.band());
   j["final_window_s"] = number(spec.final_window_s);
   j["fault_onset_s"] = optional_number(spec.fault_onset_s);
   // Only for velocity: version-1 files written before the key existed have none, so a reader takes
@@ -54,6 +57,7 @@ Json scenario_json(const ScenarioComparison& scenario, const ScenarioFiles& file
     claim["paper_sse_pct"] = optional_number(c.claim.paper_sse_pct);
     claim["inside_band"] = c.claim.inside_band;
     claim["within_s"] = optional_number(c.claim.within_s);
+    if (!c.claim.less_vibration_than.empty()) claim["less_vibration_than"] = c.claim.less_vibration_than;
     claim["verdict"] = to_string(c.verdict.verdict);
     claim["reason"] = c.verdict.reason;
     claims.push_back(std::move(claim));

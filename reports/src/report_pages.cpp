@@ -34,9 +34,9 @@ std::string settings_table(const MetricSpec& spec) {
   t.add_row({"axis", std::string(axis_name(spec.axis))});
   if (spec.quantity == MeasuredQuantity::velocity)
     t.add_row({"measured", "velocity (vel_mps) against the velocity step (the trace records no reference velocity)"});
-  t.add_row({"step", fmt::format("{} {} -> {} {} at {} s", format_fixed(spec.initial_m, 3), unit, format_fixed(spec.target_m, 3),
+  t.add_row({"step", fmt::format("{} {} -> {} {} at {} s", format_fixed(spec.initial, 3), unit, format_fixed(spec.target, 3),
                                  unit, format_fixed(spec.step_time_s, 2))});
-  t.add_row({"band", fmt::format("+-{} % of the step = +-{} {}", format_fixed(spec.band_pct, 1), format_fixed(spec.band_m(), 4), unit)});
+  t.add_row({"band", fmt::format("+-{} % of the step = +-{} {}", format_fixed(spec.band_pct, 1), format_fixed(spec.band(), 4), unit)});
   t.add_row({"final window (SSE)", spec.window_end_s ? fmt::format("{} s ending at {} s", format_fixed(spec.final_window_s, 2),
                                                                    format_fixed(*spec.window_end_s, 2))
                                                      : fmt::format("{} s", format_fixed(spec.final_window_s, 2))});

@@ -73,8 +73,10 @@ RowVerdict row_verdict(const ScenarioComparison& scenario, const std::string& co
 std::string claim_text(const PaperClaim& claim, const MetricSpec& spec) {
   const std::string band = format_fixed(spec.band_pct, 2);
   if (!claim.inside_band) return fmt::format("outside {} % band", band);
-  if (claim.within_s) return fmt::format("inside {} % band within {} s", band, format_fixed(*claim.within_s, 2));
-  return fmt::format("inside {} % band", band);
+  std::string text = fmt::format("inside {} % band", band);
+  if (claim.within_s) text += fmt::format(" within {} s", format_fixed(*claim.within_s, 2));
+  if (!claim.less_vibration_than.empty()) text += ", less vibration than " + claim.less_vibration_than;
+  return text;
 }
 
 Table summary_markdown_table(const std::vector<ScenarioComparison>& scenarios) {
@@ -130,13 +132,13 @@ Table claims_markdown_table(const std::vector<ScenarioComparison>& scenarios) {
 Table claims_csv_table(const std::vector<ScenarioComparison>& scenarios) {
   Table t;
   t.header = {"scenario_id", "controller", "paper_figure", "paper_sse_pct", "claim_inside_band", "claim_within_s",
-              "our_sse_pct", "our_recovery_time_s", "verdict", "reason"};
+              "claim_less_vibration_than", "our_sse_pct", "our_recovery_time_s", "verdict", "reason"};
   for (const ScenarioComparison& s : scenarios) {
     for (const ClaimComparison& c : s.claims) {
       const RunComparison* run = s.find_run(c.claim.controller);
       t.add_row({s.id, c.claim.controller, c.claim.paper_figure, optional_number(c.claim.paper_sse_pct, kMachineDecimals, ""),
                  c.claim.inside_band ? "true" : "false", optional_number(c.claim.within_s, kMachineDecimals, ""),
-                 run ? csv_value(run->metrics.sse_abs_pct) : "", run ? csv_value(run->metrics.recovery_time_s) : "",
+                 c.claim.less_vibration_than, run ? csv_value(run->metrics.sse_abs_pct) : "", run ? csv_value(run->metrics.recovery_time_s) : "",
                  std::string(to_string(c.verdict.verdict)), c.verdict.reason});
     }
   }
@@ -144,9 +146,9 @@ Table claims_csv_table(const std::vector<ScenarioComparison>& scenarios) {
 }
 
 Table scenario_metrics_markdown_table(const ScenarioComparison& scenario) {
-  const std::vector<std::string_view> keys = all_metric_keys();
+  const std::vector<std::string_view> keys = metric_keys_for(scenario.spec.quantity);
   Table t;
-  t.header = joined({"Controller", "Outcome"}, markdown_headers(keys, scenario.spec.quantity));
+  t.header = joined({"Controller", "Outcome"}, markdown_headers(keys));
   t.header.emplace_back("Message");
   for (const RunComparison& r : scenario.runs) {
     std::vector<std::string> row = joined({r.controller, std::string(plant::to_string(r.metrics.outcome))}, markdown_cells(r.metrics, keys));

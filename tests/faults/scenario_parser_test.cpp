@@ -146,6 +146,35 @@ TEST(ScenarioParser, ContentAfterTheDocumentIsNotCalledASecondDocument) {
   EXPECT_NE(std::string(second.what()).find("a second YAML document ('---')"), std::string::npos) << second.what();
 }
 
+TEST(ScenarioParser, TimedAndVibrationClaimsAreReadAndChecked) {
+  // within_s and less_vibration_than reach the scenario; a time without inside_band: true, or a
+  // vibration rival that is not another registered controller, is an error naming the key.
+  std::string text = kFull;
+  text.replace(text.find(R"(dob: {text: "SSE 2 %", sse_pct: 2, inside_band: true})"), 53,
+               R"(dob: {text: "SSE 2 %", sse_pct: 2, inside_band: true, within_s: 3, less_vibration_than: bs})");
+  const Scenario s = parse_scenario_text(text, "full.yaml");
+  EXPECT_EQ(s.paper->results.at("dob").within_s, 3.0);
+  EXPECT_EQ(s.paper->results.at("dob").less_vibration_than, "bs");
+  EXPECT_FALSE(s.paper->results.at("bs").within_s.has_value());
+  auto error_of = [](const std::string& from, const std::string& to) {
+    std::string bad = kFull;
+    bad.replace(bad.find(from), from.size(), to);
+    try {
+      (void)parse_scenario_text(bad, "full.yaml");
+    } catch (const ScenarioError& e) {
+      return e.key() + ": " + e.what();
+    }
+    return std::string("no error");
+  };
+  const std::string timed_outside =
+      error_of(R"(bs: {text: "SSE about 5 %"})", R"(bs: {text: "SSE about 5 %", inside_band: false, within_s: 2})");
+  EXPECT_NE(timed_outside.find("paper.results.bs.within_s: "), std::string::npos) << timed_outside;
+  EXPECT_NE(timed_outside.find("needs inside_band: true"), std::string::npos) << timed_outside;
+  const std::string rival = error_of(R"(inside_band: true})", R"(inside_band: true, less_vibration_than: dob})");
+  EXPECT_NE(rival.find("paper.results.dob.less_vibration_than: "), std::string::npos) << rival;
+  EXPECT_NE(rival.find("must name another registered controller"), std::string::npos) << rival;
+}
+
 TEST(ScenarioParser, MissingFileIsAScenarioError) {
   EXPECT_THROW((void)parse_scenario_file("/nonexistent/scenario.yaml"), ScenarioError);
 }

@@ -37,8 +37,8 @@ TEST(Ranking, MeanRanksWithTiesAndMissingValuesPerFamily) {
   results = {result("A", "a", 1.0), result("A", "b", 2.0), result("A", "c", std::nullopt),
              result("B", "a", 3.0), result("B", "b", 3.0), result("B", "c", 1.0)};
   const std::vector<Ranking> rankings = rank_controllers(cells, results);
-  // 4 metrics x (all, payload_step, rotor_damage).
-  ASSERT_EQ(rankings.size(), 12u);
+  // 5 metrics (SSE, settling, recovery, RMSE in m and in m/s) x (all, payload_step, rotor_damage).
+  ASSERT_EQ(rankings.size(), 15u);
   const Ranking& all = rankings[0];
   EXPECT_EQ(all.metric_key, "sse_abs_pct");
   EXPECT_EQ(all.family, "all");

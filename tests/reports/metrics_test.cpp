@@ -41,8 +41,8 @@ MetricSpec step_spec(int axis, double step_time_s, double initial_m, double targ
   MetricSpec spec;
   spec.axis = axis;
   spec.step_time_s = step_time_s;
-  spec.initial_m = initial_m;
-  spec.target_m = target_m;
+  spec.initial = initial_m;
+  spec.target = target_m;
   spec.fault_onset_s = fault_onset_s;
   return spec;
 }
@@ -193,8 +193,11 @@ TEST(Metrics, DivergedFlightHasNoMetrics) {
   const FlightMetrics m = compute_metrics(flight, spec);
   EXPECT_EQ(m.outcome, plant::FlightOutcome::diverged);
   EXPECT_EQ(m.message, "position non-finite at t = 3.0 s");
+  // Aborted, but the velocity study's members, which a position study never has.
   for (const MetricColumn& c : kMetricColumns) {
-    EXPECT_EQ((m.*c.member).status(), MetricStatus::flight_aborted) << c.key;
+    EXPECT_EQ((m.*c.member).status(), c.only_for == MeasuredQuantity::velocity ? MetricStatus::not_applicable
+                                                                              : MetricStatus::flight_aborted)
+        << c.key;
     EXPECT_FALSE((m.*c.member).value().has_value()) << c.key;
   }
 }
@@ -236,14 +239,28 @@ TEST(Metrics, FinalWindowIsClippedToTheStep) {
   EXPECT_NEAR(value(m.sse_abs_pct), 50.0, 1e-12);
 }
 
+TEST(Metrics, VibrationIsTheSpreadAboutTheMeanNotTheOffset) {
+  // Window [2, 4] (the default 2 s before the end), samples e = 0.2, 0, 0.2 at t = 2, 3, 4: the
+  // trapezoid mean is 0.1, the squared deviations are 0.01 at every sample, so vibration =
+  // sqrt(0.01) = 0.1 m, while SSE = mean |e| = 10 %. A constant offset of 0.05 m over the window
+  // is 5 % SSE and no vibration. Exact up to rounding: tolerance 1e-12.
+  const FlightMetrics wavy = compute_metrics(hand_trace({-1.0, 0.0, 0.2, 0.0, 0.2}), unit_step_spec());
+  EXPECT_NEAR(value(wavy.vibration_m), 0.1, 1e-12);
+  EXPECT_NEAR(value(wavy.sse_abs_pct), 10.0, 1e-12);
+  EXPECT_EQ(wavy.vibration_mps.status(), MetricStatus::not_applicable);  // a position study
+  const FlightMetrics offset = compute_metrics(hand_trace({-1.0, 0.05, 0.05, 0.05, 0.05}), unit_step_spec());
+  EXPECT_NEAR(value(offset.vibration_m), 0.0, 1e-12);
+  EXPECT_NEAR(value(offset.sse_abs_pct), 5.0, 1e-12);
+}
+
 TEST(MetricSpec, ValidateNamesTheField) {
   MetricSpec spec = unit_step_spec();
-  spec.target_m = spec.initial_m;
+  spec.target = spec.initial;
   try {
     spec.validate();
     FAIL() << "a zero step must be rejected";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("target_m"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("MetricSpec.target = 0: must differ from initial"), std::string::npos) << e.what();
   }
   spec = unit_step_spec();
   spec.axis = 3;

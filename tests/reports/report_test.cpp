@@ -108,15 +108,15 @@ MetricSpec spec_of(int axis, double initial_m, double target_m, double fault_ons
   MetricSpec spec;
   spec.axis = axis;
   spec.step_time_s = 1.0;
-  spec.initial_m = initial_m;
-  spec.target_m = target_m;
+  spec.initial = initial_m;
+  spec.target = target_m;
   spec.fault_onset_s = fault_onset_s;
   return spec;
 }
 
 PaperClaim claim(std::string controller, std::string figure, std::optional<double> sse_pct, bool inside,
                  std::optional<double> within_s = std::nullopt) {
-  return PaperClaim{std::move(controller), std::move(figure), sse_pct, inside, within_s};
+  return PaperClaim{std::move(controller), std::move(figure), sse_pct, inside, within_s, ""};
 }
 
 /// Two scenarios. "payload-step" (z, 0 -> 1 m at 1 s, fault at 4 s): "dob" dips 5 cm and returns

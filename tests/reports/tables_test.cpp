@@ -81,10 +81,11 @@ FlightMetrics with_sse_and_recovery(std::optional<double> sse_pct, std::optional
 }
 
 TEST(JudgeClaim, BandAndRecoveryBounds) {
-  const MetricSpec spec;  // 2 % band
-  const PaperClaim inside{"dob", "SSE 2 %", 2.0, true, std::nullopt};
-  const PaperClaim inside_within{"dob", "SSE 2 % within 3 s", 2.0, true, 3.0};
-  const PaperClaim outside{"bs", "SSE 10 %", 10.0, false, std::nullopt};
+  MetricSpec spec;  // 2 % band
+  spec.fault_onset_s = 5.0;  // a timed claim counts from the disturbance
+  const PaperClaim inside{"dob", "SSE 2 %", 2.0, true, std::nullopt, ""};
+  const PaperClaim inside_within{"dob", "SSE 2 % within 3 s", 2.0, true, 3.0, ""};
+  const PaperClaim outside{"bs", "SSE 10 %", 10.0, false, std::nullopt, ""};
   EXPECT_EQ(judge_claim(inside, with_sse_and_recovery(1.99, 1.0), spec).verdict, Verdict::reproduced);
   EXPECT_EQ(judge_claim(inside, with_sse_and_recovery(2.01, 1.0), spec).verdict, Verdict::not_reproduced);
   EXPECT_EQ(judge_claim(inside_within, with_sse_and_recovery(0.5, 2.9), spec).verdict, Verdict::reproduced);
@@ -95,6 +96,42 @@ TEST(JudgeClaim, BandAndRecoveryBounds) {
   const ClaimVerdict aborted = judge_claim(outside, with_sse_and_recovery(std::nullopt, std::nullopt), spec);
   EXPECT_EQ(aborted.verdict, Verdict::not_reproduced);
   EXPECT_NE(aborted.reason.find("flight_aborted"), std::string::npos) << aborted.reason;
+}
+
+TEST(JudgeClaim, WithoutADisturbanceTheTimeCountsFromTheStep) {
+  // No fault onset (fig12: the damaged rotor flies from the start): "within 2.5 s" is the settling
+  // time, whatever the recovery metric holds.
+  const MetricSpec spec;
+  const PaperClaim within{"dob", "SSE 2 % within 2.5 s", 2.0, true, 2.5, ""};
+  FlightMetrics m = with_sse_and_recovery(1.0, 0.1);
+  m.settling_time_s = Metric::of(7.42);
+  const ClaimVerdict late = judge_claim(within, m, spec);
+  EXPECT_EQ(late.verdict, Verdict::not_reproduced);
+  EXPECT_EQ(late.reason, "SSE 1.00 % <= 2.00 % band, but settling 7.42 s > 2.50 s");
+  m.settling_time_s = Metric::of(2.4);
+  EXPECT_EQ(judge_claim(within, m, spec).verdict, Verdict::reproduced);
+  m.settling_time_s = Metric::missing(MetricStatus::never_settled);
+  EXPECT_EQ(judge_claim(within, m, spec).verdict, Verdict::not_reproduced);
+}
+
+TEST(JudgeClaim, LessVibrationComparesWithTheNamedController) {
+  // Fig 14: DOB inside the band and "less vibration" than BS: reproduced only when its vibration
+  // metric is below BS's; not_run without a BS flight; a position study compares vibration_m.
+  const MetricSpec spec;
+  PaperClaim claim{"dob", "SSE 2 %, less vibration", 2.0, true, std::nullopt, ""};
+  claim.less_vibration_than = "bs";
+  FlightMetrics dob = with_sse_and_recovery(0.5, 1.0), bs = with_sse_and_recovery(5.0, std::nullopt);
+  dob.vibration_m = Metric::of(0.0096);
+  bs.vibration_m = Metric::of(0.0084);
+  const ClaimVerdict more = judge_claim(claim, dob, spec, &bs);
+  EXPECT_EQ(more.verdict, Verdict::not_reproduced);
+  EXPECT_EQ(more.reason, "SSE 0.50 % <= 2.00 % band, but vibration 0.0096 m >= bs's 0.0084 m");
+  bs.vibration_m = Metric::of(0.0100);
+  EXPECT_EQ(judge_claim(claim, dob, spec, &bs).verdict, Verdict::reproduced);
+  EXPECT_EQ(judge_claim(claim, dob, spec).verdict, Verdict::not_run);
+  // The band part still decides first: outside the band is not reproduced whatever the vibration.
+  dob.sse_abs_pct = Metric::of(3.0);
+  EXPECT_EQ(judge_claim(claim, dob, spec, &bs).verdict, Verdict::not_reproduced);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 // knocks it back, and a controller that keeps an 8 % steady-state error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <limits>
 
@@ -40,13 +42,13 @@ TEST(VelocityMetrics, ExponentialApproachAndGustRecovery) {
   EXPECT_NEAR(value(m.recovery_time_s), kGustTau_s * std::log(kGustDrop_mps / 0.02), 1e-4);
   // Peak |v - target| after tf: at the sample t = tf, D + e^-15 = 0.5000003 m/s = 50.00003 % of S;
   // tolerance 1e-6 m/s, 1e-4 % (measured 0).
-  EXPECT_NEAR(value(m.peak_deviation_after_fault_m), kGustDrop_mps + std::exp(-15.0), 1e-6);
+  EXPECT_NEAR(value(m.peak_deviation_after_fault_mps), kGustDrop_mps + std::exp(-15.0), 1e-6);
   EXPECT_NEAR(value(m.peak_deviation_after_fault_pct), 100.0 * (kGustDrop_mps + std::exp(-15.0)), 1e-4);
   // RMSE after tf over [4, 8] s: integral of d^2 = D^2 tau_g / 2 (1 - e^-32) = 0.03125, mean over
   // 4 s 0.0078125 -> 0.0883883 m/s. The trapezoid rule overestimates exp(-2y / tau_g) by
   // (dt^2 / 12)(2 / tau_g)^2 = 5.3e-4 relative, +2.4e-5 m/s; tolerance 5e-5 m/s (measured 2.4e-5).
   const double gust_integral = kGustDrop_mps * kGustDrop_mps * kGustTau_s / 2.0;
-  EXPECT_NEAR(value(m.rmse_after_fault_m), std::sqrt(gust_integral / 4.0), 5e-5);
+  EXPECT_NEAR(value(m.rmse_after_fault_mps), std::sqrt(gust_integral / 4.0), 5e-5);
   // RMSE over the whole flight: d = v - initial = 0 before t0 (the reference is the step, so the
   // hover part adds nothing; against the target it would add 1 (m/s)^2 s). The step sample t0 has
   // d = -S, so the trapezoid over [0.99, 1] adds 0.5 dt S^2 = 0.005; likewise the gust sample tf
@@ -55,7 +57,7 @@ TEST(VelocityMetrics, ExponentialApproachAndGustRecovery) {
   // 0.1375 over 8 s -> sqrt(0.0171875) = 0.1311011 m/s. Trapezoid: +8.3e-5 on the approach,
   // +1.7e-5 on the gust -> +4.8e-5 m/s; tolerance 1e-4 m/s (measured 4.8e-5).
   const double jumps = 0.5 * kDt_s * (1.0 + kGustDrop_mps * kGustDrop_mps);
-  EXPECT_NEAR(value(m.rmse_m), std::sqrt((jumps + kTau_s / 2.0 + gust_integral) / 8.0), 1e-4);
+  EXPECT_NEAR(value(m.rmse_mps), std::sqrt((jumps + kTau_s / 2.0 + gust_integral) / 8.0), 1e-4);
   // SSE over the final window [6, 8] s (x in [5, 7], y in [2, 4]): mean |e| =
   // [tau (e^-25 - e^-35) + D tau_g (e^-8 - e^-16)] / 2 = 2.09594e-5 m/s -> 2.09594e-3 % of S;
   // the trapezoid adds at most 5.3e-4 relative (1.1e-6 %); tolerance 1e-5 % (measured 2.8e-7).
@@ -83,7 +85,7 @@ TEST(VelocityMetrics, EightPercentShortfallNeverSettles) {
   EXPECT_NEAR(value(m.sse_signed_pct), -sse_pct, 1e-4);
   // Peak |d| after tf at the sample tf: 0.08 + 0.92 e^(-3/0.3) + D = 0.5800418 m/s; tolerance 1e-6
   // (measured 1e-16).
-  EXPECT_NEAR(value(m.peak_deviation_after_fault_m), 1.0 - kBsFraction + kBsFraction * std::exp(-3.0 / kBsTau_s) + kGustDrop_mps,
+  EXPECT_NEAR(value(m.peak_deviation_after_fault_mps), 1.0 - kBsFraction + kBsFraction * std::exp(-3.0 / kBsTau_s) + kGustDrop_mps,
               1e-6);
 }
 
@@ -101,11 +103,15 @@ TEST(VelocityMetrics, NonFiniteVelocityCountsAsAborted) {
   plant::FlightResult flight = dob_flight();
   flight.trace[250].vel_mps.x() = std::numeric_limits<double>::infinity();
   const FlightMetrics m = compute_metrics(flight, velocity_spec());
-  for (const MetricColumn& c : kMetricColumns) EXPECT_EQ((m.*c.member).status(), MetricStatus::flight_aborted) << c.key;
+  // Every metric is aborted but the position study's members, which do not apply to it.
+  for (const MetricColumn& c : kMetricColumns)
+    EXPECT_EQ((m.*c.member).status(), c.only_for == MeasuredQuantity::position ? MetricStatus::not_applicable
+                                                                               : MetricStatus::flight_aborted)
+        << c.key;
   // A non-finite position does not matter to velocity metrics.
   plant::FlightResult decoy = dob_flight();
   decoy.trace[250].pos_m.x() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_TRUE(compute_metrics(decoy, velocity_spec()).rmse_m.ok());
+  EXPECT_TRUE(compute_metrics(decoy, velocity_spec()).rmse_mps.ok());
 }
 
 TEST(VelocityMetrics, SpecUnitsReferenceAndValidation) {
@@ -129,12 +135,30 @@ TEST(VelocityMetrics, SpecUnitsReferenceAndValidation) {
   }
 }
 
-TEST(VelocityMetrics, MarkdownHeadersSayMetresPerSecond) {
-  const std::vector<std::string_view> keys{"settling_time_s", "rmse_m", "peak_deviation_after_fault_m", "peak_deviation_after_fault_pct"};
-  EXPECT_EQ(markdown_headers(keys, MeasuredQuantity::velocity),
-            (std::vector<std::string>{"Settling (s)", "RMSE (m/s)", "Peak dev. (m/s)", "Peak dev. (%)"}));
-  EXPECT_EQ(markdown_headers(keys, MeasuredQuantity::position), markdown_headers(keys));
-  EXPECT_EQ(markdown_headers(keys)[1], "RMSE (m)");
+TEST(VelocityMetrics, VelocityStudiesFillOnlyTheMetresPerSecondMembers) {
+  // Issue 14: no velocity in a member or column named _m. The velocity study's RMSE is in rmse_mps
+  // (the value of VelocityMetrics.DobRecoversFromTheGust), rmse_m says not_applicable; the
+  // position study of the same trace fills rmse_m and leaves rmse_mps not_applicable.
+  const FlightMetrics v = compute_metrics(dob_flight(), velocity_spec());
+  for (const MetricColumn& c : kMetricColumns) {
+    if (c.only_for == MeasuredQuantity::position) {
+      EXPECT_EQ((v.*c.member).status(), MetricStatus::not_applicable) << c.key;
+    }
+  }
+  for (const Metric FlightMetrics::*member : {&FlightMetrics::vibration_mps, &FlightMetrics::rmse_mps,
+                                              &FlightMetrics::rmse_after_fault_mps, &FlightMetrics::peak_deviation_after_fault_mps})
+    EXPECT_TRUE((v.*member).ok());
+  MetricSpec position = velocity_spec();
+  position.quantity = MeasuredQuantity::position;
+  const FlightMetrics p = compute_metrics(dob_flight(), position);
+  EXPECT_TRUE(p.rmse_m.ok());
+  EXPECT_EQ(p.rmse_mps.status(), MetricStatus::not_applicable);
+  // The per-study tables show the study's own members, titled in its unit.
+  const std::vector<std::string_view> keys = metric_keys_for(MeasuredQuantity::velocity);
+  EXPECT_NE(std::find(keys.begin(), keys.end(), "rmse_mps"), keys.end());
+  EXPECT_EQ(std::find(keys.begin(), keys.end(), "rmse_m"), keys.end());
+  EXPECT_EQ(markdown_headers({"rmse_mps", "peak_deviation_after_fault_mps", "rmse_m"}),
+            (std::vector<std::string>{"RMSE (m/s)", "Peak dev. (m/s)", "RMSE (m)"}));
 }
 
 }  // namespace

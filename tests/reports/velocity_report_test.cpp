@@ -31,8 +31,8 @@ std::vector<ScenarioReportInput> catalog() {
       .id = "fig8-speed",
       .title = "Fig 8: 1 m/s along x, gust along -X at 4 s",
       .spec = velocity_spec(),
-      .claims = {PaperClaim{"dob", "reaches the desired speed within 1 s", std::nullopt, true, 1.0},
-                 PaperClaim{"bs", "SSE 8 %", 8.0, false, std::nullopt}},
+      .claims = {PaperClaim{"dob", "reaches the desired speed within 1 s", std::nullopt, true, 1.0, ""},
+                 PaperClaim{"bs", "SSE 8 %", 8.0, false, std::nullopt, ""}},
       .runs = {{"dob", dob_flight()}, {"bs", bs_flight()}}};
   MetricSpec position_spec;
   position_spec.axis = 0;
@@ -77,11 +77,14 @@ TEST_F(VelocityReportTest, TablesAndJsonSayMetresPerSecond) {
   EXPECT_EQ(j["schema_version"], 1);
   EXPECT_EQ(j["scenarios"][0]["spec"]["quantity"], "velocity");
   EXPECT_FALSE(j["scenarios"][1]["spec"].contains("quantity"));
-  // The stable key rmse_m holds the velocity RMSE in m/s (the same value compute_metrics gives,
-  // rounded to 6 decimals as every machine number is).
+  // The velocity RMSE is under rmse_mps in m/s (the same value compute_metrics gives, rounded to 6
+  // decimals as every machine number is); rmse_m, a position study's key, says not_applicable.
   const FlightMetrics dob = compute_metrics(dob_flight(), velocity_spec());
-  EXPECT_EQ(j["scenarios"][0]["runs"][0]["metrics"]["rmse_m"]["value"].get<double>(), round_for_machines(*dob.rmse_m.value()));
-  EXPECT_TRUE(contains(read(dir_ / "summary.csv"), format_fixed(*dob.rmse_m.value(), kMachineDecimals)));
+  EXPECT_EQ(j["scenarios"][0]["runs"][0]["metrics"]["rmse_mps"]["value"].get<double>(), round_for_machines(*dob.rmse_mps.value()));
+  EXPECT_EQ(j["scenarios"][0]["runs"][0]["metrics"]["rmse_m"]["status"], "not_applicable");
+  EXPECT_EQ(j["scenarios"][0]["spec"]["unit"], "m/s");
+  EXPECT_EQ(j["scenarios"][0]["spec"]["step"].get<double>(), 1.0);
+  EXPECT_TRUE(contains(read(dir_ / "summary.csv"), format_fixed(*dob.rmse_mps.value(), kMachineDecimals)));
   // Fig 8's claims: dob recovers the speed within 1 s (0.80 s), bs stays 8 % short.
   EXPECT_EQ(j["scenarios"][0]["claims"][0]["verdict"], "reproduced");
   EXPECT_EQ(j["scenarios"][0]["claims"][1]["verdict"], "reproduced");

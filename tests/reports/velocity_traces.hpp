@@ -22,8 +22,8 @@ inline MetricSpec velocity_spec() {
   spec.axis = 0;
   spec.quantity = MeasuredQuantity::velocity;
   spec.step_time_s = kStepTime_s;
-  spec.initial_m = 0.0;
-  spec.target_m = kTarget_mps;
+  spec.initial = 0.0;
+  spec.target = kTarget_mps;
   spec.fault_onset_s = kGustTime_s;
   return spec;
 }

@@ -107,6 +107,8 @@ std::vector<reports::PaperClaim> claims_of(const faults::Scenario& s) {
     c.paper_figure = result.text;
     c.paper_sse_pct = result.sse_pct;
     c.inside_band = *result.inside_band;
+    c.within_s = result.within_s;
+    c.less_vibration_than = result.less_vibration_than;
     claims.push_back(std::move(c));
   }
   return claims;
@@ -137,7 +139,9 @@ std::vector<reports::ScenarioComparison> paper_comparisons(const MatrixSpec& spe
     for (const reports::PaperClaim& claim : claims_of(*scenario_of[i])) {
       const reports::RunComparison* run = out[i].find_run(claim.controller);
       reports::ClaimVerdict verdict;
-      if (run) verdict = reports::judge_claim(claim, run->metrics, out[i].spec);
+      const reports::RunComparison* rival =
+          claim.less_vibration_than.empty() ? nullptr : out[i].find_run(claim.less_vibration_than);
+      if (run) verdict = reports::judge_claim(claim, run->metrics, out[i].spec, rival ? &rival->metrics : nullptr);
       out[i].claims.push_back({claim, verdict});
     }
   }

@@ -60,9 +60,9 @@ reports::MetricSpec report_metric_spec(const faults::Scenario& scenario) {
   spec.axis = m.axis;
   spec.quantity = m.judges_velocity() ? reports::MeasuredQuantity::velocity : reports::MeasuredQuantity::position;
   spec.step_time_s = step.time_s;
-  spec.target_m = step.target;
+  spec.target = step.target;
   // The metric's own step (a hold, or a study that judges against a stated step) wins.
-  spec.initial_m = step.target - m.step();
+  spec.initial = step.target - m.step();
   // Recovery is measured from the disturbance: the scenario's settle_from_s when it comes after the
   // step (a fault present from the start is part of the plant, not an event), else the first onset
   // after the step.

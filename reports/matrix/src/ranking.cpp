@@ -76,7 +76,7 @@ Ranking ranking_of(const std::string& key, const std::string& family,
 }  // namespace
 
 const std::vector<std::string>& ranked_metric_keys() {
-  static const std::vector<std::string> keys{"sse_abs_pct", "settling_time_s", "recovery_time_s", "rmse_m"};
+  static const std::vector<std::string> keys{"sse_abs_pct", "settling_time_s", "recovery_time_s", "rmse_m", "rmse_mps"};
   return keys;
 }
 

@@ -163,13 +163,21 @@ struct MetricSpec {
 /// What the paper reports for one controller in this study (model.md section 6).
 struct PaperResult {
   std::string text;                  ///< as the paper says it, e.g. "SSE 10 %"
-  std::optional<double> sse_pct; ///< the steady-state error it reports, % of the step
+  std::optional<double> sse_pct;     ///< the steady-state error it reports, % of the step
   std::optional<bool> inside_band;   ///< whether it claims the response settles inside the band
+  /// "within 3 s": inside the band for good this long after the judged event (the disturbance
+  /// onset, or the step when there is none); only with inside_band true.
+  std::optional<double> within_s;
+  /// "less vibration" than this registered controller in the same study (reports' vibration
+  /// metric); empty: no such claim.
+  std::string less_vibration_than;
   template <class V>
   void visit(V& v) {
     v.text("text", text, Need::required);
     v.optional_number("sse_pct", sse_pct);
     v.optional_flag("inside_band", inside_band);
+    v.optional_number("within_s", within_s);
+    v.text("less_vibration_than", less_vibration_than, Need::optional);
   }
 };
 

@@ -15,8 +15,12 @@ struct PaperClaim {
   std::string paper_figure;              ///< the paper's words, printed beside ours: "SSE 10 %"
   std::optional<double> paper_sse_pct;   ///< the SSE the paper prints (% of the step), when it prints one
   bool inside_band = true;               ///< the paper says the response ends inside the band (true) or not
-  std::optional<double> within_s;        ///< the paper says it is back inside the band within this time
-                                         ///< after the fault ("within about 3 s" -> 3); only with inside_band
+  std::optional<double> within_s;        ///< the paper says it is inside the band for good within this
+                                         ///< time after the disturbance onset (spec.fault_onset_s), or after
+                                         ///< the step when there is none ("within about 3 s" -> 3); only
+                                         ///< with inside_band
+  std::string less_vibration_than;       ///< the paper says it vibrates less than this controller in the
+                                         ///< same scenario ("less vibration", Fig 14); empty: no such claim
 };
 
 enum class Verdict {
@@ -34,9 +38,13 @@ struct ClaimVerdict {
 };
 
 /// The claim's test. "Inside the band" means our sse_abs_pct <= spec.band_pct; with within_s it
-/// also needs recovery_time_s <= within_s. A claim that the response stays outside the band is
-/// reproduced when sse_abs_pct > spec.band_pct. An aborted flight (no SSE) reproduces no claim:
-/// the paper reports bounded responses for every controller.
-[[nodiscard]] ClaimVerdict judge_claim(const PaperClaim& claim, const FlightMetrics& ours, const MetricSpec& spec);
+/// also needs recovery_time_s <= within_s (settling_time_s when the spec has no fault onset). A
+/// claim that the response stays outside the band is reproduced when sse_abs_pct > spec.band_pct.
+/// With less_vibration_than it also needs our vibration (vibration_m, or vibration_mps for a
+/// velocity study) below `rival`'s, the named controller's metrics in the same scenario (null: not
+/// run there, so the claim is not_run). An aborted flight (no SSE) reproduces no claim: the paper
+/// reports bounded responses for every controller.
+[[nodiscard]] ClaimVerdict judge_claim(const PaperClaim& claim, const FlightMetrics& ours, const MetricSpec& spec,
+                                       const FlightMetrics* rival = nullptr);
 
 }  // namespace quadfault::reports

@@ -18,46 +18,48 @@ struct MetricColumn {
   std::string_view title;  ///< Markdown header: "Settling (s)"
   int decimals;            ///< Markdown decimals
   Metric FlightMetrics::*member;
-  /// Markdown header when the spec measures velocity, for the columns in m ("RMSE (m/s)");
-  /// none when the header is the same for both quantities.
-  std::optional<std::string_view> velocity_title;
-  std::string_view unit;     ///< as reports/SCHEMA.md states it: "s", "% of \\|step\\|", "m (m/s)"
+  std::string_view unit;     ///< as reports/SCHEMA.md states it: "s", "% of \\|step\\|", "m"
   std::string_view meaning;  ///< what it measures, one line (SCHEMA.md's metric table; metrics.hpp defines it)
   bool in_summary;           ///< a column of the summary tables (summary.md, results.md)
-
-  /// The Markdown header for a spec measuring `quantity`.
-  [[nodiscard]] constexpr std::string_view title_for(MeasuredQuantity quantity) const noexcept {
-    return quantity == MeasuredQuantity::velocity && velocity_title ? *velocity_title : title;
-  }
+  /// The study it applies to when it is in the spec's unit (the _m / _mps pairs); none: every study.
+  std::optional<MeasuredQuantity> only_for = std::nullopt;
 };
 
 /// Every metric of FlightMetrics, in table order: the one list every output (Markdown, CSV, JSON,
 /// the summaries, gates' metric names, "aborted" and "n/a" for every metric) is generated from;
 /// tests/reports/schema_test.cpp checks that reports/SCHEMA.md's metric table says the same.
 inline constexpr auto kMetricColumns = std::to_array<MetricColumn>({
-    {"settling_time_s", "Settling (s)", 2, &FlightMetrics::settling_time_s, std::nullopt, "s",
+    {"settling_time_s", "Settling (s)", 2, &FlightMetrics::settling_time_s, "s",
      "from the step until the response enters the band and stays there up to the fault onset (or the end)", true},
-    {"recovery_time_s", "Recovery (s)", 2, &FlightMetrics::recovery_time_s, std::nullopt, "s",
+    {"recovery_time_s", "Recovery (s)", 2, &FlightMetrics::recovery_time_s, "s",
      "from the fault onset until it enters the band and stays there to the end", true},
-    {"sse_abs_pct", "SSE (%)", 2, &FlightMetrics::sse_abs_pct, std::nullopt, "% of \\|step\\|",
+    {"sse_abs_pct", "SSE (%)", 2, &FlightMetrics::sse_abs_pct, "% of \\|step\\|",
      "time average of \\|y - target\\| over the final window", true},
-    {"sse_signed_pct", "Signed SSE (%)", 2, &FlightMetrics::sse_signed_pct, std::nullopt, "% of step",
+    {"sse_signed_pct", "Signed SSE (%)", 2, &FlightMetrics::sse_signed_pct, "% of step",
      "time average of (y - target) / step over the final window: negative means short of the target", false},
-    {"overshoot_pct", "Overshoot (%)", 1, &FlightMetrics::overshoot_pct, std::nullopt, "% of \\|step\\|",
+    {"overshoot_pct", "Overshoot (%)", 1, &FlightMetrics::overshoot_pct, "% of \\|step\\|",
      "largest excursion past the target before the fault", true},
-    {"rise_time_s", "Rise 10-90 (s)", 2, &FlightMetrics::rise_time_s, std::nullopt, "s",
+    {"rise_time_s", "Rise 10-90 (s)", 2, &FlightMetrics::rise_time_s, "s",
      "10 % to 90 % of the step, before the fault", false},
-    {"rmse_m", "RMSE (m)", 4, &FlightMetrics::rmse_m, "RMSE (m/s)", "m (m/s)",
-     "RMS of y - reference over the whole flight", false},
-    {"rmse_after_fault_m", "RMSE after fault (m)", 4, &FlightMetrics::rmse_after_fault_m, "RMSE after fault (m/s)",
-     "m (m/s)", "RMS of y - reference from the fault onset on", false},
-    {"peak_deviation_after_fault_m", "Peak dev. (m)", 4, &FlightMetrics::peak_deviation_after_fault_m,
-     "Peak dev. (m/s)", "m (m/s)", "largest \\|y - reference\\| from the fault onset on", false},
+    {"vibration_m", "Vibration (m)", 4, &FlightMetrics::vibration_m, "m",
+     "RMS of y - target about its mean over the final window (position studies)", false, MeasuredQuantity::position},
+    {"vibration_mps", "Vibration (m/s)", 4, &FlightMetrics::vibration_mps, "m/s",
+     "the same for a velocity study", false, MeasuredQuantity::velocity},
+    {"rmse_m", "RMSE (m)", 4, &FlightMetrics::rmse_m, "m", "RMS of y - reference over the whole flight (position studies)", false, MeasuredQuantity::position},
+    {"rmse_mps", "RMSE (m/s)", 4, &FlightMetrics::rmse_mps, "m/s", "the same for a velocity study", false, MeasuredQuantity::velocity},
+    {"rmse_after_fault_m", "RMSE after fault (m)", 4, &FlightMetrics::rmse_after_fault_m, "m",
+     "RMS of y - reference from the fault onset on (position studies)", false, MeasuredQuantity::position},
+    {"rmse_after_fault_mps", "RMSE after fault (m/s)", 4, &FlightMetrics::rmse_after_fault_mps, "m/s",
+     "the same for a velocity study", false, MeasuredQuantity::velocity},
+    {"peak_deviation_after_fault_m", "Peak dev. (m)", 4, &FlightMetrics::peak_deviation_after_fault_m, "m",
+     "largest \\|y - reference\\| from the fault onset on (position studies)", false, MeasuredQuantity::position},
+    {"peak_deviation_after_fault_mps", "Peak dev. (m/s)", 4, &FlightMetrics::peak_deviation_after_fault_mps, "m/s",
+     "the same for a velocity study", false, MeasuredQuantity::velocity},
     {"peak_deviation_after_fault_pct", "Peak dev. (%)", 1, &FlightMetrics::peak_deviation_after_fault_pct,
-     std::nullopt, "% of \\|step\\|", "the same in % of the step", true},
-    {"impact_speed_mps", "Impact (m/s)", 2, &FlightMetrics::impact_speed_mps, std::nullopt, "m/s",
+     "% of \\|step\\|", "the same in % of the step", true},
+    {"impact_speed_mps", "Impact (m/s)", 2, &FlightMetrics::impact_speed_mps, "m/s",
      "a crashed flight's descent speed when it touched the ground", false},
-    {"time_to_impact_s", "Time to impact (s)", 2, &FlightMetrics::time_to_impact_s, std::nullopt, "s",
+    {"time_to_impact_s", "Time to impact (s)", 2, &FlightMetrics::time_to_impact_s, "s",
      "a crashed flight's impact time minus the first fault's onset", false},
 });
 
@@ -75,8 +77,6 @@ inline constexpr auto kMetricColumns = std::to_array<MetricColumn>({
 /// Headers and cells for a chosen subset of columns (in the given order), for tables that put their
 /// own key columns in front. CSV gets two columns per metric: "<key>" and "<key>_status".
 [[nodiscard]] std::vector<std::string> markdown_headers(const std::vector<std::string_view>& keys);
-/// The same headers for a spec measuring `quantity` (MetricColumn::title_for: "RMSE (m/s)").
-[[nodiscard]] std::vector<std::string> markdown_headers(const std::vector<std::string_view>& keys, MeasuredQuantity quantity);
 [[nodiscard]] std::vector<std::string> markdown_cells(const FlightMetrics& m, const std::vector<std::string_view>& keys);
 [[nodiscard]] std::vector<std::string> csv_headers(const std::vector<std::string_view>& keys);
 [[nodiscard]] std::vector<std::string> csv_cells(const FlightMetrics& m, const std::vector<std::string_view>& keys);
@@ -85,6 +85,8 @@ inline constexpr auto kMetricColumns = std::to_array<MetricColumn>({
 
 /// Every key of kMetricColumns, in order.
 [[nodiscard]] std::vector<std::string_view> all_metric_keys();
+/// The keys that apply to a study of `quantity` (MetricColumn::only_for), in order.
+[[nodiscard]] std::vector<std::string_view> metric_keys_for(MeasuredQuantity quantity);
 /// The keys of the summary tables (MetricColumn::in_summary), in order.
 [[nodiscard]] std::vector<std::string_view> summary_metric_keys();
 

@@ -17,26 +17,25 @@ enum class MeasuredQuantity {
 };
 
 /// The step the metrics of metrics.hpp are measured against. The step size is
-/// step_m = target_m - initial_m (non-zero); the settling band is
-/// target_m +- band_pct / 100 * |step_m| (the paper's "2 % bounds", Fig 7).
+/// step() = target - initial (non-zero); the settling band is
+/// target +- band_pct / 100 * |step()| (the paper's "2 % bounds", Fig 7).
 ///
-/// Units: with quantity == velocity the fields named _m (initial_m, target_m, step_m(), band_m())
-/// hold m/s, not m (the names are kept so that one spec type serves both studies); unit() names
-/// the unit of the spec.
+/// Units: initial, target, step() and band() are in unit(): m for position, m/s for velocity
+/// (one spec type serves both studies, so their names carry no unit).
 struct MetricSpec {
   int axis = 2;                                ///< world axis measured: 0 = x, 1 = y, 2 = z (Z up)
-  double step_time_s = 0.0;                    ///< time the reference starts to move from initial_m to target_m
-  double initial_m = 0.0;                      ///< position (velocity: m/s) on `axis` before the step
-  double target_m = 1.0;                       ///< position (velocity: m/s) on `axis` the reference settles at
+  double step_time_s = 0.0;                    ///< time the reference starts to move from initial to target
+  double initial = 0.0;                        ///< position (velocity: m/s) on `axis` before the step
+  double target = 1.0;                         ///< position (velocity: m/s) on `axis` the reference settles at
   std::optional<double> fault_onset_s;         ///< first time a fault acts; none for a fault-free flight
-  double band_pct = 2.0;                      ///< half-width of the settling band in % of |step_m|, (0, 100)
+  double band_pct = 2.0;                       ///< half-width of the settling band in % of |step()|, (0, 100)
   double final_window_s = 2.0;                 ///< length of the final window of the steady-state error
   /// End of that window (s); none: the end of the flight. A scenario that judges the steady state
   /// before a later event (a payload removed at 14 s) ends the window there.
   std::optional<double> window_end_s;
   MeasuredQuantity quantity = MeasuredQuantity::position;  ///< the signal judged on `axis`
 
-  [[nodiscard]] double step_m() const noexcept { return target_m - initial_m; }
+  [[nodiscard]] double step() const noexcept { return target - initial; }
   /// The steady-state window [start, end] of a flight whose last sample is at t_end_s:
   /// end = min(window_end_s, t_end_s) (t_end_s without window_end_s), start = max(end - final_window_s, step_time_s).
   [[nodiscard]] double window_end(double t_end_s) const noexcept {
@@ -46,14 +45,14 @@ struct MetricSpec {
     return std::max(window_end(t_end_s) - final_window_s, step_time_s);
   }
   /// Half-width of the settling band (m; m/s for velocity).
-  [[nodiscard]] double band_m() const noexcept;
-  /// "m" for position, "m/s" for velocity: the unit of initial_m, target_m, step_m() and band_m().
+  [[nodiscard]] double band() const noexcept;
+  /// "m" for position, "m/s" for velocity: the unit of initial, target, step() and band().
   [[nodiscard]] std::string_view unit() const noexcept;
   /// The judged signal y_k of `sample` on `axis`: pos_m[axis] or vel_mps[axis].
   [[nodiscard]] double measured(const plant::TraceSample& sample) const noexcept;
   /// The reference r_k of `sample` on `axis`. Position: the recorded ref_pos_m[axis]. Velocity: the
-  /// trace records no reference velocity, so r_k is the step itself, initial_m for
-  /// t_k < step_time_s and target_m from step_time_s on.
+  /// trace records no reference velocity, so r_k is the step itself, initial for
+  /// t_k < step_time_s and target from step_time_s on.
   [[nodiscard]] double reference(const plant::TraceSample& sample) const noexcept;
   /// Throws core::InvalidParameter (a std::invalid_argument) naming the field, its value and the rule.
   void validate() const;

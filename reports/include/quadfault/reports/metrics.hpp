@@ -6,13 +6,15 @@
 // y_k = MetricSpec::measured and r_k = MetricSpec::reference of sample k: for the position quantity
 // (the default) y_k = pos_m[axis] and r_k = ref_pos_m[axis]; for the velocity quantity (the
 // speed-control study, Fig 8) y_k = vel_mps[axis] and, since the trace records no reference
-// velocity, r_k is the velocity step itself: initial_m before step_time_s, target_m from it on.
-// With S = MetricSpec::step_m(), T = target_m and B = MetricSpec::band_m():
+// velocity, r_k is the velocity step itself: initial before step_time_s, target from it on.
+// With S = MetricSpec::step(), T = MetricSpec::target and B = MetricSpec::band():
 //   e_k = y_k - T      the error against the target (band metrics: settling, SSE, overshoot, rise),
 //   d_k = y_k - r_k    the tracking error against the commanded reference (RMSE, peak deviation),
-// and t_end = t_{N-1}. Every metric below named _m holds m/s for the velocity quantity (the unit of
-// MetricSpec::unit()); the % and s metrics are the same for both quantities. Between samples every signal is linear in time (linear interpolation); that
-// is the only interpolation used, for threshold crossings and for time averages (trapezoid rule).
+// and t_end = t_{N-1}. The metrics in the spec's unit come in pairs: the _m member for a position
+// study and the _mps member for a velocity study, the other one not_applicable; the % and s
+// metrics are the same for both quantities. Between samples every signal is linear in time (linear
+// interpolation); that is the only interpolation used, for threshold crossings and for time
+// averages (trapezoid rule).
 //
 // A metric that cannot be measured says why in its status and holds no value (never a zero or a
 // made-up number): see MetricStatus.
@@ -91,18 +93,27 @@ struct FlightMetrics {
   /// Overshoot (% of |S|): max(0, max over pre-fault post-step samples of e_k / S) times 100;
   /// 0 when the response never passes the target. Sample maxima, no interpolation.
   Metric overshoot_pct;
-  /// Rise time (s), 10-90 %: with progress p = (y - initial_m) / S, the first time p reaches 0.9
+  /// Rise time (s), 10-90 %: with progress p = (y - initial) / S, the first time p reaches 0.9
   /// minus the first time it reaches 0.1, each linearly interpolated between the post-step samples
   /// around the crossing (the first post-step sample's time if it already is at the level), searched
   /// in the pre-fault window. never_reached if either level is not reached there.
   Metric rise_time_s;
-  /// RMSE (m; m/s for velocity) of the tracking error d over the whole trace: sqrt of the time average of d^2
+  /// Vibration (m): the RMS of e about its mean over the steady-state error's window, sqrt of the
+  /// time average of (e - ebar)^2 with ebar the time average of e there (trapezoid rule): how much
+  /// the response moves about where it sits (the paper's "less vibration", Fig 14).
+  /// not_applicable as sse_abs_pct.
+  Metric vibration_m;
+  Metric vibration_mps;  ///< the same for a velocity study (m/s)
+  /// RMSE (m) of the tracking error d over the whole trace: sqrt of the time average of d^2
   /// (trapezoid rule). not_applicable with fewer than two samples.
   Metric rmse_m;
-  /// RMSE (m; m/s for velocity) of d over the post-fault samples [fault_onset_s, t_end]. not_applicable without fault.
+  Metric rmse_mps;  ///< the same for a velocity study (m/s)
+  /// RMSE (m) of d over the post-fault samples [fault_onset_s, t_end]. not_applicable without fault.
   Metric rmse_after_fault_m;
-  /// Peak deviation (m; m/s for velocity) after the fault: max |d_k| over post-fault samples (sample maximum).
+  Metric rmse_after_fault_mps;  ///< the same for a velocity study (m/s)
+  /// Peak deviation (m) after the fault: max |d_k| over post-fault samples (sample maximum).
   Metric peak_deviation_after_fault_m;
+  Metric peak_deviation_after_fault_mps;  ///< the same for a velocity study (m/s)
   /// The same peak deviation in % of |S|.
   Metric peak_deviation_after_fault_pct;
   /// Impact speed (m/s): the descent speed at the ground contact that crashed the flight

@@ -19,9 +19,9 @@ struct ScenarioFiles {
   std::vector<std::string> notes;   ///< why images are missing
 };
 
-/// {"axis": "z", "step_time_s": .., "initial_m": .., "target_m": .., "step_m": .., "band_pct": ..,
-///  "band_m": .., "final_window_s": .., "fault_onset_s": number or null}, then "quantity": "velocity"
-/// for a spec measuring velocity (no key for position; the _m values then hold m/s).
+/// {"axis": "z", "step_time_s": .., "unit": "m" or "m/s", "initial": .., "target": .., "step": ..,
+///  "band_pct": .., "band": .., "final_window_s": .., "fault_onset_s": number or null}, then
+/// "quantity": "velocity" for a spec measuring velocity (no key for position).
 [[nodiscard]] nlohmann::ordered_json spec_json(const MetricSpec& spec);
 
 /// One scenario: id, title, spec, runs (controller, outcome, message, end_time_s, sample_count,
