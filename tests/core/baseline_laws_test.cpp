@@ -24,6 +24,20 @@ constexpr double kMass = 0.547, kG = 9.81;
 const qc::RotorCurve kRotor{};
 double max_thrust_N() { return 4.0 * kRotor.thrust_N(kRotor.max_speed_rpm); }
 Quat about(const qc::Vec3& axis, double angle_rad) { return Quat(Eigen::AngleAxisd(angle_rad, axis.normalized())); }
+/// A circle of radius 1 m at height 1 m, w rad/s, yaw rate yaw_rate_radps, at t: x_d = (cos wt,
+/// sin wt, 1) and its derivatives to snap (for the flatness feed-forward tests).
+qc::Reference circle_at(double t, double w, double yaw_rate_radps) {
+  const double c = std::cos(w * t), s = std::sin(w * t);
+  qc::Reference ref;
+  ref.pos_m = qc::Vec3(c, s, 1.0);
+  ref.vel_mps = qc::Vec3(-w * s, w * c, 0.0);
+  ref.acc_mps2 = qc::Vec3(-w * w * c, -w * w * s, 0.0);
+  ref.jerk_mps3 = qc::Vec3(w * w * w * s, -w * w * w * c, 0.0);
+  ref.snap_mps4 = qc::Vec3(w * w * w * w * c, w * w * w * w * s, 0.0);
+  ref.yaw_rad = yaw_rate_radps * t;
+  ref.yaw_rate_radps = yaw_rate_radps;
+  return ref;
+}
 }  // namespace
 
 // ---------------------------------------------------------------- second-order Butterworth
@@ -269,15 +283,15 @@ TEST(Se3, FlatnessRatesMatchTheNumericalDerivativeOfTheDesiredAttitude) {
   const qb::Se3Position pos(qb::Se3Gains{}, kMass, kG);
   const double w = 1.5, yaw_rate = 0.3;
   auto command_at = [&](double t) {
+    const qc::Reference ref = circle_at(t, w, yaw_rate);
     qb::Se3PositionInput in;
-    const double c = std::cos(w * t), s = std::sin(w * t);
-    in.pos_d_m = qc::Vec3(c, s, 1.0);
-    in.vel_d_mps = qc::Vec3(-w * s, w * c, 0.0);
-    in.acc_d_mps2 = qc::Vec3(-w * w * c, -w * w * s, 0.0);
-    in.jerk_d_mps3 = qc::Vec3(w * w * w * s, -w * w * w * c, 0.0);
-    in.snap_d_mps4 = qc::Vec3(w * w * w * w * c, w * w * w * w * s, 0.0);
-    in.yaw_d_rad = yaw_rate * t;
-    in.yaw_rate_d_radps = yaw_rate;
+    in.pos_d_m = ref.pos_m;
+    in.vel_d_mps = ref.vel_mps;
+    in.acc_d_mps2 = ref.acc_mps2;
+    in.jerk_d_mps3 = ref.jerk_mps3;
+    in.snap_d_mps4 = ref.snap_mps4;
+    in.yaw_d_rad = ref.yaw_rad;
+    in.yaw_rate_d_radps = ref.yaw_rate_radps;
     in.pos_m = in.pos_d_m;
     in.vel_mps = in.vel_d_mps;
     qb::Se3PositionOutput out;
@@ -521,15 +535,7 @@ TEST(RegisteredBaselines, Se3SendsItsFlatnessRatesAndTracksThemOnBoard) {
   const qc::ControllerPair se3 = qc::make_controller("se3", qc::default_gains("se3"), v);
   const double w = 1.5, yaw_rate = 0.3;
   auto command_at = [&](double t) {
-    const double c = std::cos(w * t), s = std::sin(w * t);
-    qc::Reference ref;
-    ref.pos_m = qc::Vec3(c, s, 1.0);
-    ref.vel_mps = qc::Vec3(-w * s, w * c, 0.0);
-    ref.acc_mps2 = qc::Vec3(-w * w * c, -w * w * s, 0.0);
-    ref.jerk_mps3 = qc::Vec3(w * w * w * s, -w * w * w * c, 0.0);
-    ref.snap_mps4 = qc::Vec3(w * w * w * w * c, w * w * w * w * s, 0.0);
-    ref.yaw_rad = yaw_rate * t;
-    ref.yaw_rate_radps = yaw_rate;
+    const qc::Reference ref = circle_at(t, w, yaw_rate);
     qc::PositionMeasurement m;
     m.pos_m = ref.pos_m;
     m.vel_mps = ref.vel_mps;

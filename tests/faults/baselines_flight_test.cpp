@@ -82,6 +82,32 @@ class FixedCommand final : public core::PositionController {
   core::AttitudeCommand cmd_;
 };
 
+/// A roll step of roll_d from hover, flown by `controller`'s attitude part alone (Bullet plant at
+/// 1 kHz, 500 Hz on board, the trace at every physics step): its 10-90 % rise time and peak as a
+/// fraction of the step.
+struct RollStep {
+  double rise_s = -1.0;
+  double peak = 0.0;
+};
+RollStep fly_roll_step(std::string_view controller, double roll_d, double duration_s) {
+  plant::FlightModel config = hover_config(plant::PlantKind::bullet, duration_s);
+  config.trace_decimation = 1;
+  FixedCommand ground(core::AttitudeCommand::from_euler(core::Vec3(roll_d, 0.0, 0.0), 0.547 * 9.81 / std::cos(roll_d)));
+  core::ControllerPair pair = core::make_controller(controller, core::default_gains(controller), config.vehicle);
+  const plant::FlightResult r = plant::fly(config, ground, *pair.attitude);
+  EXPECT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
+  double t10 = -1.0, t90 = -1.0;
+  RollStep step;
+  for (const plant::TraceSample& t : r.trace) {
+    const double p = t.euler_rad.x() / roll_d;
+    if (t10 < 0.0 && p >= 0.1) t10 = t.t_s;
+    if (t90 < 0.0 && p >= 0.9) t90 = t.t_s;
+    step.peak = std::max(step.peak, p);
+  }
+  if (t10 > 0.0 && t90 > 0.0) step.rise_s = t90 - t10;
+  return step;
+}
+
 TEST(BaselineFlight, Se3AttitudeStepHasThePredictedRiseTimeAndNoOvershoot) {
   // Linearised roll loop of Lee's eq 16 with the gains per unit inertia (k_R = 544, k_Omega = 46.64)
   // behind the rotor lag of eq 2 (tau = 0.017 s, on the torque for a small step):
@@ -105,25 +131,12 @@ TEST(BaselineFlight, Se3AttitudeStepHasThePredictedRiseTimeAndNoOvershoot) {
   }
   EXPECT_NEAR(model_rise_s, 0.1285, 0.001);
 
-  const double roll_d = 0.05;
-  plant::FlightModel config = hover_config(plant::PlantKind::bullet, 0.8);
-  config.trace_decimation = 1;
-  FixedCommand ground(core::AttitudeCommand::from_euler(core::Vec3(roll_d, 0.0, 0.0), 0.547 * 9.81 / std::cos(roll_d)));
-  core::ControllerPair se3 = core::make_controller("se3", core::default_gains("se3"), config.vehicle);
-  const plant::FlightResult r = plant::fly(config, ground, *se3.attitude);
-  ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
-  double t10 = -1.0, t90 = -1.0, peak = 0.0;
-  for (const plant::TraceSample& t : r.trace) {
-    const double p = t.euler_rad.x() / roll_d;
-    if (t10 < 0.0 && p >= 0.1) t10 = t.t_s;
-    if (t90 < 0.0 && p >= 0.9) t90 = t.t_s;
-    peak = std::max(peak, p);
-  }
-  ASSERT_GT(t10, 0.0);
-  ASSERT_GT(t90, 0.0);
-  std::printf("se3 roll step: rise %.4f s (model %.4f s), peak %.4f of the step\n", t90 - t10, model_rise_s, peak);
+  const RollStep flown = fly_roll_step("se3", 0.05, 0.8);
+  ASSERT_GT(flown.rise_s, 0.0);
+  const double peak = flown.peak;
+  std::printf("se3 roll step: rise %.4f s (model %.4f s), peak %.4f of the step\n", flown.rise_s, model_rise_s, peak);
   // Tolerance: the 1 ms trace sampling on each crossing and the 2 ms on-board hold: 5 ms.
-  EXPECT_NEAR(t90 - t10, model_rise_s, 0.005);
+  EXPECT_NEAR(flown.rise_s, model_rise_s, 0.005);
   EXPECT_LT(peak, 1.005);  // no overshoot (0.5 %: the step's own sampling and the thrust nonlinearity)
   EXPECT_GT(peak, 0.98);
 }
@@ -187,26 +200,13 @@ TEST(BaselineFlight, PidRateLoopBandwidthAndRollStepMatchTheLinearModel) {
 
   EXPECT_NEAR(model_rise_s, 0.2374, 0.0005);  // and no overshoot: model_peak 0.9958
 
-  plant::FlightModel config = hover_config(plant::PlantKind::bullet, 1.0);
-  config.trace_decimation = 1;
-  FixedCommand ground(core::AttitudeCommand::from_euler(core::Vec3(roll_d, 0.0, 0.0), 0.547 * 9.81 / std::cos(roll_d)));
-  core::ControllerPair pid = core::make_controller("pid", core::default_gains("pid"), config.vehicle);
-  const plant::FlightResult r = plant::fly(config, ground, *pid.attitude);
-  ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
-  double t10 = -1.0, t90 = -1.0, peak = 0.0;
-  for (const plant::TraceSample& t : r.trace) {
-    const double p = t.euler_rad.x() / roll_d;
-    if (t10 < 0.0 && p >= 0.1) t10 = t.t_s;
-    if (t90 < 0.0 && p >= 0.9) t90 = t.t_s;
-    peak = std::max(peak, p);
-  }
-  ASSERT_GT(t10, 0.0);
-  ASSERT_GT(t90, 0.0);
-  std::printf("pid roll step: rise %.4f s (model %.4f s), peak %.4f (model %.4f)\n", t90 - t10, model_rise_s, peak,
-              model_peak);
+  const RollStep flown = fly_roll_step("pid", roll_d, 1.0);
+  ASSERT_GT(flown.rise_s, 0.0);
+  std::printf("pid roll step: rise %.4f s (model %.4f s), peak %.4f (model %.4f)\n", flown.rise_s, model_rise_s,
+              flown.peak, model_peak);
   // Tolerance as for se3: the 1 ms trace sampling and the 2 ms on-board hold, 5 ms.
-  EXPECT_NEAR(t90 - t10, model_rise_s, 0.005);
-  EXPECT_NEAR(peak, model_peak, 0.01);
+  EXPECT_NEAR(flown.rise_s, model_rise_s, 0.005);
+  EXPECT_NEAR(flown.peak, model_peak, 0.01);
 }
 
 TEST(BaselineFlight, PidIntegralRemovesAConstantWindErrorThatPAloneKeeps) {
