@@ -59,3 +59,25 @@ TEST(PaperClaims, TimedAndVibrationClaimsReachTheVerdicts) {
   EXPECT_NE(fig14.find(",not_reproduced,"), std::string::npos) << fig14;
   EXPECT_NE(fig14.find("but vibration 0.0053 m >= bs's 0.0051 m"), std::string::npos) << fig14;
 }
+
+TEST(PaperClaims, ADescendingStepIsJudgedInItsOwnDirection) {
+  // fig14 ramps x from 0.6 m down to -0.25 m with metric step_m 0.85: the judged step runs from
+  // 0.6 to -0.25 (step() = -0.85). Read as +0.85 from -1.1 m (before this was fixed), the start
+  // itself counted as 100 % overshoot and the rise as 0 s.
+  const fs::path root(QUADFAULT_SOURCE_DIR);
+  const qm::MatrixSpec spec = qm::parse_matrix_file(root / "reports/matrices/paper.yaml", root / "faults/catalog");
+  for (const qm::Cell& c : qm::expand(spec)) {
+    if (c.id != "fig14~dob") continue;
+    const quadfault::reports::MetricSpec m = qm::report_metric_spec(c.flown);
+    EXPECT_EQ(m.initial, 0.6);
+    EXPECT_EQ(m.target, -0.25);
+    EXPECT_NEAR(m.step(), -0.85, 1e-15);
+    const qm::CellRun run = qm::run_cell(c, spec.digest);
+    ASSERT_TRUE(run.result.metrics.overshoot_pct.ok());
+    EXPECT_LT(*run.result.metrics.overshoot_pct.value(), 10.0);
+    ASSERT_TRUE(run.result.metrics.rise_time_s.ok());
+    EXPECT_GT(*run.result.metrics.rise_time_s.value(), 1.0);  // a 0.25 m/s ramp over 0.85 m: 80 % of it takes 2.7 s
+    return;
+  }
+  FAIL() << "no fig14~dob cell";
+}

@@ -61,8 +61,11 @@ reports::MetricSpec report_metric_spec(const faults::Scenario& scenario) {
   spec.quantity = m.judges_velocity() ? reports::MeasuredQuantity::velocity : reports::MeasuredQuantity::position;
   spec.step_time_s = step.time_s;
   spec.target = step.target;
-  // The metric's own step (a hold, or a study that judges against a stated step) wins.
-  spec.initial = step.target - m.step();
+  // The step's size is the metric's own (a hold, or a study that judges against a stated step);
+  // its direction is the reference's (fig14 ramps from x = 0.6 m down to -0.25 m: a step of
+  // -0.85 m, not +0.85 m from -1.1 m).
+  const double direction = step.target < step.initial ? -1.0 : 1.0;
+  spec.initial = step.target - direction * m.step();
   // Recovery is measured from the disturbance: the scenario's settle_from_s when it comes after the
   // step (a fault present from the start is part of the plant, not an event), else the first onset
   // after the step.
