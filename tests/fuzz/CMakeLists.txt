@@ -5,6 +5,7 @@
 # is also a libFuzzer executable, <target>_fuzz, which .ci/run fuzzes for a bounded time.
 set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions)
 set(seeds_scenario ${regressions}/scenario ${PROJECT_SOURCE_DIR}/faults/catalog ${PROJECT_SOURCE_DIR}/faults/tracking
+                   ${PROJECT_SOURCE_DIR}/faults/failures
                    ${PROJECT_SOURCE_DIR}/tests/data/scenarios)
 set(seeds_matrix ${regressions}/matrix ${PROJECT_SOURCE_DIR}/reports/matrices ${PROJECT_SOURCE_DIR}/tests/data/matrix)
 set(seeds_trace_csv ${regressions}/trace_csv ${CMAKE_CURRENT_SOURCE_DIR}/seeds/trace_csv)
