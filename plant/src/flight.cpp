@@ -67,6 +67,28 @@ core::Vec3 true_disturbance(const core::VehicleParams& nominal, const core::Vec3
          executing.thrust_N / nominal.mass_kg * z_axis;
 }
 
+/// A loop that runs every `every` physics steps, from step 0: due() is k % every == 0 for the k-th
+/// call, counted down instead of divided.
+class Tick {
+ public:
+  explicit Tick(long every) noexcept : every_(every) {}
+  /// Whether the loop runs at this step; call once per physics step.
+  bool due() noexcept {
+    if (left_ > 0) {
+      --left_;
+      return false;
+    }
+    left_ = every_ - 1;
+    return true;
+  }
+  /// Whether it runs at the next step (after this step's due()).
+  [[nodiscard]] bool due_next() const noexcept { return left_ == 0; }
+
+ private:
+  long every_;
+  long left_ = 0;
+};
+
 /// One flight of `model` on `plant`: the steps 1-5 above, one function each. Every member function
 /// that can end the flight returns false after setting the outcome.
 template <class Plant>
@@ -78,20 +100,22 @@ class FlightLoop {
 
   void run() {
     attitude_.reset();
+    Tick mocap(ticks_.mocap_every), position(ticks_.position_every), attitude(ticks_.attitude_every),
+        trace(ticks_.trace_every);
     for (long k = 0;; ++k) {
       const double t_s = static_cast<double>(k) * ticks_.dt_s;
       const PlantState& s = plant_.state();
-      const bool mocap_tick = k % ticks_.mocap_every == 0, attitude_tick = k % ticks_.attitude_every == 0,
-                 trace_tick = k % ticks_.trace_every == 0;
+      const bool mocap_tick = mocap.due(), position_tick = position.due(), attitude_tick = attitude.due(),
+                 trace_tick = trace.due();
       // Euler angles only on the ticks that read them (three inverse trig calls).
       const core::Vec3 euler_rad =
           mocap_tick || attitude_tick || trace_tick ? euler_from_rotation(s.R_WB) : core::Vec3::Zero();
       if (mocap_tick) sample_motion_capture(k, t_s, s, euler_rad);
-      if (k % ticks_.position_every == 0 && !step_ground_station(t_s)) return;
+      if (position_tick && !step_ground_station(t_s)) return;
       if (attitude_tick && !step_vehicle(t_s, s, euler_rad)) return;
       if (trace_tick) record(t_s, s, euler_rad);
       if (k == ticks_.total_steps) break;
-      if (!step_physics(k, t_s)) return;
+      if (!step_physics(k, t_s, trace.due_next())) return;
     }
     data_.result.end_time_s = static_cast<double>(ticks_.total_steps) * ticks_.dt_s;
     // Flipped but never reached the ground: the flip was the divergence.
@@ -157,13 +181,14 @@ class FlightLoop {
 
   /// 5. The faults' condition, one physics step, the divergence check, and eq 18's w over the step
   /// when the next step is traced.
-  bool step_physics(long k, double t_s) {
+  bool step_physics(long k, double t_s, bool next_is_traced) {
     const PlantState& s = plant_.state();
-    data_.condition = VehicleCondition{};
-    const PerturbationContext ctx{t_s, ticks_.dt_s, s.pos_W_m, s.vel_W_mps, s.rotor_speed_rpm};
-    for (const auto& p : data_.vehicle_perturbations) p->apply(ctx, data_.rng.vehicle, data_.condition);
+    if (!data_.vehicle_perturbations.empty()) {  // without any, the condition stays nominal
+      data_.condition = VehicleCondition{};
+      const PerturbationContext ctx{t_s, ticks_.dt_s, s.pos_W_m, s.vel_W_mps, s.rotor_speed_rpm};
+      for (const auto& p : data_.vehicle_perturbations) p->apply(ctx, data_.rng.vehicle, data_.condition);
+    }
     const core::Vec3 vel_before = s.vel_W_mps;
-    const bool next_is_traced = (k + 1) % ticks_.trace_every == 0;
     const double yaw_before_rad = next_is_traced ? std::atan2(s.R_WB(1, 0), s.R_WB(0, 0)) : 0.0;
     plant_.step(data_.rotor_cmd.speed_rpm, data_.condition);
 

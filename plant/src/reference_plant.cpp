@@ -45,25 +45,30 @@ struct StepLoads {
   double torque_B_Nm[3] = {0.0, 0.0, 0.0};
   double drag_coeff_kgpm[3] = {0.0, 0.0, 0.0};  ///< k times the drag multiplier
   double wind_W_mps[3] = {0.0, 0.0, 0.0};
+  bool in_plane_force = false;  ///< force_B_N has X or Y components (a rotor imbalance)
 };
 
 /// Eq 3 for the rigid-body states under loads held over the stage, written out in scalars (this
-/// is the reference plant's inner loop: four calls per physics step).
-void derivative(const BodyState& x, const ReferencePlant::Mass& mass, const StepLoads& loads,
-                double gravity_mps2, BodyState& dx) noexcept {
+/// is the reference plant's inner loop: four times per physics step, inlined into step()). The
+/// products that are exactly zero are skipped (the same sums: adding 0 changes nothing): those of
+/// the in-plane force without an imbalance, and the off-diagonal inertia without products of
+/// inertia.
+[[gnu::always_inline]] inline void derivative(const BodyState& x, const ReferencePlant::Mass& mass,
+                                              const StepLoads& loads, double gravity_mps2, BodyState& dx) noexcept {
   const double w = x[kQuat], a = x[kQuat + 1], b = x[kQuat + 2], c = x[kQuat + 3];
   const double s = 2.0 / (w * w + a * a + b * b + c * c);
   const double fx = loads.force_B_N[0], fy = loads.force_B_N[1], fz = loads.force_B_N[2];
-  const double inv_m = 1.0 / mass.mass_kg;
   // v' = (R f_B + drag) / M - g e_z, R = R(q / |q|).
-  const double f_W[3] = {
-      (1.0 - s * (b * b + c * c)) * fx + s * (a * b - w * c) * fy + s * (a * c + w * b) * fz,
-      s * (a * b + w * c) * fx + (1.0 - s * (a * a + c * c)) * fy + s * (b * c - w * a) * fz,
-      s * (a * c - w * b) * fx + s * (b * c + w * a) * fy + (1.0 - s * (a * a + b * b)) * fz};
+  double f_W[3] = {s * (a * c + w * b) * fz, s * (b * c - w * a) * fz, (1.0 - s * (a * a + b * b)) * fz};
+  if (loads.in_plane_force) {
+    f_W[0] = (1.0 - s * (b * b + c * c)) * fx + s * (a * b - w * c) * fy + f_W[0];
+    f_W[1] = s * (a * b + w * c) * fx + (1.0 - s * (a * a + c * c)) * fy + f_W[1];
+    f_W[2] = s * (a * c - w * b) * fx + s * (b * c + w * a) * fy + f_W[2];
+  }
   for (int i = 0; i < 3; ++i) {
     const double air_mps = x[kVel + i] - loads.wind_W_mps[i];
     dx[kPos + i] = x[kVel + i];
-    dx[kVel + i] = (f_W[i] - loads.drag_coeff_kgpm[i] * air_mps * std::abs(air_mps)) * inv_m;
+    dx[kVel + i] = (f_W[i] - loads.drag_coeff_kgpm[i] * air_mps * std::abs(air_mps)) * mass.inv_mass_per_kg;
   }
   dx[kVel + 2] -= gravity_mps2;
   // q' = q (x) (0, omega_B) / 2.
@@ -75,6 +80,13 @@ void derivative(const BodyState& x, const ReferencePlant::Mass& mass, const Step
   // J omega' = tau - omega x J omega.
   const Mat3& J = mass.inertia_B_kgm2;
   const Mat3& Ji = mass.inertia_inv_B;
+  if (mass.principal_axes) {
+    const double h[3] = {J(0, 0) * p, J(1, 1) * q, J(2, 2) * r};
+    dx[kOmega] = Ji(0, 0) * (loads.torque_B_Nm[0] - (q * h[2] - r * h[1]));
+    dx[kOmega + 1] = Ji(1, 1) * (loads.torque_B_Nm[1] - (r * h[0] - p * h[2]));
+    dx[kOmega + 2] = Ji(2, 2) * (loads.torque_B_Nm[2] - (p * h[1] - q * h[0]));
+    return;
+  }
   const double h[3] = {J(0, 0) * p + J(0, 1) * q + J(0, 2) * r, J(1, 0) * p + J(1, 1) * q + J(1, 2) * r,
                        J(2, 0) * p + J(2, 1) * q + J(2, 2) * r};
   const double net[3] = {loads.torque_B_Nm[0] - (q * h[2] - r * h[1]), loads.torque_B_Nm[1] - (r * h[0] - p * h[2]),
@@ -83,13 +95,31 @@ void derivative(const BodyState& x, const ReferencePlant::Mass& mass, const Step
 }
 
 /// x + h k, state by state.
-BodyState advanced(const BodyState& x, double h, const BodyState& k) noexcept {
+[[gnu::always_inline]] inline BodyState advanced(const BodyState& x, double h, const BodyState& k) noexcept {
   BodyState out;
   for (int i = 0; i < kStates; ++i) out[i] = x[i] + h * k[i];
   return out;
 }
 
+/// The angle in [-pi, pi); one already there is returned as it is (floor of [0, 1) is 0), without the
+/// floor and division.
+/// Classic RK4 on the rigid body over one step h, the loads as they are at the stage times 0, h/2
+/// (the second and third stages) and h; q renormalised.
+BodyState rk4_step(const BodyState& x, const ReferencePlant::Mass& mass, const StepLoads& start,
+                   const StepLoads& middle, const StepLoads& end, double gravity_mps2, double h) noexcept {
+  BodyState k1, k2, k3, k4;
+  derivative(x, mass, start, gravity_mps2, k1);
+  derivative(advanced(x, 0.5 * h, k1), mass, middle, gravity_mps2, k2);
+  derivative(advanced(x, 0.5 * h, k2), mass, middle, gravity_mps2, k3);
+  derivative(advanced(x, h, k3), mass, end, gravity_mps2, k4);
+  BodyState next;
+  for (int i = 0; i < kStates; ++i) next[i] = x[i] + (h / 6.0) * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
+  Eigen::Map<core::Vec4>(next.data() + kQuat).normalize();
+  return next;
+}
+
 double wrapped(double angle_rad) noexcept {
+  if (angle_rad >= -kPi && angle_rad < kPi) return angle_rad;
   return angle_rad - 2.0 * kPi * std::floor((angle_rad + kPi) / (2.0 * kPi));
 }
 
@@ -105,9 +135,12 @@ Eigen::Map<core::Vec3> segment3(BodyState& x, int i) noexcept { return Eigen::Ma
 }  // namespace
 
 ReferencePlant::ReferencePlant(const PlantConfig& config, const PlantInitialState& initial)
-    : config_((config.validate(), config)) {
+    : config_((config.validate(), config)),
+      thrust_power_(config_.rotor.thrust_exponent),
+      torque_power_(config_.rotor.torque_exponent) {
   lag_decay_half_ = std::exp(-0.5 * config_.dt_s / config_.rotor_time_constant_s);
   lag_decay_ = lag_decay_half_ * lag_decay_half_;
+  lag_mean_gain_ = config_.rotor_time_constant_s / config_.dt_s * (1.0 - lag_decay_);
   segment3(body_, kPos) = initial.pos_W_m;
   segment3(body_, kVel) = initial.vel_W_mps;
   body_[kQuat] = std::cos(0.5 * initial.yaw_rad);
@@ -138,9 +171,14 @@ void ReferencePlant::set_mass(const VehicleCondition& condition) noexcept {
     first_moment += m.mass_kg * m.offset_B_m;
     inertia_origin += point_inertia(m.mass_kg, m.offset_B_m);
   }
+  mass_.inv_mass_per_kg = 1.0 / mass_.mass_kg;
   mass_.com_B_m = first_moment / mass_.mass_kg;
   mass_.inertia_B_kgm2 = inertia_origin - point_inertia(mass_.mass_kg, mass_.com_B_m);
   mass_.inertia_inv_B = mass_.inertia_B_kgm2.inverse();
+  const auto off_diagonal_zero = [](const Mat3& m) {
+    return m(0, 1) == 0.0 && m(0, 2) == 0.0 && m(1, 0) == 0.0 && m(1, 2) == 0.0 && m(2, 0) == 0.0 && m(2, 1) == 0.0;
+  };
+  mass_.principal_axes = off_diagonal_zero(mass_.inertia_B_kgm2) && off_diagonal_zero(mass_.inertia_inv_B);
 
   segment3(body_, kPos) = origin_W + R_WB * mass_.com_B_m;
   segment3(body_, kVel) = origin_vel_W + omega_W.cross(R_WB * mass_.com_B_m);
@@ -160,12 +198,14 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
   const double h = config_.dt_s;
   const core::RotorCurve& curve = config_.rotor;
   core::Vec4 cmd_rpm = rotor_cmd_rpm.cwiseMax(curve.min_speed_rpm).cwiseMin(curve.max_speed_rpm);
-  // Each rotor's lag: tau, e^(-h/2/tau), e^(-h/tau) (a slow rotor has its own tau).
-  double tau[4], decay_half[4], decay[4];
+  // Each rotor's lag: tau, e^(-h/2/tau), e^(-h/tau), tau (1 - e^(-h/tau)) / h (a slow rotor has
+  // its own tau).
+  double tau[4], decay_half[4], decay[4], mean_gain[4];
   for (int i = 0; i < 4; ++i) {
     tau[i] = config_.rotor_time_constant_s;
     decay_half[i] = lag_decay_half_;
     decay[i] = lag_decay_;
+    mean_gain[i] = lag_mean_gain_;
   }
   if (condition.rotor_failures) {
     for (int i = 0; i < 4; ++i) {
@@ -182,26 +222,23 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
         tau[i] *= condition.rotor_lag_factor[r];
         decay_half[i] = std::exp(-0.5 * h / tau[i]);
         decay[i] = decay_half[i] * decay_half[i];
+        mean_gain[i] = tau[i] / h * (1.0 - decay[i]);
       }
     }
   }
   const core::Vec4 gap_rpm = rotor_speed_rpm_ - cmd_rpm;
   // Eq 2 exactly: the mean of c + g e^(-t/tau) over [0, h] is c + g tau (1 - e^(-h/tau)) / h.
   core::Vec4 mean_rpm;
-  for (int i = 0; i < 4; ++i) mean_rpm[i] = cmd_rpm[i] + (tau[i] / h * (1.0 - decay[i])) * gap_rpm[i];
+  for (int i = 0; i < 4; ++i) mean_rpm[i] = cmd_rpm[i] + mean_gain[i] * gap_rpm[i];
 
-  // Eq 34-35 at the mean speed, one logarithm per rotor: Omega^e = exp(e ln Omega); a stopped
-  // rotor (mean speed 0) carries nothing.
+  // Eq 34-35 at the mean speed (Omega^e by core::FixedPower: inline, relative error < 1e-15 against
+  // std::pow, without its call's latency); a stopped rotor (mean speed 0) carries nothing.
   double F[4], M[4];
   for (int i = 0; i < 4; ++i) {
     const double e = condition.rotor_efficiency[static_cast<std::size_t>(i)];
-    if (!(mean_rpm[i] > 0.0)) {
-      F[i] = M[i] = 0.0;
-      continue;
-    }
-    const double ln_speed = std::log(mean_rpm[i]);
-    F[i] = e * curve.thrust_coeff * std::exp(curve.thrust_exponent * ln_speed);
-    M[i] = e * curve.torque_coeff * std::exp(curve.torque_exponent * ln_speed);
+    const bool running = mean_rpm[i] > 0.0;
+    F[i] = running ? e * curve.thrust_coeff * thrust_power_(mean_rpm[i]) : 0.0;
+    M[i] = running ? e * curve.torque_coeff * torque_power_(mean_rpm[i]) : 0.0;
   }
   const double L = config_.vehicle.arm_m;
   const double U1 = F[0] + F[1] + F[2] + F[3];
@@ -220,10 +257,13 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
   // Imbalance forces at the stage times 0, h/2, h: the phase integrates Omega(t) exactly.
   bool imbalanced = false;
   for (double a : condition.rotor_imbalance_N) imbalanced = imbalanced || a != 0.0;
-  StepLoads stage_loads[3] = {loads, loads, loads};
+  const double g = config_.vehicle.gravity_mps2;
+  BodyState next;
   if (imbalanced) {
+    loads.in_plane_force = true;
+    StepLoads turned[3] = {loads, loads, loads};
     const double times[3] = {0.0, 0.5 * h, h};
-    for (int s = 0; s < 3; ++s)
+    for (int s = 0; s < 3; ++s) {
       for (int i = 0; i < 4; ++i) {
         const double amplitude_N = condition.rotor_imbalance_N[static_cast<std::size_t>(i)];
         if (amplitude_N == 0.0) continue;
@@ -233,22 +273,15 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
         const core::Vec3 f_B = amplitude_N * core::Vec3(std::cos(phase), std::sin(phase), 0.0);
         const core::Vec3 tau_B = (core::Vec3(kHubX[i] * L, kHubY[i] * L, 0.0) - c).cross(f_B);
         for (int k = 0; k < 3; ++k) {
-          stage_loads[s].force_B_N[k] += f_B[k];
-          stage_loads[s].torque_B_Nm[k] += tau_B[k];
+          turned[s].force_B_N[k] += f_B[k];
+          turned[s].torque_B_Nm[k] += tau_B[k];
         }
       }
+    }
+    next = rk4_step(body_, mass_, turned[0], turned[1], turned[2], g, h);
+  } else {
+    next = rk4_step(body_, mass_, loads, loads, loads, g, h);
   }
-
-  // Classic RK4 on the rigid body.
-  const double g = config_.vehicle.gravity_mps2;
-  BodyState k1, k2, k3, k4;
-  derivative(body_, mass_, stage_loads[0], g, k1);
-  derivative(advanced(body_, 0.5 * h, k1), mass_, stage_loads[1], g, k2);
-  derivative(advanced(body_, 0.5 * h, k2), mass_, stage_loads[1], g, k3);
-  derivative(advanced(body_, h, k3), mass_, stage_loads[2], g, k4);
-  BodyState next;
-  for (int i = 0; i < kStates; ++i) next[i] = body_[i] + (h / 6.0) * (k1[i] + 2.0 * (k2[i] + k3[i]) + k4[i]);
-  Eigen::Map<core::Vec4>(next.data() + kQuat).normalize();
 
   floor_contact_ = config_.ground_enabled && origin_height_m(next, c) < kBodyHalfHeight_m;
   if (floor_contact_) {

@@ -1,12 +1,15 @@
 #pragma once
 // An independent plant (no Bullet, none of BulletPlant's code): the rigid-body equations of eq 3
 // with full rotation (unit quaternion) integrated by classic Runge-Kutta 4, the rotor lag of eq 2
-// solved exactly, the rotor curves of eq 34-35 and the payloads' mass properties computed here in
-// its own few lines. Cross-checks fly it beside BulletPlant; sweeps use it as the fast plant.
+// solved exactly, the rotor curves of eq 34-35 (powers by core's FixedPower kernel) and the payloads'
+// mass properties computed here in its own few lines. Cross-checks fly it beside BulletPlant; sweeps
+// use it as the fast plant.
 #include <array>
 #include <cstdint>
 
 #include <Eigen/Core>
+
+#include "quadfault/core/fixed_power.hpp"
 
 #include "quadfault/plant/perturbation.hpp"
 #include "quadfault/plant/plant_state.hpp"
@@ -49,9 +52,11 @@ class ReferencePlant {
   /// Mass, combined centre of mass (from the body origin) and inertia about it, body axes.
   struct Mass {
     double mass_kg = 0.0;
+    double inv_mass_per_kg = 0.0;  ///< 1 / mass_kg
     core::Vec3 com_B_m = core::Vec3::Zero();
     Mat3 inertia_B_kgm2 = Mat3::Identity();
     Mat3 inertia_inv_B = Mat3::Identity();
+    bool principal_axes = true;  ///< both tensors diagonal (exactly: no products of inertia)
   };
 
  private:
@@ -59,7 +64,9 @@ class ReferencePlant {
   void read_state() noexcept;
 
   PlantConfig config_;
+  core::FixedPower thrust_power_, torque_power_;  ///< Omega^eF, Omega^eM (eq 34-35)
   double lag_decay_half_ = 0.0, lag_decay_ = 0.0;  ///< e^(-h/2/tau), e^(-h/tau)
+  double lag_mean_gain_ = 0.0;                      ///< tau (1 - e^(-h/tau)) / h: eq 2's mean over a step
   BodyState body_{};
   Mass mass_;
   core::Vec4 rotor_speed_rpm_ = core::Vec4::Zero();
