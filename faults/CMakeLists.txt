@@ -70,7 +70,9 @@ add_library(quadfault_faults
   src/turbulence.cpp
   src/rotor_selection.cpp
   src/fault_spec.cpp
+  src/metric_spec.cpp
   src/scenario.cpp
+  src/scenario_judging.cpp
   src/scenario_error.cpp
   src/input_file.cpp
   src/yaml_reader.cpp

@@ -1,13 +1,12 @@
 # quadfault::reports: metrics, comparison tables (Markdown, CSV, JSON) and gnuplot plots.
-# It reads the plant's data contract (quadfault/plant/trace.hpp, plant::to_string of an outcome) and
-# core's value types, so it links quadfault::plant and quadfault::core.
+# It judges a trace (the plant's data contract, quadfault/plant/trace.hpp) with the scenario's own
+# judging spec (quadfault/faults/metric_spec.hpp), so it links quadfault::faults, ::plant and ::core.
 add_library(quadfault_reports
   src/atomic_file.cpp
   src/claims.cpp
   src/comparison.cpp
   src/gnuplot.cpp
   src/metric_columns.cpp
-  src/metric_spec.cpp
   src/metrics.cpp
   src/number_format.cpp
   src/plots.cpp
@@ -25,7 +24,7 @@ target_include_directories(quadfault_reports
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(quadfault_reports
-  PUBLIC quadfault::plant quadfault::core Eigen3::Eigen nlohmann_json::nlohmann_json
+  PUBLIC quadfault::faults quadfault::plant quadfault::core Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt quadfault::warnings)
 
 add_subdirectory(matrix)

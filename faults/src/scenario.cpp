@@ -30,13 +30,6 @@ void validate_name(const std::string& name) {
   if (const auto problem = name_problem(name)) throw InvalidParameter("name", name, *problem);
 }
 
-void validate_time(std::string_view key, double t_s, double duration_s) {
-  require_finite(key, t_s);
-  if (!(t_s >= 0.0 && t_s <= duration_s))
-    throw InvalidParameter(std::string(key), number_text(t_s),
-                       fmt::format("must be in [0, duration_s = {}]", number_text(duration_s)));
-}
-
 void validate_reference(const ReferenceSpec& reference, double duration_s) {
   struct Check {
     double duration_s;
@@ -112,23 +105,6 @@ void validate_flight_setup(const Scenario& s) {
   }
 }
 
-void validate_metric(const MetricSpec& metric, double duration_s) {
-  if (metric.step_m.has_value() == metric.step_mps.has_value())
-    throw InvalidParameter("step_m", metric.step_m ? number_text(*metric.step_m) : "",
-                       "give exactly one of step_m (judge position) and step_mps (judge velocity)");
-  if (metric.step_m) require_positive("step_m", *metric.step_m);
-  if (metric.step_mps) require_positive("step_mps", *metric.step_mps);
-  validate_time("window_from_s", metric.window_from_s, duration_s);
-  validate_time("window_to_s", metric.window_to_s, duration_s);
-  if (!(metric.window_to_s > metric.window_from_s))
-    throw InvalidParameter("window_to_s", number_text(metric.window_to_s),
-                       fmt::format("must be after window_from_s ({})", number_text(metric.window_from_s)));
-  require_finite("band_pct", metric.band_pct);
-  if (!(metric.band_pct > 0.0 && metric.band_pct <= 100.0))
-    throw InvalidParameter("band_pct", number_text(metric.band_pct), "must be in (0, 100]");
-  if (metric.settle_from_s) validate_time("settle_from_s", *metric.settle_from_s, duration_s);
-}
-
 void validate_paper(const PaperFigures& paper) {
   const std::vector<std::string> known = core::controller_names();
   for (const auto& [controller, result] : paper.results) {
@@ -192,7 +168,7 @@ void validate(const Scenario& s) {
                          fmt::format("more than {} payloads (VehicleCondition::kMaxAttached)",
                                      plant::VehicleCondition::kMaxAttached));
   }
-  if (!is_trajectory(s.reference)) within("metric.", [&] { validate_metric(s.metric, s.duration_s); });
+  if (!is_trajectory(s.reference)) within("metric.", [&] { s.metric.validate(s.duration_s); });
   if (s.tracking) within("tracking.", [&] { validate_tracking(*s.tracking, s.duration_s); });
   if (s.paper) within("paper.", [&] { validate_paper(*s.paper); });
   validate_flight_setup(s);

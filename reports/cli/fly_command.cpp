@@ -59,8 +59,8 @@ std::string metrics_summary(const faults::Scenario& scenario, const plant::Fligh
   std::string line;
   if (!faults::is_trajectory(scenario.reference))
     line += fmt::format("; SSE {} of the step, RMSE on {} {}", value(j.step.sse_abs_pct, " %"),
-                        reports::axis_name(scenario.metric.axis),
-                        scenario.metric.judges_velocity() ? value(j.step.rmse_mps, " m/s") : value(j.step.rmse_m, " m"));
+                        faults::axis_name(scenario.metric.axis),
+                        scenario.metric.quantity() == faults::MeasuredQuantity::velocity ? value(j.step.rmse_mps, " m/s") : value(j.step.rmse_m, " m"));
   if (j.tracking) line += "; " + reports::tracking_summary_line(*j.tracking, matrix::tracking_spec_of(scenario));
   if (j.tracking && fault_free)
     line += fmt::format("; fault-induced: RMSE 3D {} m, SSE {}, peak deviation from the fault-free path {} m",

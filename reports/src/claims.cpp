@@ -18,7 +18,7 @@ std::string_view to_string(Verdict verdict) noexcept {
 namespace {
 
 /// The band part of the claim (and its time), as judge_claim documents it.
-ClaimVerdict judge_band(const PaperClaim& claim, const FlightMetrics& ours, const MetricSpec& spec) {
+ClaimVerdict judge_band(const PaperClaim& claim, const FlightMetrics& ours, const faults::MetricSpec& spec) {
   const std::string band = format_fixed(spec.band_pct, 2);
   if (!ours.sse_abs_pct.ok()) {
     return {Verdict::not_reproduced,
@@ -48,13 +48,13 @@ ClaimVerdict judge_band(const PaperClaim& claim, const FlightMetrics& ours, cons
   return {Verdict::reproduced, fmt::format("SSE {} % <= {} % band, {} {} s <= {} s", sse, band, what, time, bound)};
 }
 
-const Metric& vibration_of(const FlightMetrics& m, const MetricSpec& spec) {
-  return spec.quantity == MeasuredQuantity::velocity ? m.vibration_mps : m.vibration_m;
+const Metric& vibration_of(const FlightMetrics& m, const faults::MetricSpec& spec) {
+  return spec.quantity() == faults::MeasuredQuantity::velocity ? m.vibration_mps : m.vibration_m;
 }
 
 }  // namespace
 
-ClaimVerdict judge_claim(const PaperClaim& claim, const FlightMetrics& ours, const MetricSpec& spec,
+ClaimVerdict judge_claim(const PaperClaim& claim, const FlightMetrics& ours, const faults::MetricSpec& spec,
                          const FlightMetrics* rival) {
   ClaimVerdict verdict = judge_band(claim, ours, spec);
   if (claim.less_vibration_than.empty() || verdict.verdict != Verdict::reproduced) return verdict;

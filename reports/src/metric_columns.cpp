@@ -84,7 +84,7 @@ std::vector<std::string_view> all_metric_keys() {
   return keys;
 }
 
-std::vector<std::string_view> metric_keys_for(MeasuredQuantity quantity) {
+std::vector<std::string_view> metric_keys_for(faults::MeasuredQuantity quantity) {
   std::vector<std::string_view> keys;
   for (const MetricColumn& c : kMetricColumns)
     if (!c.only_for || *c.only_for == quantity) keys.push_back(c.key);

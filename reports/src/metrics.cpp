@@ -20,7 +20,7 @@ struct AxisSeries {
   std::vector<double> t_s, e, d, progress;
 };
 
-AxisSeries extract(const plant::FlightResult& flight, const MetricSpec& spec) {
+AxisSeries extract(const plant::FlightResult& flight, const faults::MetricSpec& spec) {
   AxisSeries s;
   const std::size_t n = flight.trace.size();
   s.t_s.reserve(n);
@@ -69,7 +69,7 @@ Metric rms_from(const AxisSeries& s, double t0_s) {
 }
 
 /// Settling, SSE, overshoot and rise time: the step-response part.
-void measure_step(const AxisSeries& s, const MetricSpec& spec, FlightMetrics& m) {
+void measure_step(const AxisSeries& s, const faults::MetricSpec& spec, FlightMetrics& m) {
   const double step = spec.step();
   const double step_abs = std::abs(step);
 
@@ -107,7 +107,7 @@ void measure_step(const AxisSeries& s, const MetricSpec& spec, FlightMetrics& m)
 }
 
 /// Recovery, RMSE and peak deviation after the fault.
-void measure_fault(const AxisSeries& s, const MetricSpec& spec, FlightMetrics& m) {
+void measure_fault(const AxisSeries& s, const faults::MetricSpec& spec, FlightMetrics& m) {
   if (!spec.fault_onset_s) return;
   const double onset_s = *spec.fault_onset_s;
   m.recovery_time_s = settling_from(s, onset_s, s.t_s.size(), spec.band());
@@ -134,10 +134,10 @@ constexpr std::pair<Metric FlightMetrics::*, Metric FlightMetrics::*> kUnitPairs
 
 /// Measured into the _m members; a velocity study's values move to the _mps members, and the
 /// other quantity's members say not_applicable.
-void assign_units(const MetricSpec& spec, FlightMetrics& m) {
+void assign_units(const faults::MetricSpec& spec, FlightMetrics& m) {
   for (const auto& [position, velocity] : kUnitPairs) {
-    if (spec.quantity == MeasuredQuantity::velocity) m.*velocity = m.*position;
-    (spec.quantity == MeasuredQuantity::velocity ? m.*position : m.*velocity) = Metric();
+    if (spec.quantity() == faults::MeasuredQuantity::velocity) m.*velocity = m.*position;
+    (spec.quantity() == faults::MeasuredQuantity::velocity ? m.*position : m.*velocity) = Metric();
   }
 }
 
@@ -163,8 +163,8 @@ void measure_impact(const plant::FlightResult& flight, const std::optional<doubl
     m.time_to_impact_s = Metric::of(flight.impact->t_s - *fault_onset_s);
 }
 
-FlightMetrics compute_metrics(const plant::FlightResult& flight, const MetricSpec& spec) {
-  spec.validate();
+FlightMetrics compute_metrics(const plant::FlightResult& flight, const faults::MetricSpec& spec) {
+  spec.validate_resolved();
   FlightMetrics m;
   m.outcome = flight.outcome;
   m.message = flight.message;

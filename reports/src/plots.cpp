@@ -13,13 +13,13 @@ namespace quadfault::reports {
 namespace {
 
 /// Columns of the data file, one index block per run. The measured column holds pos_m or vel_mps
-/// (MetricSpec::measured), the reference column ref_pos_m or the velocity step (MetricSpec::reference).
+/// (faults::MetricSpec::measured), the reference column ref_pos_m or the velocity step (faults::MetricSpec::reference).
 constexpr int kColumnTime = 1, kColumnMeasured = 2, kColumnReference = 3, kColumnEstimate = 4, kColumnTrue = 5;
 
 std::string data_file(const ScenarioReportInput& s) {
   const auto axis = static_cast<Eigen::Index>(s.spec.axis);
-  const bool velocity = s.spec.quantity == MeasuredQuantity::velocity;
-  std::string out = fmt::format("# quadfault plot data, scenario {}, axis {}\n", s.id, axis_name(s.spec.axis));
+  const bool velocity = s.spec.quantity() == faults::MeasuredQuantity::velocity;
+  std::string out = fmt::format("# quadfault plot data, scenario {}, axis {}\n", s.id, faults::axis_name(s.spec.axis));
   out += fmt::format("# one block per controller: t_s {} dist_est_mps2 dist_true_mps2 (non-finite samples left out)\n",
                      velocity ? "vel_mps ref_vel_mps" : "pos_m ref_pos_m");
   for (std::size_t i = 0; i < s.runs.size(); ++i) {
@@ -56,7 +56,7 @@ double zoom_half_height(const ScenarioReportInput& s) {
   return half;
 }
 
-std::string fault_marker(const MetricSpec& spec) {
+std::string fault_marker(const faults::MetricSpec& spec) {
   if (!spec.fault_onset_s) return "unset arrow 1\nunset label 1\n";
   const std::string at = format_fixed(*spec.fault_onset_s, 4);
   return fmt::format(
@@ -67,7 +67,7 @@ std::string fault_marker(const MetricSpec& spec) {
 
 /// The plot commands of the response figure (two panels), without terminal and output.
 std::string response_body(const ScenarioReportInput& s, const std::string& data) {
-  const MetricSpec& spec = s.spec;
+  const faults::MetricSpec& spec = s.spec;
   const std::string upper = format_fixed(spec.target + spec.band(), 6);
   const std::string lower = format_fixed(spec.target - spec.band(), 6);
   std::string curves = fmt::format(
@@ -79,8 +79,8 @@ std::string response_body(const ScenarioReportInput& s, const std::string& data)
     curves += fmt::format(", \\\n  {} index {} using {}:{} with lines linewidth 2 linecolor {} title {}", gnuplot_string(data), i,
                           kColumnTime, kColumnMeasured, i + 1, gnuplot_string(s.runs[i].controller));
   }
-  const std::string ylabel = spec.quantity == MeasuredQuantity::velocity ? fmt::format("v{} (m/s)", axis_name(spec.axis))
-                                                                          : fmt::format("{} (m)", axis_name(spec.axis));
+  const std::string ylabel = spec.quantity() == faults::MeasuredQuantity::velocity ? fmt::format("v{} (m/s)", faults::axis_name(spec.axis))
+                                                                          : fmt::format("{} (m)", faults::axis_name(spec.axis));
   const double zoom = zoom_half_height(s);
   return fmt::format(
       "set multiplot layout 2, 1 title {title}\n"
@@ -106,7 +106,7 @@ std::string observer_body(const ScenarioReportInput& s, const std::string& data,
   }
   return fmt::format(
       "set title {}\nset grid\nset key outside right top\nset xlabel 't (s)'\nset ylabel 'disturbance on {} (m/s^2)'\n{}plot {}\n",
-      gnuplot_string(s.title + ": observer estimate vs true disturbance"), axis_name(s.spec.axis), fault_marker(s.spec), curves);
+      gnuplot_string(s.title + ": observer estimate vs true disturbance"), faults::axis_name(s.spec.axis), fault_marker(s.spec), curves);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ void validate(const ScenarioReportInput& scenario) {
   if (!file_name_safe(scenario.id))
     throw std::invalid_argument(fmt::format("scenario id '{}': must match [A-Za-z0-9_.=~-]+ and not start with '.'", scenario.id));
   try {
-    scenario.spec.validate();
+    scenario.spec.validate_resolved();
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(fmt::format("scenario '{}': {}", scenario.id, e.what()));
   }

@@ -14,9 +14,9 @@ Json optional_number(const std::optional<double>& v) { return v ? number(*v) : J
 
 }  // namespace
 
-Json spec_json(const MetricSpec& spec) {
+Json spec_json(const faults::MetricSpec& spec) {
   Json j;
-  j["axis"] = axis_name(spec.axis);
+  j["axis"] = faults::axis_name(spec.axis);
   j["step_time_s"] = number(spec.step_time_s);
   // initial, target, step and band are in `unit`: m, or m/s for a velocity study (issue 14: no
   // velocity in a key named _m).
@@ -26,13 +26,12 @@ Json spec_json(const MetricSpec& spec) {
   j["step"] = number(spec.step());
   j["band_pct"] = number(spec.band_pct);
   j["band"] = number(spec.band());
-  j["final_window_s"] = number(spec.final_window_s);
+  j["final_window_s"] = number(spec.window_length_s());
   j["fault_onset_s"] = optional_number(spec.fault_onset_s);
   // Only for velocity: version-1 files written before the key existed have none, so a reader takes
   // a missing key as "position" in any case (reports/SCHEMA.md).
-  if (spec.quantity != MeasuredQuantity::position) j["quantity"] = to_string(spec.quantity);
-  // Likewise only when set: absent means the window ends with the flight.
-  if (spec.window_end_s) j["window_end_s"] = number(*spec.window_end_s);
+  if (spec.quantity() != faults::MeasuredQuantity::position) j["quantity"] = to_string(spec.quantity());
+  j["window_end_s"] = number(spec.window_to_s);
   return j;
 }
 

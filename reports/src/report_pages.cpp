@@ -24,22 +24,21 @@ constexpr std::string_view kVelocityGuide =
 
 bool any_velocity(const std::vector<ScenarioComparison>& scenarios) {
   return std::any_of(scenarios.begin(), scenarios.end(),
-                     [](const ScenarioComparison& s) { return s.spec.quantity == MeasuredQuantity::velocity; });
+                     [](const ScenarioComparison& s) { return s.spec.quantity() == faults::MeasuredQuantity::velocity; });
 }
 
-std::string settings_table(const MetricSpec& spec) {
+std::string settings_table(const faults::MetricSpec& spec) {
   Table t;
   t.header = {"Setting", "Value"};
   const std::string_view unit = spec.unit();
-  t.add_row({"axis", std::string(axis_name(spec.axis))});
-  if (spec.quantity == MeasuredQuantity::velocity)
+  t.add_row({"axis", std::string(faults::axis_name(spec.axis))});
+  if (spec.quantity() == faults::MeasuredQuantity::velocity)
     t.add_row({"measured", "velocity (vel_mps) against the velocity step (the trace records no reference velocity)"});
   t.add_row({"step", fmt::format("{} {} -> {} {} at {} s", format_fixed(spec.initial, 3), unit, format_fixed(spec.target, 3),
                                  unit, format_fixed(spec.step_time_s, 2))});
   t.add_row({"band", fmt::format("+-{} % of the step = +-{} {}", format_fixed(spec.band_pct, 1), format_fixed(spec.band(), 4), unit)});
-  t.add_row({"final window (SSE)", spec.window_end_s ? fmt::format("{} s ending at {} s", format_fixed(spec.final_window_s, 2),
-                                                                   format_fixed(*spec.window_end_s, 2))
-                                                     : fmt::format("{} s", format_fixed(spec.final_window_s, 2))});
+  t.add_row({"final window (SSE)", fmt::format("{} s ending at {} s", format_fixed(spec.window_length_s(), 2),
+                                                format_fixed(spec.window_to_s, 2))});
   t.add_row({"fault onset", spec.fault_onset_s ? fmt::format("{} s", format_fixed(*spec.fault_onset_s, 2)) : "none"});
   return to_markdown(t);
 }

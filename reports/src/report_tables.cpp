@@ -70,7 +70,7 @@ RowVerdict row_verdict(const ScenarioComparison& scenario, const std::string& co
   return out;
 }
 
-std::string claim_text(const PaperClaim& claim, const MetricSpec& spec) {
+std::string claim_text(const PaperClaim& claim, const faults::MetricSpec& spec) {
   const std::string band = format_fixed(spec.band_pct, 2);
   if (!claim.inside_band) return fmt::format("outside {} % band", band);
   std::string text = fmt::format("inside {} % band", band);
@@ -146,7 +146,7 @@ Table claims_csv_table(const std::vector<ScenarioComparison>& scenarios) {
 }
 
 Table scenario_metrics_markdown_table(const ScenarioComparison& scenario) {
-  const std::vector<std::string_view> keys = metric_keys_for(scenario.spec.quantity);
+  const std::vector<std::string_view> keys = metric_keys_for(scenario.spec.quantity());
   Table t;
   t.header = joined({"Controller", "Outcome"}, markdown_headers(keys));
   t.header.emplace_back("Message");

@@ -131,7 +131,7 @@ double disturbance_error_percent(const Scenario& faulted, std::string_view contr
   for (std::size_t i = 0; i < std::min(a.trace.size(), b.trace.size()); ++i) {
     const double t = a.trace[i].t_s;
     if (t < faulted.metric.window_from_s || t > faulted.metric.window_to_s) continue;
-    worst = std::max(worst, std::abs(100.0 * (a.trace[i].pos_m[axis] - b.trace[i].pos_m[axis]) / faulted.metric.step()));
+    worst = std::max(worst, std::abs(100.0 * (a.trace[i].pos_m[axis] - b.trace[i].pos_m[axis]) / faulted.metric.step_size()));
   }
   return worst;
 }

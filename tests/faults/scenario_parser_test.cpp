@@ -73,13 +73,46 @@ TEST(ScenarioParser, ReadsEveryField) {
   EXPECT_EQ(std::get<SensorNoiseParams>(s.faults[7]).accel_std_mps2, 0.0);  // absent: no accelerometer noise
   EXPECT_EQ(s.metric.axis, 0);
   EXPECT_EQ(s.metric.step_m, 0.75);
-  EXPECT_FALSE(s.metric.judges_velocity());
+  EXPECT_EQ(s.metric.quantity(), MeasuredQuantity::position);
   EXPECT_EQ(s.metric.settle_from_s, 4.0);
   ASSERT_TRUE(s.paper.has_value());
   EXPECT_EQ(s.paper->section, "5.3.4");
   EXPECT_EQ(s.paper->results.at("dob").inside_band, true);
   EXPECT_EQ(s.paper->results.at("bs").text, "SSE about 5 %");
   EXPECT_FALSE(s.paper->results.at("bs").sse_pct.has_value());
+}
+
+TEST(ScenarioParser, ResolveMetricPlacesTheFilesStepOnTheReference) {
+  // kFull ramps x from 0.5 m down to -0.25 m from 1 s; its metric block says step_m 0.75 and
+  // settle_from_s 4. Resolved: the step starts at 1 s, descends (initial = -0.25 + 0.75 = 0.5), and
+  // recovery counts from 4 s. The faults start at 0, 2 and 3 s.
+  Scenario s = parse_scenario_text(kFull, "full.yaml");
+  MetricSpec m = resolve_metric(s);
+  EXPECT_EQ(m.step_time_s, 1.0);
+  EXPECT_EQ(m.initial, 0.5);
+  EXPECT_EQ(m.target, -0.25);
+  EXPECT_EQ(m.step(), -0.75);
+  EXPECT_EQ(m.fault_onset_s, 4.0);
+  EXPECT_EQ(m.band(), 0.015);  // 2 % of 0.75 m
+  EXPECT_EQ(m.unit(), "m");
+  // The file's window [7, 12]; a flight that ends at 10 s is judged over [5, 10].
+  EXPECT_EQ(m.window_start(12.0), 7.0);
+  EXPECT_EQ(m.window_end(12.0), 12.0);
+  EXPECT_EQ(m.window_start(10.0), 5.0);
+  EXPECT_EQ(m.window_end(10.0), 10.0);
+  EXPECT_NO_THROW(m.validate_resolved());
+  // Without settle_from_s, or with one before the step, recovery counts from the first fault after
+  // the step (2 s): faults present from the start are part of the plant.
+  s.metric.settle_from_s.reset();
+  EXPECT_EQ(resolve_metric(s).fault_onset_s, 2.0);
+  s.metric.settle_from_s = 0.5;
+  EXPECT_EQ(resolve_metric(s).fault_onset_s, 2.0);
+  EXPECT_EQ(first_fault_onset(s), 0.0);
+  EXPECT_EQ(first_fault_onset(s, 2.0), 3.0);
+  EXPECT_EQ(first_fault_onset(s, 3.0), std::nullopt);
+  // The parsed block itself holds only the file's fields: nothing is resolved at read time.
+  EXPECT_EQ(s.metric.target, 0.0);
+  EXPECT_EQ(s.metric.fault_onset_s, std::nullopt);
 }
 
 TEST(ScenarioParser, ErrorNamesFileLineColumnKeyValueAndReason) {

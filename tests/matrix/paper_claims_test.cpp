@@ -68,7 +68,7 @@ TEST(PaperClaims, ADescendingStepIsJudgedInItsOwnDirection) {
   const qm::MatrixSpec spec = qm::parse_matrix_file(root / "reports/matrices/paper.yaml", root / "faults/catalog");
   for (const qm::Cell& c : qm::expand(spec)) {
     if (c.id != "fig14~dob") continue;
-    const quadfault::reports::MetricSpec m = qm::report_metric_spec(c.flown);
+    const quadfault::faults::MetricSpec m = quadfault::faults::resolve_metric(c.flown);
     EXPECT_EQ(m.initial, 0.6);
     EXPECT_EQ(m.target, -0.25);
     EXPECT_NEAR(m.step(), -0.85, 1e-15);

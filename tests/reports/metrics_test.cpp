@@ -12,7 +12,10 @@
 namespace quadfault::reports {
 namespace {
 
+using faults::MeasuredQuantity;
+using faults::MetricSpec;
 using testing::exponential_approach;
+using testing::judge_last_seconds;
 using testing::sampled_flight;
 using testing::second_order_step;
 using testing::step_reference;
@@ -44,6 +47,8 @@ MetricSpec step_spec(int axis, double step_time_s, double initial_m, double targ
   spec.initial = initial_m;
   spec.target = target_m;
   spec.fault_onset_s = fault_onset_s;
+  spec.step_m = std::abs(target_m - initial_m);
+  judge_last_seconds(spec);
   return spec;
 }
 
@@ -67,7 +72,7 @@ TEST(Metrics, SteadyStateErrorWindowStartIsInterpolated) {
   // integral is 0.5 * (0.05 + 0.1) * 0.5 + 0.5 * (0.1 + 0.3) * 1 = 0.2375, mean 0.2375 / 1.5 =
   // 0.158333.. -> 15.8333 % of S = 1. Exact up to rounding: tolerance 1e-12.
   MetricSpec spec = unit_step_spec();
-  spec.final_window_s = 1.5;
+  judge_last_seconds(spec, 1.5);
   const FlightMetrics m = compute_metrics(hand_trace({0.0, 0.0, 0.1, 0.3}), spec);
   EXPECT_NEAR(value(m.sse_abs_pct), 0.2375 / 1.5 * 100.0, 1e-12);
   EXPECT_NEAR(value(m.sse_signed_pct), 0.2375 / 1.5 * 100.0, 1e-12);
@@ -257,17 +262,17 @@ TEST(MetricSpec, ValidateNamesTheField) {
   MetricSpec spec = unit_step_spec();
   spec.target = spec.initial;
   try {
-    spec.validate();
+    spec.validate_resolved();
     FAIL() << "a zero step must be rejected";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("MetricSpec.target = 0: must differ from initial"), std::string::npos) << e.what();
   }
   spec = unit_step_spec();
   spec.axis = 3;
-  EXPECT_THROW(spec.validate(), std::invalid_argument);
+  EXPECT_THROW(spec.validate_resolved(), std::invalid_argument);
   spec = unit_step_spec();
   spec.band_pct = 0.0;
-  EXPECT_THROW(spec.validate(), std::invalid_argument);
+  EXPECT_THROW(spec.validate_resolved(), std::invalid_argument);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@
 namespace quadfault::reports {
 namespace {
 
+using faults::MetricSpec;
 using testing::sampled_flight;
 using testing::second_order_step;
 using testing::step_reference;
@@ -111,6 +112,8 @@ MetricSpec spec_of(int axis, double initial_m, double target_m, double fault_ons
   spec.initial = initial_m;
   spec.target = target_m;
   spec.fault_onset_s = fault_onset_s;
+  spec.step_m = std::abs(target_m - initial_m);
+  testing::judge_last_seconds(spec);
   return spec;
 }
 

@@ -4,11 +4,21 @@
 #include <cmath>
 #include <functional>
 
+#include "quadfault/faults/metric_spec.hpp"
 #include "quadfault/plant/trace.hpp"
 
 namespace quadfault::reports::testing {
 
 using Signal = std::function<double(double t_s)>;
+
+/// Judges the steady state over the last length_s of a flight, whatever its length: the window's end
+/// lies past every synthetic flight, so MetricSpec::window_end slides it back to the last sample (as
+/// for a flight that ends early).
+inline void judge_last_seconds(faults::MetricSpec& spec, double length_s = 2.0) {
+  constexpr double kPastEveryFlight_s = 1.0e6;
+  spec.window_to_s = kPastEveryFlight_s;
+  spec.window_from_s = kPastEveryFlight_s - length_s;
+}
 
 /// Samples y (position) and r (reference) on `axis` at t_k = k dt for k = 0..round(duration/dt).
 inline plant::FlightResult sampled_flight(double duration_s, double dt_s, int axis, const Signal& y, const Signal& r,

@@ -13,6 +13,8 @@
 namespace quadfault::reports {
 namespace {
 
+using faults::MetricSpec;
+
 TEST(Table, MarkdownEscapesPipesAndRightAlignsNumbers) {
   Table t;
   t.header = {"name", "value"};

@@ -16,6 +16,8 @@ namespace quadfault::reports {
 namespace {
 
 using namespace testing::fig8;
+using faults::MeasuredQuantity;
+using faults::MetricSpec;
 
 double value(const Metric& m) {
   EXPECT_TRUE(m.ok()) << "status " << to_string(m.status());
@@ -95,7 +97,8 @@ TEST(VelocityMetrics, TheSameTraceJudgedOnPositionUsesTheDecoy) {
   // integral 170.7, +1.8e-6 m; tolerance 1e-4 m, measured 1.8e-6): far from the velocity RMSE of 0.13 m/s, so the
   // quantity really selects the signal.
   MetricSpec spec = velocity_spec();
-  spec.quantity = MeasuredQuantity::position;
+  spec.step_mps.reset();
+  spec.step_m = 1.0;
   EXPECT_NEAR(value(compute_metrics(dob_flight(), spec).rmse_m), std::sqrt(64.0 / 3.0), 1e-4);
 }
 
@@ -114,25 +117,17 @@ TEST(VelocityMetrics, NonFiniteVelocityCountsAsAborted) {
   EXPECT_TRUE(compute_metrics(decoy, velocity_spec()).rmse_mps.ok());
 }
 
-TEST(VelocityMetrics, SpecUnitsReferenceAndValidation) {
+TEST(VelocityMetrics, SpecUnitsAndReference) {
   const MetricSpec spec = velocity_spec();
   EXPECT_EQ(spec.unit(), "m/s");
   EXPECT_EQ(MetricSpec{}.unit(), "m");
-  EXPECT_EQ(to_string(spec.quantity), "velocity");
+  EXPECT_EQ(to_string(spec.quantity()), "velocity");
   plant::TraceSample sample;
   sample.ref_pos_m.x() = 7.0;  // ignored for velocity: the reference is the step
   sample.t_s = kStepTime_s - 0.01;
   EXPECT_EQ(spec.reference(sample), 0.0);
   sample.t_s = kStepTime_s;
   EXPECT_EQ(spec.reference(sample), kTarget_mps);
-  MetricSpec bad = spec;
-  bad.quantity = static_cast<MeasuredQuantity>(7);
-  try {
-    bad.validate();
-    FAIL() << "an unknown quantity must be rejected";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("quantity = 7"), std::string::npos) << e.what();
-  }
 }
 
 TEST(VelocityMetrics, VelocityStudiesFillOnlyTheMetresPerSecondMembers) {
@@ -149,7 +144,8 @@ TEST(VelocityMetrics, VelocityStudiesFillOnlyTheMetresPerSecondMembers) {
                                               &FlightMetrics::rmse_after_fault_mps, &FlightMetrics::peak_deviation_after_fault_mps})
     EXPECT_TRUE((v.*member).ok());
   MetricSpec position = velocity_spec();
-  position.quantity = MeasuredQuantity::position;
+  position.step_mps.reset();
+  position.step_m = 1.0;
   const FlightMetrics p = compute_metrics(dob_flight(), position);
   EXPECT_TRUE(p.rmse_m.ok());
   EXPECT_EQ(p.rmse_mps.status(), MetricStatus::not_applicable);

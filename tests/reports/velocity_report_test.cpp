@@ -18,6 +18,7 @@ namespace quadfault::reports {
 namespace {
 
 using namespace testing::fig8;
+using faults::MetricSpec;
 
 std::string read(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -37,6 +38,9 @@ std::vector<ScenarioReportInput> catalog() {
   MetricSpec position_spec;
   position_spec.axis = 0;
   position_spec.step_time_s = kStepTime_s;
+  position_spec.step_m = 1.0;
+  position_spec.target = 1.0;
+  testing::judge_last_seconds(position_spec);
   ScenarioReportInput position{.id = "position-step",
                                .title = "Position step on x",
                                .spec = position_spec,

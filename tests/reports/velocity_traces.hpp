@@ -5,7 +5,7 @@
 // ref_pos = 0) that velocity metrics must ignore.
 #include <cmath>
 
-#include "quadfault/reports/metric_spec.hpp"
+#include "quadfault/faults/metric_spec.hpp"
 #include "synthetic_traces.hpp"
 
 namespace quadfault::reports::testing::fig8 {
@@ -17,14 +17,15 @@ inline constexpr double kGustTime_s = 4.0, kGustDrop_mps = 0.5, kGustTau_s = 0.2
 inline constexpr double kDuration_s = 8.0, kDt_s = 0.01;
 
 /// x velocity, 0 -> 1 m/s at 1 s, 2 % band, final window 2 s, fault (gust) onset 4 s.
-inline MetricSpec velocity_spec() {
-  MetricSpec spec;
+inline faults::MetricSpec velocity_spec() {
+  faults::MetricSpec spec;
   spec.axis = 0;
-  spec.quantity = MeasuredQuantity::velocity;
+  spec.step_mps = kTarget_mps;
   spec.step_time_s = kStepTime_s;
   spec.initial = 0.0;
   spec.target = kTarget_mps;
   spec.fault_onset_s = kGustTime_s;
+  judge_last_seconds(spec);
   return spec;
 }
 

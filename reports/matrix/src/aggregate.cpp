@@ -129,7 +129,7 @@ std::vector<reports::ScenarioComparison> paper_comparisons(const MatrixSpec& spe
       reports::ScenarioComparison c;
       c.id = r.variant_id;
       c.title = s.paper->figure + ": " + s.description;
-      c.spec = report_metric_spec(s);
+      c.spec = faults::resolve_metric(s);
       out.push_back(std::move(c));
       scenario_of.push_back(&s);
     }
@@ -161,7 +161,7 @@ std::string paper_report(const MatrixSpec& spec, const std::vector<CellResult>& 
     const auto [it, fresh] = index.try_emplace(r.variant_id, inputs.size());
     if (fresh) {
       const faults::Scenario& s = *by_name.at(r.scenario);
-      inputs.push_back({r.variant_id, s.paper->figure + ": " + s.description, report_metric_spec(s), claims_of(s), {}});
+      inputs.push_back({r.variant_id, s.paper->figure + ": " + s.description, faults::resolve_metric(s), claims_of(s), {}});
     }
     inputs[it->second].runs.push_back({r.controller, read_cell_trace(out_dir, r)});
   }

@@ -11,15 +11,6 @@ namespace quadfault::matrix {
 
 namespace {
 
-std::optional<double> first_fault_onset(const faults::Scenario& s) {
-  std::optional<double> onset;
-  for (const auto& fault : s.faults) {
-    const double t = std::visit([](const auto& f) { return f.schedule.onset_s; }, fault);
-    onset = onset ? std::min(*onset, t) : t;
-  }
-  return onset;
-}
-
 /// A trajectory's flight has no step: every step metric is not applicable (aborted when the flight is).
 reports::FlightMetrics no_step_metrics(const plant::FlightResult& flight) {
   reports::FlightMetrics m;
@@ -44,9 +35,9 @@ plant::FlightResult fly_one(const faults::Scenario& scenario, const std::string&
 reports::FlightMetrics step_metrics(const faults::Scenario& judged_as, const plant::FlightResult& flight) {
   reports::FlightMetrics m = faults::is_trajectory(judged_as.reference)
                                  ? no_step_metrics(flight)
-                                 : reports::compute_metrics(flight, report_metric_spec(judged_as));
+                                 : reports::compute_metrics(flight, faults::resolve_metric(judged_as));
   // The time to impact counts from the first fault's onset, also one before the step.
-  reports::measure_impact(flight, first_fault_onset(judged_as), m);
+  reports::measure_impact(flight, faults::first_fault_onset(judged_as), m);
   return m;
 }
 
@@ -67,7 +58,7 @@ reports::TrackingSpec tracking_spec_of(const faults::Scenario& scenario) {
     spec.window_from_s = scenario.metric.window_from_s;  // a step study's vibration: its SSE window
     spec.window_to_s = scenario.metric.window_to_s;
   }
-  spec.fault_onset_s = first_fault_onset(scenario);
+  spec.fault_onset_s = faults::first_fault_onset(scenario);
   return spec;
 }
 

@@ -6,6 +6,9 @@
 // A section's validate() checks with core's one validation family (quadfault/core/validation.hpp)
 // and throws core::InvalidParameter with the key relative to the section; the parser adds the
 // file, line and column.
+#include <string>
+#include <string_view>
+
 #include "quadfault/core/fields.hpp"
 #include "quadfault/core/validation.hpp"
 
@@ -20,5 +23,13 @@ using core::require_finite;
 using core::require_in_range;
 using core::require_non_negative;
 using core::require_positive;
+
+/// A time in a flight of duration_s: finite and in [0, duration_s].
+inline void validate_time(std::string_view key, double t_s, double duration_s) {
+  require_finite(key, t_s);
+  if (!(t_s >= 0.0 && t_s <= duration_s))
+    throw InvalidParameter(std::string(key), number_text(t_s),
+                           "must be in [0, duration_s = " + number_text(duration_s) + "]");
+}
 
 }  // namespace quadfault::faults

@@ -4,6 +4,7 @@
 // field has a dotted name equal to its path in the file (scenario_parameters.hpp) for sweeps.
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -15,6 +16,7 @@
 #include "quadfault/faults/fault_spec.hpp"
 #include "quadfault/plant/flight.hpp"
 #include "quadfault/faults/fields.hpp"
+#include "quadfault/faults/metric_spec.hpp"
 #include "quadfault/faults/trajectory_specs.hpp"
 
 namespace quadfault::faults {
@@ -133,33 +135,6 @@ struct SensorsSpec {
   }
 };
 
-/// What the metrics judge: one axis of position (step_m given) or of velocity (step_mps given),
-/// normalised by the step, over the window [window_from_s, window_to_s].
-struct MetricSpec {
-  static constexpr std::string_view kAxisNames[] = {"x", "y", "z"};
-  int axis = 2;                         ///< 0 = x, 1 = y, 2 = z (world)
-  std::optional<double> step_m;         ///< position step the error is a percentage of
-  std::optional<double> step_mps;       ///< velocity step (speed-control studies)
-  double window_from_s = 0.0;           ///< steady-state window start
-  double window_to_s = 0.0;             ///< steady-state window end, <= duration_s
-  double band_pct = 2.0;            ///< the settling band (the paper's "2 % bounds")
-  std::optional<double> settle_from_s;  ///< settling time is measured from here (the disturbance onset)
-
-  [[nodiscard]] bool judges_velocity() const noexcept { return step_mps.has_value(); }
-  /// The step size in m or m/s, whichever is given.
-  [[nodiscard]] double step() const noexcept { return step_m ? *step_m : step_mps.value_or(0.0); }
-  template <class V>
-  void visit(V& v) {
-    v.choice("axis", axis, kAxisNames, Need::required);
-    v.optional_number("step_m", step_m);
-    v.optional_number("step_mps", step_mps);
-    v.number("window_from_s", window_from_s, Need::required);
-    v.number("window_to_s", window_to_s, Need::required);
-    v.number("band_pct", band_pct, Need::optional);
-    v.optional_number("settle_from_s", settle_from_s);
-  }
-};
-
 /// What the paper reports for one controller in this study (model.md section 6).
 struct PaperResult {
   std::string text;                  ///< as the paper says it, e.g. "SSE 10 %"
@@ -199,10 +174,20 @@ struct Scenario {
   std::optional<CrashSpec> crash;
   std::optional<SensorsSpec> sensors;
   std::vector<FaultSpec> faults;
-  MetricSpec metric;               ///< unused (defaults) for a trajectory reference
+  MetricSpec metric;  ///< the file's metric: block (resolve_metric completes it); unused for a trajectory
   std::optional<TrackingJudgeSpec> tracking;  ///< required for a trajectory reference
   std::optional<PaperFigures> paper;
 };
+
+/// The first onset of any of s's faults after after_s; none when no fault starts after it.
+[[nodiscard]] std::optional<double> first_fault_onset(const Scenario& s,
+                                                      double after_s = -std::numeric_limits<double>::infinity());
+
+/// s.metric placed on s's reference: step_time_s, initial and target from the reference's step on
+/// the judged axis (its size from the file's step_m / step_mps, its direction from the reference),
+/// fault_onset_s from settle_from_s when that comes after the step, else the first fault onset after
+/// the step. Resolved per cell, since a sweep can move the reference.
+[[nodiscard]] MetricSpec resolve_metric(const Scenario& s);
 
 /// True for the trajectory references (circle, figure8, lissajous, min_snap): judged by tracking:.
 [[nodiscard]] bool is_trajectory(const ReferenceSpec& reference) noexcept;

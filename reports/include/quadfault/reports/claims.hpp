@@ -4,7 +4,7 @@
 #include <string>
 #include <string_view>
 
-#include "quadfault/reports/metric_spec.hpp"
+#include "quadfault/faults/metric_spec.hpp"
 #include "quadfault/reports/metrics.hpp"
 
 namespace quadfault::reports {
@@ -44,7 +44,7 @@ struct ClaimVerdict {
 /// velocity study) below `rival`'s, the named controller's metrics in the same scenario (null: not
 /// run there, so the claim is not_run). An aborted flight (no SSE) reproduces no claim: the paper
 /// reports bounded responses for every controller.
-[[nodiscard]] ClaimVerdict judge_claim(const PaperClaim& claim, const FlightMetrics& ours, const MetricSpec& spec,
+[[nodiscard]] ClaimVerdict judge_claim(const PaperClaim& claim, const FlightMetrics& ours, const faults::MetricSpec& spec,
                                        const FlightMetrics* rival = nullptr);
 
 }  // namespace quadfault::reports

@@ -24,7 +24,7 @@ struct ClaimComparison {
 struct ScenarioComparison {
   std::string id;
   std::string title;
-  MetricSpec spec;
+  faults::MetricSpec spec;
   std::vector<RunComparison> runs;      ///< in the input's run order
   std::vector<ClaimComparison> claims;  ///< in the input's claim order
 

@@ -22,7 +22,7 @@ struct MetricColumn {
   std::string_view meaning;  ///< what it measures, one line (SCHEMA.md's metric table; metrics.hpp defines it)
   bool in_summary;           ///< a column of the summary tables (summary.md, results.md)
   /// The study it applies to when it is in the spec's unit (the _m / _mps pairs); none: every study.
-  std::optional<MeasuredQuantity> only_for = std::nullopt;
+  std::optional<faults::MeasuredQuantity> only_for = std::nullopt;
 };
 
 /// Every metric of FlightMetrics, in table order: the one list every output (Markdown, CSV, JSON,
@@ -42,19 +42,19 @@ inline constexpr auto kMetricColumns = std::to_array<MetricColumn>({
     {"rise_time_s", "Rise 10-90 (s)", 2, &FlightMetrics::rise_time_s, "s",
      "10 % to 90 % of the step, before the fault", false},
     {"vibration_m", "Vibration (m)", 4, &FlightMetrics::vibration_m, "m",
-     "RMS of y - target about its mean over the final window (position studies)", false, MeasuredQuantity::position},
+     "RMS of y - target about its mean over the final window (position studies)", false, faults::MeasuredQuantity::position},
     {"vibration_mps", "Vibration (m/s)", 4, &FlightMetrics::vibration_mps, "m/s",
-     "the same for a velocity study", false, MeasuredQuantity::velocity},
-    {"rmse_m", "RMSE (m)", 4, &FlightMetrics::rmse_m, "m", "RMS of y - reference over the whole flight (position studies)", false, MeasuredQuantity::position},
-    {"rmse_mps", "RMSE (m/s)", 4, &FlightMetrics::rmse_mps, "m/s", "the same for a velocity study", false, MeasuredQuantity::velocity},
+     "the same for a velocity study", false, faults::MeasuredQuantity::velocity},
+    {"rmse_m", "RMSE (m)", 4, &FlightMetrics::rmse_m, "m", "RMS of y - reference over the whole flight (position studies)", false, faults::MeasuredQuantity::position},
+    {"rmse_mps", "RMSE (m/s)", 4, &FlightMetrics::rmse_mps, "m/s", "the same for a velocity study", false, faults::MeasuredQuantity::velocity},
     {"rmse_after_fault_m", "RMSE after fault (m)", 4, &FlightMetrics::rmse_after_fault_m, "m",
-     "RMS of y - reference from the fault onset on (position studies)", false, MeasuredQuantity::position},
+     "RMS of y - reference from the fault onset on (position studies)", false, faults::MeasuredQuantity::position},
     {"rmse_after_fault_mps", "RMSE after fault (m/s)", 4, &FlightMetrics::rmse_after_fault_mps, "m/s",
-     "the same for a velocity study", false, MeasuredQuantity::velocity},
+     "the same for a velocity study", false, faults::MeasuredQuantity::velocity},
     {"peak_deviation_after_fault_m", "Peak dev. (m)", 4, &FlightMetrics::peak_deviation_after_fault_m, "m",
-     "largest \\|y - reference\\| from the fault onset on (position studies)", false, MeasuredQuantity::position},
+     "largest \\|y - reference\\| from the fault onset on (position studies)", false, faults::MeasuredQuantity::position},
     {"peak_deviation_after_fault_mps", "Peak dev. (m/s)", 4, &FlightMetrics::peak_deviation_after_fault_mps, "m/s",
-     "the same for a velocity study", false, MeasuredQuantity::velocity},
+     "the same for a velocity study", false, faults::MeasuredQuantity::velocity},
     {"peak_deviation_after_fault_pct", "Peak dev. (%)", 1, &FlightMetrics::peak_deviation_after_fault_pct,
      "% of \\|step\\|", "the same in % of the step", true},
     {"impact_speed_mps", "Impact (m/s)", 2, &FlightMetrics::impact_speed_mps, "m/s",
@@ -86,7 +86,7 @@ inline constexpr auto kMetricColumns = std::to_array<MetricColumn>({
 /// Every key of kMetricColumns, in order.
 [[nodiscard]] std::vector<std::string_view> all_metric_keys();
 /// The keys that apply to a study of `quantity` (MetricColumn::only_for), in order.
-[[nodiscard]] std::vector<std::string_view> metric_keys_for(MeasuredQuantity quantity);
+[[nodiscard]] std::vector<std::string_view> metric_keys_for(faults::MeasuredQuantity quantity);
 /// The keys of the summary tables (MetricColumn::in_summary), in order.
 [[nodiscard]] std::vector<std::string_view> summary_metric_keys();
 

@@ -3,11 +3,11 @@
 // Fig 7-14: settling into the 2 % bounds, steady-state error in % of the step).
 //
 // Notation. The trace holds samples (t_k, y_k, r_k), k = 0..N-1, in increasing time, where
-// y_k = MetricSpec::measured and r_k = MetricSpec::reference of sample k: for the position quantity
+// y_k = faults::MetricSpec::measured and r_k = faults::MetricSpec::reference of sample k: for the position quantity
 // (the default) y_k = pos_m[axis] and r_k = ref_pos_m[axis]; for the velocity quantity (the
 // speed-control study, Fig 8) y_k = vel_mps[axis] and, since the trace records no reference
 // velocity, r_k is the velocity step itself: initial before step_time_s, target from it on.
-// With S = MetricSpec::step(), T = MetricSpec::target and B = MetricSpec::band():
+// With S = faults::MetricSpec::step(), T = faults::MetricSpec::target and B = faults::MetricSpec::band():
 //   e_k = y_k - T      the error against the target (band metrics: settling, SSE, overshoot, rise),
 //   d_k = y_k - r_k    the tracking error against the commanded reference (RMSE, peak deviation),
 // and t_end = t_{N-1}. The metrics in the spec's unit come in pairs: the _m member for a position
@@ -23,7 +23,7 @@
 #include <string_view>
 
 #include "quadfault/plant/trace.hpp"
-#include "quadfault/reports/metric_spec.hpp"
+#include "quadfault/faults/metric_spec.hpp"
 
 namespace quadfault::reports {
 
@@ -83,9 +83,9 @@ struct FlightMetrics {
   /// not_applicable without a fault onset (or without post-fault samples).
   Metric recovery_time_s;
   /// Steady-state error (% of |S|): the time average of |e| over the final window
-  /// [MetricSpec::window_start(t_end), MetricSpec::window_end(t_end)], i.e. the final_window_s
-  /// ending at window_end_s (or t_end), never before the step (trapezoid rule on the samples, the window's
-  /// start interpolated), divided by |S|, times 100. not_applicable if the window is empty.
+  /// [MetricSpec::window_start(t_end), MetricSpec::window_end(t_end)], i.e. the scenario's window
+  /// (slid back to end at t_end when the flight ends early), never before the step (trapezoid rule on
+  /// the samples, the window's start interpolated), divided by |S|, times 100. not_applicable if the window is empty.
   Metric sse_abs_pct;
   /// Signed steady-state error (% of S): the time average of e over the same window divided by S
   /// (not |S|), times 100: negative = short of the target, positive = beyond it.
@@ -130,11 +130,11 @@ struct FlightMetrics {
 void measure_impact(const plant::FlightResult& flight, const std::optional<double>& fault_onset_s,
                     FlightMetrics& m);
 
-/// Computes every metric of `flight` on spec.axis and spec.quantity. Validates `spec` (throws
+/// Computes every metric of `flight` on spec.axis and spec.quantity(). Validates `spec` (throws
 /// std::invalid_argument naming the field). A flight whose outcome is not completed, or whose trace
 /// holds a non-finite measured value or reference on the axis, gets every metric as flight_aborted
 /// but the impact metrics (measure_impact).
 /// Outcomes are written in CSV and JSON as plant::to_string(outcome).
-[[nodiscard]] FlightMetrics compute_metrics(const plant::FlightResult& flight, const MetricSpec& spec);
+[[nodiscard]] FlightMetrics compute_metrics(const plant::FlightResult& flight, const faults::MetricSpec& spec);
 
 }  // namespace quadfault::reports

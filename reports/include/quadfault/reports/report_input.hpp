@@ -6,7 +6,7 @@
 
 #include "quadfault/plant/trace.hpp"
 #include "quadfault/reports/claims.hpp"
-#include "quadfault/reports/metric_spec.hpp"
+#include "quadfault/faults/metric_spec.hpp"
 
 namespace quadfault::reports {
 
@@ -19,7 +19,7 @@ struct ControllerRun {
 struct ScenarioReportInput {
   std::string id;             ///< file-name safe, unique in the report: [A-Za-z0-9_.=~-]+, e.g. "fig7a-payload" or "fig7a~faults_0_.mass_kg=0.1" (matrix variants)
   std::string title;          ///< human title, e.g. "Fig 7a: 200 g payload attached at 3 s"
-  MetricSpec spec;
+  faults::MetricSpec spec;
   std::vector<PaperClaim> claims;
   std::vector<ControllerRun> runs;  ///< rows appear in this order
 };

@@ -20,9 +20,10 @@ struct ScenarioFiles {
 };
 
 /// {"axis": "z", "step_time_s": .., "unit": "m" or "m/s", "initial": .., "target": .., "step": ..,
-///  "band_pct": .., "band": .., "final_window_s": .., "fault_onset_s": number or null}, then
-/// "quantity": "velocity" for a spec measuring velocity (no key for position).
-[[nodiscard]] nlohmann::ordered_json spec_json(const MetricSpec& spec);
+///  "band_pct": .., "band": .., "final_window_s": .., "fault_onset_s": number or null, then
+/// "quantity": "velocity" for a spec measuring velocity (no key for position), "window_end_s": ..}:
+/// the steady-state window is final_window_s long and ends at window_end_s (the file's window).
+[[nodiscard]] nlohmann::ordered_json spec_json(const faults::MetricSpec& spec);
 
 /// One scenario: id, title, spec, runs (controller, outcome, message, end_time_s, sample_count,
 /// metrics, verdict), claims, files.

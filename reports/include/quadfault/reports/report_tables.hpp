@@ -30,6 +30,6 @@ enum class RowVerdict { reproduced, not_reproduced, no_claim };
 [[nodiscard]] Table scenario_metrics_markdown_table(const ScenarioComparison& scenario);
 
 /// The claim in words: "inside 2.00 % band", "inside 2.00 % band within 3.00 s", "outside 2.00 % band".
-[[nodiscard]] std::string claim_text(const PaperClaim& claim, const MetricSpec& spec);
+[[nodiscard]] std::string claim_text(const PaperClaim& claim, const faults::MetricSpec& spec);
 
 }  // namespace quadfault::reports

@@ -6,9 +6,6 @@
 
 namespace quadfault::matrix {
 
-/// The metrics the reports compute for a scenario's metric section (adapter faults -> reports).
-[[nodiscard]] reports::MetricSpec report_metric_spec(const faults::Scenario& scenario);
-
 struct CellRun {
   CellResult result;
   plant::FlightResult flight;  ///< empty trace when the cell failed before flying
