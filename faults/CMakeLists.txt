@@ -79,6 +79,7 @@ add_library(quadfault_faults
   src/scenario_parser.cpp
   src/scenario_parameters.cpp
   src/trajectory_specs.cpp
+  src/tracking_spec.cpp
   src/scenario_flight.cpp
   src/catalog.cpp
 )

@@ -169,7 +169,7 @@ void validate(const Scenario& s) {
                                      plant::VehicleCondition::kMaxAttached));
   }
   if (!is_trajectory(s.reference)) within("metric.", [&] { s.metric.validate(s.duration_s); });
-  if (s.tracking) within("tracking.", [&] { validate_tracking(*s.tracking, s.duration_s); });
+  if (s.tracking) within("tracking.", [&] { s.tracking->validate(s.duration_s); });
   if (s.paper) within("paper.", [&] { validate_paper(*s.paper); });
   validate_flight_setup(s);
 }

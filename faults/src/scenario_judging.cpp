@@ -1,4 +1,4 @@
-// resolve_metric and first_fault_onset (scenario.hpp): what a cell's judging needs from its
+// resolve_metric, resolve_tracking and first_fault_onset (scenario.hpp): what a cell's judging needs from its
 // reference and faults.
 #include <algorithm>
 #include <variant>
@@ -52,6 +52,16 @@ MetricSpec resolve_metric(const Scenario& s) {
   // present from the start is part of the plant, not an event), else the first onset after the step.
   if (spec.settle_from_s && *spec.settle_from_s > step.time_s) spec.fault_onset_s = spec.settle_from_s;
   else spec.fault_onset_s = first_fault_onset(s, step.time_s);
+  return spec;
+}
+
+TrackingSpec resolve_tracking(const Scenario& s) {
+  TrackingSpec spec = s.tracking.value_or(TrackingSpec{});
+  if (!s.tracking && !is_trajectory(s.reference)) {
+    spec.window_from_s = s.metric.window_from_s;  // a step study's vibration: its SSE window
+    spec.window_to_s = s.metric.window_to_s;
+  }
+  spec.fault_onset_s = first_fault_onset(s);
   return spec;
 }
 

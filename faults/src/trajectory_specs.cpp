@@ -103,20 +103,6 @@ Ptr make_trajectory(const MinSnapReferenceSpec& r) {
   return std::make_shared<core::MinSnapReference>(p);
 }
 
-void validate_tracking(const TrackingJudgeSpec& t, double duration_s) {
-  require_positive("tube_radius_m", t.tube_radius_m);
-  require_positive("safety_radius_m", t.safety_radius_m);
-  if (!(t.safety_radius_m > t.tube_radius_m))
-    throw InvalidParameter("safety_radius_m", number_text(t.safety_radius_m),
-                       fmt::format("must exceed tube_radius_m ({})", number_text(t.tube_radius_m)));
-  for (const auto& [key, value] : {std::pair{"window_from_s", t.window_from_s}, std::pair{"window_to_s", t.window_to_s}})
-    if (value && !(*value >= 0.0 && *value <= duration_s))
-      throw InvalidParameter(key, number_text(*value), fmt::format("must be in [0, duration_s = {}]", number_text(duration_s)));
-  if (t.window_from_s && t.window_to_s && !(*t.window_to_s > *t.window_from_s))
-    throw InvalidParameter("window_to_s", number_text(*t.window_to_s),
-                       fmt::format("must be after window_from_s ({})", number_text(*t.window_from_s)));
-}
-
 void validate_trajectory(const CircleReferenceSpec& r, double duration_s) {
   require_finite("centre_m", r.centre_m);
   require_positive("radius_m", r.radius_m);

@@ -61,7 +61,7 @@ std::string metrics_summary(const faults::Scenario& scenario, const plant::Fligh
     line += fmt::format("; SSE {} of the step, RMSE on {} {}", value(j.step.sse_abs_pct, " %"),
                         faults::axis_name(scenario.metric.axis),
                         scenario.metric.quantity() == faults::MeasuredQuantity::velocity ? value(j.step.rmse_mps, " m/s") : value(j.step.rmse_m, " m"));
-  if (j.tracking) line += "; " + reports::tracking_summary_line(*j.tracking, matrix::tracking_spec_of(scenario));
+  if (j.tracking) line += "; " + reports::tracking_summary_line(*j.tracking, faults::resolve_tracking(scenario));
   if (j.tracking && fault_free)
     line += fmt::format("; fault-induced: RMSE 3D {} m, SSE {}, peak deviation from the fault-free path {} m",
                         value(j.tracking->fault_delta_rmse_3d_m, ""), value(j.tracking->fault_delta_sse_abs_pct, " %"),

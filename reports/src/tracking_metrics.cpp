@@ -55,18 +55,8 @@ void abort_all(TrackingMetrics& m) {
 
 }  // namespace
 
-void TrackingSpec::validate() const {
-  core::require_positive("TrackingSpec", "tube_radius_m", tube_radius_m);
-  core::require_positive("TrackingSpec", "safety_radius_m", safety_radius_m);
-  if (!(safety_radius_m > tube_radius_m))
-    core::fail_parameter("TrackingSpec", "safety_radius_m", safety_radius_m, "must exceed tube_radius_m");
-  if (fault_onset_s) core::require_finite("TrackingSpec", "fault_onset_s", *fault_onset_s);
-  if (window_from_s) core::require_finite("TrackingSpec", "window_from_s", *window_from_s);
-  if (window_to_s) core::require_finite("TrackingSpec", "window_to_s", *window_to_s);
-}
-
-TrackingMetrics compute_tracking_metrics(const plant::FlightResult& flight, const TrackingSpec& spec) {
-  spec.validate();
+TrackingMetrics compute_tracking_metrics(const plant::FlightResult& flight, const faults::TrackingSpec& spec) {
+  spec.validate_resolved();
   TrackingMetrics m;
   if (flight.outcome != plant::FlightOutcome::completed || !finite_trace(flight)) {
     abort_all(m);
@@ -158,7 +148,7 @@ const TrackingColumn* tracking_column(std::string_view key) noexcept {
   return nullptr;
 }
 
-std::string tracking_summary_line(const TrackingMetrics& m, const TrackingSpec& spec) {
+std::string tracking_summary_line(const TrackingMetrics& m, const faults::TrackingSpec& spec) {
   const auto v = [](const Metric& x, int decimals) {
     return x.ok() ? fmt::format("{:.{}f}", *x.value(), decimals) : std::string(to_string(x.status()));
   };

@@ -115,6 +115,29 @@ TEST(ScenarioParser, ResolveMetricPlacesTheFilesStepOnTheReference) {
   EXPECT_EQ(s.metric.fault_onset_s, std::nullopt);
 }
 
+TEST(ScenarioParser, ResolveTrackingTakesTheSectionOrTheStepStudysWindow) {
+  // kFull has no tracking: section: the default radii, the vibration window is its metric window
+  // [7, 12] and the onset its first fault's (the fan wind and others at 0 s).
+  Scenario s = parse_scenario_text(kFull, "full.yaml");
+  TrackingSpec t = resolve_tracking(s);
+  EXPECT_EQ(t.tube_radius_m, 0.1);
+  EXPECT_EQ(t.safety_radius_m, 1.0);
+  EXPECT_EQ(t.window_from_s, 7.0);
+  EXPECT_EQ(t.window_to_s, 12.0);
+  EXPECT_EQ(t.fault_onset_s, 0.0);
+  // With a section, its own fields (an absent window stays absent: the whole flight).
+  s.tracking = TrackingSpec{};
+  s.tracking->tube_radius_m = 0.2;
+  s.tracking->safety_radius_m = 1.5;
+  t = resolve_tracking(s);
+  EXPECT_EQ(t.tube_radius_m, 0.2);
+  EXPECT_EQ(t.safety_radius_m, 1.5);
+  EXPECT_EQ(t.window_from_s, std::nullopt);
+  EXPECT_EQ(t.fault_onset_s, 0.0);
+  s.faults.clear();
+  EXPECT_EQ(resolve_tracking(s).fault_onset_s, std::nullopt);
+}
+
 TEST(ScenarioParser, ErrorNamesFileLineColumnKeyValueAndReason) {
   std::string text = kFull;
   text.replace(text.find("mass_kg: 0.1"), 12, "mass_kg: -0.1");

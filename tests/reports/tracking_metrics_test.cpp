@@ -65,7 +65,7 @@ TEST(TrackingMetrics, VibrationIsTheRmsAboutTheMean) {
   const qr::TrackingMetrics m = qr::compute_tracking_metrics(
       line_flight([](double t) { return Vec3(0, 0.05 + 0.02 * std::sin(2 * std::numbers::pi * t), 0); }), {});
   EXPECT_NEAR(*m.vibration_3d_m.value(), 0.02 / std::sqrt(2.0), 1e-9);
-  qr::TrackingSpec window;
+  quadfault::faults::TrackingSpec window;
   window.window_from_s = 2.0;
   window.window_to_s = 4.0;
   EXPECT_NEAR(*qr::compute_tracking_metrics(line_flight([](double t) {
@@ -83,7 +83,7 @@ TEST(TrackingMetrics, TubeFractionFailureAndAbortedFlights) {
   const qr::TrackingMetrics m = qr::compute_tracking_metrics(line_flight(offset), {});
   EXPECT_NEAR(*m.time_in_tube_fraction.value(), 0.4995, 1e-12);
   EXPECT_FALSE(m.failed);
-  qr::TrackingSpec tight;
+  quadfault::faults::TrackingSpec tight;
   tight.tube_radius_m = 0.01;
   tight.safety_radius_m = 0.1;
   const qr::TrackingMetrics out = qr::compute_tracking_metrics(line_flight(offset), tight);
@@ -94,7 +94,7 @@ TEST(TrackingMetrics, TubeFractionFailureAndAbortedFlights) {
   const qr::TrackingMetrics aborted = qr::compute_tracking_metrics(diverged, {});
   EXPECT_TRUE(aborted.failed);
   EXPECT_EQ(aborted.rmse_3d_m.status(), qr::MetricStatus::flight_aborted);
-  qr::TrackingSpec bad;
+  quadfault::faults::TrackingSpec bad;
   bad.safety_radius_m = 0.05;  // inside the 0.1 m tube
   EXPECT_THROW((void)qr::compute_tracking_metrics(diverged, bad), std::invalid_argument);
 }
@@ -103,7 +103,7 @@ TEST(TrackingMetrics, FaultEffectAgainstTheFaultFreeFlight) {
   // The faulty flight leaves the fault-free one by 0.1 m along z from the 5 s onset.
   const qp::FlightResult free = line_flight([](double) { return Vec3(0, 0.03, 0); });
   const qp::FlightResult faulty = line_flight([](double t) { return Vec3(0, 0.03, t >= 5.0 ? 0.1 : 0.0); });
-  qr::TrackingSpec spec;
+  quadfault::faults::TrackingSpec spec;
   spec.fault_onset_s = 5.0;
   qr::TrackingMetrics a = qr::compute_tracking_metrics(faulty, spec);
   const qr::TrackingMetrics b = qr::compute_tracking_metrics(free, spec);

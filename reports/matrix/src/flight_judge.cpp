@@ -47,21 +47,6 @@ bool judged_by_tracking(const faults::Scenario& scenario) noexcept {
   return faults::is_trajectory(scenario.reference) || scenario.tracking.has_value();
 }
 
-reports::TrackingSpec tracking_spec_of(const faults::Scenario& scenario) {
-  reports::TrackingSpec spec;
-  if (scenario.tracking) {
-    spec.tube_radius_m = scenario.tracking->tube_radius_m;
-    spec.safety_radius_m = scenario.tracking->safety_radius_m;
-    spec.window_from_s = scenario.tracking->window_from_s;
-    spec.window_to_s = scenario.tracking->window_to_s;
-  } else if (!faults::is_trajectory(scenario.reference)) {
-    spec.window_from_s = scenario.metric.window_from_s;  // a step study's vibration: its SSE window
-    spec.window_to_s = scenario.metric.window_to_s;
-  }
-  spec.fault_onset_s = faults::first_fault_onset(scenario);
-  return spec;
-}
-
 faults::Scenario without_faults(const faults::Scenario& scenario) {
   faults::Scenario clean = scenario;
   clean.faults.clear();
@@ -73,7 +58,7 @@ Judgement judge(const faults::Scenario& scenario, const plant::FlightResult& fli
   Judgement out;
   out.step = step_metrics(scenario, flight);
   if (!fault_free && !judged_by_tracking(scenario)) return out;
-  const reports::TrackingSpec spec = tracking_spec_of(scenario);
+  const faults::TrackingSpec spec = faults::resolve_tracking(scenario);
   out.tracking = reports::compute_tracking_metrics(flight, spec);
   if (!fault_free) return out;
   // The fault-free flight is judged exactly as the faulty one (same windows, same onset).

@@ -17,6 +17,7 @@
 #include "quadfault/plant/flight.hpp"
 #include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/metric_spec.hpp"
+#include "quadfault/faults/tracking_spec.hpp"
 #include "quadfault/faults/trajectory_specs.hpp"
 
 namespace quadfault::faults {
@@ -175,7 +176,7 @@ struct Scenario {
   std::optional<SensorsSpec> sensors;
   std::vector<FaultSpec> faults;
   MetricSpec metric;  ///< the file's metric: block (resolve_metric completes it); unused for a trajectory
-  std::optional<TrackingJudgeSpec> tracking;  ///< required for a trajectory reference
+  std::optional<TrackingSpec> tracking;  ///< the file's tracking: block; required for a trajectory reference
   std::optional<PaperFigures> paper;
 };
 
@@ -188,6 +189,10 @@ struct Scenario {
 /// fault_onset_s from settle_from_s when that comes after the step, else the first fault onset after
 /// the step. Resolved per cell, since a sweep can move the reference.
 [[nodiscard]] MetricSpec resolve_metric(const Scenario& s);
+
+/// The tracking spec of s: its tracking: section (the defaults without one; a step study's vibration
+/// window is then its metric window) with fault_onset_s the first fault's onset.
+[[nodiscard]] TrackingSpec resolve_tracking(const Scenario& s);
 
 /// True for the trajectory references (circle, figure8, lissajous, min_snap): judged by tracking:.
 [[nodiscard]] bool is_trajectory(const ReferenceSpec& reference) noexcept;

@@ -107,26 +107,6 @@ struct MinSnapReferenceSpec {
   }
 };
 
-/// How a scenario is judged as a tracking flight (reports::TrackingSpec): required with a trajectory
-/// reference (which has no metric: section), optional with the others (their flights then also carry
-/// the tracking metrics).
-struct TrackingJudgeSpec {
-  double tube_radius_m = 0.1;          ///< the tube the time fraction is measured in
-  double safety_radius_m = 1.0;        ///< leaving it is a failure
-  std::optional<double> window_from_s; ///< the vibration window (default: the whole flight)
-  std::optional<double> window_to_s;
-  template <class V>
-  void visit(V& v) {
-    v.number("tube_radius_m", tube_radius_m, Need::required);
-    v.number("safety_radius_m", safety_radius_m, Need::optional);
-    v.optional_number("window_from_s", window_from_s);
-    v.optional_number("window_to_s", window_to_s);
-  }
-};
-
-/// Throws InvalidParameter: radii > 0, safety > tube, the window inside [0, duration_s] and ordered.
-void validate_tracking(const TrackingJudgeSpec& t, double duration_s);
-
 /// The core reference of a spec (throws core::InvalidParameter on values validate would reject).
 [[nodiscard]] std::shared_ptr<const core::ReferenceTrajectory> make_trajectory(const CircleReferenceSpec& r);
 [[nodiscard]] std::shared_ptr<const core::ReferenceTrajectory> make_trajectory(const Figure8ReferenceSpec& r);

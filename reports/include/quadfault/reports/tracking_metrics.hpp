@@ -9,20 +9,11 @@
 #include <string>
 #include <string_view>
 
+#include "quadfault/faults/tracking_spec.hpp"
 #include "quadfault/plant/trace.hpp"
 #include "quadfault/reports/metrics.hpp"
 
 namespace quadfault::reports {
-
-/// How a flight is judged as a tracking flight.
-struct TrackingSpec {
-  double tube_radius_m = 0.1;           ///< the tube the time fraction is measured in, > 0
-  double safety_radius_m = 1.0;         ///< leaving it (|d| > radius at a sample) is a failure, > tube
-  std::optional<double> fault_onset_s;  ///< none: a fault-free flight
-  /// Window of the vibration metric (the error about its mean); none: the whole flight.
-  std::optional<double> window_from_s, window_to_s;
-  void validate() const;  ///< throws core::InvalidParameter naming the field
-};
 
 struct TrackingMetrics {
   Metric rmse_3d_m;                ///< sqrt of the time average of |d|^2 over the flight
@@ -44,7 +35,7 @@ struct TrackingMetrics {
   Metric fault_delta_sse_abs_pct;      ///< sse_abs_pct(faulty) - sse_abs_pct(fault-free), step studies
 };
 
-[[nodiscard]] TrackingMetrics compute_tracking_metrics(const plant::FlightResult& flight, const TrackingSpec& spec);
+[[nodiscard]] TrackingMetrics compute_tracking_metrics(const plant::FlightResult& flight, const faults::TrackingSpec& spec);
 
 /// Fills the fault_ fields of faulty from the paired fault-free flight (same sample times expected:
 /// samples are matched by index while their times agree to 1e-9 s); the SSE delta from the step
@@ -83,6 +74,6 @@ inline constexpr std::array<TrackingColumn, 13> kTrackingColumns{{
 
 /// One line for a terminal: "RMSE 3D 0.0412 m (x 0.03, y 0.02, z 0.01), max path error 0.09 m, 97.1 % in
 /// the 0.1 m tube, ok".
-[[nodiscard]] std::string tracking_summary_line(const TrackingMetrics& m, const TrackingSpec& spec);
+[[nodiscard]] std::string tracking_summary_line(const TrackingMetrics& m, const faults::TrackingSpec& spec);
 
 }  // namespace quadfault::reports

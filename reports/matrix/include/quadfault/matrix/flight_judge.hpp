@@ -19,9 +19,6 @@ namespace quadfault::matrix {
 /// Whether the scenario is judged by the tracking metrics without pairing.
 [[nodiscard]] bool judged_by_tracking(const faults::Scenario& scenario) noexcept;
 
-/// The scenario's tracking: section (its defaults without one) with the first fault onset.
-[[nodiscard]] reports::TrackingSpec tracking_spec_of(const faults::Scenario& scenario);
-
 /// The scenario with every fault removed (same seed, rates, reference and metric).
 [[nodiscard]] faults::Scenario without_faults(const faults::Scenario& scenario);
 
