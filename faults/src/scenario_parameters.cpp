@@ -14,7 +14,7 @@ namespace {
 
 /// Walks every numeric leaf of a scenario with its dotted name (the field visitor of fields.hpp;
 /// non-numeric fields are skipped). on_optional may create an absent optional value.
-class NumberWalker {
+class NumberWalker : public SkipsNonNumericFields {
  public:
   using OnNumber = std::function<void(const std::string&, double&)>;
   using OnOptional = std::function<void(const std::string&, std::optional<double>&)>;
@@ -29,12 +29,6 @@ class NumberWalker {
     for (std::size_t k = 0; k < points.size(); ++k) vector(fmt::format("{}[{}]", key, k), points[k], Need::required);
   }
   void optional_number(std::string_view key, std::optional<double>& x) { on_optional_(path(key), x); }
-  void optional_index(std::string_view, std::optional<int>&) {}
-  void flag(std::string_view, bool&, Need) {}
-  void optional_flag(std::string_view, std::optional<bool>&) {}
-  void text(std::string_view, std::string&, Need) {}
-  void choice(std::string_view, int&, std::span<const std::string_view>, Need) {}
-  void count(std::string_view, std::uint64_t&, Need) {}
   template <class T>
   void optional_section(std::string_view key, std::optional<T>& section) {
     if (section) within(std::string(key) + ".", [&] { section->visit(*this); });

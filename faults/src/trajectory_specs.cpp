@@ -18,7 +18,7 @@ namespace {
 
 using Ptr = std::shared_ptr<const core::ReferenceTrajectory>;
 
-void validate_start(double start_s, double duration_s) {
+void validate_start_time(double start_s, double duration_s) {
   require_finite("start_s", start_s);
   if (!(start_s >= 0.0 && start_s < duration_s))
     throw InvalidParameter("start_s", number_text(start_s),
@@ -56,6 +56,12 @@ double figure8_peak_speed_mps(const Figure8ReferenceSpec& r) {
 
 }  // namespace
 
+void RampedStart::validate_start(double duration_s) const {
+  validate_start_time(start_s, duration_s);
+  require_positive("ramp_s", ramp_s);
+  require_finite("yaw_rad", yaw_rad);
+}
+
 Ptr make_trajectory(const CircleReferenceSpec& r) {
   core::CircleParams p;
   p.centre_m = r.centre_m;
@@ -64,9 +70,7 @@ Ptr make_trajectory(const CircleReferenceSpec& r) {
   p.speed_mps = circle_speed_mps(r);
   p.direction = r.direction == 0 ? 1 : -1;
   p.phase_rad = r.phase_rad;
-  p.start_s = r.start_s;
-  p.ramp_s = r.ramp_s;
-  p.yaw_rad = r.yaw_rad;
+  r.copy_start_to(p);
   return std::make_shared<core::CircleReference>(p);
 }
 
@@ -75,9 +79,7 @@ Ptr make_trajectory(const Figure8ReferenceSpec& r) {
   p.centre_m = r.centre_m;
   p.amplitude_m = r.amplitude_m;
   p.peak_speed_mps = figure8_peak_speed_mps(r);
-  p.start_s = r.start_s;
-  p.ramp_s = r.ramp_s;
-  p.yaw_rad = r.yaw_rad;
+  r.copy_start_to(p);
   return std::make_shared<core::LissajousReference>(core::figure8_params(p));
 }
 
@@ -88,9 +90,7 @@ Ptr make_trajectory(const LissajousReferenceSpec& r) {
   p.harmonic = r.harmonic;
   p.phase_rad = r.phase_rad;
   p.period_s = r.period_s;
-  p.start_s = r.start_s;
-  p.ramp_s = r.ramp_s;
-  p.yaw_rad = r.yaw_rad;
+  r.copy_start_to(p);
   return std::make_shared<core::LissajousReference>(p);
 }
 
@@ -108,9 +108,7 @@ void validate_trajectory(const CircleReferenceSpec& r, double duration_s) {
   require_positive("radius_m", r.radius_m);
   one_positive("speed_mps", r.speed_mps, "period_s", r.period_s);
   require_finite("phase_rad", r.phase_rad);
-  validate_start(r.start_s, duration_s);
-  require_positive("ramp_s", r.ramp_s);
-  require_finite("yaw_rad", r.yaw_rad);
+  r.validate_start(duration_s);
   check_demand(*make_trajectory(r), duration_s, r.speed_mps ? "speed_mps" : "period_s",
                r.speed_mps ? *r.speed_mps : *r.period_s);
 }
@@ -119,9 +117,7 @@ void validate_trajectory(const Figure8ReferenceSpec& r, double duration_s) {
   require_finite("centre_m", r.centre_m);
   require_positive("amplitude_m", r.amplitude_m);
   one_positive("peak_speed_mps", r.peak_speed_mps, "period_s", r.period_s);
-  validate_start(r.start_s, duration_s);
-  require_positive("ramp_s", r.ramp_s);
-  require_finite("yaw_rad", r.yaw_rad);
+  r.validate_start(duration_s);
   check_demand(*make_trajectory(r), duration_s, r.peak_speed_mps ? "peak_speed_mps" : "period_s",
                r.peak_speed_mps ? *r.peak_speed_mps : *r.period_s);
 }
@@ -137,9 +133,7 @@ void validate_trajectory(const LissajousReferenceSpec& r, double duration_s) {
   require_finite("harmonic", r.harmonic);
   require_finite("phase_rad", r.phase_rad);
   require_positive("period_s", r.period_s);
-  validate_start(r.start_s, duration_s);
-  require_positive("ramp_s", r.ramp_s);
-  require_finite("yaw_rad", r.yaw_rad);
+  r.validate_start(duration_s);
   check_demand(*make_trajectory(r), duration_s, "period_s", r.period_s);
 }
 
@@ -154,7 +148,7 @@ void validate_trajectory(const MinSnapReferenceSpec& r, double duration_s) {
                          "repeats the waypoint before it (a segment of zero length)");
   }
   require_positive("average_speed_mps", r.average_speed_mps);
-  validate_start(r.start_s, duration_s);
+  validate_start_time(r.start_s, duration_s);
   require_finite("yaw_rad", r.yaw_rad);
   check_demand(*make_trajectory(r), duration_s, "average_speed_mps", r.average_speed_mps);
 }

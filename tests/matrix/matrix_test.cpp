@@ -66,6 +66,33 @@ class MatrixRun : public ::testing::Test {
   std::vector<qm::Cell> cells_;
 };
 
+/// Parses matrix files written into a folder of the test's own (its name and the process id).
+class MatrixParser : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("quadfault-matrix-parser-" +
+                                        std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) + "-" +
+                                        std::to_string(::getpid()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  /// yaml as m.yaml, parsed.
+  qm::MatrixSpec parse(const std::string& yaml) {
+    std::ofstream(dir_ / "m.yaml") << yaml;
+    return qm::parse_matrix_file(dir_ / "m.yaml", kData);
+  }
+  /// The error parsing yaml gives, or "no error".
+  std::string message(const std::string& yaml) {
+    try {
+      (void)parse(yaml);
+    } catch (const quadfault::faults::ScenarioError& e) {
+      return e.what();
+    }
+    return "no error";
+  }
+  fs::path dir_;
+};
+
 }  // namespace
 
 TEST_F(MatrixRun, ExpandsToStableIds) {
@@ -192,18 +219,7 @@ TEST_F(MatrixRun, AFailingCellIsReportedAndIsolated) {
   EXPECT_EQ(error.result.outcome, "error");
 }
 
-TEST(MatrixParser, BadFilesNameFileLineAndKey) {
-  const fs::path dir = fs::temp_directory_path() / ("quadfault-matrix-parser-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const auto message = [&](const std::string& yaml) -> std::string {
-    std::ofstream(dir / "m.yaml") << yaml;
-    try {
-      (void)qm::parse_matrix_file(dir / "m.yaml", kData);
-    } catch (const quadfault::faults::ScenarioError& e) {
-      return e.what();
-    }
-    return "no error";
-  };
+TEST_F(MatrixParser, BadFilesNameFileLineAndKey) {
   const std::string head = "name: t\nscenarios: [climb-payload]\n";
   EXPECT_NE(message(head + "controllers: [dob]\nbogus: 1\n").find("m.yaml:4:1: key 'bogus'"), std::string::npos);
   EXPECT_NE(message(head + "controllers: [no-such-law]\n").find("key 'controllers[0]'"), std::string::npos);
@@ -227,21 +243,9 @@ TEST(MatrixParser, BadFilesNameFileLineAndKey) {
                            "  {parameter: \"faults[0].mass_kg\", values: [0.1]}]\n")
                 .find("two sweeps give the same cell"),
             std::string::npos);
-  fs::remove_all(dir);
 }
 
-TEST(MatrixParser, Issue11BadInputIsLocatedAndNothingIsReinterpreted) {
-  const fs::path dir = fs::temp_directory_path() / "quadfault-matrix-parser-11";
-  fs::create_directories(dir);
-  const auto message = [&](const std::string& yaml) -> std::string {
-    std::ofstream(dir / "m.yaml") << yaml;
-    try {
-      (void)qm::parse_matrix_file(dir / "m.yaml", kData);
-    } catch (const quadfault::faults::ScenarioError& e) {
-      return e.what();
-    }
-    return "no error";
-  };
+TEST_F(MatrixParser, Issue11BadInputIsLocatedAndNothingIsReinterpreted) {
   const std::string head = "name: t\nscenarios: [climb-payload]\n";
   // A count of 1e600 values does not fit any integer: rejected with the count and the limit.
   EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", "
@@ -253,9 +257,8 @@ TEST(MatrixParser, Issue11BadInputIsLocatedAndNothingIsReinterpreted) {
                 .find("more than the limit of 10000"),
             std::string::npos);
   // Subnormal bounds are numbers like any other (they once threw from std::stod: exit 3).
-  std::ofstream(dir / "m.yaml") << head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", "
-                                          "range: {from: 5e-321, to: 1e-320, step: 5e-321}}]\n";
-  const qm::MatrixSpec subnormal = qm::parse_matrix_file(dir / "m.yaml", kData);
+  const qm::MatrixSpec subnormal = parse(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", "
+                                               "range: {from: 5e-321, to: 1e-320, step: 5e-321}}]\n");
   ASSERT_EQ(subnormal.sweeps.at(0).values.size(), 2u);
   EXPECT_EQ(subnormal.sweeps[0].values[0], 5e-321);
   // Controller names follow the scenario names' rule: never empty, file-name safe, bounded.
@@ -272,7 +275,6 @@ TEST(MatrixParser, Issue11BadInputIsLocatedAndNothingIsReinterpreted) {
   const std::string huge = message(head + "controllers: [dob]\nbogus: " + std::string(100000, 'v') + "\n");
   EXPECT_NE(huge.find("key 'bogus'"), std::string::npos);
   EXPECT_LT(huge.size(), 2000u);
-  fs::remove_all(dir);
 }
 
 TEST_F(MatrixRun, MergeChecksEveryCellsDigestBeforeWritingAnything) {

@@ -9,12 +9,7 @@
 namespace quadfault::plant {
 namespace {
 
-using testing::drop;
-using testing::free_air;
-using testing::hold_trim;
-using testing::hover_rpm;
-using testing::run_for;
-using testing::spinning_at;
+using namespace testing;  // plant_test_helpers.hpp
 
 TEST(ReferencePlant, HoverTrimHoldsPositionForTenSeconds) {
   const PlantState s = hold_trim<ReferencePlant>(free_air(), 10000);

@@ -11,12 +11,11 @@
 
 #include "quadfault/core/types.hpp"
 #include "quadfault/faults/fields.hpp"
-#include "quadfault/faults/fields.hpp"
 
 namespace quadfault::faults {
 
 namespace detail {
-struct FieldRangeChecker {
+struct FieldRangeChecker : SkipsNonNumericFields {
   static void check(std::string_view key, double x, const FieldDoc& doc) {
     require_finite(key, x);
     if (!doc.range.contains(x)) throw InvalidParameter(std::string(key), number_text(x), doc.range.rule());
@@ -27,12 +26,6 @@ struct FieldRangeChecker {
   }
   void vector_list(std::string_view, std::vector<core::Vec3>&, Need, const FieldDoc& = {}) {}
   void optional_number(std::string_view, std::optional<double>&) {}
-  void optional_index(std::string_view, std::optional<int>&) {}
-  void flag(std::string_view, bool&, Need) {}
-  void optional_flag(std::string_view, std::optional<bool>&) {}
-  void text(std::string_view, std::string&, Need) {}
-  void choice(std::string_view, int&, std::span<const std::string_view>, Need) {}
-  void count(std::string_view, std::uint64_t&, Need) {}
   template <class T>
   void optional_section(std::string_view, std::optional<T>&) {}
 };

@@ -6,6 +6,9 @@
 // A section's validate() checks with core's one validation family (quadfault/core/validation.hpp)
 // and throws core::InvalidParameter with the key relative to the section; the parser adds the
 // file, line and column.
+#include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -23,6 +26,17 @@ using core::require_finite;
 using core::require_in_range;
 using core::require_non_negative;
 using core::require_positive;
+
+/// The no-op handlers of a visitor that acts on numbers only: derive from it and define number(),
+/// vector(), vector_list(), optional_number() and optional_section().
+struct SkipsNonNumericFields {
+  void optional_index(std::string_view, std::optional<int>&) {}
+  void flag(std::string_view, bool&, Need) {}
+  void optional_flag(std::string_view, std::optional<bool>&) {}
+  void text(std::string_view, std::string&, Need) {}
+  void choice(std::string_view, int&, std::span<const std::string_view>, Need) {}
+  void count(std::string_view, std::uint64_t&, Need) {}
+};
 
 /// A time in a flight of duration_s: finite and in [0, duration_s].
 inline void validate_time(std::string_view key, double t_s, double duration_s) {

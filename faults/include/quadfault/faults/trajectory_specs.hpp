@@ -17,8 +17,31 @@ namespace quadfault::faults {
 inline constexpr std::string_view kCirclePlaneNames[] = {"xy", "xz", "yz"};
 inline constexpr std::string_view kDirectionNames[] = {"ccw", "cw"};
 
+/// The start of a periodic trajectory, shared by circle, figure-8 and Lissajous: it starts at
+/// start_s, its angular rate ramps in over ramp_s (core::PhaseRamp), its yaw is held at yaw_rad.
+struct RampedStart {
+  double start_s = 0.0;
+  double ramp_s = 2.0;
+  double yaw_rad = 0.0;
+  template <class V>
+  void visit_start(V& v) {
+    v.number("start_s", start_s, Need::required);
+    v.number("ramp_s", ramp_s, Need::optional);
+    v.number("yaw_rad", yaw_rad, Need::optional);
+  }
+  /// start_s inside [0, duration_s), ramp_s > 0, yaw_rad finite (keys relative to the reference).
+  void validate_start(double duration_s) const;
+  /// Copies the three into core's parameters of the same names.
+  template <class CoreParams>
+  void copy_start_to(CoreParams& p) const {
+    p.start_s = start_s;
+    p.ramp_s = ramp_s;
+    p.yaw_rad = yaw_rad;
+  }
+};
+
 /// core::CircleParams; exactly one of speed_mps and period_s.
-struct CircleReferenceSpec {
+struct CircleReferenceSpec : RampedStart {
   static constexpr std::string_view kType = "circle";
   core::Vec3 centre_m = core::Vec3::Zero();
   double radius_m = 0.0;
@@ -27,9 +50,6 @@ struct CircleReferenceSpec {
   std::optional<double> period_s;      ///< of one lap: speed = 2 pi radius / period
   int direction = 0;                   ///< index into kDirectionNames: ccw turns u to v (xy: seen from +Z)
   double phase_rad = 0.0;
-  double start_s = 0.0;
-  double ramp_s = 2.0;
-  double yaw_rad = 0.0;
   template <class V>
   void visit(V& v) {
     v.vector("centre_m", centre_m, Need::required);
@@ -39,45 +59,35 @@ struct CircleReferenceSpec {
     v.optional_number("period_s", period_s);
     v.choice("direction", direction, kDirectionNames, Need::optional);
     v.number("phase_rad", phase_rad, Need::optional);
-    v.number("start_s", start_s, Need::required);
-    v.number("ramp_s", ramp_s, Need::optional);
-    v.number("yaw_rad", yaw_rad, Need::optional);
+    visit_start(v);
   }
 };
 
 /// core::Figure8Params (Gerono's lemniscate); exactly one of peak_speed_mps and period_s.
-struct Figure8ReferenceSpec {
+struct Figure8ReferenceSpec : RampedStart {
   static constexpr std::string_view kType = "figure8";
   core::Vec3 centre_m = core::Vec3::Zero();
   double amplitude_m = 0.0;
   std::optional<double> peak_speed_mps;
   std::optional<double> period_s;      ///< of one figure: peak speed = sqrt 2 amplitude 2 pi / period
-  double start_s = 0.0;
-  double ramp_s = 2.0;
-  double yaw_rad = 0.0;
   template <class V>
   void visit(V& v) {
     v.vector("centre_m", centre_m, Need::required);
     v.number("amplitude_m", amplitude_m, Need::required);
     v.optional_number("peak_speed_mps", peak_speed_mps);
     v.optional_number("period_s", period_s);
-    v.number("start_s", start_s, Need::required);
-    v.number("ramp_s", ramp_s, Need::optional);
-    v.number("yaw_rad", yaw_rad, Need::optional);
+    visit_start(v);
   }
 };
 
 /// core::LissajousParams.
-struct LissajousReferenceSpec {
+struct LissajousReferenceSpec : RampedStart {
   static constexpr std::string_view kType = "lissajous";
   core::Vec3 centre_m = core::Vec3::Zero();
   core::Vec3 amplitude_m = core::Vec3::Zero();
   core::Vec3 harmonic = core::Vec3::Zero();
   core::Vec3 phase_rad = core::Vec3::Zero();
   double period_s = 0.0;
-  double start_s = 0.0;
-  double ramp_s = 2.0;
-  double yaw_rad = 0.0;
   template <class V>
   void visit(V& v) {
     v.vector("centre_m", centre_m, Need::required);
@@ -85,9 +95,7 @@ struct LissajousReferenceSpec {
     v.vector("harmonic", harmonic, Need::required);
     v.vector("phase_rad", phase_rad, Need::optional);
     v.number("period_s", period_s, Need::required);
-    v.number("start_s", start_s, Need::required);
-    v.number("ramp_s", ramp_s, Need::optional);
-    v.number("yaw_rad", yaw_rad, Need::optional);
+    visit_start(v);
   }
 };
 
