@@ -36,6 +36,14 @@ if(QUADFAULT_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback from every library
 endif()
 
+# Unity build by default: CMake compiles each target's sources in batches of 8 files per translation
+# unit, so the heavy headers (Eigen, gtest, fmt, yaml-cpp, nlohmann-json, CLI11) are parsed and their
+# templates compiled once per batch instead of once per file; most files here are short and mostly
+# headers (README, Guarantees: what it saves). -DCMAKE_UNITY_BUILD=OFF compiles file by file.
+if(NOT DEFINED CMAKE_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(QuadfaultWarnings)
 include(QuadfaultDependencies)

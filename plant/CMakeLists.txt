@@ -14,6 +14,9 @@ add_library(quadfault_plant
   src/trace_csv.cpp
 )
 add_library(quadfault::plant ALIAS quadfault_plant)
+# The reference plant is an independent model: it keeps its own constants and helpers (kRpmToRadps,
+# point_inertia), which a unity batch with rotor_model.hpp and mass_properties.cpp would clash with.
+set_source_files_properties(src/reference_plant.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_include_directories(quadfault_plant PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 # Bullet is PRIVATE: BulletPlant keeps its world behind a pointer to an incomplete type (pimpl), so
 # no public header includes Bullet; code that uses Bullet itself (bench/, a plant test) links it.

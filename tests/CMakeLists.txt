@@ -1,13 +1,26 @@
 include(GoogleTest)
 
-# quadfault_add_test(NAME SOURCES ... LIBS ...): one GoogleTest executable registered with ctest.
+# quadfault_add_test(NAME SOURCES ... LIBS ... [COST SECONDS]): one GoogleTest executable registered
+# with ctest. ctest -j starts the tests of highest COST first; a fresh build tree (CI) has no timing
+# history, so a test that runs for minutes under the sanitizers says so (otherwise it may start last
+# and run alone at the end). COST is about its seconds in the sanitizer build.
 function(quadfault_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
+  list(LENGTH ARG_SOURCES source_count)
+  if(source_count EQUAL 1)
+    # Nothing to batch; and GCC takes a unity file's includes for headers (-Wsubobject-linkage on
+    # TEST_F of a fixture in an anonymous namespace, as matrix_test.cpp has).
+    set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
+  endif()
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main quadfault::warnings)
   target_compile_definitions(${name} PRIVATE QUADFAULT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
                                               QUADFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  set(cost "")
+  if(ARG_COST)
+    set(cost COST ${ARG_COST})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ${cost})
 endfunction()
 
 foreach(module IN LISTS QUADFAULT_MODULES)

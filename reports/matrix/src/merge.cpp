@@ -19,7 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string read_text(const fs::path& path) {
+std::string read_shard_file(const fs::path& path) {
   auto text = reports::read_file(path);
   if (!text) throw MergeError("cannot read " + path.string());
   return std::move(*text);
@@ -40,7 +40,7 @@ Manifest read_manifest(const MatrixSpec& spec, const fs::path& dir) {
         found.push_back(entry.path());
   if (found.size() != 1)
     throw MergeError(fmt::format("{}: expected one shard-K-of-N.json, found {}", dir.string(), found.size()));
-  const auto doc = nlohmann::json::parse(read_text(found[0]), nullptr, false);
+  const auto doc = nlohmann::json::parse(read_shard_file(found[0]), nullptr, false);
   const auto is_text_list = [](const nlohmann::json& list) {
     return list.is_array() && std::all_of(list.begin(), list.end(), [](const auto& x) { return x.is_string(); });
   };
@@ -112,7 +112,7 @@ std::vector<fs::path> check_shards(const MatrixSpec& spec, const std::vector<Cel
 void merge_shards(const MatrixSpec& spec, const std::vector<Cell>& cells, const std::vector<fs::path>& shard_dirs,
                   const fs::path& out_dir) {
   for (const fs::path& from : check_shards(spec, cells, shard_dirs))
-    reports::write_file_atomically(cells_dir(out_dir) / from.filename(), read_text(from));
+    reports::write_file_atomically(cells_dir(out_dir) / from.filename(), read_shard_file(from));
 }
 
 }  // namespace quadfault::matrix
