@@ -52,6 +52,10 @@ target_link_libraries(bench_table PRIVATE nlohmann_json::nlohmann_json CLI11::CL
 # The U-test comparison of two runs (run.sh --compare BASELINE_DIR).
 add_executable(bench_compare bench_compare.cpp)
 target_link_libraries(bench_compare PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt quadfault::warnings)
+if(QUADFAULT_SANITIZE)
+  # No test runs it (only run.sh --compare), so the sanitizer build skips its 30 s compilation.
+  set_target_properties(bench_compare PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()
 
 # CI smoke: each benchmark runs once, briefly (a check that it builds and runs, not a measurement).
 if(QUADFAULT_BUILD_TESTS)
@@ -83,6 +87,7 @@ if(QUADFAULT_BUILD_TESTS)
     add_test(NAME bench_smoke_latency
              COMMAND controller_latency --catalog ${PROJECT_SOURCE_DIR}/faults/catalog --steps 2000
                      --json ${CMAKE_CURRENT_BINARY_DIR}/latency_smoke.json --md ${CMAKE_CURRENT_BINARY_DIR}/latency_smoke.md)
-    set_tests_properties(bench_smoke_latency PROPERTIES TIMEOUT 120 LABELS bench)
+    # COST (seconds under the sanitizers, tests/CMakeLists.txt): ctest starts it early.
+    set_tests_properties(bench_smoke_latency PROPERTIES TIMEOUT 120 LABELS bench COST 45)
   endif()
 endif()

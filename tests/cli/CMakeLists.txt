@@ -76,7 +76,8 @@ quadfault_cli_test(catalog_symlink_loop 2 "all-of-catalog.yaml:3:.*loop.yaml: ca
 add_test(NAME cli_kill_resume_and_concurrent_runs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kill_resume.sh $<TARGET_FILE:quadfault> ${data}/matrix/issue11/many.yaml
                  ${out}/kill)
-set_tests_properties(cli_kill_resume_and_concurrent_runs PROPERTIES TIMEOUT 600)
+# COST (seconds under the sanitizers, tests/CMakeLists.txt): ctest starts it first.
+set_tests_properties(cli_kill_resume_and_concurrent_runs PROPERTIES TIMEOUT 600 COST 330)
 # A garbled or truncated cell trace met by resume or merge: exit 2 naming file, line, field and
 # value, nothing written (it once escaped as exit 3 after the tables were written).
 add_test(NAME cli_corrupt_cell_trace
@@ -86,3 +87,4 @@ add_test(NAME cli_corrupt_cell_trace
 add_test(NAME cli_failures_matrix_deterministic
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:quadfault> -DMATRIX=${PROJECT_SOURCE_DIR}/reports/matrices/failures.yaml
                  -DOUT=${out}/failures-determinism -P ${CMAKE_CURRENT_SOURCE_DIR}/failures_determinism.cmake)
+set_tests_properties(cli_failures_matrix_deterministic PROPERTIES COST 310)

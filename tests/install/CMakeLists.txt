@@ -8,7 +8,8 @@ add_test(NAME install_consumer
                  -DPROJECT=${CMAKE_CURRENT_SOURCE_DIR}/consumer -DWORK=${work} -DRUN=consumer
                  -DCXX=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" "-DCXX_FLAGS=${consumer_flags}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/build_against_install.cmake)
-set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 RESOURCE_LOCK install_prefix)
+# COST (seconds under the sanitizers, tests/CMakeLists.txt): ctest starts these two early.
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 RESOURCE_LOCK install_prefix COST 60)
 # The example of README's "Bring your own controller": a controller of its own, registered in-process
 # and flown through its matrix beside dob and bs (the gate dob-beats-pd-sse must hold), then loaded
 # by the installed CLI as a plugin.
@@ -20,4 +21,4 @@ add_test(NAME install_example_custom_controller
                  -DPLUGIN=pd_plugin.so
                  -DCXX=${CMAKE_CXX_COMPILER} "-DLAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}" "-DCXX_FLAGS=${consumer_flags}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/build_against_install.cmake)
-set_tests_properties(install_example_custom_controller PROPERTIES TIMEOUT 900 RESOURCE_LOCK install_prefix)
+set_tests_properties(install_example_custom_controller PROPERTIES TIMEOUT 900 RESOURCE_LOCK install_prefix COST 90)
