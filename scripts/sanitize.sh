@@ -43,20 +43,33 @@ ctest --test-dir "$asan_dir" --output-on-failure -j "$jobs"
 # Each libFuzzer target from its seed corpus (the folders tests/fuzz/CMakeLists.txt lists: the
 # catalogs, the matrices, the malformed corpus, the regression inputs) for fuzz_seconds. New
 # inputs go to fuzz-corpus/<target> (kept between runs of this build tree); tests/fuzz/<target>.dict
-# gives libFuzzer the format's keys and tokens.
-for target in scenario matrix trace_csv; do
-  corpus="$asan_dir/fuzz-corpus/$target"
-  artifacts="$asan_dir/fuzz-artifacts"
-  log="$asan_dir/fuzz-$target.log"
+# gives libFuzzer the format's keys and tokens. libFuzzer runs on one core, so up to $jobs targets
+# fuzz at once (each still fuzz_seconds on a core of its own); the results are reported in order.
+artifacts="$asan_dir/fuzz-artifacts"
+fuzz() {  # fuzz TARGET: its exit status goes to fuzz-TARGET.status, its output to fuzz-TARGET.log
+  local target=$1 corpus="$asan_dir/fuzz-corpus/$1" status=0
+  local -a seeds
   mkdir -p "$corpus" "$artifacts"
   mapfile -t seeds <"$asan_dir/tests/fuzz/${target}_seeds.txt"
-  if ! "$asan_dir/tests/fuzz/${target}_fuzz" -max_total_time="$fuzz_seconds" -timeout=20 -rss_limit_mb=2048 \
-      -dict="$root/tests/fuzz/$target.dict" -artifact_prefix="$artifacts/$target-" -print_final_stats=1 \
-      "$corpus" "${seeds[@]}" >"$log" 2>&1; then
+  "$asan_dir/tests/fuzz/${target}_fuzz" -max_total_time="$fuzz_seconds" -timeout=20 -rss_limit_mb=2048 \
+    -dict="$root/tests/fuzz/$target.dict" -artifact_prefix="$artifacts/$target-" -print_final_stats=1 \
+    "$corpus" "${seeds[@]}" >"$asan_dir/fuzz-$target.log" 2>&1 || status=$?
+  echo "$status" >"$asan_dir/fuzz-$target.status"
+}
+targets=(scenario matrix trace_csv)
+for target in "${targets[@]}"; do
+  rm -f "$asan_dir/fuzz-$target.status"
+  while (($(jobs -rp | wc -l) >= jobs)); do wait -n || true; done
+  fuzz "$target" &
+done
+wait
+for target in "${targets[@]}"; do
+  log="$asan_dir/fuzz-$target.log"
+  if [[ $(cat "$asan_dir/fuzz-$target.status" 2>/dev/null) != 0 ]]; then
     tail -n 80 "$log" >&2
     echo "sanitize: fuzz target $target found a failure; its input is in $artifacts (full log: $log)" >&2
     exit 1
   fi
   runs=$(grep -o 'stat::number_of_executed_units: *[0-9]*' "$log" | grep -o '[0-9]*$' || echo '?')
-  echo "fuzz $target: $runs inputs in $fuzz_seconds s, no finding (corpus: $(ls "$corpus" | wc -l) new inputs kept)"
+  echo "fuzz $target: $runs inputs in $fuzz_seconds s, no finding (corpus: $(ls "$asan_dir/fuzz-corpus/$target" | wc -l) new inputs kept)"
 done
