@@ -6,24 +6,24 @@
 namespace quadfault::faults {
 
 std::shared_ptr<const core::ReferenceTrajectory> make_reference(const ReferenceSpec& spec) {
-  using Ptr = std::shared_ptr<const core::ReferenceTrajectory>;
+  using ReferencePtr = std::shared_ptr<const core::ReferenceTrajectory>;
   return std::visit(
       Overloaded{
-          [](const StepReferenceSpec& r) -> Ptr {
+          [](const StepReferenceSpec& r) -> ReferencePtr {
             return std::make_shared<core::StepReference>(r.start_m, r.target_m, r.time_s, r.yaw_rad);
           },
-          [](const RampReferenceSpec& r) -> Ptr {
+          [](const RampReferenceSpec& r) -> ReferencePtr {
             return std::make_shared<core::RampReference>(r.start_m, r.target_m, r.start_s, r.speed_mps,
                                                          r.yaw_rad);
           },
-          [](const VelocityReferenceSpec& r) -> Ptr {
+          [](const VelocityReferenceSpec& r) -> ReferencePtr {
             return std::make_shared<core::VelocityReference>(r.start_m, r.velocity_mps, r.start_s,
                                                              r.yaw_rad);
           },
-          [](const HoldReferenceSpec& r) -> Ptr {
+          [](const HoldReferenceSpec& r) -> ReferencePtr {
             return std::make_shared<core::HoverReference>(r.position_m, r.yaw_rad);
           },
-          [](const auto& trajectory) -> Ptr { return make_trajectory(trajectory); },
+          [](const auto& trajectory) -> ReferencePtr { return make_trajectory(trajectory); },
       },
       spec);
 }
