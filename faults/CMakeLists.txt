@@ -86,7 +86,7 @@ add_library(quadfault_faults
 add_library(quadfault::faults ALIAS quadfault_faults)
 target_include_directories(quadfault_faults PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                 $<BUILD_INTERFACE:${QUADFAULT_FAULTS_GENERATED_DIR}>)
-# yaml-cpp and fmt are PUBLIC: yaml_reader.hpp (shared with reports/matrix) exposes them.
+# yaml-cpp and fmt are PUBLIC: detail/yaml_reader.hpp (shared with reports/matrix) exposes them.
 target_link_libraries(quadfault_faults PUBLIC quadfault::plant yaml-cpp fmt::fmt PRIVATE quadfault::warnings)
 
 # Where the catalog lives in the source tree (tests and the CLI's default).

@@ -5,7 +5,7 @@
 
 #include "quadfault/faults/input_file.hpp"
 #include "quadfault/faults/fields.hpp"
-#include "quadfault/faults/yaml_reader.hpp"
+#include "quadfault/faults/detail/yaml_reader.hpp"
 
 namespace quadfault::faults {
 

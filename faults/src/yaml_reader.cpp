@@ -1,4 +1,4 @@
-#include "quadfault/faults/yaml_reader.hpp"
+#include "quadfault/faults/detail/yaml_reader.hpp"
 
 #include <algorithm>
 #include <sstream>

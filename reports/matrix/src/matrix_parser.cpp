@@ -21,7 +21,7 @@
 #include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/scenario_parameters.hpp"
 #include "quadfault/faults/scenario_parser.hpp"
-#include "quadfault/faults/yaml_reader.hpp"
+#include "quadfault/faults/detail/yaml_reader.hpp"
 #include "quadfault/reports/atomic_file.hpp"
 #include "quadfault/reports/metric_columns.hpp"
 #include "quadfault/reports/tracking_metrics.hpp"

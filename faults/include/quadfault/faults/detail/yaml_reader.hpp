@@ -2,6 +2,8 @@
 // The strict YAML reader behind scenario files (and the matrix files of reports/): reads a mapping
 // into a struct through its visit() (fields.hpp), rejects unknown and duplicate keys before reading,
 // and raises ScenarioError at the offending node's file:line:column with the dotted key.
+// Internal (detail/): the scenario and matrix parsers use it; users read files through
+// parse_scenario_file and matrix::parse_matrix_file, and quadfault.hpp does not include it.
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -14,13 +16,14 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "quadfault/core/types.hpp"
-#include "quadfault/faults/fault_spec.hpp"
 #include "quadfault/faults/fields.hpp"
+#include "quadfault/faults/typed_variant.hpp"
 #include "quadfault/faults/scenario_error.hpp"
 
 namespace quadfault::faults::yaml {
