@@ -8,7 +8,6 @@ namespace quadfault::core {
 AttitudeCommand AttitudeCommand::from_euler(const Vec3& euler_des_rad, double thrust_N) noexcept {
   AttitudeCommand c;
   c.euler_des_rad_ = euler_des_rad;
-  c.q_WB_des_ = quaternion_from_euler(euler_des_rad);
   c.thrust_N = thrust_N;
   return c;
 }
@@ -18,6 +17,7 @@ AttitudeCommand AttitudeCommand::from_attitude(const Eigen::Quaterniond& q_WB_de
                                                const Vec3& angular_accel_ff_radps2) noexcept {
   AttitudeCommand c;
   c.q_WB_des_ = q_WB_des;
+  c.quaternion_given_ = true;
   c.euler_des_rad_ = euler_from_quaternion(q_WB_des);
   c.thrust_N = thrust_N;
   c.body_rate_ff_radps = body_rate_ff_radps;
@@ -25,8 +25,15 @@ AttitudeCommand AttitudeCommand::from_attitude(const Eigen::Quaterniond& q_WB_de
   return c;
 }
 
+Eigen::Quaterniond AttitudeCommand::attitude() const noexcept {
+  return quaternion_given_ ? q_WB_des_ : quaternion_from_euler(euler_des_rad_);
+}
+
 bool AttitudeCommand::all_finite() const noexcept {
-  return q_WB_des_.coeffs().allFinite() && q_WB_des_.squaredNorm() > 0.0 && euler_des_rad_.allFinite() &&
+  // From finite angles the quaternion is finite and of unit norm; a given one is checked itself.
+  const bool rotation_finite =
+      !quaternion_given_ || (q_WB_des_.coeffs().allFinite() && q_WB_des_.squaredNorm() > 0.0);
+  return rotation_finite && euler_des_rad_.allFinite() &&
          std::isfinite(thrust_N) && body_rate_ff_radps.allFinite() && angular_accel_ff_radps2.allFinite();
 }
 

@@ -11,10 +11,12 @@
 namespace quadfault::plant {
 namespace {
 
-/// Pools for one body touching one ground box: a handful of manifolds and algorithms instead of
-/// the default 4096 each (about 4 MB and most of the world's creation time).
-constexpr int kManifoldPoolSize = 4;
-constexpr int kAlgorithmPoolSize = 8;
+/// Pools for one body touching one ground box instead of the default 4096 each (about 4 MB and
+/// most of the world's creation time): the pair's one contact manifold, and its two algorithms (the
+/// compound body's, and its box child's against the ground box). Bullet takes more from the heap if
+/// ever needed; one manifold is 1.5 KB of the flight's heap.
+constexpr int kManifoldPoolSize = 1;
+constexpr int kAlgorithmPoolSize = 2;
 /// The ground: a finite static box (an infinite plane costs about 30 % more per step), top at z = 0.
 constexpr double kGroundHalfSize_m = 50.0;
 constexpr double kGroundHalfThickness_m = 0.5;

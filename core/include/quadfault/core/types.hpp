@@ -34,8 +34,9 @@ struct PositionMeasurement {
 /// The attitude is held in two forms that always describe the same rotation: a unit quaternion
 /// and its ZYX Euler angles (phi_d, theta_d, psi_d). from_euler() keeps the Euler angles a law
 /// computed exactly as given (eq 11's u with psi_d; the paper's attitude law of eq 23 works on
-/// them) and makes the quaternion from them; from_attitude() keeps the quaternion as given and
-/// computes the angles. Default: level, heading 0, no thrust, no feed-forward.
+/// them) and makes the quaternion from them when attitude() asks (a law on the angles never pays
+/// for it); from_attitude() keeps the quaternion as given and computes the angles. Default: level,
+/// heading 0, no thrust, no feed-forward.
 struct AttitudeCommand {
   [[nodiscard]] static AttitudeCommand from_euler(const Vec3& euler_des_rad, double thrust_N) noexcept;
   /// body_rate_ff / angular_accel_ff: Omega_d and Omega_d' (see the members), zero when unknown.
@@ -43,13 +44,22 @@ struct AttitudeCommand {
                                                      const Vec3& body_rate_ff_radps = Vec3::Zero(),
                                                      const Vec3& angular_accel_ff_radps2 = Vec3::Zero()) noexcept;
 
-  /// R_WB_des as a unit quaternion (from_attitude: as given).
-  [[nodiscard]] const Eigen::Quaterniond& attitude() const noexcept { return q_WB_des_; }
+  /// R_WB_des as a unit quaternion (from_attitude: as given; from_euler: made from the angles,
+  /// quaternion_from_euler of attitude_kinematics.hpp, on each call).
+  [[nodiscard]] Eigen::Quaterniond attitude() const noexcept;
   /// R_WB_des as ZYX Euler angles (phi_d, theta_d, psi_d), rad (from_euler: as given).
   [[nodiscard]] const Vec3& euler_rad() const noexcept { return euler_des_rad_; }
   /// Every number finite (a non-finite command is rejected by the attitude loops).
   [[nodiscard]] bool all_finite() const noexcept;
 
+  // The rotation in the form the command was made in; euler_des_rad_ always holds the angles
+  // (from_attitude computes them once), q_WB_des_ only a given quaternion.
+ private:
+  Eigen::Quaterniond q_WB_des_ = Eigen::Quaterniond::Identity();  ///< from_attitude: as given
+  Vec3 euler_des_rad_ = Vec3::Zero();
+  bool quaternion_given_ = false;  ///< from_attitude made it: q_WB_des_ holds the rotation
+
+ public:
   double thrust_N = 0.0;  ///< U1 of eq 11: collective thrust along the body Z axis, N
   /// Omega_d: the desired body rates, rad/s, in the desired body frame (R_WB_des' = R_WB_des
   /// [Omega_d]x, Lee et al. 2010 eq 20); a law tracking them at attitude R_WB uses
@@ -57,10 +67,6 @@ struct AttitudeCommand {
   Vec3 body_rate_ff_radps = Vec3::Zero();
   /// Omega_d': its time derivative, rad/s^2, same frame.
   Vec3 angular_accel_ff_radps2 = Vec3::Zero();
-
- private:
-  Eigen::Quaterniond q_WB_des_ = Eigen::Quaterniond::Identity();
-  Vec3 euler_des_rad_ = Vec3::Zero();
 };
 
 /// What the on-board attitude controller knows, all sampled at its step (attitude_hz):
