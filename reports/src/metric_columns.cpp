@@ -40,7 +40,7 @@ nlohmann::ordered_json metric_json(const Metric& metric) {
 
 std::vector<std::string> markdown_headers(const std::vector<std::string_view>& keys) {
   std::vector<std::string> out;
-  for (const std::string_view key : keys) out.emplace_back(metric_column(key).title);
+  for (const std::string_view key : keys) out.emplace_back(metric_column(key).definition->title);
   return out;
 }
 
@@ -48,7 +48,7 @@ std::vector<std::string> markdown_cells(const FlightMetrics& m, const std::vecto
   std::vector<std::string> out;
   for (const std::string_view key : keys) {
     const MetricColumn& c = metric_column(key);
-    out.push_back(markdown_cell(m.*c.member, c.decimals));
+    out.push_back(markdown_cell(m.*c.member, c.definition->decimals));
   }
   return out;
 }
@@ -87,14 +87,14 @@ std::vector<std::string_view> all_metric_keys() {
 std::vector<std::string_view> metric_keys_for(faults::MeasuredQuantity quantity) {
   std::vector<std::string_view> keys;
   for (const MetricColumn& c : kMetricColumns)
-    if (!c.only_for || *c.only_for == quantity) keys.push_back(c.key);
+    if (c.definition->applies_to(quantity)) keys.push_back(c.key);
   return keys;
 }
 
 std::vector<std::string_view> summary_metric_keys() {
   std::vector<std::string_view> keys;
   for (const MetricColumn& c : kMetricColumns)
-    if (c.in_summary) keys.push_back(c.key);
+    if (c.definition->in_summary) keys.push_back(c.key);
   return keys;
 }
 

@@ -55,7 +55,7 @@ std::string index_page(const IndexInputs& in) {
   out += in.plot_note.empty() ? "Plots: drawn with gnuplot, linked from each scenario page.\n\n"
                               : fmt::format("**Plots are missing:** {}\n\n", in.plot_note);
   out += "## Summary\n\n" + to_markdown(summary_markdown_table(in.scenarios)) + "\n" + std::string(kColumnGuide);
-  if (any_velocity(in.scenarios)) out += "\n" + std::string(kVelocityGuide);
+  if (any_velocity(in.scenarios)) out.append("\n").append(kVelocityGuide);
   out += "\n## Paper claims\n\n" + to_markdown(claims_markdown_table(in.scenarios));
   out += "\n## Scenarios\n\n";
   for (const ScenarioComparison& s : in.scenarios) out += fmt::format("- [{}](scenarios/{}.md): {}\n", s.id, s.id, s.title);

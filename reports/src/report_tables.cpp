@@ -121,8 +121,8 @@ Table claims_markdown_table(const std::vector<ScenarioComparison>& scenarios) {
     for (const ClaimComparison& c : s.claims) {
       const RunComparison* run = s.find_run(c.claim.controller);
       t.add_row({s.id, c.claim.controller, c.claim.paper_figure, optional_number(c.claim.paper_sse_pct, 1, "-"),
-                 claim_text(c.claim, s.spec), run ? markdown_cell(run->metrics.sse_abs_pct, sse.decimals) : "-",
-                 run ? markdown_cell(run->metrics.recovery_time_s, recovery.decimals) : "-", human_verdict(c.verdict.verdict),
+                 claim_text(c.claim, s.spec), run ? markdown_cell(run->metrics.sse_abs_pct, sse.definition->decimals) : "-",
+                 run ? markdown_cell(run->metrics.recovery_time_s, recovery.definition->decimals) : "-", human_verdict(c.verdict.verdict),
                  c.verdict.reason});
     }
   }

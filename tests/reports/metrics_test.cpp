@@ -200,7 +200,7 @@ TEST(Metrics, DivergedFlightHasNoMetrics) {
   EXPECT_EQ(m.message, "position non-finite at t = 3.0 s");
   // Aborted, but the velocity study's members, which a position study never has.
   for (const MetricColumn& c : kMetricColumns) {
-    EXPECT_EQ((m.*c.member).status(), c.only_for == MeasuredQuantity::velocity ? MetricStatus::not_applicable
+    EXPECT_EQ((m.*c.member).status(), c.definition->only_for == MeasuredQuantity::velocity ? MetricStatus::not_applicable
                                                                               : MetricStatus::flight_aborted)
         << c.key;
     EXPECT_FALSE((m.*c.member).value().has_value()) << c.key;

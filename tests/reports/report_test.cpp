@@ -292,7 +292,7 @@ TEST_F(ReportTest, CsvJsonAndMarkdownAgree) {
         EXPECT_EQ(cell, status_words.at(csv[i].at(key + "_status"))) << key;
       } else {
         // The Markdown shows the same number with fewer decimals: |md - csv| <= half a unit of its last digit.
-        EXPECT_NEAR(std::stod(cell), std::stod(value), 0.5 * std::pow(10.0, -c.decimals) + 1e-9) << key;
+        EXPECT_NEAR(std::stod(cell), std::stod(value), 0.5 * std::pow(10.0, -c.definition->decimals) + 1e-9) << key;
       }
     }
   }

@@ -59,8 +59,8 @@ TEST(SchemaDoc, MetricTableMatchesTheColumns) {
   for (std::size_t i = 0; i < rows.size(); ++i) {
     SCOPED_TRACE(rows[i].key);
     EXPECT_EQ(rows[i].key, kMetricColumns[i].key);
-    EXPECT_EQ(rows[i].unit, kMetricColumns[i].unit);
-    EXPECT_EQ(rows[i].meaning, kMetricColumns[i].meaning);
+    EXPECT_EQ(rows[i].unit, kMetricColumns[i].definition->unit);
+    EXPECT_EQ(rows[i].meaning, kMetricColumns[i].definition->meaning);
   }
 }
 

@@ -108,7 +108,7 @@ TEST(VelocityMetrics, NonFiniteVelocityCountsAsAborted) {
   const FlightMetrics m = compute_metrics(flight, velocity_spec());
   // Every metric is aborted but the position study's members, which do not apply to it.
   for (const MetricColumn& c : kMetricColumns)
-    EXPECT_EQ((m.*c.member).status(), c.only_for == MeasuredQuantity::position ? MetricStatus::not_applicable
+    EXPECT_EQ((m.*c.member).status(), c.definition->only_for == MeasuredQuantity::position ? MetricStatus::not_applicable
                                                                                : MetricStatus::flight_aborted)
         << c.key;
   // A non-finite position does not matter to velocity metrics.
@@ -136,7 +136,7 @@ TEST(VelocityMetrics, VelocityStudiesFillOnlyTheMetresPerSecondMembers) {
   // position study of the same trace fills rmse_m and leaves rmse_mps not_applicable.
   const FlightMetrics v = compute_metrics(dob_flight(), velocity_spec());
   for (const MetricColumn& c : kMetricColumns) {
-    if (c.only_for == MeasuredQuantity::position) {
+    if (c.definition->only_for == MeasuredQuantity::position) {
       EXPECT_EQ((v.*c.member).status(), MetricStatus::not_applicable) << c.key;
     }
   }

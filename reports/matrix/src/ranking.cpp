@@ -137,11 +137,11 @@ std::string ranking_markdown(const std::vector<Ranking>& rankings) {
           row.push_back(reports::format_fixed(e->mean_rank, 2) + " (none)");
         else
           row.push_back(fmt::format("{} ({})", reports::format_fixed(e->mean_rank, 2),
-                                    reports::format_fixed(e->mean_value, column.decimals)));
+                                    reports::format_fixed(e->mean_value, column.definition->decimals)));
       }
       table.add_row(std::move(row));
     }
-    md += fmt::format("\n## {}\n\n", column.title) + reports::to_markdown(table);
+    md += fmt::format("\n## {}\n\n", column.definition->title) + reports::to_markdown(table);
     i = end;
   }
   return md;

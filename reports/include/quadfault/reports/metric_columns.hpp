@@ -1,6 +1,7 @@
 #pragma once
-// The metrics as table columns: one list (kMetricColumns) names, orders and formats them for the
-// Markdown, CSV and JSON writers, so the three formats cannot drift apart.
+// The metrics as table columns: one list (kMetricColumns, made from metric_list.hpp) names, orders,
+// formats and computes them for compute_metrics and the Markdown, CSV and JSON writers, so they
+// cannot drift apart.
 #include <array>
 #include <optional>
 #include <string>
@@ -13,55 +14,52 @@
 
 namespace quadfault::reports {
 
-struct MetricColumn {
-  std::string_view key;    ///< CSV column / JSON key, stable: "settling_time_s" (also for velocity)
-  std::string_view title;  ///< Markdown header: "Settling (s)"
-  int decimals;            ///< Markdown decimals
-  Metric FlightMetrics::*member;
+namespace detail {
+struct MetricInput;  // what a computation reads: the flight, its spec, the axis series (src/metrics/metric_input.hpp)
+}  // namespace detail
+
+/// One metric, defined in its own file of reports/src/metrics/ as `metric_definitions::<key>`.
+struct MetricDefinition {
+  std::string_view title;    ///< Markdown header: "Settling (s)"
+  int decimals;              ///< Markdown decimals
   std::string_view unit;     ///< as reports/SCHEMA.md states it: "s", "% of \\|step\\|", "m"
-  std::string_view meaning;  ///< what it measures, one line (SCHEMA.md's metric table; metrics.hpp defines it)
+  std::string_view meaning;  ///< what it measures, one line (SCHEMA.md's metric table)
   bool in_summary;           ///< a column of the summary tables (summary.md, results.md)
   /// The study it applies to when it is in the spec's unit (the _m / _mps pairs); none: every study.
-  std::optional<faults::MeasuredQuantity> only_for = std::nullopt;
+  /// For the other study the metric is not_applicable.
+  std::optional<faults::MeasuredQuantity> only_for;
+  /// What decides it: the trace on the spec's axis (computed on a completed flight with a finite
+  /// trace, flight_aborted otherwise), or the crash (computed on a crashed flight only, by
+  /// measure_impact; flight_aborted for another aborted flight, not_applicable for a completed one).
+  enum class Source { trace, crash } source;
+  /// The computation, in the spec's unit (m, or m/s for a velocity study).
+  Metric (*compute)(const detail::MetricInput& in);
+
+  [[nodiscard]] constexpr bool applies_to(faults::MeasuredQuantity quantity) const noexcept {
+    return !only_for || *only_for == quantity;
+  }
+};
+
+/// The definitions, one per line of QUADFAULT_FLIGHT_METRICS.
+namespace metric_definitions {
+#define QUADFAULT_METRIC_DECLARATION(key) extern const MetricDefinition key;
+QUADFAULT_FLIGHT_METRICS(QUADFAULT_METRIC_DECLARATION)
+#undef QUADFAULT_METRIC_DECLARATION
+}  // namespace metric_definitions
+
+struct MetricColumn {
+  std::string_view key;  ///< CSV column / JSON key, stable: "settling_time_s" (also for velocity)
+  Metric FlightMetrics::*member;
+  const MetricDefinition* definition;
 };
 
 /// Every metric of FlightMetrics, in table order: the one list every output (Markdown, CSV, JSON,
-/// the summaries, gates' metric names, "aborted" and "n/a" for every metric) is generated from;
-/// tests/reports/schema_test.cpp checks that reports/SCHEMA.md's metric table says the same.
-inline constexpr auto kMetricColumns = std::to_array<MetricColumn>({
-    {"settling_time_s", "Settling (s)", 2, &FlightMetrics::settling_time_s, "s",
-     "from the step until the response enters the band and stays there up to the fault onset (or the end)", true},
-    {"recovery_time_s", "Recovery (s)", 2, &FlightMetrics::recovery_time_s, "s",
-     "from the fault onset until it enters the band and stays there to the end", true},
-    {"sse_abs_pct", "SSE (%)", 2, &FlightMetrics::sse_abs_pct, "% of \\|step\\|",
-     "time average of \\|y - target\\| over the final window", true},
-    {"sse_signed_pct", "Signed SSE (%)", 2, &FlightMetrics::sse_signed_pct, "% of step",
-     "time average of (y - target) / step over the final window: negative means short of the target", false},
-    {"overshoot_pct", "Overshoot (%)", 1, &FlightMetrics::overshoot_pct, "% of \\|step\\|",
-     "largest excursion past the target before the fault", true},
-    {"rise_time_s", "Rise 10-90 (s)", 2, &FlightMetrics::rise_time_s, "s",
-     "10 % to 90 % of the step, before the fault", false},
-    {"vibration_m", "Vibration (m)", 4, &FlightMetrics::vibration_m, "m",
-     "RMS of y - target about its mean over the final window (position studies)", false, faults::MeasuredQuantity::position},
-    {"vibration_mps", "Vibration (m/s)", 4, &FlightMetrics::vibration_mps, "m/s",
-     "the same for a velocity study", false, faults::MeasuredQuantity::velocity},
-    {"rmse_m", "RMSE (m)", 4, &FlightMetrics::rmse_m, "m", "RMS of y - reference over the whole flight (position studies)", false, faults::MeasuredQuantity::position},
-    {"rmse_mps", "RMSE (m/s)", 4, &FlightMetrics::rmse_mps, "m/s", "the same for a velocity study", false, faults::MeasuredQuantity::velocity},
-    {"rmse_after_fault_m", "RMSE after fault (m)", 4, &FlightMetrics::rmse_after_fault_m, "m",
-     "RMS of y - reference from the fault onset on (position studies)", false, faults::MeasuredQuantity::position},
-    {"rmse_after_fault_mps", "RMSE after fault (m/s)", 4, &FlightMetrics::rmse_after_fault_mps, "m/s",
-     "the same for a velocity study", false, faults::MeasuredQuantity::velocity},
-    {"peak_deviation_after_fault_m", "Peak dev. (m)", 4, &FlightMetrics::peak_deviation_after_fault_m, "m",
-     "largest \\|y - reference\\| from the fault onset on (position studies)", false, faults::MeasuredQuantity::position},
-    {"peak_deviation_after_fault_mps", "Peak dev. (m/s)", 4, &FlightMetrics::peak_deviation_after_fault_mps, "m/s",
-     "the same for a velocity study", false, faults::MeasuredQuantity::velocity},
-    {"peak_deviation_after_fault_pct", "Peak dev. (%)", 1, &FlightMetrics::peak_deviation_after_fault_pct,
-     "% of \\|step\\|", "the same in % of the step", true},
-    {"impact_speed_mps", "Impact (m/s)", 2, &FlightMetrics::impact_speed_mps, "m/s",
-     "a crashed flight's descent speed when it touched the ground", false},
-    {"time_to_impact_s", "Time to impact (s)", 2, &FlightMetrics::time_to_impact_s, "s",
-     "a crashed flight's impact time minus the first fault's onset", false},
-});
+/// the summaries, gates' metric names, "aborted" and "n/a" for every metric) and compute_metrics
+/// are generated from; tests/reports/schema_test.cpp checks that reports/SCHEMA.md's metric table
+/// says the same.
+#define QUADFAULT_METRIC_COLUMN(key) MetricColumn{#key, &FlightMetrics::key, &metric_definitions::key},
+inline constexpr std::array kMetricColumns{QUADFAULT_FLIGHT_METRICS(QUADFAULT_METRIC_COLUMN)};
+#undef QUADFAULT_METRIC_COLUMN
 
 /// The column of `key`; throws std::invalid_argument for an unknown key.
 [[nodiscard]] const MetricColumn& metric_column(std::string_view key);
