@@ -13,6 +13,7 @@ add_library(quadfault_reports
   src/metric_columns.cpp
   src/metrics.cpp
   src/number_format.cpp
+  src/parallel_for.cpp
   src/plots.cpp
   src/report.cpp
   src/report_input.cpp
@@ -29,7 +30,7 @@ target_include_directories(quadfault_reports
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(quadfault_reports
   PUBLIC quadfault::faults quadfault::plant quadfault::core Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt quadfault::warnings)
+  PRIVATE fmt::fmt Threads::Threads quadfault::warnings)
 
 add_subdirectory(matrix)
 add_subdirectory(cli)

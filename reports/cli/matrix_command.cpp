@@ -76,7 +76,7 @@ int merge(const MatrixOptions& opt) {
   } catch (const matrix::MergeError& e) {
     return merge_error(e);
   }
-  return finish_matrix(spec, cells, opt.out);
+  return finish_matrix(spec, cells, opt.out, opt.threads);
 }
 
 int list_cells(const MatrixOptions& opt) {
@@ -93,7 +93,7 @@ Action add_matrix_command(CLI::App& app) {
   cmd->require_subcommand(1);
   CLI::App* run_cmd = cmd->add_subcommand("run", "Run every cell (or one shard), then write tables, gates and JUnit XML");
   add_common(run_cmd, *opt);
-  run_cmd->add_option("-j,--threads", opt->threads, "Worker threads (0: the machine's cores)")
+  run_cmd->add_option("-j,--threads", opt->threads, "Worker threads for the cells and the plots (0: the machine's cores)")
       ->check(CLI::Range(0, kMaxThreads))
       ->capture_default_str();
   run_cmd->add_option("--shard", opt->shard, "Run only slice K of N (K/N, 1-based); merge the slices with `matrix merge`");
@@ -101,6 +101,9 @@ Action add_matrix_command(CLI::App& app) {
   CLI::App* merge_cmd = cmd->add_subcommand("merge", "Check shard outputs are complete and disjoint, merge them, write the outputs");
   add_common(merge_cmd, *opt);
   merge_cmd->add_option("shards", opt->shard_dirs, "Output folders of the shard runs")->required();
+  merge_cmd->add_option("-j,--threads", opt->threads, "Worker threads for the plots (0: the machine's cores)")
+      ->check(CLI::Range(0, kMaxThreads))
+      ->capture_default_str();
   CLI::App* cells_cmd = cmd->add_subcommand("cells", "List the cell ids the matrix expands to");
   add_common(cells_cmd, *opt);
   return [opt, run_cmd, merge_cmd] {

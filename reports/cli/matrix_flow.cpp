@@ -14,9 +14,9 @@
 namespace quadfault::cli {
 
 int finish_matrix(const matrix::MatrixSpec& spec, const std::vector<matrix::Cell>& cells,
-                  const std::filesystem::path& out_dir) {
+                  const std::filesystem::path& out_dir, int threads) {
   const auto results = matrix::read_cell_results(spec, cells, out_dir);
-  const matrix::AggregateSummary summary = matrix::write_outputs(spec, cells, results, out_dir);
+  const matrix::AggregateSummary summary = matrix::write_outputs(spec, cells, results, out_dir, threads);
   std::cout << summary.summary_markdown << "\n";
   for (const auto& gate : summary.gates) {
     std::cout << fmt::format("gate {:<28} {}  ({} checked){}\n", gate.name, gate.holds ? "holds" : "FAILS",
@@ -55,7 +55,7 @@ int run_matrix(const MatrixRunRequest& request) {
                              request.options.out_dir.string());
     return kExitOk;
   }
-  return finish_matrix(spec, cells, request.options.out_dir);
+  return finish_matrix(spec, cells, request.options.out_dir, request.options.threads);
 }
 
 }  // namespace quadfault::cli

@@ -31,8 +31,9 @@ int run_matrix(const MatrixRunRequest& request);
 /// run holds is a UsageError naming the holder.
 [[nodiscard]] matrix::OutputLock lock_output(const std::filesystem::path& out_dir,
                                              const std::vector<std::filesystem::path>& inputs);
-/// Aggregates finished cells in out_dir, prints the summary and the gates, returns the exit code.
+/// Aggregates finished cells in out_dir (plots on `threads` threads, 0: the machine's cores), prints
+/// the summary and the gates, returns the exit code.
 int finish_matrix(const matrix::MatrixSpec& spec, const std::vector<matrix::Cell>& cells,
-                  const std::filesystem::path& out_dir);
+                  const std::filesystem::path& out_dir, int threads);
 
 }  // namespace quadfault::cli

@@ -4,6 +4,7 @@
 
 #include "quadfault/reports/atomic_file.hpp"
 #include "quadfault/reports/gnuplot.hpp"
+#include "quadfault/reports/parallel_for.hpp"
 #include "quadfault/reports/plots.hpp"
 #include "quadfault/reports/report_json.hpp"
 #include "quadfault/reports/report_tables.hpp"
@@ -33,23 +34,31 @@ class ReportWriter {
   std::vector<std::string> files_;
 };
 
-/// Draws one scenario's plots and records the files; returns the scenario's file list and sets
-/// `failed` when a gnuplot script failed.
-ScenarioFiles plot_scenario(const ScenarioReportInput& scenario, const std::string& gnuplot, ReportWriter& writer,
-                            bool& failed) {
-  ScenarioFiles files{.page = "scenarios/" + scenario.id + ".md", .images = {}, .notes = {}};
-  const ScenarioPlots plots = write_scenario_plots(scenario, writer.dir() / "plots", gnuplot);
-  writer.record("plots/" + scenario.id + ".dat");
+/// One scenario's plots: its file list for the pages, the files written under plots/ (relative to
+/// the report folder) and whether a gnuplot script failed.
+struct PlottedScenario {
+  ScenarioFiles files;
+  std::vector<std::string> written;
+  bool failed = false;
+};
+
+/// Draws one scenario's plots into plot_dir (report folder/plots).
+PlottedScenario plot_scenario(const ScenarioReportInput& scenario, const std::string& gnuplot,
+                              const std::filesystem::path& plot_dir) {
+  PlottedScenario out;
+  out.files.page = "scenarios/" + scenario.id + ".md";
+  const ScenarioPlots plots = write_scenario_plots(scenario, plot_dir, gnuplot);
+  out.written.push_back("plots/" + scenario.id + ".dat");
   for (const std::string& stem : {scenario.id + "_response", scenario.id + "_observer"}) {
-    if (std::filesystem::exists(writer.dir() / "plots" / (stem + ".gp"))) writer.record("plots/" + stem + ".gp");
+    if (std::filesystem::exists(plot_dir / (stem + ".gp"))) out.written.push_back("plots/" + stem + ".gp");
   }
   for (const std::string& image : plots.images) {
-    files.images.push_back("plots/" + image);
-    writer.record("plots/" + image);
+    out.files.images.push_back("plots/" + image);
+    out.written.push_back("plots/" + image);
   }
-  files.notes = plots.notes;
-  failed = failed || plots.gnuplot_failed;
-  return files;
+  out.files.notes = plots.notes;
+  out.failed = plots.gnuplot_failed;
+  return out;
 }
 
 }  // namespace
@@ -67,14 +76,24 @@ ReportResult write_report(const std::vector<ScenarioReportInput>& scenarios, con
     unavailable = gnuplot_unavailable_reason(options.gnuplot_executable);
   }
   ReportWriter writer(options.output_dir);
+  // Each scenario's plots are its own files (one gnuplot process per plot), drawn on the worker
+  // pool; the file list is gathered in scenario order afterwards.
+  std::vector<PlottedScenario> plotted(scenarios.size());
+  if (!unavailable) {
+    parallel_for(scenarios.size(), options.threads, [&](std::size_t i) {
+      plotted[i] = plot_scenario(scenarios[i], options.gnuplot_executable, writer.dir() / "plots");
+    });
+  }
   std::vector<ScenarioFiles> files;
   bool plot_failed = false;
-  for (const ScenarioReportInput& s : scenarios) {
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
     if (unavailable) {
-      files.push_back({.page = "scenarios/" + s.id + ".md", .images = {}, .notes = {"no plots: " + *unavailable}});
+      files.push_back({.page = "scenarios/" + scenarios[i].id + ".md", .images = {}, .notes = {"no plots: " + *unavailable}});
       continue;
     }
-    files.push_back(plot_scenario(s, options.gnuplot_executable, writer, plot_failed));
+    for (const std::string& name : plotted[i].written) writer.record(name);
+    files.push_back(std::move(plotted[i].files));
+    plot_failed = plot_failed || plotted[i].failed;
   }
   result.plots_drawn = !unavailable && !plot_failed;
   if (unavailable) {

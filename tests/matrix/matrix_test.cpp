@@ -2,6 +2,7 @@
 // shards and merge, gates and exit-code inputs, isolation of a failing cell.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -50,14 +51,16 @@ class MatrixRun : public ::testing::Test {
   }
   void TearDown() override { fs::remove_all(root_); }
 
-  /// Runs (a shard of) the matrix into root_/name and, for a whole run, writes the outputs.
+  /// Runs (a shard of) the matrix into root_/name and, for a whole run, writes the outputs (the
+  /// cells and the plots on `threads` threads).
   fs::path run(const std::string& name, int threads, std::optional<qm::Shard> shard = std::nullopt) {
     qm::RunOptions options;
     options.out_dir = root_ / name;
     options.threads = threads;
     options.shard = shard;
     (void)qm::run_cells(spec_, cells_, options);
-    if (!shard) (void)qm::write_outputs(spec_, cells_, qm::read_cell_results(spec_, cells_, options.out_dir), options.out_dir);
+    if (!shard)
+      (void)qm::write_outputs(spec_, cells_, qm::read_cell_results(spec_, cells_, options.out_dir), options.out_dir, threads);
     return options.out_dir;
   }
 
@@ -114,6 +117,9 @@ TEST_F(MatrixRun, OneAndTwoThreadsWriteIdenticalBytes) {
   const auto one = snapshot(run("one", 1));
   const auto two = snapshot(run("two", 2));
   EXPECT_GT(one.size(), 12u);
+  // The plots are drawn on the same threads: the report's and the robustness curves' images too.
+  const auto images = std::count_if(one.begin(), one.end(), [](const auto& file) { return file.first.ends_with(".png"); });
+  EXPECT_GE(images, 2);
   EXPECT_EQ(one, two);
 }
 

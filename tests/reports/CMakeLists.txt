@@ -19,3 +19,6 @@ quadfault_add_test(reports_tracking_metrics_test
 quadfault_add_test(reports_schema_test
   SOURCES schema_test.cpp
   LIBS quadfault::reports)
+quadfault_add_test(reports_parallel_for_test
+  SOURCES parallel_for_test.cpp
+  LIBS quadfault::reports)

@@ -15,6 +15,7 @@
 #include "quadfault/reports/atomic_file.hpp"
 #include "quadfault/reports/gnuplot.hpp"
 #include "quadfault/reports/metric_columns.hpp"
+#include "quadfault/reports/parallel_for.hpp"
 #include "quadfault/reports/report.hpp"
 #include "quadfault/reports/report_tables.hpp"
 
@@ -150,7 +151,8 @@ std::vector<reports::ScenarioComparison> paper_comparisons(const MatrixSpec& spe
 
 /// The comparison report with plots (reports::write_report) for the paper variants, from the
 /// stored traces. Returns the index line, or a note on why there is none.
-std::string paper_report(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir) {
+std::string paper_report(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir,
+                         int threads) {
   if (!spec.store_traces) return "- Response plots: none (the matrix sets store_traces: false)\n";
   std::map<std::string, const faults::Scenario*> by_name;
   for (const auto& s : spec.scenarios) by_name[s.name] = &s;
@@ -169,6 +171,7 @@ std::string paper_report(const MatrixSpec& spec, const std::vector<CellResult>& 
   reports::ReportOptions options;
   options.output_dir = out_dir / "report";
   options.title = "quadfault matrix " + spec.name + ": comparison against the paper";
+  options.threads = threads;
   const reports::ReportResult report = reports::write_report(inputs, options);
   return "- [Comparison report with plots](report/index.md)" +
          (report.plots_drawn ? std::string() : " (no plots: " + report.plot_note + ")") + "\n";
@@ -208,29 +211,39 @@ std::pair<std::string, std::string> curve_plot(const MatrixSpec& spec, const Rob
   return {data, body};
 }
 
-std::string robustness_outputs(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir) {
+/// One curve's files (table, data, plot) in OUT/robustness; returns the index line's plot link.
+std::string write_curve(const MatrixSpec& spec, const RobustnessCurve& curve, const std::vector<CellResult>& results,
+                        const fs::path& out_dir, const std::optional<std::string>& no_gnuplot) {
+  const std::string stem = file_safe(curve.scenario + "~" + curve.parameter);
+  reports::write_file_atomically(out_dir / "robustness" / (stem + ".csv"), reports::to_csv(curve.table));
+  reports::write_file_atomically(out_dir / "robustness" / (stem + ".md"),
+                                 fmt::format("# {}: {} sweep\n\n", curve.scenario, curve.parameter) +
+                                     reports::to_markdown(curve.table));
+  if (no_gnuplot) return " (no plot: " + *no_gnuplot + ")";
+  const auto [data, body] = curve_plot(spec, curve, results, stem + ".dat");
+  reports::write_file_atomically(out_dir / "robustness" / (stem + ".dat"), data);
+  std::vector<std::string> images;
+  const auto failure = reports::draw_svg_png(out_dir / "robustness", stem, body, "gnuplot", images);
+  return failure ? " (no plot: " + *failure + ")" : fmt::format(" ([plot](robustness/{}.svg))", stem);
+}
+
+std::string robustness_outputs(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir,
+                               int threads) {
   std::string index;
   const std::optional<std::string> no_gnuplot = reports::gnuplot_unavailable_reason("gnuplot");
   reports::Table breaking;
   breaking.header = {"Scenario", "Parameter", "Controller", "Breaking point", "Why"};
-  for (const RobustnessCurve& curve : robustness_curves(spec, results)) {
+  // Each curve writes files of its own (one gnuplot process per plot), on the worker pool.
+  const std::vector<RobustnessCurve> curves = robustness_curves(spec, results);
+  std::vector<std::string> plot_links(curves.size());
+  reports::parallel_for(curves.size(), threads, [&](std::size_t i) {
+    plot_links[i] = write_curve(spec, curves[i], results, out_dir, no_gnuplot);
+  });
+  for (std::size_t i = 0; i < curves.size(); ++i) {
+    const RobustnessCurve& curve = curves[i];
     const std::string stem = file_safe(curve.scenario + "~" + curve.parameter);
-    reports::write_file_atomically(out_dir / "robustness" / (stem + ".csv"), reports::to_csv(curve.table));
-    reports::write_file_atomically(out_dir / "robustness" / (stem + ".md"),
-                                   fmt::format("# {}: {} sweep\n\n", curve.scenario, curve.parameter) +
-                                       reports::to_markdown(curve.table));
-    std::string plot_link;
-    if (no_gnuplot) {
-      plot_link = " (no plot: " + *no_gnuplot + ")";
-    } else {
-      const auto [data, body] = curve_plot(spec, curve, results, stem + ".dat");
-      reports::write_file_atomically(out_dir / "robustness" / (stem + ".dat"), data);
-      std::vector<std::string> images;
-      const auto failure = reports::draw_svg_png(out_dir / "robustness", stem, body, "gnuplot", images);
-      plot_link = failure ? " (no plot: " + *failure + ")" : fmt::format(" ([plot](robustness/{}.svg))", stem);
-    }
     index += fmt::format("- [{} / {}](robustness/{}.md) ([CSV](robustness/{}.csv)){}\n", curve.scenario,
-                         curve.parameter, stem, stem, plot_link);
+                         curve.parameter, stem, stem, plot_links[i]);
     for (const BreakingPoint& bp : curve.breaking_points)
       breaking.add_row({bp.scenario, bp.parameter, bp.controller,
                         bp.value ? faults::number_text(*bp.value) : "none (held the band)", bp.why});
@@ -247,7 +260,7 @@ std::string robustness_outputs(const MatrixSpec& spec, const std::vector<CellRes
 }  // namespace
 
 AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& cells,
-                               const std::vector<CellResult>& results, const fs::path& out_dir) {
+                               const std::vector<CellResult>& results, const fs::path& out_dir, int threads) {
   AggregateSummary summary;
   reports::write_file_atomically(out_dir / "results.csv", reports::to_csv(results_csv(results)));
   reports::write_file_atomically(out_dir / "results.md", "# " + spec.name + ": every cell\n\n" +
@@ -267,13 +280,13 @@ AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& 
   for (const auto& g : summary.gates) summary.all_gates_hold = summary.all_gates_hold && g.holds;
   reports::write_file_atomically(out_dir / "gates.md", "# " + spec.name + ": gates\n\n" + gates_markdown(summary.gates));
   reports::write_file_atomically(out_dir / "junit.xml", junit_xml(spec.name, summary.gates, results));
-  const std::string robustness_index = robustness_outputs(spec, results, out_dir);
-  const std::string report_index = paper_report(spec, results, out_dir);
+  const std::string robustness_index = robustness_outputs(spec, results, out_dir, threads);
+  const std::string report_index = paper_report(spec, results, out_dir, threads);
   const std::vector<Ranking> rankings = rank_controllers(cells, results);
   reports::write_file_atomically(out_dir / "ranking.md", "# " + spec.name + ": controllers ranked per metric and fault family\n\n" +
                                                              ranking_markdown(rankings));
   reports::write_file_atomically(out_dir / "ranking.csv", reports::to_csv(ranking_csv(rankings)));
-  const std::string tracking_index = write_tracking_outputs(spec, results, out_dir);
+  const std::string tracking_index = write_tracking_outputs(spec, results, out_dir, threads);
 
   std::string index = fmt::format("# Fault matrix {}\n\n{} cells ({} scenarios, {} controllers). Gates: {}.\n\n",
                                   spec.name, cells.size(), spec.scenarios.size(), spec.controllers.size(),

@@ -1,13 +1,10 @@
 #include "quadfault/matrix/runner.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <exception>
 #include <fstream>
-#include <mutex>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
 
 #include <fmt/format.h>
 
@@ -15,6 +12,7 @@
 #include "quadfault/matrix/progress.hpp"
 #include "quadfault/plant/trace_csv.hpp"
 #include "quadfault/reports/atomic_file.hpp"
+#include "quadfault/reports/parallel_for.hpp"
 
 namespace quadfault::matrix {
 
@@ -184,28 +182,16 @@ RunCounts run_cells(const MatrixSpec& spec, const std::vector<Cell>& cells, cons
                    [](const Cell* a, const Cell* b) { return a->flown.duration_s > b->flown.duration_s; });
   fs::create_directories(cells_dir(options.out_dir));
   remove_temporary_files(options.out_dir);
-  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const auto threads = static_cast<std::size_t>(options.threads > 0 ? options.threads : static_cast<int>(hw));
   Progress progress(pending.size(), options.progress_bar);
-  std::atomic<std::size_t> next{0};
   std::exception_ptr error;
-  std::mutex error_mutex;
-  auto worker = [&] {
-    for (std::size_t i = next++; i < pending.size(); i = next++) {
-      try {
-        write_cell(spec, options.out_dir, run_cell(*pending[i], spec.digest));
-      } catch (...) {
-        const std::lock_guard lock(error_mutex);
-        if (!error) error = std::current_exception();
-        next = pending.size();
-      }
+  try {
+    reports::parallel_for(pending.size(), options.threads, [&](std::size_t i) {
+      write_cell(spec, options.out_dir, run_cell(*pending[i], spec.digest));
       progress.cell_done();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (std::size_t t = 1; t < std::min(threads, std::max<std::size_t>(pending.size(), 1)); ++t) pool.emplace_back(worker);
-  worker();
-  for (auto& t : pool) t.join();
+    });
+  } catch (...) {
+    error = std::current_exception();
+  }
   progress.finish();
   if (error) std::rethrow_exception(error);
   counts.flown = pending.size();

@@ -14,6 +14,7 @@
 #include "quadfault/reports/gnuplot.hpp"
 #include "quadfault/reports/metric_columns.hpp"
 #include "quadfault/reports/number_format.hpp"
+#include "quadfault/reports/parallel_for.hpp"
 #include "quadfault/reports/table.hpp"
 
 namespace quadfault::matrix {
@@ -117,8 +118,54 @@ std::optional<double> onset_of(const MatrixSpec& spec, const std::string& scenar
   return std::nullopt;
 }
 
-/// One figure per study point (its first seed): horizontal path, altitude, |d| against time.
-std::string path_plots(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir) {
+/// One study point's figure (its first seed's cells, one per controller) in OUT/tracking: horizontal
+/// path, altitude, |d| against time. Returns its index line.
+std::string path_plot(const MatrixSpec& spec, const std::string& variant, const std::vector<const CellResult*>& runs,
+                      const fs::path& out_dir) {
+  const fs::path dir = out_dir / "tracking";
+  const std::string stem = file_safe(variant);
+  std::string data, xy, z, err;
+  int block = 0;
+  for (const CellResult* r : runs) {
+    const plant::FlightResult flight = read_cell_trace(out_dir, *r);
+    data += fmt::format("# {}\n", r->controller);
+    for (const auto& s : flight.trace)
+      data += fmt::format("{} {} {} {} {} {} {} {}\n", s.t_s, s.pos_m.x(), s.pos_m.y(), s.pos_m.z(), s.ref_pos_m.x(),
+                          s.ref_pos_m.y(), (s.pos_m - s.ref_pos_m).norm(), s.ref_pos_m.z());
+    data += "\n\n";
+    const std::string title = reports::gnuplot_string(r->controller);
+    const std::string source = reports::gnuplot_string(stem + ".dat");
+    if (block == 0) {
+      xy += fmt::format("{} index 0 using 5:6 with lines linewidth 3 linecolor rgb 'gray' title 'reference', \\\n  ", source);
+      z += fmt::format("{} index 0 using 1:8 with lines linewidth 3 linecolor rgb 'gray' title 'reference', \\\n  ", source);
+    }
+    // One colour per controller in every panel (the reference is gray).
+    static constexpr const char* kColours[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9"};
+    const std::string style = fmt::format("with lines linewidth 1.5 linecolor rgb '{}' title {}", kColours[block % 6], title);
+    xy += fmt::format("{}{} index {} using 2:3 {}", block ? ", \\\n  " : "", source, block, style);
+    z += fmt::format("{}{} index {} using 1:4 {}", block ? ", \\\n  " : "", source, block, style);
+    err += fmt::format("{}{} index {} using 1:7 {}", block ? ", \\\n  " : "", source, block, style);
+    ++block;
+  }
+  const std::optional<double> onset = onset_of(spec, runs.front()->scenario);
+  const std::string onset_line =
+      onset ? fmt::format("set arrow from {0}, graph 0 to {0}, graph 1 nohead dashtype 2 linecolor rgb 'red'\n", *onset) : "";
+  const std::string body = fmt::format(
+      "unset arrow\nset multiplot layout 2,2 title {}\nset grid\nset key bottom right\n"
+      "set title 'horizontal path'\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset size ratio -1\nplot {}\n"
+      "set size noratio\nset title 'altitude'\nset xlabel 't (s)'\nset ylabel 'z (m)'\n{}plot {}\n"
+      "set title 'tracking error |p - p_r| (fault onset dashed)'\nset ylabel 'error (m)'\nplot {}\nunset multiplot\n",
+      reports::gnuplot_string(variant), xy, onset_line, z, err);
+  reports::write_file_atomically(dir / (stem + ".dat"), data);
+  std::vector<std::string> images;
+  const auto failure = reports::draw_svg_png(dir, stem, body, "gnuplot", images);
+  return failure ? fmt::format("- {}: no plot ({})\n", variant, *failure)
+                 : fmt::format("- [{}: path, altitude, error](tracking/{}.svg)\n", variant, stem);
+}
+
+/// One figure per study point (path_plot), drawn on the worker pool (each figure's files are its own).
+std::string path_plots(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir,
+                       int threads) {
   if (!spec.store_traces) return "- Path plots: none (the matrix sets store_traces: false)\n";
   if (const auto why = reports::gnuplot_unavailable_reason("gnuplot")) return "- Path plots: none (" + *why + ")\n";
   std::map<std::string, std::vector<const CellResult*>> by_variant;
@@ -131,48 +178,12 @@ std::string path_plots(const MatrixSpec& spec, const std::vector<CellResult>& re
     if (!by_variant.count(r.variant_id)) order.push_back(r.variant_id);
     by_variant[r.variant_id].push_back(&r);
   }
+  std::vector<std::string> index_lines(order.size());
+  reports::parallel_for(order.size(), threads, [&](std::size_t i) {
+    index_lines[i] = path_plot(spec, order[i], by_variant.at(order[i]), out_dir);
+  });
   std::string index;
-  const fs::path dir = out_dir / "tracking";
-  for (const std::string& variant : order) {
-    const std::string stem = file_safe(variant);
-    std::string data, xy, z, err;
-    int block = 0;
-    for (const CellResult* r : by_variant[variant]) {
-      const plant::FlightResult flight = read_cell_trace(out_dir, *r);
-      data += fmt::format("# {}\n", r->controller);
-      for (const auto& s : flight.trace)
-        data += fmt::format("{} {} {} {} {} {} {} {}\n", s.t_s, s.pos_m.x(), s.pos_m.y(), s.pos_m.z(), s.ref_pos_m.x(),
-                            s.ref_pos_m.y(), (s.pos_m - s.ref_pos_m).norm(), s.ref_pos_m.z());
-      data += "\n\n";
-      const std::string title = reports::gnuplot_string(r->controller);
-      const std::string source = reports::gnuplot_string(stem + ".dat");
-      if (block == 0) {
-        xy += fmt::format("{} index 0 using 5:6 with lines linewidth 3 linecolor rgb 'gray' title 'reference', \\\n  ", source);
-        z += fmt::format("{} index 0 using 1:8 with lines linewidth 3 linecolor rgb 'gray' title 'reference', \\\n  ", source);
-      }
-      // One colour per controller in every panel (the reference is gray).
-      static constexpr const char* kColours[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7", "#e69f00", "#56b4e9"};
-      const std::string style = fmt::format("with lines linewidth 1.5 linecolor rgb '{}' title {}", kColours[block % 6], title);
-      xy += fmt::format("{}{} index {} using 2:3 {}", block ? ", \\\n  " : "", source, block, style);
-      z += fmt::format("{}{} index {} using 1:4 {}", block ? ", \\\n  " : "", source, block, style);
-      err += fmt::format("{}{} index {} using 1:7 {}", block ? ", \\\n  " : "", source, block, style);
-      ++block;
-    }
-    const std::optional<double> onset = onset_of(spec, by_variant[variant].front()->scenario);
-    const std::string onset_line =
-        onset ? fmt::format("set arrow from {0}, graph 0 to {0}, graph 1 nohead dashtype 2 linecolor rgb 'red'\n", *onset) : "";
-    const std::string body = fmt::format(
-        "unset arrow\nset multiplot layout 2,2 title {}\nset grid\nset key bottom right\n"
-        "set title 'horizontal path'\nset xlabel 'x (m)'\nset ylabel 'y (m)'\nset size ratio -1\nplot {}\n"
-        "set size noratio\nset title 'altitude'\nset xlabel 't (s)'\nset ylabel 'z (m)'\n{}plot {}\n"
-        "set title 'tracking error |p - p_r| (fault onset dashed)'\nset ylabel 'error (m)'\nplot {}\nunset multiplot\n",
-        reports::gnuplot_string(variant), xy, onset_line, z, err);
-    reports::write_file_atomically(dir / (stem + ".dat"), data);
-    std::vector<std::string> images;
-    const auto failure = reports::draw_svg_png(dir, stem, body, "gnuplot", images);
-    index += failure ? fmt::format("- {}: no plot ({})\n", variant, *failure)
-                     : fmt::format("- [{}: path, altitude, error](tracking/{}.svg)\n", variant, stem);
-  }
+  for (const std::string& line : index_lines) index += line;
   return index;
 }
 
@@ -195,7 +206,8 @@ SeedAggregate aggregate_seeds(std::vector<double> values) {
   return a;
 }
 
-std::string write_tracking_outputs(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir) {
+std::string write_tracking_outputs(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir,
+                                   int threads) {
   if (std::none_of(results.begin(), results.end(), [](const CellResult& r) { return r.tracking.has_value(); })) return "";
   const fs::path dir = out_dir / "tracking";
   reports::write_file_atomically(dir / "cells.csv", reports::to_csv(cells_table(results, false)));
@@ -209,7 +221,7 @@ std::string write_tracking_outputs(const MatrixSpec& spec, const std::vector<Cel
                             reports::to_markdown(seeds_table(spec, results, true)));
   return "- [Tracking metrics of every cell](tracking/cells.md) ([CSV](tracking/cells.csv))\n"
          "- [Tracking across seeds](tracking/seeds.md) ([CSV](tracking/seeds.csv))\n" +
-         path_plots(spec, results, out_dir);
+         path_plots(spec, results, out_dir, threads);
 }
 
 }  // namespace quadfault::matrix

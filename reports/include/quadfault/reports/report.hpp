@@ -24,6 +24,7 @@ struct ReportOptions {
   std::string title = "quadfault: DOB-backstepping against plain backstepping";
   bool plots = true;                                          ///< false: tables only, with a note saying so
   std::string gnuplot_executable = "gnuplot";                 ///< looked up on PATH
+  int threads = 0;                                            ///< scenarios plotted at once (0: the machine's cores)
 };
 
 struct ReportResult {

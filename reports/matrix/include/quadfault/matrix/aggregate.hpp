@@ -21,8 +21,10 @@ struct AggregateSummary {
 };
 
 /// Writes OUT/results.{csv,json,md}, OUT/summary.md, OUT/claims.md, OUT/gates.md, OUT/junit.xml,
-/// OUT/robustness/*, OUT/index.md (and per-scenario plots when traces are stored).
+/// OUT/robustness/*, OUT/index.md (and per-scenario plots when traces are stored). The plots are
+/// drawn on up to `threads` threads (0: the machine's cores); the bytes do not depend on it.
 AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& cells,
-                               const std::vector<CellResult>& results, const std::filesystem::path& out_dir);
+                               const std::vector<CellResult>& results, const std::filesystem::path& out_dir,
+                               int threads = 0);
 
 }  // namespace quadfault::matrix

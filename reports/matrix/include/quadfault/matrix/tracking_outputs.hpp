@@ -29,8 +29,9 @@ struct SeedAggregate {
 /// The aggregate of values (empty: count 0, the rest 0).
 [[nodiscard]] SeedAggregate aggregate_seeds(std::vector<double> values);
 
-/// Writes the files above; returns the index lines (empty when no cell has tracking metrics).
+/// Writes the files above, the path plots on up to `threads` threads (0: the machine's cores);
+/// returns the index lines (empty when no cell has tracking metrics).
 [[nodiscard]] std::string write_tracking_outputs(const MatrixSpec& spec, const std::vector<CellResult>& results,
-                                                 const std::filesystem::path& out_dir);
+                                                 const std::filesystem::path& out_dir, int threads);
 
 }  // namespace quadfault::matrix
