@@ -1,9 +1,11 @@
 # quadfault::reports: metrics, comparison tables (Markdown, CSV, JSON) and gnuplot plots.
 # Every metric is one file of src/metrics/ (its definition and computation) plus one line in
-# include/quadfault/reports/metric_list.hpp; the folder is globbed.
+# include/quadfault/reports/metric_list.hpp, every tracking metric one file of src/tracking/ plus one
+# line in tracking_metric_list.hpp; the folders are globbed.
 # It judges a trace (the plant's data contract, quadfault/plant/trace.hpp) with the scenario's own
 # judging spec (quadfault/faults/metric_spec.hpp), so it links quadfault::faults, ::plant and ::core.
-file(GLOB metric_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/metrics/*.cpp)
+file(GLOB metric_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/metrics/*.cpp
+                                           ${CMAKE_CURRENT_SOURCE_DIR}/src/tracking/*.cpp)
 add_library(quadfault_reports
   ${metric_sources}
   src/atomic_file.cpp

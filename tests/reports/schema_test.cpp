@@ -1,5 +1,6 @@
-// reports/SCHEMA.md documents the metric keys in a table (key, unit, meaning); kMetricColumns is the
-// one list every output is generated from. They must say the same, in the same order.
+// reports/SCHEMA.md documents the metric keys and the tracking metric keys in tables (key, unit,
+// meaning); kMetricColumns and kTrackingColumns are the lists every output is generated from. They
+// must say the same, in the same order.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "quadfault/reports/metric_columns.hpp"
+#include "quadfault/reports/tracking_metrics.hpp"
 
 namespace quadfault::reports {
 namespace {
@@ -33,11 +35,11 @@ std::vector<std::string> cells(const std::string& line) {
   return out;
 }
 
-/// The rows of the first table after the heading "## Metric keys".
-std::vector<DocRow> schema_metric_rows() {
+/// The rows of the first table after `heading`.
+std::vector<DocRow> schema_rows(const std::string& heading) {
   std::ifstream in(std::string(QUADFAULT_SOURCE_DIR) + "/reports/SCHEMA.md");
   std::string line;
-  while (std::getline(in, line) && line != "## Metric keys") {}
+  while (std::getline(in, line) && line != heading) {}
   std::vector<DocRow> rows;
   bool in_table = false;
   while (std::getline(in, line)) {
@@ -54,13 +56,25 @@ std::vector<DocRow> schema_metric_rows() {
 }
 
 TEST(SchemaDoc, MetricTableMatchesTheColumns) {
-  const std::vector<DocRow> rows = schema_metric_rows();
+  const std::vector<DocRow> rows = schema_rows("## Metric keys");
   ASSERT_EQ(rows.size(), kMetricColumns.size()) << "reports/SCHEMA.md's metric table and kMetricColumns differ in length";
   for (std::size_t i = 0; i < rows.size(); ++i) {
     SCOPED_TRACE(rows[i].key);
     EXPECT_EQ(rows[i].key, kMetricColumns[i].key);
     EXPECT_EQ(rows[i].unit, kMetricColumns[i].definition->unit);
     EXPECT_EQ(rows[i].meaning, kMetricColumns[i].definition->meaning);
+  }
+}
+
+TEST(SchemaDoc, TrackingMetricTableMatchesTheColumns) {
+  const std::vector<DocRow> rows = schema_rows("## Tracking metric keys");
+  ASSERT_EQ(rows.size(), kTrackingColumns.size())
+      << "reports/SCHEMA.md's tracking metric table and kTrackingColumns differ in length";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    SCOPED_TRACE(rows[i].key);
+    EXPECT_EQ(rows[i].key, kTrackingColumns[i].key);
+    EXPECT_EQ(rows[i].unit, kTrackingColumns[i].definition->unit);
+    EXPECT_EQ(rows[i].meaning, kTrackingColumns[i].definition->meaning);
   }
 }
 

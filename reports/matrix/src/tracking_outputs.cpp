@@ -34,7 +34,7 @@ reports::Table cells_table(const std::vector<CellResult>& results, bool markdown
   reports::Table t;
   t.header = {"cell", "scenario", "controller", "seed", "outcome", "failed", "failure"};
   for (const auto& c : reports::kTrackingColumns) {
-    t.header.emplace_back(markdown ? c.title : c.key);
+    t.header.emplace_back(markdown ? c.definition->title : c.key);
     if (!markdown) t.header.push_back(std::string(c.key) + "_status");
   }
   for (const CellResult& r : results) {
@@ -44,7 +44,7 @@ reports::Table cells_table(const std::vector<CellResult>& results, bool markdown
     for (const auto& c : reports::kTrackingColumns) {
       const reports::Metric& m = (*r.tracking).*c.member;
       if (markdown) {
-        row.push_back(reports::markdown_cell(m, c.decimals));
+        row.push_back(reports::markdown_cell(m, c.definition->decimals));
       } else {
         row.push_back(reports::csv_value(m));
         row.emplace_back(reports::to_string(m.status()));

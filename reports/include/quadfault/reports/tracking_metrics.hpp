@@ -12,27 +12,20 @@
 #include "quadfault/faults/tracking_spec.hpp"
 #include "quadfault/plant/trace.hpp"
 #include "quadfault/reports/metrics.hpp"
+#include "quadfault/reports/tracking_metric_list.hpp"
 
 namespace quadfault::reports {
 
+/// The tracking metrics of one flight: one Metric member per line of QUADFAULT_TRACKING_METRICS
+/// (tracking_metric_list.hpp), named by its key and defined where it is computed, in its own file
+/// of reports/src/tracking/. The fault_ metrics compare the flight with its paired fault-free flight
+/// (add_fault_effect); they are not_applicable when the flight was not paired.
 struct TrackingMetrics {
-  Metric rmse_3d_m;                ///< sqrt of the time average of |d|^2 over the flight
-  Metric rmse_x_m, rmse_y_m, rmse_z_m;  ///< the same per world axis
-  Metric rmse_after_fault_3d_m;    ///< over [fault onset, end]; not_applicable without fault
-  /// Path error: the distance from pos_k to the reference's path (the polyline through every
-  /// ref_pos_j of the flight), not to the point of the same instant; mean (time average) and max.
-  Metric mean_path_error_m, max_path_error_m;
-  Metric time_in_tube_fraction;    ///< share of the flight with |d| <= tube (per interval: mean of its two ends' indicators)
-  Metric vibration_3d_m;           ///< RMS of d about its time mean over the window: sqrt(mean |d - mean d|^2)
+#define QUADFAULT_TRACKING_MEMBER(key) Metric key;
+  QUADFAULT_TRACKING_METRICS(QUADFAULT_TRACKING_MEMBER)
+#undef QUADFAULT_TRACKING_MEMBER
   bool failed = false;             ///< diverged, controller failed, or left the safety tube
   std::string failure;             ///< why ("diverged", "left the 1 m safety tube at t = 4.2 s")
-
-  /// Fault-induced figures of a paired flight (the same scenario and seed without its faults);
-  /// not_applicable when the flight was not paired.
-  Metric fault_delta_rmse_3d_m;        ///< rmse_3d_m(faulty) - rmse_3d_m(fault-free)
-  Metric fault_delta_max_path_error_m; ///< max_path_error_m(faulty) - max_path_error_m(fault-free)
-  Metric fault_peak_deviation_m;       ///< max over k with t_k >= onset of |pos_k(faulty) - pos_k(fault-free)|
-  Metric fault_delta_sse_abs_pct;      ///< sse_abs_pct(faulty) - sse_abs_pct(fault-free), step studies
 };
 
 [[nodiscard]] TrackingMetrics compute_tracking_metrics(const plant::FlightResult& flight, const faults::TrackingSpec& spec);
@@ -45,29 +38,44 @@ void add_fault_effect(TrackingMetrics& faulty, const plant::FlightResult& faulty
                       const plant::FlightResult& fault_free_flight, const FlightMetrics& fault_free_step,
                       std::optional<double> fault_onset_s);
 
-struct TrackingColumn {
-  std::string_view key;    ///< CSV column / JSON key / gate metric "tracking.<key>"
-  std::string_view title;  ///< Markdown header
-  int decimals;
-  Metric TrackingMetrics::*member;
+namespace detail {
+struct TrackingInput;  // one flight, its spec and series (src/tracking/tracking_input.hpp)
+struct PairInput;      // a flight and its fault-free pair (the same file)
+}  // namespace detail
+
+/// One tracking metric, defined in its own file of reports/src/tracking/ as
+/// `tracking_metric_definitions::<key>`.
+struct TrackingMetricDefinition {
+  std::string_view title;    ///< Markdown header
+  int decimals;              ///< Markdown decimals
+  std::string_view unit;     ///< as reports/SCHEMA.md states it
+  std::string_view meaning;  ///< what it measures, one line (SCHEMA.md's tracking metric table)
+  /// Exactly one is set: a metric of the flight (compute_tracking_metrics, on a completed flight
+  /// with a finite trace of two samples or more), or of the flight and its fault-free pair
+  /// (add_fault_effect).
+  Metric (*of_flight)(const detail::TrackingInput& in);
+  Metric (*of_pair)(const detail::PairInput& in);
 };
 
-/// Every metric of TrackingMetrics, in table order.
-inline constexpr std::array<TrackingColumn, 13> kTrackingColumns{{
-    {"rmse_3d_m", "RMSE 3D (m)", 4, &TrackingMetrics::rmse_3d_m},
-    {"rmse_x_m", "RMSE x (m)", 4, &TrackingMetrics::rmse_x_m},
-    {"rmse_y_m", "RMSE y (m)", 4, &TrackingMetrics::rmse_y_m},
-    {"rmse_z_m", "RMSE z (m)", 4, &TrackingMetrics::rmse_z_m},
-    {"rmse_after_fault_3d_m", "RMSE after fault (m)", 4, &TrackingMetrics::rmse_after_fault_3d_m},
-    {"mean_path_error_m", "Mean path err. (m)", 4, &TrackingMetrics::mean_path_error_m},
-    {"max_path_error_m", "Max path err. (m)", 4, &TrackingMetrics::max_path_error_m},
-    {"time_in_tube_fraction", "In tube", 3, &TrackingMetrics::time_in_tube_fraction},
-    {"vibration_3d_m", "Vibration (m)", 4, &TrackingMetrics::vibration_3d_m},
-    {"fault_delta_rmse_3d_m", "Fault dRMSE (m)", 4, &TrackingMetrics::fault_delta_rmse_3d_m},
-    {"fault_delta_max_path_error_m", "Fault dMax path (m)", 4, &TrackingMetrics::fault_delta_max_path_error_m},
-    {"fault_peak_deviation_m", "Fault peak dev. (m)", 4, &TrackingMetrics::fault_peak_deviation_m},
-    {"fault_delta_sse_abs_pct", "Fault dSSE (%)", 2, &TrackingMetrics::fault_delta_sse_abs_pct},
-}};
+/// The definitions, one per line of QUADFAULT_TRACKING_METRICS.
+namespace tracking_metric_definitions {
+#define QUADFAULT_TRACKING_DECLARATION(key) extern const TrackingMetricDefinition key;
+QUADFAULT_TRACKING_METRICS(QUADFAULT_TRACKING_DECLARATION)
+#undef QUADFAULT_TRACKING_DECLARATION
+}  // namespace tracking_metric_definitions
+
+struct TrackingColumn {
+  std::string_view key;  ///< CSV column / JSON key / gate metric "tracking.<key>"
+  Metric TrackingMetrics::*member;
+  const TrackingMetricDefinition* definition;
+};
+
+/// Every metric of TrackingMetrics, in table order; tests/reports/schema_test.cpp checks that
+/// reports/SCHEMA.md's tracking metric table says the same.
+#define QUADFAULT_TRACKING_COLUMN(key) \
+  TrackingColumn{#key, &TrackingMetrics::key, &tracking_metric_definitions::key},
+inline constexpr std::array kTrackingColumns{QUADFAULT_TRACKING_METRICS(QUADFAULT_TRACKING_COLUMN)};
+#undef QUADFAULT_TRACKING_COLUMN
 
 /// The column of key, or nullptr.
 [[nodiscard]] const TrackingColumn* tracking_column(std::string_view key) noexcept;
