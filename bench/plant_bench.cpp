@@ -37,14 +37,14 @@ qp::PlantInitialState hover_start(const qp::PlantConfig& c) {
   return s;
 }
 
-/// Bullet's world as BulletPlant builds it (bullet_plant.cpp: pools of 4 manifolds and 8
+/// Bullet's world as BulletPlant builds it (bullet_plant.cpp: pools of 1 manifold and 2
 /// algorithms, a 100 m x 100 m x 1 m static ground box with its top at z = 0, the vehicle as a
 /// compound of one 0.4 m x 0.4 m x 0.1 m box, no deactivation), driven by a bare force and torque.
 struct BareWorld {
   static btDefaultCollisionConstructionInfo pool_sizes() {
     btDefaultCollisionConstructionInfo info;
-    info.m_defaultMaxPersistentManifoldPoolSize = 4;
-    info.m_defaultMaxCollisionAlgorithmPoolSize = 8;
+    info.m_defaultMaxPersistentManifoldPoolSize = 1;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 2;
     return info;
   }
   btDefaultCollisionConfiguration collision_config{pool_sizes()};

@@ -101,8 +101,6 @@ struct StepLoads {
   return out;
 }
 
-/// The angle in [-pi, pi); one already there is returned as it is (floor of [0, 1) is 0), without the
-/// floor and division.
 /// Classic RK4 on the rigid body over one step h, the loads as they are at the stage times 0, h/2
 /// (the second and third stages) and h; q renormalised.
 BodyState rk4_step(const BodyState& x, const ReferencePlant::Mass& mass, const StepLoads& start,
@@ -118,6 +116,8 @@ BodyState rk4_step(const BodyState& x, const ReferencePlant::Mass& mass, const S
   return next;
 }
 
+/// The angle in [-pi, pi); one already there is returned as it is (floor of [0, 1) is 0), without the
+/// floor and division.
 double wrapped(double angle_rad) noexcept {
   if (angle_rad >= -kPi && angle_rad < kPi) return angle_rad;
   return angle_rad - 2.0 * kPi * std::floor((angle_rad + kPi) / (2.0 * kPi));
@@ -236,9 +236,11 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
   double F[4], M[4];
   for (int i = 0; i < 4; ++i) {
     const double e = condition.rotor_efficiency[static_cast<std::size_t>(i)];
-    const bool running = mean_rpm[i] > 0.0;
-    F[i] = running ? e * curve.thrust_coeff * thrust_power_(mean_rpm[i]) : 0.0;
-    M[i] = running ? e * curve.torque_coeff * torque_power_(mean_rpm[i]) : 0.0;
+    F[i] = M[i] = 0.0;
+    if (!(mean_rpm[i] > 0.0)) continue;
+    const auto [thrust_power, torque_power] = core::FixedPower::pair(thrust_power_, torque_power_, mean_rpm[i]);
+    F[i] = e * curve.thrust_coeff * thrust_power;
+    M[i] = e * curve.torque_coeff * torque_power;
   }
   const double L = config_.vehicle.arm_m;
   const double U1 = F[0] + F[1] + F[2] + F[3];

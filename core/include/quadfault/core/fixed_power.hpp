@@ -12,6 +12,8 @@
 // measures at most 6.7e-16 against std::pow over seeded sweeps).
 // Outside 2^kMinExponent <= x < 2^(kMaxExponent + 1), for non-finite or non-positive x and for
 // exponents outside 0 < a <= 4 it returns std::pow(x, a).
+// FixedPower::pair(a, b, x) gives x^a and x^b (a rotor's thrust and torque curves at one speed) from
+// one split of x into 2^e m_j (1 + r): the same two numbers as a(x) and b(x).
 #include <array>
 #include <bit>
 #include <cmath>
@@ -27,6 +29,11 @@ inline constexpr std::size_t kIntervals = std::size_t{1} << kIntervalBits;
 constexpr double interval_centre(std::size_t j) noexcept {
   return (129.0 + 2.0 * static_cast<double>(j)) / 128.0;
 }
+inline constexpr std::array<double, kIntervals> kCentre = [] {
+  std::array<double, kIntervals> centre{};
+  for (std::size_t j = 0; j < kIntervals; ++j) centre[j] = interval_centre(j);
+  return centre;
+}();
 inline constexpr std::array<double, kIntervals> kInverseCentre = [] {
   std::array<double, kIntervals> inv{};
   for (std::size_t j = 0; j < kIntervals; ++j) inv[j] = 1.0 / interval_centre(j);
@@ -58,21 +65,20 @@ class FixedPower {
 
   /// x^a; see the header comment for the method, the domain and the accuracy.
   [[nodiscard]] double operator()(double x) const noexcept {
-    const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
-    // The biased exponent field; a sign bit set (negative x) makes it > 2047 and fails the check.
-    const std::uint64_t biased = bits >> 52;
-    const std::uint64_t index = biased - static_cast<std::uint64_t>(1023 + kMinExponent);
-    if (!fast_ || index >= kExponentCount) [[unlikely]]
+    Split split;
+    if (!fast_ || !split_of(x, split)) [[unlikely]]
       return pow_libm(x, exponent_);
-    const std::size_t j = static_cast<std::size_t>((bits >> (52 - kIntervalBits)) & (kIntervals - 1));
-    const double m = std::bit_cast<double>((bits & kMantissaMask) | kOneBits);
-    // r = m / m_j - 1 = (m - m_j) / m_j; m - m_j is exact (Sterbenz).
-    const double r = (m - fixed_power_detail::interval_centre(j)) * fixed_power_detail::kInverseCentre[j];
-    const double r2 = r * r;
-    // (1 + r)^a = 1 + c1 r + ... + c6 r^6, Estrin's scheme.
-    const double series = (1.0 + series_[1] * r) + r2 * ((series_[2] + series_[3] * r) +
-                                                         r2 * (series_[4] + series_[5] * r + series_[6] * r2));
-    return power_of_two_[static_cast<std::size_t>(index)] * centre_power_[j] * series;
+    return power(split);
+  }
+
+  /// {x^a, x^b} for a = first's exponent, b = second's: first(x) and second(x), with x split once.
+  [[nodiscard]] static std::array<double, 2> pair(const FixedPower& first, const FixedPower& second,
+                                                  double x) noexcept {
+    Split split;
+    if (!split_of(x, split)) [[unlikely]]
+      return {pow_libm(x, first.exponent_), pow_libm(x, second.exponent_)};
+    return {first.fast_ ? first.power(split) : pow_libm(x, first.exponent_),
+            second.fast_ ? second.power(split) : pow_libm(x, second.exponent_)};
   }
 
  private:
@@ -81,6 +87,37 @@ class FixedPower {
   static constexpr std::size_t kExponentCount = static_cast<std::size_t>(kMaxExponent - kMinExponent + 1);
   static constexpr std::uint64_t kMantissaMask = (std::uint64_t{1} << 52) - 1;
   static constexpr std::uint64_t kOneBits = std::uint64_t{1023} << 52;
+
+  /// x = 2^e m_j (1 + r): the tables' row e - kMinExponent and interval j, r and r^2.
+  struct Split {
+    std::size_t exponent_row = 0, interval = 0;
+    double r = 0.0, r2 = 0.0;
+  };
+
+  /// x split for the tables; false where they do not serve it (see the header comment).
+  [[nodiscard]] static bool split_of(double x, Split& out) noexcept {
+    const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
+    // The biased exponent field; a sign bit set (negative x) makes it > 2047 and fails the check.
+    const std::uint64_t biased = bits >> 52;
+    const std::uint64_t index = biased - static_cast<std::uint64_t>(1023 + kMinExponent);
+    if (index >= kExponentCount) return false;
+    const std::size_t j = static_cast<std::size_t>((bits >> (52 - kIntervalBits)) & (kIntervals - 1));
+    const double m = std::bit_cast<double>((bits & kMantissaMask) | kOneBits);
+    // r = m / m_j - 1 = (m - m_j) / m_j; m - m_j is exact (Sterbenz).
+    out.exponent_row = static_cast<std::size_t>(index);
+    out.interval = j;
+    out.r = (m - fixed_power_detail::kCentre[j]) * fixed_power_detail::kInverseCentre[j];
+    out.r2 = out.r * out.r;
+    return true;
+  }
+
+  /// x^a = (2^e)^a m_j^a (1 + r)^a, (1 + r)^a = 1 + c1 r + ... + c6 r^6 by Estrin's scheme.
+  [[nodiscard]] double power(const Split& x) const noexcept {
+    const double r = x.r, r2 = x.r2;
+    const double series = (1.0 + series_[1] * r) + r2 * ((series_[2] + series_[3] * r) +
+                                                         r2 * (series_[4] + series_[5] * r + series_[6] * r2));
+    return power_of_two_[x.exponent_row] * centre_power_[x.interval] * series;
+  }
 
   /// The libm fallback, out of line and cold so that the hot path keeps its registers.
   [[gnu::cold, gnu::noinline]] static double pow_libm(double x, double a) noexcept { return std::pow(x, a); }

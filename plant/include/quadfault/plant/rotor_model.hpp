@@ -48,8 +48,9 @@ class RotorModel {
     RotorLoads out;
     for (int i = 0; i < kRotorCount; ++i) {
       const double e = efficiency[static_cast<std::size_t>(i)];
-      out.thrust_N[i] = e * curve_.thrust_coeff * thrust_power_(speed_rpm[i]);
-      out.torque_Nm[i] = e * curve_.torque_coeff * torque_power_(speed_rpm[i]);
+      const auto [thrust_power, torque_power] = core::FixedPower::pair(thrust_power_, torque_power_, speed_rpm[i]);
+      out.thrust_N[i] = e * curve_.thrust_coeff * thrust_power;
+      out.torque_Nm[i] = e * curve_.torque_coeff * torque_power;
     }
     return out;
   }
