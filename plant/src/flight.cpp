@@ -37,7 +37,18 @@ using detail::FlightData;
 using detail::TickPlan;
 
 /// Why the state counts as diverged (non-finite or runaway), if it does; a flip is judged apart.
+/// Every step's usual case first, in fewer operations: |pos|^2 and |vel|^2 below 0.98 of the
+/// limits squared (NaN and infinity fail the comparison; the margin covers the rounding of
+/// norm() = sqrt(squaredNorm()) and of the squares) and a finite sum of R_WB and omega_B (an
+/// infinity or NaN in either makes the sum non-finite) pass the full check below, which decides
+/// everything else and words the message.
 std::optional<std::string> divergence(const PlantState& s, const DivergenceLimits& limits) {
+  constexpr double kMargin = 0.98;
+  const double distance2_m2 = kMargin * limits.max_distance_m * limits.max_distance_m;
+  const double speed2_m2ps2 = kMargin * limits.max_speed_mps * limits.max_speed_mps;
+  if (s.pos_W_m.squaredNorm() < distance2_m2 && s.vel_W_mps.squaredNorm() < speed2_m2ps2 &&
+      std::isfinite(s.R_WB.sum() + s.omega_B_radps.sum()))
+    return std::nullopt;
   if (!s.pos_W_m.allFinite() || !s.vel_W_mps.allFinite() || !s.R_WB.allFinite() ||
       !s.omega_B_radps.allFinite())
     return std::string("non-finite state");
