@@ -94,10 +94,12 @@ struct StepLoads {
   for (int i = 0; i < 3; ++i) dx[kOmega + i] = Ji(i, 0) * net[0] + Ji(i, 1) * net[1] + Ji(i, 2) * net[2];
 }
 
-/// x + h k, state by state.
+/// x + h k, state by state, for the states derivative() reads: from v on (it never reads a stage's
+/// position; RK4's position update sums the stages' velocities, which it returns as p').
 [[gnu::always_inline]] inline BodyState advanced(const BodyState& x, double h, const BodyState& k) noexcept {
   BodyState out;
-  for (int i = 0; i < kStates; ++i) out[i] = x[i] + h * k[i];
+  for (int i = kPos; i < kVel; ++i) out[i] = 0.0;
+  for (int i = kVel; i < kStates; ++i) out[i] = x[i] + h * k[i];
   return out;
 }
 
