@@ -1,4 +1,4 @@
-#include "quadfault/core/phase_ramp.hpp"
+#include "quadfault/core/detail/phase_ramp.hpp"
 
 namespace quadfault::core {
 

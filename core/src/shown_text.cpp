@@ -1,4 +1,4 @@
-#include "quadfault/core/shown_text.hpp"
+#include "quadfault/core/detail/shown_text.hpp"
 
 namespace quadfault::core {
 

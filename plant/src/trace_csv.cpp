@@ -10,7 +10,7 @@
 #include <limits>
 #include <string_view>
 
-#include "quadfault/core/shown_text.hpp"
+#include "quadfault/core/detail/shown_text.hpp"
 
 namespace quadfault::plant {
 namespace {

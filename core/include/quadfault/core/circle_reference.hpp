@@ -2,7 +2,7 @@
 // A circle flown at constant speed after a smooth ramp-in of the angular rate (phase_ramp.hpp), so that
 // the acceleration and jerk are continuous from the hold at the start point. Before start_s the
 // reference holds the start point centre + radius (cos phase u + sin phase v).
-#include "quadfault/core/phase_ramp.hpp"
+#include "quadfault/core/detail/phase_ramp.hpp"
 #include "quadfault/core/reference_trajectory.hpp"
 
 namespace quadfault::core {

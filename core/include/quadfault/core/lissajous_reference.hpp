@@ -3,7 +3,7 @@
 // base phase theta rises smoothly to 2 pi / period_s (phase_ramp.hpp). RotorPy's lissajous_traj.py
 // writes the same family with per-axis frequencies; the figure-8 (figure8_reference.hpp) is the member
 // with harmonics (1, 2) and amplitudes (a, a/2). Before start_s it holds its theta = 0 point.
-#include "quadfault/core/phase_ramp.hpp"
+#include "quadfault/core/detail/phase_ramp.hpp"
 #include "quadfault/core/reference_trajectory.hpp"
 
 namespace quadfault::core {

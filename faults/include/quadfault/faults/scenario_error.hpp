@@ -7,7 +7,7 @@
 #include <string_view>
 #include <cstddef>
 
-#include "quadfault/core/shown_text.hpp"
+#include "quadfault/core/detail/shown_text.hpp"
 
 namespace quadfault::faults {
 
@@ -16,7 +16,7 @@ struct SourcePosition {
   int column = 0;   ///< 1-based
 };
 
-// The echo rule of every reader (core/shown_text.hpp), under the names the scenario readers use.
+// The echo rule of every reader (core/detail/shown_text.hpp), under the names the scenario readers use.
 using core::kMaxShownBytes;
 using core::shown;
 

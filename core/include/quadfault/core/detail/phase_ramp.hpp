@@ -1,6 +1,8 @@
 #pragma once
 // The phase theta(t) of a periodic reference (circle, Lissajous, figure-8) with a smooth ramp-in of its
 // rate, and the chain rule that turns a curve f(theta) into the reference's derivatives up to snap.
+// Internal (detail/): the periodic references' headers include it; users make references through
+// them.
 #include <array>
 
 #include "quadfault/core/types.hpp"
