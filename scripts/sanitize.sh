@@ -5,10 +5,15 @@
 # QUADFAULT_SANITIZE) in $QUADFAULT_ASAN_BUILD_DIR (default build-asan), runs the ctest suite there,
 # then fuzzes each reader (tests/fuzz: scenario, matrix, trace CSV) for $QUADFAULT_FUZZ_SECONDS
 # (default 60) each. Fails on any failing test, sanitizer report or fuzzer finding.
+# `sanitize.sh build` only configures and builds (.ci/run starts it beside the Release tests).
 # A finding's input is in $QUADFAULT_ASAN_BUILD_DIR/fuzz-artifacts/: fix the bug and add the input to
 # tests/fuzz/regressions/<target>/ (every build's ctest replays those, fuzz_replay_<target>).
 set -euo pipefail
 
+case "${1:-}" in
+  "" | build) ;;
+  *) echo "usage: scripts/sanitize.sh [build]" >&2; exit 2 ;;
+esac
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 asan_dir=${QUADFAULT_ASAN_BUILD_DIR:-$root/build-asan}
 fuzz_seconds=${QUADFAULT_FUZZ_SECONDS:-60}
@@ -31,6 +36,7 @@ run_logged "$asan_dir/sanitize-configure.log" env CC=clang-14 CXX=clang++-14 \
   cmake -S "$root" -B "$asan_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -gline-tables-only" \
   -DQUADFAULT_FUZZ=ON -DQUADFAULT_WERROR=ON
 run_logged "$asan_dir/sanitize-build.log" cmake --build "$asan_dir" -j "$jobs"
+[[ "${1:-}" == "build" ]] && exit 0
 
 export ASAN_SYMBOLIZER_PATH=/usr/lib/llvm-14/bin/llvm-symbolizer
 export ASAN_OPTIONS=detect_leaks=1:check_initialization_order=1:strict_init_order=1:detect_stack_use_after_return=1

@@ -8,6 +8,7 @@
 #   scripts/setup.sh build   build only
 #   scripts/setup.sh sanitize  the sanitizer stage of CI (scripts/sanitize.sh): a clang 14 ASan + UBSan
 #                            build in build-asan runs the ctest suite, then fuzzes each reader
+#                            (sanitize build: only that build)
 # Idempotent and quiet when everything is present; build logs go to $BUILD_DIR/setup-*.log.
 set -euo pipefail
 
