@@ -9,10 +9,12 @@ function(quadfault_add_test name)
   add_executable(${name} ${ARG_SOURCES})
   list(LENGTH ARG_SOURCES source_count)
   if(source_count EQUAL 1)
-    # Nothing to batch; and GCC takes a unity file's includes for headers (-Wsubobject-linkage on
-    # TEST_F of a fixture in an anonymous namespace, as matrix_test.cpp has).
-    set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
+    set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)  # nothing to batch
   endif()
+  # In a unity batch each test file is an #include, and GCC warns about it as about a header: a
+  # TEST_F whose fixture is in the file's anonymous namespace (matrix_test.cpp) "has a base whose
+  # type uses the anonymous namespace" (-Wsubobject-linkage). A test file is never a header.
+  target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main quadfault::warnings)
   target_compile_definitions(${name} PRIVATE QUADFAULT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
                                               QUADFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

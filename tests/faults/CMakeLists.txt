@@ -6,12 +6,12 @@ quadfault_add_test(faults_scenario_test
           trajectory_scenario_test.cpp
   LIBS quadfault::faults)
 target_compile_definitions(faults_scenario_test PRIVATE QUADFAULT_CATALOG_DIR="${QUADFAULT_CATALOG_DIR}")
-quadfault_add_test(faults_flight_test SOURCES flight_test.cpp plant_agreement_test.cpp LIBS quadfault::faults)
+# Flights of the catalog, the baselines and a controller registered by a test (CustomController
+# registers "test-pd" inside its tests; ctest runs each test case in a process of its own).
+quadfault_add_test(faults_flight_test
+  SOURCES flight_test.cpp plant_agreement_test.cpp baselines_flight_test.cpp custom_controller_test.cpp
+  LIBS quadfault::faults)
 target_compile_definitions(faults_flight_test PRIVATE QUADFAULT_CATALOG_DIR="${QUADFAULT_CATALOG_DIR}")
-quadfault_add_test(faults_baselines_flight_test SOURCES baselines_flight_test.cpp LIBS quadfault::faults)
-target_compile_definitions(faults_baselines_flight_test PRIVATE QUADFAULT_CATALOG_DIR="${QUADFAULT_CATALOG_DIR}")
-quadfault_add_test(faults_custom_controller_test SOURCES custom_controller_test.cpp LIBS quadfault::faults)
-target_compile_definitions(faults_custom_controller_test PRIVATE QUADFAULT_CATALOG_DIR="${QUADFAULT_CATALOG_DIR}")
 # Issue 16: the failure library (actuators, sensors, link) and crash detection.
 quadfault_add_test(faults_failures_test
   SOURCES rotor_failures_test.cpp crash_test.cpp sensor_failures_test.cpp link_failures_test.cpp

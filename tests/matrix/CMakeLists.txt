@@ -1,5 +1,5 @@
-quadfault_add_test(matrix_test SOURCES matrix_test.cpp LIBS quadfault::matrix)
-quadfault_add_test(matrix_sha256_test SOURCES sha256_test.cpp LIBS quadfault::matrix)
-quadfault_add_test(matrix_ranking_test SOURCES ranking_test.cpp LIBS quadfault::matrix)
-quadfault_add_test(tracking_matrix_test SOURCES tracking_matrix_test.cpp LIBS quadfault::matrix)
-quadfault_add_test(matrix_paper_claims_test SOURCES paper_claims_test.cpp LIBS quadfault::matrix)
+# One executable for the matrix runner's tests (one unity batch, one link; ctest runs every test
+# case on its own).
+quadfault_add_test(matrix_test
+  SOURCES matrix_test.cpp sha256_test.cpp ranking_test.cpp tracking_matrix_test.cpp paper_claims_test.cpp
+  LIBS quadfault::matrix)

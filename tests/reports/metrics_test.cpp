@@ -7,6 +7,7 @@
 
 #include "quadfault/reports/metric_columns.hpp"
 #include "quadfault/reports/metrics.hpp"
+#include "metric_value.hpp"
 #include "synthetic_traces.hpp"
 
 namespace quadfault::reports {
@@ -20,10 +21,7 @@ using testing::sampled_flight;
 using testing::second_order_step;
 using testing::step_reference;
 
-double value(const Metric& m) {
-  EXPECT_TRUE(m.ok()) << "status " << to_string(m.status());
-  return m.value().value_or(std::numeric_limits<double>::quiet_NaN());
-}
+using testing::value;
 
 /// A flight on z with the samples (t_k = k s, y_k = target + e_k) and a step at t = 0 from
 /// target - 1 to target = 1 (S = 1, band 0.02).

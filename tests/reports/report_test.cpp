@@ -14,6 +14,7 @@
 #include "quadfault/reports/metric_columns.hpp"
 #include "quadfault/reports/number_format.hpp"
 #include "quadfault/reports/report.hpp"
+#include "report_files.hpp"
 #include "synthetic_traces.hpp"
 
 namespace quadfault::reports {
@@ -24,10 +25,7 @@ using testing::sampled_flight;
 using testing::second_order_step;
 using testing::step_reference;
 
-std::string read(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using testing::read;
 
 using Rows = std::vector<std::map<std::string, std::string>>;
 

@@ -10,6 +10,7 @@
 
 #include "quadfault/reports/metric_columns.hpp"
 #include "quadfault/reports/metrics.hpp"
+#include "metric_value.hpp"
 #include "velocity_traces.hpp"
 
 namespace quadfault::reports {
@@ -19,10 +20,7 @@ using namespace testing::fig8;
 using faults::MeasuredQuantity;
 using faults::MetricSpec;
 
-double value(const Metric& m) {
-  EXPECT_TRUE(m.ok()) << "status " << to_string(m.status());
-  return m.value().value_or(std::numeric_limits<double>::quiet_NaN());
-}
+using testing::value;
 
 TEST(VelocityMetrics, ExponentialApproachAndGustRecovery) {
   // v = S (1 - exp(-x / tau)), x = t - t0, S = 1 m/s, tau = 0.2 s, t0 = 1 s; from tf = 4 s the gust

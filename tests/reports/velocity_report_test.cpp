@@ -12,6 +12,7 @@
 #include "quadfault/reports/metrics.hpp"
 #include "quadfault/reports/number_format.hpp"
 #include "quadfault/reports/report.hpp"
+#include "report_files.hpp"
 #include "velocity_traces.hpp"
 
 namespace quadfault::reports {
@@ -20,10 +21,7 @@ namespace {
 using namespace testing::fig8;
 using faults::MetricSpec;
 
-std::string read(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using testing::read;
 
 bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
 
