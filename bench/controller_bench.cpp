@@ -21,8 +21,8 @@
 #include "quadfault/core/backstepping_gains.hpp"
 #include "quadfault/core/backstepping_position.hpp"
 #include "quadfault/core/controller_registry.hpp"
-#include "quadfault/core/fast_trig.hpp"
-#include "quadfault/core/fixed_power.hpp"
+#include "quadfault/core/detail/fast_trig.hpp"
+#include "quadfault/core/detail/fixed_power.hpp"
 
 namespace qc = quadfault::core;
 namespace qb = quadfault::bench;

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "quadfault/core/fast_trig.hpp"
+#include "quadfault/core/detail/fast_trig.hpp"
 
 namespace quadfault::core {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <utility>
 
-#include "quadfault/core/fast_trig.hpp"
+#include "quadfault/core/detail/fast_trig.hpp"
 #include "quadfault/core/validation.hpp"
 
 namespace quadfault::core {

@@ -11,8 +11,8 @@
 #include <random>
 #include <vector>
 
-#include "quadfault/core/fast_trig.hpp"
-#include "quadfault/core/fixed_power.hpp"
+#include "quadfault/core/detail/fast_trig.hpp"
+#include "quadfault/core/detail/fixed_power.hpp"
 #include "quadfault/core/mixer.hpp"
 
 namespace qc = quadfault::core;

@@ -10,7 +10,7 @@
 // U1 is scaled so that kT U1 is the speed at which each rotor gives a quarter of the thrust
 // (inverse of eq 34). Speeds are clamped to the rotor's [1, 8000] RPM.
 #include "quadfault/core/fields.hpp"
-#include "quadfault/core/fixed_power.hpp"
+#include "quadfault/core/detail/fixed_power.hpp"
 #include "quadfault/core/rotor_curve.hpp"
 #include "quadfault/core/types.hpp"
 

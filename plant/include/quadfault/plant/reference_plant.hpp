@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "quadfault/core/fixed_power.hpp"
+#include "quadfault/core/detail/fixed_power.hpp"
 
 #include "quadfault/plant/perturbation.hpp"
 #include "quadfault/plant/plant_state.hpp"

@@ -3,7 +3,7 @@
 // from the identified static curves (eq 34-35).
 #include <array>
 
-#include "quadfault/core/fixed_power.hpp"
+#include "quadfault/core/detail/fixed_power.hpp"
 #include "quadfault/core/rotor_curve.hpp"
 #include "quadfault/core/types.hpp"
 

@@ -1,6 +1,7 @@
 #pragma once
 // x^a for one exponent a fixed at construction, inline and about 3x faster than std::pow: the
 // rotor curves of eq 34-35 and their inverse in the hot steps (mixer, plant rotors).
+// Internal (detail/): the mixer and both plants' rotor models use it; users call those.
 //
 // Method: x = 2^e m with m in [1, 2); m = m_j (1 + r) with m_j the centre of one of 64 equal
 // intervals of [1, 2), so |r| <= 1/129; then

@@ -1,6 +1,7 @@
 #pragma once
 // sin and cos of one angle together, inline and branch-free, and cos(a) cos(b), for the
 // controller's hot step (the trigonometry of eq 9-12: sin psi, cos psi, cos phi cos theta).
+// Internal (detail/): backstepping_position.cpp and attitude_kinematics.cpp use it; users call the laws.
 //
 // Method (fdlibm's, Sun Microsystems 1993): Cody-Waite reduction x = k pi/2 + r, |r| <= pi/4, with
 // pi/2 split in three parts of 33 bits so that k * part is exact for |k| < 2^20; the minimax
