@@ -167,7 +167,7 @@ void BM_StdSinCosThreeAngles(benchmark::State& state) {
 }
 
 /// Per-rotor thrusts near hover (1.34 N, eq 34) that change every call.
-double rotor_thrust_N(std::size_t i) { return 1.3 + 0.1 * qb::controller_inputs()[i & (qb::kInputCount - 1)].position.vel_mps.x(); }
+double rotor_thrust_N(std::size_t i) { return 1.3 + 0.1 * qb::controller_inputs()[i & (qb::kInputCount - 1)].position.vel_W_mps.x(); }
 
 void BM_FixedPowerInverseThrust(benchmark::State& state) {
   const qc::FixedPower power(1.0 / 1.37);

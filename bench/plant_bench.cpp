@@ -142,7 +142,7 @@ void BM_ReferencePlantStep(benchmark::State& state) { plant_step<qp::ReferencePl
 qp::FlightModel step_flight(qp::PlantKind plant) {
   qp::FlightModel config;
   config.duration_s = 20.0;
-  config.initial.pos_m = qc::Vec3(0.0, 0.0, 1.0);
+  config.initial.pos_W_m = qc::Vec3(0.0, 0.0, 1.0);
   config.reference = std::make_shared<qc::StepReference>(qc::Vec3(0.0, 0.0, 1.0), qc::Vec3(0.0, 0.0, 2.0), 0.5);
   config.plant = plant;
   return config;

@@ -25,7 +25,7 @@ class RecordingPosition final : public core::PositionController {
     out_.position.push_back({meas, ref, dt_s, {}});
     return inner_.step(meas, ref, dt_s, cmd);
   }
-  core::Vec3 disturbance_estimate_mps2() const noexcept override { return inner_.disturbance_estimate_mps2(); }
+  core::Vec3 disturbance_estimate_W_mps2() const noexcept override { return inner_.disturbance_estimate_W_mps2(); }
 
  private:
   core::PositionController& inner_;

@@ -17,8 +17,8 @@ constexpr double kMinCosTilt = 0.2;
 bool finite_inputs(const PositionMeasurement& m, const Reference& r, double dt_s) noexcept {
   // x - x is 0 for a finite x and NaN for an infinite or NaN one, so the sum of these differences
   // is 0 exactly when every input is finite (one comparison instead of one per vector).
-  const Vec3 probe = (m.pos_m - m.pos_m) + (m.vel_mps - m.vel_mps) + (m.euler_rad - m.euler_rad) +
-                     (r.pos_m - r.pos_m) + (r.vel_mps - r.vel_mps) + (r.acc_mps2 - r.acc_mps2) +
+  const Vec3 probe = (m.pos_W_m - m.pos_W_m) + (m.vel_W_mps - m.vel_W_mps) + (m.euler_rad - m.euler_rad) +
+                     (r.pos_W_m - r.pos_W_m) + (r.vel_W_mps - r.vel_W_mps) + (r.acc_W_mps2 - r.acc_W_mps2) +
                      (r.position_loop - r.position_loop);
   return dt_s > 0.0 && probe.sum() + (r.yaw_rad - r.yaw_rad) + (dt_s - dt_s) == 0.0;
 }
@@ -39,29 +39,29 @@ BacksteppingPositionController::BacksteppingPositionController(std::string name,
       observer_(params.observer_bandwidth_radps, params.observer_limit_mps2) {}
 
 void BacksteppingPositionController::reset(const PositionMeasurement& initial) noexcept {
-  observer_.reset(initial.vel_mps);
+  observer_.reset(initial.vel_W_mps);
   pos_error_integral_m_s_.setZero();
   z2_mps_.setZero();
 }
 
-Vec3 BacksteppingPositionController::disturbance_estimate_mps2() const noexcept {
+Vec3 BacksteppingPositionController::disturbance_estimate_W_mps2() const noexcept {
   return params_.use_observer ? observer_.last_estimate_mps2() : Vec3::Zero();
 }
 
 bool BacksteppingPositionController::step(const PositionMeasurement& meas, const Reference& ref,
                                           double dt_s, AttitudeCommand& cmd) noexcept {
   if (!finite_inputs(meas, ref, dt_s)) return false;
-  const Vec3& x1 = meas.pos_m;
-  const Vec3& x2 = meas.vel_mps;
+  const Vec3& x1 = meas.pos_W_m;
+  const Vec3& x2 = meas.vel_W_mps;
   const double c1p = params_.c1p_per_s;
   const double c1i = params_.c1i_per_s2;
 
   // On a speed-controlled axis (position_loop = 0) the PI terms drop out: alpha1 = y_r'.
   const auto loop = ref.position_loop.array();
-  const Vec3 z1 = x1 - ref.pos_m;                                                                      // eq 13
-  const Vec3 alpha1 = (loop * (-c1p * z1 - c1i * pos_error_integral_m_s_).array()).matrix() + ref.vel_mps;  // eq 15
+  const Vec3 z1 = x1 - ref.pos_W_m;                                                                    // eq 13
+  const Vec3 alpha1 = (loop * (-c1p * z1 - c1i * pos_error_integral_m_s_).array()).matrix() + ref.vel_W_mps;  // eq 15
   const Vec3 z2 = x2 - alpha1;                                                                         // eq 13
-  const Vec3 alpha1_dot = (loop * (-c1p * (x2 - ref.vel_mps) - c1i * z1).array()).matrix() + ref.acc_mps2;  // eq 16
+  const Vec3 alpha1_dot = (loop * (-c1p * (x2 - ref.vel_W_mps) - c1i * z1).array()).matrix() + ref.acc_W_mps2;  // eq 16
   const Vec3 drift = nominal_drift_mps2(nominal_, inverse_mass_per_kg_, x2);    // F0, eq 10
   const Vec3 estimate = params_.use_observer ? observer_.estimate(x2) : Vec3::Zero();  // eq 19, 22
   const Vec3 thrust_acc = -params_.c2_per_s * z2 + alpha1_dot - drift - estimate;      // eq 21
@@ -72,7 +72,7 @@ bool BacksteppingPositionController::step(const PositionMeasurement& meas, const
   const NominalInverse inverse =
       invert_nominal(nominal_, params_.limits, thrust_acc, yaw.sin, yaw.cos, cos_tilt, ref.yaw_rad);
   // The observer integrates the input actually applied (after the limits), model.md section 4.
-  if (params_.use_observer) observer_.propagate(drift + inverse.applied_acc_mps2, dt_s);
+  if (params_.use_observer) observer_.propagate(drift + inverse.applied_acc_W_mps2, dt_s);
   pos_error_integral_m_s_ += dt_s * (loop * z1.array()).matrix();
   z2_mps_ = z2;
   cmd = inverse.command;

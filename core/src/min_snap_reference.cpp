@@ -88,11 +88,11 @@ Reference MinSnapReference::at(double t_s) const noexcept {
   Reference r;
   r.yaw_rad = yaw_rad_;
   if (t_s <= knot_s_.front()) {
-    r.pos_m = first_m_;
+    r.pos_W_m = first_m_;
     return r;
   }
   if (t_s >= knot_s_.back()) {
-    r.pos_m = last_m_;
+    r.pos_W_m = last_m_;
     return r;
   }
   const auto k = static_cast<std::size_t>(
@@ -100,7 +100,7 @@ Reference MinSnapReference::at(double t_s) const noexcept {
   const double T = knot_s_[k + 1] - knot_s_[k];
   const double s = (t_s - knot_s_[k]) / T;
   const Coefficients& c = segments_[k];
-  Vec3* out[5] = {&r.pos_m, &r.vel_mps, &r.acc_mps2, &r.jerk_mps3, &r.snap_mps4};
+  Vec3* out[5] = {&r.pos_W_m, &r.vel_W_mps, &r.acc_W_mps2, &r.jerk_W_mps3, &r.snap_W_mps4};
   double scale = 1.0;
   for (int d = 0; d <= 4; ++d) {
     Vec3 v = Vec3::Zero();

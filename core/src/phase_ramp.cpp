@@ -32,11 +32,11 @@ PhaseDerivatives PhaseRamp::at(double t_s) const noexcept {
 
 void compose_curve(const CurveDerivatives& f, const PhaseDerivatives& th, Reference& r) noexcept {
   const double t1 = th[1], t2 = th[2], t3 = th[3], t4 = th[4];
-  r.pos_m = f[0];
-  r.vel_mps = f[1] * t1;
-  r.acc_mps2 = f[2] * (t1 * t1) + f[1] * t2;
-  r.jerk_mps3 = f[3] * (t1 * t1 * t1) + f[2] * (3.0 * t1 * t2) + f[1] * t3;
-  r.snap_mps4 = f[4] * (t1 * t1 * t1 * t1) + f[3] * (6.0 * t1 * t1 * t2) +
+  r.pos_W_m = f[0];
+  r.vel_W_mps = f[1] * t1;
+  r.acc_W_mps2 = f[2] * (t1 * t1) + f[1] * t2;
+  r.jerk_W_mps3 = f[3] * (t1 * t1 * t1) + f[2] * (3.0 * t1 * t2) + f[1] * t3;
+  r.snap_W_mps4 = f[4] * (t1 * t1 * t1 * t1) + f[3] * (6.0 * t1 * t1 * t2) +
                 f[2] * (3.0 * t2 * t2 + 4.0 * t1 * t3) + f[1] * t4;
 }
 

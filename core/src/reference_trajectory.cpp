@@ -6,7 +6,7 @@ namespace quadfault::core {
 
 Reference StepReference::at(double t_s) const noexcept {
   Reference r;
-  r.pos_m = t_s < t_step_s_ ? start_m_ : target_m_;
+  r.pos_W_m = t_s < t_step_s_ ? start_m_ : target_m_;
   r.yaw_rad = yaw_rad_;
   return r;
 }
@@ -27,12 +27,12 @@ Reference RampReference::at(double t_s) const noexcept {
   r.yaw_rad = yaw_rad_;
   const double tau_s = t_s - t_start_s_;
   if (tau_s <= 0.0) {
-    r.pos_m = start_m_;
+    r.pos_W_m = start_m_;
   } else if (tau_s >= duration_s_) {
-    r.pos_m = target_m_;
+    r.pos_W_m = target_m_;
   } else {
-    r.pos_m = start_m_ + speed_mps_ * tau_s * direction_;
-    r.vel_mps = speed_mps_ * direction_;
+    r.pos_W_m = start_m_ + speed_mps_ * tau_s * direction_;
+    r.vel_W_mps = speed_mps_ * direction_;
   }
   return r;
 }
@@ -41,10 +41,10 @@ Reference VelocityReference::at(double t_s) const noexcept {
   Reference r;
   r.yaw_rad = yaw_rad_;
   const double tau_s = std::max(0.0, t_s - t_start_s_);
-  r.pos_m = start_m_ + tau_s * vel_mps_;
+  r.pos_W_m = start_m_ + tau_s * vel_mps_;
   for (int i = 0; i < 3; ++i)
     if (vel_mps_[i] != 0.0) r.position_loop[i] = 0.0;
-  if (t_s >= t_start_s_) r.vel_mps = vel_mps_;
+  if (t_s >= t_start_s_) r.vel_W_mps = vel_mps_;
   return r;
 }
 

@@ -27,15 +27,15 @@ PdPositionController::PdPositionController(const PdGains& gains, const qc::Vehic
 
 bool PdPositionController::step(const qc::PositionMeasurement& meas, const qc::Reference& ref, double dt_s,
                                 qc::AttitudeCommand& cmd) noexcept {
-  if (!(dt_s > 0.0) || !finite(meas.pos_m) || !finite(meas.vel_mps) || !finite(ref.pos_m) || !finite(ref.vel_mps) ||
-      !finite(ref.acc_mps2) || !finite(ref.position_loop) || !std::isfinite(ref.yaw_rad))
+  if (!(dt_s > 0.0) || !finite(meas.pos_W_m) || !finite(meas.vel_W_mps) || !finite(ref.pos_W_m) || !finite(ref.vel_W_mps) ||
+      !finite(ref.acc_W_mps2) || !finite(ref.position_loop) || !std::isfinite(ref.yaw_rad))
     return false;
   const qc::Vec3 kp(gains_.kp_xy_per_s2, gains_.kp_xy_per_s2, gains_.kp_z_per_s2);
   const qc::Vec3 kd(gains_.kd_xy_per_s, gains_.kd_xy_per_s, gains_.kd_z_per_s);
   // A velocity reference opens the position term on its axes (Reference::position_loop = 0).
-  const qc::Vec3 acc_mps2 = ref.acc_mps2 + (kp.array() * ref.position_loop.array() * (ref.pos_m - meas.pos_m).array() +
-                                            kd.array() * (ref.vel_mps - meas.vel_mps).array()).matrix();
-  qc::Vec3 force_N = vehicle_.mass_kg * (acc_mps2 + qc::Vec3(0.0, 0.0, vehicle_.gravity_mps2));
+  const qc::Vec3 acc_W_mps2 = ref.acc_W_mps2 + (kp.array() * ref.position_loop.array() * (ref.pos_W_m - meas.pos_W_m).array() +
+                                            kd.array() * (ref.vel_W_mps - meas.vel_W_mps).array()).matrix();
+  qc::Vec3 force_N = vehicle_.mass_kg * (acc_W_mps2 + qc::Vec3(0.0, 0.0, vehicle_.gravity_mps2));
   // Bound the tilt of f: never push down, and |f_xy| <= f_z tan(max_tilt).
   force_N.z() = std::max(force_N.z(), 0.1 * vehicle_.mass_kg * vehicle_.gravity_mps2);
   const double horizontal_N = std::hypot(force_N.x(), force_N.y());

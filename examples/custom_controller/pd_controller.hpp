@@ -48,7 +48,7 @@ class PdPositionController final : public quadfault::core::PositionController {
   void reset(const quadfault::core::PositionMeasurement&) noexcept override {}
   [[nodiscard]] bool step(const quadfault::core::PositionMeasurement& meas, const quadfault::core::Reference& ref,
                           double dt_s, quadfault::core::AttitudeCommand& cmd) noexcept override;
-  [[nodiscard]] quadfault::core::Vec3 disturbance_estimate_mps2() const noexcept override {
+  [[nodiscard]] quadfault::core::Vec3 disturbance_estimate_W_mps2() const noexcept override {
     return quadfault::core::Vec3::Zero();
   }
 

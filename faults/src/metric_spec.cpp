@@ -27,11 +27,11 @@ std::string_view MetricSpec::unit() const noexcept { return quantity() == Measur
 
 double MetricSpec::measured(const plant::TraceSample& sample) const noexcept {
   const auto i = static_cast<Eigen::Index>(axis);
-  return quantity() == MeasuredQuantity::velocity ? sample.vel_mps[i] : sample.pos_m[i];
+  return quantity() == MeasuredQuantity::velocity ? sample.vel_W_mps[i] : sample.pos_W_m[i];
 }
 
 double MetricSpec::reference(const plant::TraceSample& sample) const noexcept {
-  if (quantity() == MeasuredQuantity::position) return sample.ref_pos_m[static_cast<Eigen::Index>(axis)];
+  if (quantity() == MeasuredQuantity::position) return sample.ref_pos_W_m[static_cast<Eigen::Index>(axis)];
   return sample.t_s < step_time_s ? initial : target;
 }
 

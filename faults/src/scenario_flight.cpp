@@ -38,7 +38,7 @@ plant::FlightModel make_flight_model(const Scenario& scenario) {
   rates.attitude_hz = r.attitude_hz.value_or(rates.attitude_hz);
   rates.link_delay_s = r.link_delay_s.value_or(rates.link_delay_s);
   rates.rotor_time_constant_s = r.rotor_time_constant_s.value_or(rates.rotor_time_constant_s);
-  model.initial.pos_m = scenario.initial.position_m;
+  model.initial.pos_W_m = scenario.initial.position_m;
   model.initial.yaw_rad = scenario.initial.yaw_rad;
   model.initial.on_ground = scenario.initial.on_ground;
   model.duration_s = scenario.duration_s;

@@ -19,12 +19,12 @@ SensorNoise::SensorNoise(const SensorNoiseParams& params) : params_(params) {
   params_.validate(std::numeric_limits<double>::infinity());
 }
 
-void SensorNoise::perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m,
+void SensorNoise::perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_W_m,
                           core::Vec3& euler_rad) noexcept {
   if (!params_.schedule.active(t_s)) return;
   std::normal_distribution<double> unit(0.0, 1.0);
   if (params_.position_std_m > 0.0)
-    for (int i = 0; i < 3; ++i) pos_m[i] += params_.position_std_m * unit(rng);
+    for (int i = 0; i < 3; ++i) pos_W_m[i] += params_.position_std_m * unit(rng);
   if (params_.attitude_std_rad > 0.0)
     for (int i = 0; i < 3; ++i) euler_rad[i] += params_.attitude_std_rad * unit(rng);
 }

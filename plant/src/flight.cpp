@@ -179,13 +179,13 @@ class FlightLoop {
   void record(double t_s, const PlantState& s, const core::Vec3& euler_rad) {
     TraceSample& sample = data_.result.trace.emplace_back();
     sample.t_s = t_s;
-    sample.ref_pos_m = model_.reference->at(t_s).pos_m;
-    sample.pos_m = s.pos_W_m;
-    sample.vel_mps = s.vel_W_mps;
+    sample.ref_pos_W_m = model_.reference->at(t_s).pos_W_m;
+    sample.pos_W_m = s.pos_W_m;
+    sample.vel_W_mps = s.vel_W_mps;
     sample.euler_rad = euler_rad;
     sample.rotor_speed_rpm = s.rotor_speed_rpm;
-    sample.dist_est_mps2 = position_.disturbance_estimate_mps2();
-    sample.dist_true_mps2 = data_.dist_true_mps2;
+    sample.dist_est_W_mps2 = position_.disturbance_estimate_W_mps2();
+    sample.dist_true_W_mps2 = data_.dist_true_W_mps2;
     sample.command = CommandSample::of(data_.link.current());
     sample.mocap_age_s = data_.mocap.age_s(t_s);
   }
@@ -210,7 +210,7 @@ class FlightLoop {
     data_.telemetry.update(plant_.state().rotor_speed_rpm);
     if (!judge_ground(end_s, after, -vel_before.z())) return false;
     if (next_is_traced)
-      data_.dist_true_mps2 = true_disturbance(model_.vehicle, vel_before, plant_.state().vel_W_mps, ticks_.dt_s,
+      data_.dist_true_W_mps2 = true_disturbance(model_.vehicle, vel_before, plant_.state().vel_W_mps, ticks_.dt_s,
                                               data_.link.current(), yaw_before_rad);
     return true;
   }
@@ -264,7 +264,7 @@ Start start_of(const FlightModel& model) {
   start.plant.dt_s = 1.0 / model.rates.physics_hz;
   start.plant.rotor_time_constant_s = model.rates.rotor_time_constant_s;
   start.plant.ground_enabled = model.ground_enabled;
-  start.state.pos_W_m = model.initial.pos_m;
+  start.state.pos_W_m = model.initial.pos_W_m;
   start.state.yaw_rad = model.initial.yaw_rad;
   double hold_thrust_N = 0.0;
   if (model.initial.on_ground) {

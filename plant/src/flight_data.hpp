@@ -54,7 +54,7 @@ struct FlightData {
   core::AttitudeCommand ground_command;          ///< the ground station's latest command
   core::RotorSpeedCommand rotor_cmd;             ///< held between attitude steps
   RotorTelemetry telemetry;                      ///< the rotor speeds the vehicle measures
-  core::Vec3 dist_true_mps2 = core::Vec3::Zero(); ///< eq 18's w over the last physics step
+  core::Vec3 dist_true_W_mps2 = core::Vec3::Zero(); ///< eq 18's w over the last physics step
   VehicleCondition condition;                    ///< what the faults make of the vehicle this step
   FlightResult result;
 };

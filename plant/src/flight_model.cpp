@@ -62,7 +62,7 @@ void FlightModel::validate() const {
   sensors.validate();
   divergence.validate();
   crash.validate();
-  for (int i = 0; i < 3; ++i) core::require_finite("InitialState", "pos_m", initial.pos_m[i]);
+  for (int i = 0; i < 3; ++i) core::require_finite("InitialState", "pos_W_m", initial.pos_W_m[i]);
   core::require_finite("InitialState", "yaw_rad", initial.yaw_rad);
   core::require_positive("FlightModel", "duration_s", duration_s);
   if (trace_decimation < 1)

@@ -27,7 +27,7 @@ void MotionCapture::reset() noexcept {
   last_sample_s_ = 0.0;
 }
 
-void MotionCapture::sample(double t_s, const core::Vec3& pos_m, const core::Vec3& euler_rad,
+void MotionCapture::sample(double t_s, const core::Vec3& pos_W_m, const core::Vec3& euler_rad,
                            std::mt19937_64& rng,
                            std::span<const std::unique_ptr<SensorPerturbation>> perturbations) noexcept {
   bool dropped = false;
@@ -43,7 +43,7 @@ void MotionCapture::sample(double t_s, const core::Vec3& pos_m, const core::Vec3
     gap_ = false;
     count_ = next_ = 0;
   }
-  core::Vec3 pos = pos_m;
+  core::Vec3 pos = pos_W_m;
   core::Vec3 euler = euler_rad;
   if (pos_noise_std_m_ > 0.0)
     for (int i = 0; i < 3; ++i) pos[i] += pos_noise_std_m_ * normal_(rng);
@@ -57,7 +57,7 @@ void MotionCapture::sample(double t_s, const core::Vec3& pos_m, const core::Vec3
 
   // Least-squares slope over the last count_ samples, oldest first (k = 0 .. n-1); right after a
   // gap one sample holds the velocity from before it.
-  core::Vec3 vel = restarted && count_ < 2 ? meas_.vel_mps : core::Vec3::Zero();
+  core::Vec3 vel = restarted && count_ < 2 ? meas_.vel_W_mps : core::Vec3::Zero();
   if (count_ >= 2) {
     const double kbar = 0.5 * (count_ - 1);
     double denominator = 0.0;
@@ -69,8 +69,8 @@ void MotionCapture::sample(double t_s, const core::Vec3& pos_m, const core::Vec3
     }
     vel /= period_s_ * denominator;
   }
-  meas_.pos_m = pos;
-  meas_.vel_mps = vel;
+  meas_.pos_W_m = pos;
+  meas_.vel_W_mps = vel;
   meas_.euler_rad = euler;
 }
 

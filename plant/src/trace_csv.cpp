@@ -85,13 +85,13 @@ FlightResult read_trace_csv(std::istream& in, const std::string& source) {
                           fmt::format("must be after the previous row's {}", result.trace.back().t_s));
     TraceSample s;
     s.t_s = v[0];
-    s.ref_pos_m = core::Vec3(v[1], v[2], v[3]);
-    s.pos_m = core::Vec3(v[4], v[5], v[6]);
-    s.vel_mps = core::Vec3(v[7], v[8], v[9]);
+    s.ref_pos_W_m = core::Vec3(v[1], v[2], v[3]);
+    s.pos_W_m = core::Vec3(v[4], v[5], v[6]);
+    s.vel_W_mps = core::Vec3(v[7], v[8], v[9]);
     s.euler_rad = core::Vec3(v[10], v[11], v[12]);
     s.rotor_speed_rpm = core::Vec4(v[13], v[14], v[15], v[16]);
-    s.dist_est_mps2 = core::Vec3(v[17], v[18], v[19]);
-    s.dist_true_mps2 = core::Vec3(v[20], v[21], v[22]);
+    s.dist_est_W_mps2 = core::Vec3(v[17], v[18], v[19]);
+    s.dist_true_W_mps2 = core::Vec3(v[20], v[21], v[22]);
     s.command = CommandSample{v[23], v[24], v[25], v[26]};
     s.mocap_age_s = v[27];
     result.trace.push_back(s);
@@ -105,13 +105,13 @@ void write_trace_csv(std::ostream& out, const FlightResult& result) {
   buf.append(std::string_view(kHeader));
   for (const TraceSample& s : result.trace) {
     fmt::format_to(std::back_inserter(buf), "{}", s.t_s);
-    append(buf, s.ref_pos_m);
-    append(buf, s.pos_m);
-    append(buf, s.vel_mps);
+    append(buf, s.ref_pos_W_m);
+    append(buf, s.pos_W_m);
+    append(buf, s.vel_W_mps);
     append(buf, s.euler_rad);
     append(buf, s.rotor_speed_rpm);
-    append(buf, s.dist_est_mps2);
-    append(buf, s.dist_true_mps2);
+    append(buf, s.dist_est_W_mps2);
+    append(buf, s.dist_true_W_mps2);
     fmt::format_to(std::back_inserter(buf), ",{},{},{},{},{}\n", s.command.roll_rad, s.command.pitch_rad,
                    s.command.yaw_rad, s.command.thrust_N, s.mocap_age_s);
   }

@@ -41,7 +41,7 @@ struct FlyOptions {
 /// The built-in flight: hover at 1 m, a 1 m climb at t = 1 s, 10 s, no fault.
 plant::FlightModel builtin_step() {
   plant::FlightModel config;
-  config.initial.pos_m = core::Vec3(0.0, 0.0, 1.0);
+  config.initial.pos_W_m = core::Vec3(0.0, 0.0, 1.0);
   config.duration_s = 10.0;
   config.reference = std::make_shared<core::StepReference>(core::Vec3(0, 0, 1), core::Vec3(0, 0, 2), 1.0);
   return config;
@@ -113,7 +113,7 @@ int fly(const FlyOptions& opt) {
   std::cout << fmt::format("{}: {} at t = {:.3f} s{}", opt.controller, plant::to_string(result.outcome),
                            result.end_time_s, result.message.empty() ? "" : " (" + result.message + ")");
   if (!result.trace.empty()) {
-    const core::Vec3& last = result.trace.back().pos_m;
+    const core::Vec3& last = result.trace.back().pos_W_m;
     std::cout << fmt::format("; final position ({:.4f}, {:.4f}, {:.4f}) m", last.x(), last.y(), last.z());
   }
   std::cout << fmt::format("; {} samples -> {}", result.trace.size(), opt.out);

@@ -12,8 +12,8 @@
 namespace quadfault::reports {
 namespace {
 
-/// Columns of the data file, one index block per run. The measured column holds pos_m or vel_mps
-/// (faults::MetricSpec::measured), the reference column ref_pos_m or the velocity step (faults::MetricSpec::reference).
+/// Columns of the data file, one index block per run. The measured column holds pos_W_m or vel_W_mps
+/// (faults::MetricSpec::measured), the reference column ref_pos_W_m or the velocity step (faults::MetricSpec::reference).
 constexpr int kColumnTime = 1, kColumnMeasured = 2, kColumnReference = 3, kColumnEstimate = 4, kColumnTrue = 5;
 
 std::string data_file(const ScenarioReportInput& s) {
@@ -26,7 +26,7 @@ std::string data_file(const ScenarioReportInput& s) {
     if (i > 0) out += "\n\n";
     out += fmt::format("# controller {}\n", s.runs[i].controller);
     for (const plant::TraceSample& t : s.runs[i].flight.trace) {
-      const double values[] = {t.t_s, s.spec.measured(t), s.spec.reference(t), t.dist_est_mps2[axis], t.dist_true_mps2[axis]};
+      const double values[] = {t.t_s, s.spec.measured(t), s.spec.reference(t), t.dist_est_W_mps2[axis], t.dist_true_W_mps2[axis]};
       if (!std::all_of(std::begin(values), std::end(values), [](double v) { return std::isfinite(v); })) continue;
       out += fmt::format("{} {} {} {} {}\n", format_fixed(values[0], 4), format_fixed(values[1], 6), format_fixed(values[2], 6),
                          format_fixed(values[3], 6), format_fixed(values[4], 6));
@@ -37,7 +37,7 @@ std::string data_file(const ScenarioReportInput& s) {
 
 bool has_estimate(const ControllerRun& run, int axis) {
   return std::any_of(run.flight.trace.begin(), run.flight.trace.end(),
-                     [axis](const plant::TraceSample& t) { return t.dist_est_mps2[static_cast<Eigen::Index>(axis)] != 0.0; });
+                     [axis](const plant::TraceSample& t) { return t.dist_est_W_mps2[static_cast<Eigen::Index>(axis)] != 0.0; });
 }
 
 /// Half-height of the zoom panel (the spec's unit): five band widths, or more so that every run's

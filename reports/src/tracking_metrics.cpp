@@ -13,7 +13,7 @@ namespace {
 
 bool finite_trace(const plant::FlightResult& flight) {
   return std::all_of(flight.trace.begin(), flight.trace.end(), [](const plant::TraceSample& s) {
-    return std::isfinite(s.t_s) && s.pos_m.allFinite() && s.ref_pos_m.allFinite();
+    return std::isfinite(s.t_s) && s.pos_W_m.allFinite() && s.ref_pos_W_m.allFinite();
   });
 }
 

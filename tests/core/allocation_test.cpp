@@ -94,11 +94,11 @@ TEST(Allocation, StepsOfEveryRegisteredControllerAllocateNothing) {
   for (const auto& name : qc::controller_names()) {
     auto ctl = qc::make_controller(name, qc::default_gains(name), qc::VehicleParams{});
     qc::PositionMeasurement pm;
-    pm.pos_m = qc::Vec3(0.1, -0.2, 0.9);
-    pm.vel_mps = qc::Vec3(0.3, 0.1, -0.2);
+    pm.pos_W_m = qc::Vec3(0.1, -0.2, 0.9);
+    pm.vel_W_mps = qc::Vec3(0.3, 0.1, -0.2);
     pm.euler_rad = qc::Vec3(0.02, -0.01, 0.1);
     qc::Reference ref;
-    ref.pos_m = qc::Vec3(0, 0, 1);
+    ref.pos_W_m = qc::Vec3(0, 0, 1);
     qc::AttitudeMeasurement am;
     am.euler_rad = pm.euler_rad;
     qc::AttitudeCommand cmd;
@@ -109,7 +109,7 @@ TEST(Allocation, StepsOfEveryRegisteredControllerAllocateNothing) {
       ASSERT_TRUE(ctl.position->step(pm, ref, 0.02, cmd));
       ASSERT_TRUE(ctl.attitude->step(am, cmd, 0.002, rotors));
     }
-    pm.vel_mps.x() = std::nan("");
+    pm.vel_W_mps.x() = std::nan("");
     EXPECT_FALSE(ctl.position->step(pm, ref, 0.02, cmd));
     EXPECT_EQ(g_allocations.load() - before, 0) << name;
   }
@@ -126,11 +126,11 @@ TEST(Allocation, StepsOfTheBaselineLawsAllocateNothing) {
   const qb::Se3Attitude se3_att(qb::Se3Gains{}, vehicle.inertia_kgm2);
   qb::IndiAttitude indi(qb::IndiGains{}, vehicle, rotor, 0.002);
   qb::Px4PositionInput pin;
-  pin.pos_sp_m = qc::Vec3(1, -1, 1);
-  pin.vel_mps = qc::Vec3(0.2, 0.1, 0.0);
+  pin.pos_sp_W_m = qc::Vec3(1, -1, 1);
+  pin.vel_W_mps = qc::Vec3(0.2, 0.1, 0.0);
   qb::Se3PositionInput se3_in;
-  se3_in.pos_d_m = pin.pos_sp_m;
-  se3_in.jerk_d_mps3 = qc::Vec3(0.1, 0.2, 0.0);
+  se3_in.pos_d_W_m = pin.pos_sp_W_m;
+  se3_in.jerk_d_W_mps3 = qc::Vec3(0.1, 0.2, 0.0);
   qb::Px4PositionOutput pout;
   qb::Px4AttitudeOutput aout;
   qb::Se3PositionOutput sout;
@@ -170,7 +170,7 @@ TEST(Allocation, EvaluatingEveryTrajectoryReferenceAllocatesNothing) {
   double sink = 0.0;
   const long before = g_allocations.load();
   for (const qc::ReferenceTrajectory* ref : refs)
-    for (double t = -1.0; t < 12.0; t += 0.01) sink += ref->at(t).snap_mps4.x();
+    for (double t = -1.0; t < 12.0; t += 0.01) sink += ref->at(t).snap_W_mps4.x();
   EXPECT_EQ(g_allocations.load() - before, 0);
   EXPECT_TRUE(std::isfinite(sink));
 }

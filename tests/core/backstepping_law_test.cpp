@@ -27,11 +27,11 @@ TEST(BacksteppingLaw, FirstStepMatchesEq13To21) {
   const qc::VehicleParams v;
   qc::BacksteppingPositionController ctl("bs", v, plain());
   qc::PositionMeasurement m;
-  m.pos_m = qc::Vec3(0, 0, 1);
-  m.vel_mps = qc::Vec3(0.2, 0, -0.1);
+  m.pos_W_m = qc::Vec3(0, 0, 1);
+  m.vel_W_mps = qc::Vec3(0.2, 0, -0.1);
   ctl.reset(m);
   qc::Reference r;
-  r.pos_m = qc::Vec3(0.5, 0, 1.5);
+  r.pos_W_m = qc::Vec3(0.5, 0, 1.5);
   qc::AttitudeCommand cmd;
   ASSERT_TRUE(ctl.step(m, r, 0.02, cmd));
   const double ax = 4.0 - 0.375 + 0.017 * 0.04 / 0.547;
@@ -48,10 +48,10 @@ TEST(BacksteppingLaw, IntegralEntersAtTheSecondStep) {
   const qc::VehicleParams v;
   qc::BacksteppingPositionController ctl("bs", v, plain());
   qc::PositionMeasurement m;
-  m.pos_m = qc::Vec3(0, 0, 1);
+  m.pos_W_m = qc::Vec3(0, 0, 1);
   ctl.reset(m);
   qc::Reference r;
-  r.pos_m = qc::Vec3(0, 0, 1.5);
+  r.pos_W_m = qc::Vec3(0, 0, 1.5);
   qc::AttitudeCommand first, second;
   ASSERT_TRUE(ctl.step(m, r, 0.02, first));
   ASSERT_TRUE(ctl.step(m, r, 0.02, second));
@@ -66,13 +66,13 @@ TEST(BacksteppingLaw, RejectsNonFiniteInputWithoutTouchingState) {
   qc::Reference r;
   qc::AttitudeCommand cmd = qc::AttitudeCommand::from_euler(qc::Vec3(0.1, 0.2, 0.3), 4.0);
   qc::PositionMeasurement bad = m;
-  bad.vel_mps.y() = std::nan("");
+  bad.vel_W_mps.y() = std::nan("");
   EXPECT_FALSE(ctl.step(bad, r, 0.02, cmd));
   EXPECT_DOUBLE_EQ(cmd.thrust_N, 4.0);
   qc::Reference bad_ref;
-  bad_ref.pos_m.x() = std::numeric_limits<double>::infinity();
+  bad_ref.pos_W_m.x() = std::numeric_limits<double>::infinity();
   EXPECT_FALSE(ctl.step(m, bad_ref, 0.02, cmd));
   EXPECT_FALSE(ctl.step(m, r, 0.0, cmd));
   EXPECT_DOUBLE_EQ(cmd.euler_rad().x(), 0.1);
-  EXPECT_EQ(ctl.disturbance_estimate_mps2(), qc::Vec3::Zero());
+  EXPECT_EQ(ctl.disturbance_estimate_W_mps2(), qc::Vec3::Zero());
 }

@@ -29,11 +29,11 @@ Quat about(const qc::Vec3& axis, double angle_rad) { return Quat(Eigen::AngleAxi
 qc::Reference circle_at(double t, double w, double yaw_rate_radps) {
   const double c = std::cos(w * t), s = std::sin(w * t);
   qc::Reference ref;
-  ref.pos_m = qc::Vec3(c, s, 1.0);
-  ref.vel_mps = qc::Vec3(-w * s, w * c, 0.0);
-  ref.acc_mps2 = qc::Vec3(-w * w * c, -w * w * s, 0.0);
-  ref.jerk_mps3 = qc::Vec3(w * w * w * s, -w * w * w * c, 0.0);
-  ref.snap_mps4 = qc::Vec3(w * w * w * w * c, w * w * w * w * s, 0.0);
+  ref.pos_W_m = qc::Vec3(c, s, 1.0);
+  ref.vel_W_mps = qc::Vec3(-w * s, w * c, 0.0);
+  ref.acc_W_mps2 = qc::Vec3(-w * w * c, -w * w * s, 0.0);
+  ref.jerk_W_mps3 = qc::Vec3(w * w * w * s, -w * w * w * c, 0.0);
+  ref.snap_W_mps4 = qc::Vec3(w * w * w * w * c, w * w * w * w * s, 0.0);
   ref.yaw_rad = yaw_rate_radps * t;
   ref.yaw_rate_radps = yaw_rate_radps;
   return ref;
@@ -70,7 +70,7 @@ TEST(Px4Position, HoverAtTheSetPointIsExactlyMgLevel) {
   qb::Px4PositionControl pc(qb::Px4PositionGains{}, kMass, max_thrust_N(), kG);
   EXPECT_NEAR(pc.hover_thrust(), 0.2355717, 1e-7);
   qb::Px4PositionInput in;
-  in.pos_m = in.pos_sp_m = qc::Vec3(1, 2, 3);
+  in.pos_W_m = in.pos_sp_W_m = qc::Vec3(1, 2, 3);
   qb::Px4PositionOutput out;
   ASSERT_TRUE(pc.update(in, 0.02, out));
   // (P3): a_sp = 0, z_B = e_z, t = th, thrust = th T_max = m g.
@@ -81,13 +81,13 @@ TEST(Px4Position, HoverAtTheSetPointIsExactlyMgLevel) {
 TEST(Px4Position, OneStepOfOneMetreAlongXMatchesHandValues) {
   qb::Px4PositionControl pc(qb::Px4PositionGains{}, kMass, max_thrust_N(), kG);
   qb::Px4PositionInput in;
-  in.pos_sp_m = qc::Vec3(1, 0, 0);
+  in.pos_sp_W_m = qc::Vec3(1, 0, 0);
   qb::Px4PositionOutput out;
   ASSERT_TRUE(pc.update(in, 0.02, out));
   // (P1) v_sp,x = 0.95; (P2) a_sp,x = 1.8 * 0.95 = 1.71 (no derivative on the first step);
   // (P3) tilt = atan(1.71 / 9.81) = 0.172578 rad about +y (Z up: +x acceleration pitches the
   // thrust axis towards +x), thrust = m sqrt(9.81^2 + 1.71^2) = 5.446983 N.
-  EXPECT_NEAR(out.acc_sp_mps2.x(), 1.71, 1e-12);
+  EXPECT_NEAR(out.acc_sp_W_mps2.x(), 1.71, 1e-12);
   EXPECT_NEAR(out.thrust_N, 5.446983044016, 1e-9);
   EXPECT_NEAR(out.q_sp_WB.angularDistance(about(qc::Vec3::UnitY(), 0.172577961232)), 0.0, 1e-9);
   // (P6) i_v,x = 0.4 * 0.95 * 0.02 = 0.0076 (no saturation, so (P5) removes nothing).
@@ -98,7 +98,7 @@ TEST(Px4Position, OneStepOfOneMetreAlongXMatchesHandValues) {
 TEST(Px4Position, TiltLimitAndHorizontalTrackingAntiWindup) {
   qb::Px4PositionControl pc(qb::Px4PositionGains{}, kMass, max_thrust_N(), kG);
   qb::Px4PositionInput in;
-  in.pos_sp_m = qc::Vec3(10, 0, 0);
+  in.pos_sp_W_m = qc::Vec3(10, 0, 0);
   qb::Px4PositionOutput out;
   ASSERT_TRUE(pc.update(in, 0.02, out));
   // v_sp = 9.5 (< 12 m/s), a_sp,x = 17.1: atan(17.1 / 9.81) = 60.2 deg, limited to 45 deg, so
@@ -112,7 +112,7 @@ TEST(Px4Position, TiltLimitAndHorizontalTrackingAntiWindup) {
 TEST(Px4Position, VerticalAntiWindupAtMinimumThrust) {
   qb::Px4PositionControl pc(qb::Px4PositionGains{}, kMass, max_thrust_N(), kG);
   qb::Px4PositionInput in;
-  in.pos_sp_m = qc::Vec3(0, 0, -100);
+  in.pos_sp_W_m = qc::Vec3(0, 0, -100);
   qb::Px4PositionOutput out;
   ASSERT_TRUE(pc.update(in, 0.02, out));
   // v_sp,z = -1.5 (MPC_Z_VEL_MAX_DN), a_z = -6, t = 3.81 / 9.81 th = 0.0915 < 0.12 = t_min with
@@ -124,12 +124,12 @@ TEST(Px4Position, VerticalAntiWindupAtMinimumThrust) {
 TEST(Px4Position, RejectsNonFiniteInputLeavingStateAndOutput) {
   qb::Px4PositionControl pc(qb::Px4PositionGains{}, kMass, max_thrust_N(), kG);
   qb::Px4PositionInput in;
-  in.pos_sp_m = qc::Vec3(1, 0, 0);
+  in.pos_sp_W_m = qc::Vec3(1, 0, 0);
   qb::Px4PositionOutput out;
   ASSERT_TRUE(pc.update(in, 0.02, out));
   const qc::Vec3 integral = pc.velocity_integral_mps2();
   const double thrust = out.thrust_N;
-  for (double* field : {&in.pos_m.x(), &in.vel_mps.y(), &in.pos_sp_m.z(), &in.vel_ff_mps.x(), &in.acc_ff_mps2.y(),
+  for (double* field : {&in.pos_W_m.x(), &in.vel_W_mps.y(), &in.pos_sp_W_m.z(), &in.vel_ff_W_mps.x(), &in.acc_ff_W_mps2.y(),
                         &in.yaw_sp_rad, &in.yawspeed_ff_radps}) {
     const double saved = *field;
     *field = std::numeric_limits<double>::quiet_NaN();
@@ -225,7 +225,7 @@ TEST(Se3, HoverIsExactlyMgWithNoTorque) {
   const qb::Se3Position pos(qb::Se3Gains{}, kMass, kG);
   const qb::Se3Attitude att(qb::Se3Gains{}, qc::VehicleParams{}.inertia_kgm2);
   qb::Se3PositionInput in;
-  in.pos_m = in.pos_d_m = qc::Vec3(0, 0, 1);
+  in.pos_W_m = in.pos_d_W_m = qc::Vec3(0, 0, 1);
   qb::Se3PositionOutput cmd;
   ASSERT_TRUE(pos.update(in, cmd));
   EXPECT_NEAR(cmd.thrust_N, kMass * kG, 1e-12);
@@ -242,7 +242,7 @@ TEST(Se3, OneMetreStepAlongXMatchesHandValues) {
   const qb::Se3Position pos(qb::Se3Gains{}, kMass, kG);
   const qb::Se3Attitude att(qb::Se3Gains{}, qc::VehicleParams{}.inertia_kgm2);
   qb::Se3PositionInput in;
-  in.pos_d_m = qc::Vec3(1, 0, 0);
+  in.pos_d_W_m = qc::Vec3(1, 0, 0);
   qb::Se3PositionOutput cmd;
   ASSERT_TRUE(pos.update(in, cmd));
   // (15): F_d / m = (6.5, 0, 9.81), |.| = 11.768012, F = 6.437102 N; (18)-(19) with psi = 0:
@@ -285,15 +285,15 @@ TEST(Se3, FlatnessRatesMatchTheNumericalDerivativeOfTheDesiredAttitude) {
   auto command_at = [&](double t) {
     const qc::Reference ref = circle_at(t, w, yaw_rate);
     qb::Se3PositionInput in;
-    in.pos_d_m = ref.pos_m;
-    in.vel_d_mps = ref.vel_mps;
-    in.acc_d_mps2 = ref.acc_mps2;
-    in.jerk_d_mps3 = ref.jerk_mps3;
-    in.snap_d_mps4 = ref.snap_mps4;
+    in.pos_d_W_m = ref.pos_W_m;
+    in.vel_d_W_mps = ref.vel_W_mps;
+    in.acc_d_W_mps2 = ref.acc_W_mps2;
+    in.jerk_d_W_mps3 = ref.jerk_W_mps3;
+    in.snap_d_W_mps4 = ref.snap_W_mps4;
     in.yaw_d_rad = ref.yaw_rad;
     in.yaw_rate_d_radps = ref.yaw_rate_radps;
-    in.pos_m = in.pos_d_m;
-    in.vel_mps = in.vel_d_mps;
+    in.pos_W_m = in.pos_d_W_m;
+    in.vel_W_mps = in.vel_d_W_mps;
     qb::Se3PositionOutput out;
     EXPECT_TRUE(pos.update(in, out));
     return out;
@@ -320,10 +320,10 @@ TEST(Se3, RejectsNonFiniteInput) {
   qb::Se3PositionInput in;
   qb::Se3PositionOutput cmd;
   cmd.thrust_N = 7.0;
-  in.jerk_d_mps3.x() = std::nan("");
+  in.jerk_d_W_mps3.x() = std::nan("");
   EXPECT_FALSE(pos.update(in, cmd));
-  in.jerk_d_mps3.x() = 0.0;
-  in.pos_m.z() = kG / 15.0;  // F_d = m (0, 0, 9.81 - 15 * 0.654) = 0: no thrust direction
+  in.jerk_d_W_mps3.x() = 0.0;
+  in.pos_W_m.z() = kG / 15.0;  // F_d = m (0, 0, 9.81 - 15 * 0.654) = 0: no thrust direction
   EXPECT_FALSE(pos.update(in, cmd));
   EXPECT_EQ(cmd.thrust_N, 7.0);
   qb::Se3AttitudeInput ai;
@@ -485,18 +485,18 @@ TEST(RegisteredBaselines, RejectNonFiniteInputsLeavingTheCommandAndState) {
     SCOPED_TRACE(name);
     qc::ControllerPair c = qc::make_controller(name, qc::default_gains(name), qc::VehicleParams{});
     qc::PositionMeasurement pm;
-    pm.pos_m = qc::Vec3(0.1, 0.0, 0.9);
+    pm.pos_W_m = qc::Vec3(0.1, 0.0, 0.9);
     qc::Reference ref;
-    ref.pos_m = qc::Vec3(0, 0, 1);
+    ref.pos_W_m = qc::Vec3(0, 0, 1);
     c.position->reset(pm);
     qc::AttitudeCommand cmd;
     ASSERT_TRUE(c.position->step(pm, ref, 0.02, cmd));
     const qc::AttitudeCommand good = cmd;
     qc::PositionMeasurement bad = pm;
-    bad.vel_mps.y() = std::nan("");
+    bad.vel_W_mps.y() = std::nan("");
     EXPECT_FALSE(c.position->step(bad, ref, 0.02, cmd));
     qc::Reference bad_ref = ref;
-    bad_ref.acc_mps2.z() = std::numeric_limits<double>::infinity();
+    bad_ref.acc_W_mps2.z() = std::numeric_limits<double>::infinity();
     EXPECT_FALSE(c.position->step(pm, bad_ref, 0.02, cmd));
     EXPECT_EQ(cmd.thrust_N, good.thrust_N);
     EXPECT_EQ(cmd.attitude().coeffs(), good.attitude().coeffs());
@@ -537,8 +537,8 @@ TEST(RegisteredBaselines, Se3SendsItsFlatnessRatesAndTracksThemOnBoard) {
   auto command_at = [&](double t) {
     const qc::Reference ref = circle_at(t, w, yaw_rate);
     qc::PositionMeasurement m;
-    m.pos_m = ref.pos_m;
-    m.vel_mps = ref.vel_mps;
+    m.pos_W_m = ref.pos_W_m;
+    m.vel_W_mps = ref.vel_W_mps;
     qc::AttitudeCommand cmd;
     EXPECT_TRUE(se3.position->step(m, ref, 0.02, cmd));
     return cmd;
@@ -607,11 +607,11 @@ TEST(RegisteredBaselines, PidSendsTheYawRateAndAddsItAboutWorldZOnBoard) {
   const qc::VehicleParams v;
   const qc::ControllerPair pid = qc::make_controller("pid", qc::default_gains("pid"), v);
   qc::Reference ref;
-  ref.pos_m = qc::Vec3(0.0, 0.0, 1.0);
+  ref.pos_W_m = qc::Vec3(0.0, 0.0, 1.0);
   ref.yaw_rad = 0.3;
   ref.yaw_rate_radps = 0.5;
   qc::PositionMeasurement m;
-  m.pos_m = qc::Vec3(0.5, 0.0, 1.0);
+  m.pos_W_m = qc::Vec3(0.5, 0.0, 1.0);
   qc::AttitudeCommand cmd;
   ASSERT_TRUE(pid.position->step(m, ref, 0.02, cmd));
   const qc::Vec3 expected_ff = cmd.attitude().conjugate() * qc::Vec3(0.0, 0.0, 0.5);

@@ -22,19 +22,19 @@ TEST(BacksteppingFiniteInputs, RejectsEachNonFiniteFieldAndAcceptsLargeFiniteOne
       ctl.reset(m);
       double* slots[19];
       for (int i = 0; i < 3; ++i) {
-        slots[i] = &m.pos_m[i];
-        slots[3 + i] = &m.vel_mps[i];
+        slots[i] = &m.pos_W_m[i];
+        slots[3 + i] = &m.vel_W_mps[i];
         slots[6 + i] = &m.euler_rad[i];
-        slots[9 + i] = &r.pos_m[i];
-        slots[12 + i] = &r.vel_mps[i];
-        slots[15 + i] = &r.acc_mps2[i];
+        slots[9 + i] = &r.pos_W_m[i];
+        slots[12 + i] = &r.vel_W_mps[i];
+        slots[15 + i] = &r.acc_W_mps2[i];
       }
       slots[18] = &r.yaw_rad;
       *slots[field] = value;
       qc::AttitudeCommand cmd = qc::AttitudeCommand::from_euler(qc::Vec3(1.0, 2.0, 3.0), 4.0);
       EXPECT_FALSE(ctl.step(m, r, 0.02, cmd)) << "field " << field << " = " << value;
       EXPECT_EQ(cmd.thrust_N, 4.0);
-      EXPECT_EQ(ctl.disturbance_estimate_mps2(), qc::Vec3::Zero());
+      EXPECT_EQ(ctl.disturbance_estimate_W_mps2(), qc::Vec3::Zero());
     }
   qc::BacksteppingPositionController ctl = fresh;
   qc::PositionMeasurement m;
@@ -44,7 +44,7 @@ TEST(BacksteppingFiniteInputs, RejectsEachNonFiniteFieldAndAcceptsLargeFiniteOne
   EXPECT_FALSE(ctl.step(m, r, std::numeric_limits<double>::infinity(), cmd));
   EXPECT_FALSE(ctl.step(m, r, 0.0, cmd));
   // Finite values whose sum would overflow are still finite inputs: x - x stays 0 for each.
-  m.pos_m = qc::Vec3::Constant(1e308);
-  r.pos_m = qc::Vec3::Constant(1e308);
+  m.pos_W_m = qc::Vec3::Constant(1e308);
+  r.pos_W_m = qc::Vec3::Constant(1e308);
   EXPECT_TRUE(ctl.step(m, r, 0.02, cmd));
 }

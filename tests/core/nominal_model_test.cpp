@@ -39,7 +39,7 @@ TEST(NominalModel, InverseSolvesEq9WithHeading) {
   EXPECT_NEAR(inv.command.thrust_N, 0.547 * 10.0 / 0.9, 1e-12);
   EXPECT_NEAR(inv.command.euler_rad().y(), 0.045, 1e-12);
   EXPECT_NEAR(inv.command.euler_rad().x(), 0.09, 1e-12);
-  EXPECT_NEAR((inv.applied_acc_mps2 - a).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((inv.applied_acc_W_mps2 - a).norm(), 0.0, 1e-12);
 }
 
 TEST(NominalModel, LimitsClampAndApplyToThePrediction) {
@@ -49,10 +49,10 @@ TEST(NominalModel, LimitsClampAndApplyToThePrediction) {
   const auto inv = qc::invert_nominal(v, qc::InputLimits{}, qc::Vec3(20, 0, 9.81), 0.0, 1.0, 1.0, 0.0);
   EXPECT_TRUE(inv.saturated);
   EXPECT_DOUBLE_EQ(inv.command.euler_rad().y(), 0.5);
-  EXPECT_NEAR(inv.applied_acc_mps2.x(), 9.81 * 0.5, 1e-12);
+  EXPECT_NEAR(inv.applied_acc_W_mps2.x(), 9.81 * 0.5, 1e-12);
   // Thrust limit: a_z = 100 -> U1 = 54.7 N clamps to 22 N; a_z applied = 22/0.547.
   const auto hi = qc::invert_nominal(v, qc::InputLimits{}, qc::Vec3(0, 0, 100), 0.0, 1.0, 1.0, 0.0);
   EXPECT_TRUE(hi.saturated);
   EXPECT_DOUBLE_EQ(hi.command.thrust_N, 22.0);
-  EXPECT_NEAR(hi.applied_acc_mps2.z(), 22.0 / 0.547, 1e-12);
+  EXPECT_NEAR(hi.applied_acc_W_mps2.z(), 22.0 / 0.547, 1e-12);
 }

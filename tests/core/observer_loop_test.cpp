@@ -38,7 +38,7 @@ double mean_abs_error_z(const std::vector<LoopSample>& s, double from_s, double 
   int n = 0;
   for (const auto& x : s)
     if (x.t_s >= from_s) {
-      sum += std::abs(x.pos_m.z() - target_m);
+      sum += std::abs(x.pos_W_m.z() - target_m);
       ++n;
     }
   return sum / n;
@@ -85,22 +85,22 @@ TEST(Observer, VelocityErrorFollowsEq30) {
   qc::BacksteppingPositionController ctl("dob", loop.vehicle, qc::BacksteppingParams{});
   const qc::StepReference climb(qc::Vec3(0, 0, 1), qc::Vec3(0, 0, 1.5), 0.5);
   qc::PositionMeasurement meas;
-  meas.pos_m = qc::Vec3(0, 0, 1);
+  meas.pos_W_m = qc::Vec3(0, 0, 1);
   ctl.reset(meas);
   // Re-run the loop by hand so that z2 is read after every step.
-  qc::Vec3 pos = meas.pos_m, vel = qc::Vec3::Zero();
+  qc::Vec3 pos = meas.pos_W_m, vel = qc::Vec3::Zero();
   qc::Vec3 prev_z2 = qc::Vec3::Zero(), prev_rhs = qc::Vec3::Zero();
   double worst = 0.0;
   for (int k = 0; k < 3000; ++k) {
     const double t = k * 0.001;
-    meas.pos_m = pos;
-    meas.vel_mps = vel;
+    meas.pos_W_m = pos;
+    meas.vel_W_mps = vel;
     qc::AttitudeCommand cmd;
     ASSERT_TRUE(ctl.step(meas, climb.at(t), 0.001, cmd));
     const qc::Vec3 z2 = ctl.last_velocity_error_mps();
     const bool around_jump = std::abs(t - 0.5) < 0.0025;
     if (k > 0 && !around_jump) worst = std::max(worst, ((z2 - prev_z2) / 0.001 - prev_rhs).norm());
-    prev_rhs = -5.0 * z2 + w - ctl.disturbance_estimate_mps2();
+    prev_rhs = -5.0 * z2 + w - ctl.disturbance_estimate_W_mps2();
     prev_z2 = z2;
     const qc::Vec3 acc(0, 0, cmd.thrust_N / loop.vehicle.mass_kg - loop.vehicle.gravity_mps2 + w.z());
     pos += 0.001 * vel + 0.5e-6 * acc;
@@ -161,7 +161,7 @@ TEST(PaperClaim, SpeedControlLeavesWOverC2ForPlainBackstepping) {
     int n = 0;
     for (const auto& s : loop.run(*ctl.position, cruise, 10.0, qc::Vec3(0, 0, 1)))
       if (s.t_s >= 8.0) {
-        sum += s.vel_mps.x() - 1.0;
+        sum += s.vel_W_mps.x() - 1.0;
         ++n;
       }
     return sum / n;

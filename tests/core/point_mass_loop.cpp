@@ -8,20 +8,20 @@ std::vector<LoopSample> PointMassLoop::run(PositionController& ctl, const Refere
                                            double duration_s, const Vec3& start_m) const {
   std::vector<LoopSample> out;
   PositionMeasurement meas;
-  meas.pos_m = start_m;
+  meas.pos_W_m = start_m;
   ctl.reset(meas);
   Vec3 pos = start_m, vel = Vec3::Zero();
   const double h = control_dt_s / substeps;
   const auto steps = static_cast<int>(std::lround(duration_s / control_dt_s));
   for (int k = 0; k < steps; ++k) {
     const double t = k * control_dt_s;
-    meas.pos_m = pos;
-    meas.vel_mps = vel;
+    meas.pos_W_m = pos;
+    meas.vel_W_mps = vel;
     AttitudeCommand cmd;
     if (!ctl.step(meas, ref.at(t), control_dt_s, cmd)) break;
     meas.euler_rad = cmd.euler_rad();  // ideal attitude loop
     const Vec3 w = disturbance(t);
-    out.push_back({t, pos, vel, ctl.disturbance_estimate_mps2(), w});
+    out.push_back({t, pos, vel, ctl.disturbance_estimate_W_mps2(), w});
     const Vec3& q_d = cmd.euler_rad();
     const double cp = std::cos(q_d.x()), sp = std::sin(q_d.x());
     const double ct = std::cos(q_d.y()), st = std::sin(q_d.y());

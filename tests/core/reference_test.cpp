@@ -27,11 +27,11 @@ namespace {
 /// Derivative n of r (0 = position .. 4 = snap).
 Vec3 derivative(const qc::Reference& r, int n) {
   switch (n) {
-    case 0: return r.pos_m;
-    case 1: return r.vel_mps;
-    case 2: return r.acc_mps2;
-    case 3: return r.jerk_mps3;
-    default: return r.snap_mps4;
+    case 0: return r.pos_W_m;
+    case 1: return r.vel_W_mps;
+    case 2: return r.acc_W_mps2;
+    case 3: return r.jerk_W_mps3;
+    default: return r.snap_W_mps4;
   }
 }
 
@@ -80,9 +80,9 @@ qc::MinSnapParams six_waypoints() {
 TEST(Hover, HoldsThePointWithEveryDerivativeZero) {
   const qc::HoverReference ref(Vec3(1, 2, 3), 0.4);
   const qc::Reference r = ref.at(17.0);
-  EXPECT_EQ(r.pos_m, Vec3(1, 2, 3));
+  EXPECT_EQ(r.pos_W_m, Vec3(1, 2, 3));
   EXPECT_EQ(r.yaw_rad, 0.4);
-  EXPECT_EQ(r.vel_mps + r.acc_mps2 + r.jerk_mps3 + r.snap_mps4, Vec3::Zero());
+  EXPECT_EQ(r.vel_W_mps + r.acc_W_mps2 + r.jerk_W_mps3 + r.snap_W_mps4, Vec3::Zero());
   EXPECT_EQ(r.position_loop, Vec3::Ones());
 }
 
@@ -101,19 +101,19 @@ TEST(Circle, CruisesOnTheCircleAtTheSpeedWithCentripetalAcceleration) {
   for (const double t : {3.5, 5.0, 11.2}) {
     const qc::Reference r = ref.at(t);
     // v^2 / r = 4 / 1.2 m/s^2 towards the centre; no tangential acceleration, jerk v^3 / r^2.
-    EXPECT_NEAR((r.pos_m - p.centre_m).norm(), p.radius_m, 1e-12);
-    EXPECT_NEAR(r.pos_m.z(), p.centre_m.z(), 1e-12);
-    EXPECT_NEAR(r.vel_mps.norm(), p.speed_mps, 1e-12);
-    EXPECT_LT((r.acc_mps2 + 4.0 / 1.44 * (r.pos_m - p.centre_m)).norm(), 1e-12);
-    EXPECT_NEAR(r.jerk_mps3.norm(), 8.0 / 1.44, 1e-12);
+    EXPECT_NEAR((r.pos_W_m - p.centre_m).norm(), p.radius_m, 1e-12);
+    EXPECT_NEAR(r.pos_W_m.z(), p.centre_m.z(), 1e-12);
+    EXPECT_NEAR(r.vel_W_mps.norm(), p.speed_mps, 1e-12);
+    EXPECT_LT((r.acc_W_mps2 + 4.0 / 1.44 * (r.pos_W_m - p.centre_m)).norm(), 1e-12);
+    EXPECT_NEAR(r.jerk_W_mps3.norm(), 8.0 / 1.44, 1e-12);
   }
   // Counter-clockwise from +Z: the cross product of radius and velocity points up.
   const qc::Reference r = ref.at(4.0);
-  EXPECT_GT((r.pos_m - p.centre_m).cross(r.vel_mps).z(), 0.0);
+  EXPECT_GT((r.pos_W_m - p.centre_m).cross(r.vel_W_mps).z(), 0.0);
   // The start point is held before start_s, at the phase angle, with everything else zero.
   const qc::Reference held = ref.at(0.5);
-  EXPECT_LT((held.pos_m - (p.centre_m + 1.2 * Vec3(std::cos(0.3), std::sin(0.3), 0.0))).norm(), 1e-15);
-  EXPECT_EQ(held.vel_mps + held.acc_mps2, Vec3::Zero());
+  EXPECT_LT((held.pos_W_m - (p.centre_m + 1.2 * Vec3(std::cos(0.3), std::sin(0.3), 0.0))).norm(), 1e-15);
+  EXPECT_EQ(held.vel_W_mps + held.acc_W_mps2, Vec3::Zero());
 }
 
 TEST(Circle, AccelerationAndJerkAreContinuousAtBothEndsOfTheRamp) {
@@ -121,8 +121,8 @@ TEST(Circle, AccelerationAndJerkAreContinuousAtBothEndsOfTheRamp) {
   for (const double knot : {1.0, 3.0}) {
     const qc::Reference before = ref.at(knot - 1e-9), after = ref.at(knot + 1e-9);
     // Over 2e-9 s the acceleration moves by jerk * 2e-9 (jerk < 10): 1e-7 is the continuity bound.
-    EXPECT_LT((before.acc_mps2 - after.acc_mps2).norm(), 1e-7) << "at " << knot;
-    EXPECT_LT((before.jerk_mps3 - after.jerk_mps3).norm(), 1e-6) << "at " << knot;
+    EXPECT_LT((before.acc_W_mps2 - after.acc_W_mps2).norm(), 1e-7) << "at " << knot;
+    EXPECT_LT((before.jerk_W_mps3 - after.jerk_W_mps3).norm(), 1e-6) << "at " << knot;
   }
 }
 
@@ -165,15 +165,15 @@ TEST(Figure8, IsGeronosLemniscateWithThePeakSpeedAtTheCrossing) {
   const double rate = 3.0 / (std::numbers::sqrt2 * 1.5);
   const double t_cross = 2.0 + (std::numbers::pi - rate * 1.0) / rate;
   const qc::Reference crossing = ref.at(t_cross);
-  EXPECT_LT((crossing.pos_m - f.centre_m).norm(), 1e-12);
-  EXPECT_NEAR(crossing.vel_mps.norm(), 3.0, 1e-12);
+  EXPECT_LT((crossing.pos_W_m - f.centre_m).norm(), 1e-12);
+  EXPECT_NEAR(crossing.vel_W_mps.norm(), 3.0, 1e-12);
   for (double t = 2.0; t < 12.0; t += 0.37) {
     const qc::Reference r = ref.at(t);
-    const double x = r.pos_m.x(), y = r.pos_m.y(), a = f.amplitude_m;
+    const double x = r.pos_W_m.x(), y = r.pos_W_m.y(), a = f.amplitude_m;
     // Gerono's lemniscate, implicitly: x^4 = a^2 (x^2 - y^2).
     EXPECT_NEAR(x * x * x * x, a * a * (x * x - y * y), 1e-12);
-    EXPECT_EQ(r.pos_m.z(), 1.0);
-    EXPECT_LE(r.vel_mps.norm(), 3.0 + 1e-12);
+    EXPECT_EQ(r.pos_W_m.z(), 1.0);
+    EXPECT_LE(r.vel_W_mps.norm(), 3.0 + 1e-12);
   }
 }
 
@@ -195,14 +195,14 @@ TEST(MinSnap, TwoWaypointsGiveTheClosedFormRestToRestPolynomial) {
     const double d3h = s * (840 - 5040 * s + 8400 * s * s - 4200 * s * s * s);
     const double d4h = 840 - 10080 * s + 25200 * s * s - 16800 * s * s * s;
     // Solved by LU from an 8x8 system: agreement to 1e-9 (position measured: 3e-14).
-    EXPECT_LT((r.pos_m - (w0 + h * (w1 - w0))).norm(), 1e-9) << s;
-    EXPECT_LT((r.vel_mps - dh / T * (w1 - w0)).norm(), 1e-9) << s;
-    EXPECT_LT((r.acc_mps2 - d2h / (T * T) * (w1 - w0)).norm(), 1e-9) << s;
-    EXPECT_LT((r.jerk_mps3 - d3h / (T * T * T) * (w1 - w0)).norm(), 1e-9) << s;
+    EXPECT_LT((r.pos_W_m - (w0 + h * (w1 - w0))).norm(), 1e-9) << s;
+    EXPECT_LT((r.vel_W_mps - dh / T * (w1 - w0)).norm(), 1e-9) << s;
+    EXPECT_LT((r.acc_W_mps2 - d2h / (T * T) * (w1 - w0)).norm(), 1e-9) << s;
+    EXPECT_LT((r.jerk_W_mps3 - d3h / (T * T * T) * (w1 - w0)).norm(), 1e-9) << s;
     // Snap jumps at both rest ends by design (840 |w1 - w0| / T^4 inside, 0 in the hold), so it is
     // compared inside the segment only.
     if (s > 0.0 && s < 1.0 - 1e-9) {
-      EXPECT_LT((r.snap_mps4 - d4h / (T * T * T * T) * (w1 - w0)).norm(), 1e-8) << s;
+      EXPECT_LT((r.snap_W_mps4 - d4h / (T * T * T * T) * (w1 - w0)).norm(), 1e-8) << s;
     }
   }
 }
@@ -214,7 +214,7 @@ TEST(MinSnap, HitsEveryWaypointAtItsTimeAndIsContinuousToSnap) {
   for (std::size_t k = 0; k < p.waypoints_m.size(); ++k) {
     if (k > 0) t_s += (p.waypoints_m[k] - p.waypoints_m[k - 1]).norm() / p.average_speed_mps;
     EXPECT_NEAR(ref.waypoint_time_s(k), t_s, 1e-12);
-    EXPECT_LT((ref.at(t_s).pos_m - p.waypoints_m[k]).norm(), 1e-9) << "waypoint " << k;
+    EXPECT_LT((ref.at(t_s).pos_W_m - p.waypoints_m[k]).norm(), 1e-9) << "waypoint " << k;
   }
   for (std::size_t k = 1; k + 1 < p.waypoints_m.size(); ++k) {
     const double knot = ref.waypoint_time_s(k);
@@ -232,11 +232,11 @@ TEST(MinSnap, StartsAndEndsAtRest) {
   const qc::MinSnapReference ref(six_waypoints());
   for (const double t : {2.0 + 1e-9, ref.end_s() - 1e-9, 1.0, ref.end_s() + 3.0}) {
     const qc::Reference r = ref.at(t);
-    EXPECT_LT(r.vel_mps.norm(), 1e-8) << t;
-    EXPECT_LT(r.acc_mps2.norm(), 1e-8) << t;
-    EXPECT_LT(r.jerk_mps3.norm(), 1e-6) << t;
+    EXPECT_LT(r.vel_W_mps.norm(), 1e-8) << t;
+    EXPECT_LT(r.acc_W_mps2.norm(), 1e-8) << t;
+    EXPECT_LT(r.jerk_W_mps3.norm(), 1e-6) << t;
   }
-  EXPECT_EQ(ref.at(100.0).pos_m, Vec3(0, 0, 1));
+  EXPECT_EQ(ref.at(100.0).pos_W_m, Vec3(0, 0, 1));
 }
 
 TEST(MinSnap, HasLessSnapThanTheSameWaypointsContinuousOnlyAtTheirPositions) {
@@ -255,8 +255,8 @@ TEST(MinSnap, HasLessSnapThanTheSameWaypointsContinuousOnlyAtTheirPositions) {
     const qc::MinSnapReference piece(one);
     for (int i = 0; i < 2000; ++i) {
       const double t = t0 + (i + 0.5) * T / 2000;
-      optimal += ref.at(t).snap_mps4.squaredNorm() * T / 2000;
-      stopping += piece.at(t).snap_mps4.squaredNorm() * T / 2000;
+      optimal += ref.at(t).snap_W_mps4.squaredNorm() * T / 2000;
+      stopping += piece.at(t).snap_W_mps4.squaredNorm() * T / 2000;
     }
   }
   EXPECT_LT(optimal, 0.5 * stopping);

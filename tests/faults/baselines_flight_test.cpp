@@ -41,7 +41,7 @@ plant::FlightModel hover_config(plant::PlantKind plant, double duration_s) {
   config.plant = plant;
   config.duration_s = duration_s;
   config.trace_decimation = 10;
-  config.reference = std::make_shared<core::StepReference>(config.initial.pos_m, config.initial.pos_m, 0.0);
+  config.reference = std::make_shared<core::StepReference>(config.initial.pos_W_m, config.initial.pos_W_m, 0.0);
   return config;
 }
 
@@ -58,7 +58,7 @@ TEST(BaselineFlight, HoverTrimIsExactInBothPlants) {
       ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
       double max_dev_m = 0.0, max_rpm_dev = 0.0;
       for (const plant::TraceSample& t : r.trace) {
-        max_dev_m = std::max(max_dev_m, (t.pos_m - config.initial.pos_m).norm());
+        max_dev_m = std::max(max_dev_m, (t.pos_W_m - config.initial.pos_W_m).norm());
         max_rpm_dev = std::max(max_rpm_dev, (t.rotor_speed_rpm.array() - hover_rpm).abs().maxCoeff());
       }
       EXPECT_LT(max_dev_m, 1e-9);
@@ -76,7 +76,7 @@ class FixedCommand final : public core::PositionController {
     cmd = cmd_;
     return true;
   }
-  core::Vec3 disturbance_estimate_mps2() const noexcept override { return core::Vec3::Zero(); }
+  core::Vec3 disturbance_estimate_W_mps2() const noexcept override { return core::Vec3::Zero(); }
 
  private:
   core::AttitudeCommand cmd_;
@@ -226,7 +226,7 @@ TEST(BaselineFlight, PidIntegralRemovesAConstantWindErrorThatPAloneKeeps) {
     double sum = 0.0;
     int n = 0;
     for (const plant::TraceSample& t : r.trace)
-      if (t.t_s >= from_s && t.t_s <= to_s) sum += t.pos_m.x(), ++n;
+      if (t.t_s >= from_s && t.t_s <= to_s) sum += t.pos_W_m.x(), ++n;
     return sum / n;
   };
   const double p_only_error = mean_x_over(without_i, 20.0, 30.0);
@@ -250,7 +250,7 @@ TEST(BaselineFlight, EveryCatalogStudyFliesInBothPlants) {
         config.plant = kind;
         if (kind == plant::PlantKind::reference && config.initial.on_ground) {
           config.initial.on_ground = false;
-          config.initial.pos_m = config.reference->at(0.0).pos_m;
+          config.initial.pos_W_m = config.reference->at(0.0).pos_W_m;
         }
         const plant::FlightResult r = fly_named(config, name);
         ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;

@@ -21,8 +21,8 @@ plant::FlightModel hover_at(double z_m, plant::PlantKind kind) {
   plant::FlightModel model;
   model.plant = kind;
   model.duration_s = 4.0;
-  model.initial.pos_m = core::Vec3(0.0, 0.0, z_m);
-  model.reference = std::make_shared<core::HoverReference>(model.initial.pos_m, 0.0);
+  model.initial.pos_W_m = core::Vec3(0.0, 0.0, z_m);
+  model.reference = std::make_shared<core::HoverReference>(model.initial.pos_W_m, 0.0);
   return model;
 }
 
@@ -74,7 +74,7 @@ TEST_P(Crash, ThresholdIsSettable) {
   model.crash.impact_speed_mps = 10.0;
   const plant::FlightResult r = fly_dob(model);
   EXPECT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
-  EXPECT_LT(r.trace.back().pos_m.z(), plant::kBodyHalfHeight_m + 0.01);
+  EXPECT_LT(r.trace.back().pos_W_m.z(), plant::kBodyHalfHeight_m + 0.01);
 }
 
 TEST_P(Crash, OneRotorOffFlipsTheVehicleAndItCrashes) {

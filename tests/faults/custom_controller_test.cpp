@@ -45,8 +45,8 @@ class PdPosition final : public core::PositionController {
   void reset(const core::PositionMeasurement&) noexcept override {}
   bool step(const core::PositionMeasurement& m, const core::Reference& r, double dt_s,
             core::AttitudeCommand& cmd) noexcept override {
-    if (!(dt_s > 0.0) || !m.pos_m.allFinite() || !m.vel_mps.allFinite() || !r.pos_m.allFinite()) return false;
-    core::Vec3 a = g_.kp_per_s2 * (r.pos_m - m.pos_m) + g_.kd_per_s * (r.vel_mps - m.vel_mps) + r.acc_mps2;
+    if (!(dt_s > 0.0) || !m.pos_W_m.allFinite() || !m.vel_W_mps.allFinite() || !r.pos_W_m.allFinite()) return false;
+    core::Vec3 a = g_.kp_per_s2 * (r.pos_W_m - m.pos_W_m) + g_.kd_per_s * (r.vel_W_mps - m.vel_W_mps) + r.acc_W_mps2;
     a.z() += gravity_mps2_;
     const double c = std::cos(r.yaw_rad), s = std::sin(r.yaw_rad);
     // Z-Y-X Euler angles whose thrust axis points along a (small-angle form of eq 11's inverse).
@@ -56,7 +56,7 @@ class PdPosition final : public core::PositionController {
                                             std::max(0.0, mass_kg_ * a.z() / (std::cos(roll_rad) * std::cos(pitch_rad))));
     return true;
   }
-  core::Vec3 disturbance_estimate_mps2() const noexcept override { return core::Vec3::Zero(); }
+  core::Vec3 disturbance_estimate_W_mps2() const noexcept override { return core::Vec3::Zero(); }
 
  private:
   PdGains g_;

@@ -28,8 +28,8 @@ inline Judgement judge(const Scenario& s, const plant::FlightResult& r,
   const int axis = s.metric.axis;
   for (const plant::TraceSample& t : r.trace) {
     if (t.t_s < s.metric.window_from_s || t.t_s > s.metric.window_to_s) continue;
-    const double error = (s.metric.quantity() == faults::MeasuredQuantity::velocity) ? t.vel_mps[axis] - reference.at(t.t_s).vel_mps[axis]
-                                                    : t.pos_m[axis] - t.ref_pos_m[axis];
+    const double error = (s.metric.quantity() == faults::MeasuredQuantity::velocity) ? t.vel_W_mps[axis] - reference.at(t.t_s).vel_W_mps[axis]
+                                                    : t.pos_W_m[axis] - t.ref_pos_W_m[axis];
     const double percent = 100.0 * error / s.metric.step_size();
     sum += percent;
     j.max_error_percent = std::max(j.max_error_percent, std::abs(percent));

@@ -40,7 +40,7 @@ TEST(CatalogFlight, EveryScenarioFliesAndDobKeepsItsErrorBelowPlainBacksteppings
       const plant::FlightResult r = fly_scenario(s, controller);
       ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << controller << ": " << r.message;
       EXPECT_NEAR(r.end_time_s, s.duration_s, 0.02);
-      for (const plant::TraceSample& t : r.trace) ASSERT_TRUE(t.pos_m.allFinite() && t.vel_mps.allFinite());
+      for (const plant::TraceSample& t : r.trace) ASSERT_TRUE(t.pos_W_m.allFinite() && t.vel_W_mps.allFinite());
       j[c] = testing::judge(s, r, *make_flight_model(s).reference);
       std::printf("%-10s %-3s SSE %6.2f %%  max |error| %6.2f %% of the step over [%g, %g] s\n", s.name.c_str(),
                   controller, j[c].sse_pct, j[c].max_error_percent, s.metric.window_from_s, s.metric.window_to_s);
@@ -63,8 +63,8 @@ TEST(CatalogFlight, SameSeedSameTraceDifferentSeedDifferent) {
   ASSERT_EQ(a.trace.size(), c.trace.size());
   bool all_equal = true, any_differs = false;
   for (std::size_t i = 0; i < a.trace.size(); ++i) {
-    all_equal = all_equal && a.trace[i].pos_m == b.trace[i].pos_m && a.trace[i].command.thrust_N == b.trace[i].command.thrust_N;
-    any_differs = any_differs || a.trace[i].pos_m != c.trace[i].pos_m;
+    all_equal = all_equal && a.trace[i].pos_W_m == b.trace[i].pos_W_m && a.trace[i].command.thrust_N == b.trace[i].command.thrust_N;
+    any_differs = any_differs || a.trace[i].pos_W_m != c.trace[i].pos_W_m;
   }
   EXPECT_TRUE(all_equal);
   EXPECT_TRUE(any_differs);
@@ -131,7 +131,7 @@ double disturbance_error_percent(const Scenario& faulted, std::string_view contr
   for (std::size_t i = 0; i < std::min(a.trace.size(), b.trace.size()); ++i) {
     const double t = a.trace[i].t_s;
     if (t < faulted.metric.window_from_s || t > faulted.metric.window_to_s) continue;
-    worst = std::max(worst, std::abs(100.0 * (a.trace[i].pos_m[axis] - b.trace[i].pos_m[axis]) / faulted.metric.step_size()));
+    worst = std::max(worst, std::abs(100.0 * (a.trace[i].pos_W_m[axis] - b.trace[i].pos_W_m[axis]) / faulted.metric.step_size()));
   }
   return worst;
 }

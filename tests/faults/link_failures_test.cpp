@@ -57,7 +57,7 @@ TEST(LinkOutage, DeliversNothingSentInItsWindowAndTheVehicleKeepsItsLastCommand)
   plant::FlightModel model;
   model.duration_s = 2.0;
   model.plant = plant::PlantKind::reference;
-  model.reference = std::make_shared<core::HoverReference>(model.initial.pos_m, 0.0);
+  model.reference = std::make_shared<core::HoverReference>(model.initial.pos_W_m, 0.0);
   install(LinkOutageParams{Schedule{1.0, 1.5}}, model);
   plant::testing::ClockPositionController position(0.547 * 9.81);
   plant::testing::RecordingAttitudeController attitude(core::Vec4::Constant(2790.0));

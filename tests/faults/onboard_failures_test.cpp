@@ -40,7 +40,7 @@ plant::FlightModel hover_model(plant::PlantKind kind, double duration_s) {
   model.plant = kind;
   model.duration_s = duration_s;
   model.ground_enabled = false;
-  model.reference = std::make_shared<core::HoverReference>(model.initial.pos_m, 0.0);
+  model.reference = std::make_shared<core::HoverReference>(model.initial.pos_W_m, 0.0);
   return model;
 }
 
@@ -224,7 +224,7 @@ AgainstFaultFree against_fault_free(const std::string& study, const std::string&
   AgainstFaultFree out;
   EXPECT_EQ(with.trace.size(), without.trace.size());
   for (std::size_t i = 0; i < std::min(with.trace.size(), without.trace.size()); ++i) {
-    out.same_positions = out.same_positions && with.trace[i].pos_m == without.trace[i].pos_m;
+    out.same_positions = out.same_positions && with.trace[i].pos_W_m == without.trace[i].pos_W_m;
     out.max_rotor_rpm = std::max(
         out.max_rotor_rpm, (with.trace[i].rotor_speed_rpm - without.trace[i].rotor_speed_rpm).cwiseAbs().maxCoeff());
   }

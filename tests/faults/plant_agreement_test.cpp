@@ -40,16 +40,16 @@ TEST(PlantAgreement, EveryCatalogFlightWithinOneMillimetreInTheAir) {
       ASSERT_EQ(bullet.outcome, plant::FlightOutcome::completed) << bullet.message;
       ASSERT_EQ(reference.outcome, plant::FlightOutcome::completed) << reference.message;
       ASSERT_EQ(bullet.trace.size(), reference.trace.size());
-      double pos_m = 0.0, att_rad = 0.0;
+      double pos_W_m = 0.0, att_rad = 0.0;
       for (std::size_t i = 0; i < bullet.trace.size(); ++i) {
-        pos_m = std::max(pos_m, (bullet.trace[i].pos_m - reference.trace[i].pos_m).norm());
+        pos_W_m = std::max(pos_W_m, (bullet.trace[i].pos_W_m - reference.trace[i].pos_W_m).norm());
         att_rad = std::max(att_rad, (bullet.trace[i].euler_rad - reference.trace[i].euler_rad).cwiseAbs().maxCoeff());
       }
-      std::printf("%-10s %-3s max |d pos| %.3e m, max |d euler| %.3e rad\n", s.name.c_str(), controller, pos_m,
+      std::printf("%-10s %-3s max |d pos| %.3e m, max |d euler| %.3e rad\n", s.name.c_str(), controller, pos_W_m,
                   att_rad);
       double& worst_m = s.initial.on_ground ? worst_ground_m : worst_air_m;
-      worst_m = std::max(worst_m, pos_m);
-      EXPECT_LT(pos_m, s.initial.on_ground ? 1e-2 : 1e-3);
+      worst_m = std::max(worst_m, pos_W_m);
+      EXPECT_LT(pos_W_m, s.initial.on_ground ? 1e-2 : 1e-3);
       EXPECT_LT(att_rad, s.initial.on_ground ? 5e-2 : 5e-3);
     }
   }

@@ -54,19 +54,19 @@ TEST(MocapDropout, NoNewSamplesInItsWindowAndTheGroundStationSaysStale) {
   // is fresh, and the velocity (held over the first new sample) is the slope again from 102 on.
   const Sampled s = sample_through(std::make_unique<MocapDropout>(MocapDropoutParams{Schedule{0.3, 0.5}}));
   for (int k = 60; k < 100; ++k) {
-    EXPECT_EQ(s.meas[k].pos_m, s.meas[59].pos_m) << k;
-    EXPECT_EQ(s.meas[k].vel_mps, s.meas[59].vel_mps) << k;
+    EXPECT_EQ(s.meas[k].pos_W_m, s.meas[59].pos_W_m) << k;
+    EXPECT_EQ(s.meas[k].vel_W_mps, s.meas[59].vel_W_mps) << k;
     EXPECT_TRUE(s.stale[k]) << k;
     EXPECT_NEAR(s.age_s[k], kPeriod_s * (k - 59), 1e-12) << k;
   }
-  EXPECT_NEAR(s.meas[59].pos_m.x(), 0.295, 1e-12);
-  EXPECT_NEAR(s.meas[59].vel_mps.x(), 1.0, 1e-9);
+  EXPECT_NEAR(s.meas[59].pos_W_m.x(), 0.295, 1e-12);
+  EXPECT_NEAR(s.meas[59].vel_W_mps.x(), 1.0, 1e-9);
   EXPECT_FALSE(s.stale[59]);
   EXPECT_FALSE(s.stale[100]);
   EXPECT_EQ(s.age_s[100], 0.0);
-  EXPECT_NEAR(s.meas[100].pos_m.x(), 0.5, 1e-12);
-  EXPECT_NEAR(s.meas[100].vel_mps.x(), 1.0, 1e-9);  // held
-  EXPECT_NEAR(s.meas[102].vel_mps.x(), 1.0, 1e-9);  // the slope over samples 100-102
+  EXPECT_NEAR(s.meas[100].pos_W_m.x(), 0.5, 1e-12);
+  EXPECT_NEAR(s.meas[100].vel_W_mps.x(), 1.0, 1e-9);  // held
+  EXPECT_NEAR(s.meas[102].vel_W_mps.x(), 1.0, 1e-9);  // the slope over samples 100-102
 }
 
 TEST(MocapFreeze, RepeatsTheFirstSampleOfItsWindowAndTheVelocityFallsToZero) {
@@ -74,12 +74,12 @@ TEST(MocapFreeze, RepeatsTheFirstSampleOfItsWindowAndTheVelocityFallsToZero) {
   // sample 62 on; the samples keep coming, so the ground station is not stale.
   const Sampled s = sample_through(std::make_unique<MocapFreeze>(MocapFreezeParams{Schedule{0.3, 0.5}}));
   for (int k = 60; k < 100; ++k) {
-    EXPECT_NEAR(s.meas[k].pos_m.x(), 0.3, 1e-12) << k;
+    EXPECT_NEAR(s.meas[k].pos_W_m.x(), 0.3, 1e-12) << k;
     EXPECT_FALSE(s.stale[k]);
   }
-  EXPECT_NEAR(s.meas[61].vel_mps.x(), 0.5, 1e-9);  // (x60 - x59... ) slope over 59, 60, 60: (0.3 - 0.295) / 0.01
-  for (int k = 62; k < 100; ++k) EXPECT_EQ(s.meas[k].vel_mps.x(), 0.0) << k;
-  EXPECT_NEAR(s.meas[100].pos_m.x(), 0.5, 1e-12);
+  EXPECT_NEAR(s.meas[61].vel_W_mps.x(), 0.5, 1e-9);  // (x60 - x59... ) slope over 59, 60, 60: (0.3 - 0.295) / 0.01
+  for (int k = 62; k < 100; ++k) EXPECT_EQ(s.meas[k].vel_W_mps.x(), 0.0) << k;
+  EXPECT_NEAR(s.meas[100].pos_W_m.x(), 0.5, 1e-12);
 }
 
 TEST(PositionBias, AddsTheStepAndTheDriftFromOnset) {
@@ -88,11 +88,11 @@ TEST(PositionBias, AddsTheStepAndTheDriftFromOnset) {
   // velocity estimate too: 1 + 0.2 m/s.
   const Sampled s = sample_through(std::make_unique<PositionBias>(
       PositionBiasParams{Schedule{0.5, std::nullopt}, core::Vec3(0.0, 0.1, 0.0), core::Vec3(0.2, 0.0, 0.0)}));
-  EXPECT_EQ(s.meas[99].pos_m, true_pos(99));
-  const core::Vec3 off = s.meas[150].pos_m - true_pos(150);
+  EXPECT_EQ(s.meas[99].pos_W_m, true_pos(99));
+  const core::Vec3 off = s.meas[150].pos_W_m - true_pos(150);
   EXPECT_NEAR(off.x(), 0.05, 1e-12);
   EXPECT_NEAR(off.y(), 0.1, 1e-12);
-  EXPECT_NEAR(s.meas[150].vel_mps.x(), 1.2, 1e-9);
+  EXPECT_NEAR(s.meas[150].vel_W_mps.x(), 1.2, 1e-9);
 }
 
 TEST(AttitudeBias, OffsetsTheReportedEulerAngles) {
@@ -112,12 +112,12 @@ TEST(PositionBias, ClosedLoopTheVehicleSettlesOffByMinusTheBias) {
   plant::FlightModel model;
   model.plant = plant::PlantKind::reference;
   model.duration_s = 8.0;
-  model.reference = std::make_shared<core::HoverReference>(model.initial.pos_m, 0.0);
+  model.reference = std::make_shared<core::HoverReference>(model.initial.pos_W_m, 0.0);
   install(PositionBiasParams{Schedule{1.0, std::nullopt}, core::Vec3(0.1, 0.0, 0.0), core::Vec3::Zero()}, model);
   core::ControllerPair pair = core::make_controller("se3", core::default_gains("se3"), model.vehicle);
   const plant::FlightResult r = plant::fly(model, *pair.position, *pair.attitude);
   ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;
-  EXPECT_NEAR(r.trace.back().pos_m.x(), -0.1, 1e-4);
+  EXPECT_NEAR(r.trace.back().pos_W_m.x(), -0.1, 1e-4);
 }
 
 TEST(MocapDropout, FlightTraceShowsTheStaleWindow) {
@@ -126,7 +126,7 @@ TEST(MocapDropout, FlightTraceShowsTheStaleWindow) {
   plant::FlightModel model;
   model.plant = plant::PlantKind::reference;
   model.duration_s = 3.0;
-  model.reference = std::make_shared<core::HoverReference>(model.initial.pos_m, 0.0);
+  model.reference = std::make_shared<core::HoverReference>(model.initial.pos_W_m, 0.0);
   install(MocapDropoutParams{Schedule{2.0, 2.2}}, model);
   core::ControllerPair pair = core::make_controller("dob", core::default_gains("dob"), model.vehicle);
   const plant::FlightResult r = plant::fly(model, *pair.position, *pair.attitude);

@@ -31,9 +31,9 @@ TEST(TrajectoryScenario, CircleReadsBackAndFliesTheCoreCircle) {
   const auto ref = make_reference(s.reference);
   // Period 2 pi s on a 1 m circle: 1 m/s; clockwise from +Z: the z of r x v is negative.
   const core::Reference r = ref->at(10.0);
-  EXPECT_NEAR(r.vel_mps.norm(), 1.0, 1e-12);
-  EXPECT_LT(r.pos_m.cross(r.vel_mps).z(), 0.0);
-  EXPECT_EQ(ref->at(0.0).pos_m, core::Vec3(1, 0, 1));
+  EXPECT_NEAR(r.vel_W_mps.norm(), 1.0, 1e-12);
+  EXPECT_LT(r.pos_W_m.cross(r.vel_W_mps).z(), 0.0);
+  EXPECT_EQ(ref->at(0.0).pos_W_m, core::Vec3(1, 0, 1));
 }
 
 TEST(TrajectoryScenario, Figure8AndLissajousAndMinSnapRead) {
@@ -41,9 +41,9 @@ TEST(TrajectoryScenario, Figure8AndLissajousAndMinSnapRead) {
       scenario_with("{type: figure8, centre_m: [1, 0, 1], amplitude_m: 1.5, peak_speed_mps: 1, start_s: 1}"), "f.yaml");
   // The figure-8 starts at its crossing and flies at the crossing's height.
   const auto figure8 = make_reference(f.reference);
-  EXPECT_EQ(figure8->at(0.0).pos_m, core::Vec3(1, 0, 1));
-  EXPECT_GT(figure8->at(5.0).vel_mps.norm(), 0.1);
-  EXPECT_EQ(figure8->at(5.0).pos_m.z(), 1.0);
+  EXPECT_EQ(figure8->at(0.0).pos_W_m, core::Vec3(1, 0, 1));
+  EXPECT_GT(figure8->at(5.0).vel_W_mps.norm(), 0.1);
+  EXPECT_EQ(figure8->at(5.0).pos_W_m.z(), 1.0);
   const Scenario l = parse_scenario_text(
       scenario_with("{type: lissajous, centre_m: [1, 0, 1], amplitude_m: [1, 1, 0.2], harmonic: [1, 3, 2], "
                     "period_s: 20, start_s: 0}"),
@@ -56,7 +56,7 @@ TEST(TrajectoryScenario, Figure8AndLissajousAndMinSnapRead) {
   const auto& spec = std::get<MinSnapReferenceSpec>(m.reference);
   ASSERT_EQ(spec.waypoints_m.size(), 3u);
   EXPECT_EQ(spec.waypoints_m[1], core::Vec3(2, 1, 1.5));
-  EXPECT_EQ(make_reference(m.reference)->at(100.0).pos_m, core::Vec3(1, 2, 1));
+  EXPECT_EQ(make_reference(m.reference)->at(100.0).pos_W_m, core::Vec3(1, 2, 1));
   // Waypoints are sweepable by their dotted names.
   EXPECT_EQ(parameter(m, "reference.waypoints_m[1][2]"), 1.5);
   Scenario moved = m;

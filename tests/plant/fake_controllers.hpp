@@ -24,7 +24,7 @@ class ClockPositionController final : public core::PositionController {
     t_s_ += dt_s;
     return true;
   }
-  core::Vec3 disturbance_estimate_mps2() const noexcept override { return core::Vec3::Zero(); }
+  core::Vec3 disturbance_estimate_W_mps2() const noexcept override { return core::Vec3::Zero(); }
 
  private:
   double thrust_N_, fail_at_s_;
@@ -83,7 +83,7 @@ class IdlePosition final : public core::PositionController {
   bool step(const core::PositionMeasurement&, const core::Reference&, double, core::AttitudeCommand&) noexcept override {
     return true;
   }
-  core::Vec3 disturbance_estimate_mps2() const noexcept override { return core::Vec3::Zero(); }
+  core::Vec3 disturbance_estimate_W_mps2() const noexcept override { return core::Vec3::Zero(); }
 };
 
 }  // namespace quadfault::plant::testing

@@ -14,7 +14,7 @@ inline FlightModel step_flight(const core::Vec3& step_m, double duration_s) {
   FlightModel config;
   config.duration_s = duration_s;
   config.trace_decimation = 10;
-  const core::Vec3 start_m = config.initial.pos_m;
+  const core::Vec3 start_m = config.initial.pos_W_m;
   config.reference = std::make_shared<core::StepReference>(start_m, start_m + step_m, 1.0);
   return config;
 }
@@ -29,7 +29,7 @@ inline FlightResult fly_with(const FlightModel& config, std::string_view name) {
 inline double settling_time_s(const FlightResult& result, int axis, double target, double band_m) {
   double settled_since = -1.0;
   for (const TraceSample& s : result.trace) {
-    if (std::abs(s.pos_m[axis] - target) <= band_m) {
+    if (std::abs(s.pos_W_m[axis] - target) <= band_m) {
       if (settled_since < 0.0) settled_since = s.t_s;
     } else {
       settled_since = -1.0;

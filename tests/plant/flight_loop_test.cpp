@@ -202,13 +202,13 @@ TEST(FlightLoop, BulletAndReferenceAgreeOverAWholeClosedLoopFlight) {
   ASSERT_EQ(bullet.outcome, FlightOutcome::completed);
   ASSERT_EQ(reference.outcome, FlightOutcome::completed);
   ASSERT_EQ(bullet.trace.size(), reference.trace.size());
-  double pos_m = 0.0, att_rad = 0.0;
+  double pos_W_m = 0.0, att_rad = 0.0;
   for (std::size_t i = 0; i < bullet.trace.size(); ++i) {
-    pos_m = std::max(pos_m, (bullet.trace[i].pos_m - reference.trace[i].pos_m).norm());
+    pos_W_m = std::max(pos_W_m, (bullet.trace[i].pos_W_m - reference.trace[i].pos_W_m).norm());
     att_rad = std::max(att_rad, (bullet.trace[i].euler_rad - reference.trace[i].euler_rad).cwiseAbs().maxCoeff());
   }
-  std::printf("closed loop 10 s: max |d pos| %.3e m, max |d euler| %.3e rad\n", pos_m, att_rad);
-  EXPECT_LT(pos_m, 1e-2);
+  std::printf("closed loop 10 s: max |d pos| %.3e m, max |d euler| %.3e rad\n", pos_W_m, att_rad);
+  EXPECT_LT(pos_W_m, 1e-2);
   EXPECT_LT(att_rad, 1e-2);
 }
 
@@ -223,12 +223,12 @@ TEST(FlightLoop, TrueDisturbanceOfAPayloadAndTheObserverThatTracksIt) {
   const TraceSample& last = r.trace.back();
   const double w_z = -0.2 * config.vehicle.gravity_mps2 / config.vehicle.mass_kg;
   std::printf("payload: w_true %.4f, w_est %.4f (expected %.4f) m/s^2, z error %.4f m\n",
-              last.dist_true_mps2.z(), last.dist_est_mps2.z(), w_z, last.pos_m.z() - 1.0);
-  EXPECT_NEAR(last.dist_true_mps2.z(), w_z, 0.05);
-  EXPECT_NEAR(last.dist_est_mps2.z(), w_z, 0.05);
-  EXPECT_LT(std::abs(last.pos_m.z() - 1.0), 0.02);  // the paper's 2 % band (of a 1 m reference)
+              last.dist_true_W_mps2.z(), last.dist_est_W_mps2.z(), w_z, last.pos_W_m.z() - 1.0);
+  EXPECT_NEAR(last.dist_true_W_mps2.z(), w_z, 0.05);
+  EXPECT_NEAR(last.dist_est_W_mps2.z(), w_z, 0.05);
+  EXPECT_LT(std::abs(last.pos_W_m.z() - 1.0), 0.02);  // the paper's 2 % band (of a 1 m reference)
   // Before the payload, in hover, w = 0 (tolerance 1e-6 m/s^2: the loop holds trim exactly).
-  EXPECT_LT(r.trace[90].dist_true_mps2.norm(), 1e-6);
+  EXPECT_LT(r.trace[90].dist_true_W_mps2.norm(), 1e-6);
 }
 
 TEST(FlightLoop, TakesOffFromTheGround) {
@@ -240,8 +240,8 @@ TEST(FlightLoop, TakesOffFromTheGround) {
   config.reference = std::make_shared<core::StepReference>(core::Vec3::Zero(), core::Vec3(0.0, 0.0, 1.0), 1.0);
   const FlightResult r = fly_with(config, "dob");
   ASSERT_EQ(r.outcome, FlightOutcome::completed) << r.message;
-  EXPECT_NEAR(r.trace.front().pos_m.z(), kBodyHalfHeight_m, 1e-12);
-  EXPECT_LT(std::abs(r.trace.back().pos_m.z() - 1.0), 0.05);
+  EXPECT_NEAR(r.trace.front().pos_W_m.z(), kBodyHalfHeight_m, 1e-12);
+  EXPECT_LT(std::abs(r.trace.back().pos_W_m.z() - 1.0), 0.05);
 }
 
 TEST(FlightLoop, InvalidConfigIsASetupErrorNamingTheField) {

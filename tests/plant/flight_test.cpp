@@ -22,10 +22,10 @@ struct StepStats {
 StepStats stats(const FlightResult& r, int axis, double target) {
   StepStats s{settling_time_s(r, axis, target, 0.02), 0.0, 0.0, 0.0};
   for (const TraceSample& t : r.trace) {
-    s.overshoot_m = std::max(s.overshoot_m, t.pos_m[axis] - target);
+    s.overshoot_m = std::max(s.overshoot_m, t.pos_W_m[axis] - target);
     s.max_tilt_rad = std::max({s.max_tilt_rad, std::abs(t.euler_rad.x()), std::abs(t.euler_rad.y())});
   }
-  s.final_error_m = std::abs(r.trace.back().pos_m[axis] - target);
+  s.final_error_m = std::abs(r.trace.back().pos_W_m[axis] - target);
   return s;
 }
 
@@ -42,7 +42,7 @@ void expect_step_settles(const char* name, int axis) {
   const FlightModel config = step_flight(step, 10.0);
   const FlightResult r = fly_with(config, name);
   ASSERT_EQ(r.outcome, FlightOutcome::completed) << name << ": " << r.message;
-  const StepStats s = stats(r, axis, config.initial.pos_m[axis] + 1.0);
+  const StepStats s = stats(r, axis, config.initial.pos_W_m[axis] + 1.0);
   std::printf("%s, axis %d: ", name, axis);
   print(s);
   EXPECT_GE(s.settle_s, 1.0) << name << " axis " << axis;

@@ -19,7 +19,7 @@ TEST(MotionCapture, ConstantVelocityIsEstimatedExactly) {
     std::mt19937_64 rng(1);
     const core::Vec3 v(0.3, -1.2, 2.0), x0(1.0, 2.0, 3.0);
     for (int k = 0; k < 10; ++k) mocap.sample(k * 0.005, x0 + v * (k * 0.005), core::Vec3::Zero(), rng, kNone);
-    EXPECT_LT((mocap.measurement().vel_mps - v).norm(), 1e-9) << "window " << window;
+    EXPECT_LT((mocap.measurement().vel_W_mps - v).norm(), 1e-9) << "window " << window;
   }
 }
 
@@ -32,7 +32,7 @@ TEST(MotionCapture, CentralDifferenceLagsHalfTheWindowUnderAcceleration) {
     const double t = k * 0.005;
     mocap.sample(t, core::Vec3(0.0, 0.0, 0.5 * a * t * t), core::Vec3::Zero(), rng, kNone);
   }
-  EXPECT_NEAR(mocap.measurement().vel_mps.z(), a * (0.1 - 0.005), 1e-9);
+  EXPECT_NEAR(mocap.measurement().vel_W_mps.z(), a * (0.1 - 0.005), 1e-9);
 }
 
 TEST(MotionCapture, NoiseHasTheConfiguredSpread) {
@@ -44,7 +44,7 @@ TEST(MotionCapture, NoiseHasTheConfiguredSpread) {
   const int n = 20000;
   for (int k = 0; k < n; ++k) {
     mocap.sample(k * 0.005, core::Vec3::Zero(), core::Vec3::Zero(), rng, kNone);
-    const double e = mocap.measurement().pos_m.x();
+    const double e = mocap.measurement().pos_W_m.x();
     sum += e;
     sum_sq += e * e;
   }

@@ -53,7 +53,7 @@ FlightModel hover_model(PlantKind plant, double duration_s) {
   model.duration_s = duration_s;
   model.ground_enabled = false;
   model.trace_decimation = 2;  // every attitude tick (500 Hz of 1 kHz)
-  model.reference = std::make_shared<core::HoverReference>(model.initial.pos_m);
+  model.reference = std::make_shared<core::HoverReference>(model.initial.pos_W_m);
   return model;
 }
 

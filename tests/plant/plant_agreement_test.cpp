@@ -20,7 +20,7 @@ using testing::hover_rpm;
 using testing::spinning_at;
 
 struct Difference {
-  double pos_m = 0.0, att_rad = 0.0, omega_radps = 0.0, rotor_rpm = 0.0;
+  double pos_W_m = 0.0, att_rad = 0.0, omega_radps = 0.0, rotor_rpm = 0.0;
 };
 
 /// Flies both plants open loop for duration_s at physics_hz with a rotor command that excites every
@@ -42,14 +42,14 @@ Difference fly_both(const VehicleCondition& condition, double duration_s, double
     reference.step(cmd, condition);
     const PlantState& sb = bullet.state();
     const PlantState& sr = reference.state();
-    d.pos_m = std::max(d.pos_m, (sb.pos_W_m - sr.pos_W_m).norm());
+    d.pos_W_m = std::max(d.pos_W_m, (sb.pos_W_m - sr.pos_W_m).norm());
     const Eigen::AngleAxisd rel(Mat3(sb.R_WB.transpose() * sr.R_WB));
     d.att_rad = std::max(d.att_rad, std::abs(rel.angle()));
     d.omega_radps = std::max(d.omega_radps, (sb.omega_B_radps - sr.omega_B_radps).norm());
     d.rotor_rpm = std::max(d.rotor_rpm, (sb.rotor_speed_rpm - sr.rotor_speed_rpm).cwiseAbs().maxCoeff());
   }
   std::printf("%6.0f Hz, %.2f s: max |d pos| %.3e m, |d att| %.3e rad, |d omega| %.3e rad/s, |d rotor| %.3e RPM\n",
-              physics_hz, duration_s, d.pos_m, d.att_rad, d.omega_radps, d.rotor_rpm);
+              physics_hz, duration_s, d.pos_W_m, d.att_rad, d.omega_radps, d.rotor_rpm);
   return d;
 }
 
@@ -60,7 +60,7 @@ Difference fly_both(const VehicleCondition& condition, double duration_s, double
 /// 1e-3 rad/s (measured 1.3e-4), rotor 1e-9 RPM (both solve eq 2 exactly: rounding, measured 4.5e-13).
 TEST(PlantAgreement, NominalVehicleOpenLoopOneSecond) {
   const Difference d = fly_both(VehicleCondition{}, 1.0, 1000.0);
-  EXPECT_LT(d.pos_m, 5e-3);
+  EXPECT_LT(d.pos_W_m, 5e-3);
   EXPECT_LT(d.att_rad, 2e-3);
   EXPECT_LT(d.omega_radps, 1e-3);
   EXPECT_LT(d.rotor_rpm, 1e-9);
@@ -71,7 +71,7 @@ TEST(PlantAgreement, DifferenceShrinksLinearlyWithTheStep) {
   // (required: at least 3x). A difference that did not shrink would be a modelling mismatch.
   const Difference coarse = fly_both(VehicleCondition{}, 1.0, 1000.0);
   const Difference fine = fly_both(VehicleCondition{}, 1.0, 4000.0);
-  EXPECT_LT(fine.pos_m, coarse.pos_m / 3.0);
+  EXPECT_LT(fine.pos_W_m, coarse.pos_W_m / 3.0);
   EXPECT_LT(fine.att_rad, coarse.att_rad / 3.0);
 }
 
@@ -89,7 +89,7 @@ TEST(PlantAgreement, OffAxisPayloadWindAndDamageOpenLoop) {
   c.drag_multiplier = 1.8;
   const Difference coarse = fly_both(c, 0.3, 1000.0);
   const Difference fine = fly_both(c, 0.3, 4000.0);
-  EXPECT_LT(coarse.pos_m, 5e-3);
+  EXPECT_LT(coarse.pos_W_m, 5e-3);
   EXPECT_LT(coarse.att_rad, 6e-3);
   EXPECT_LT(fine.att_rad, coarse.att_rad / 3.0);
 }
@@ -101,7 +101,7 @@ TEST(PlantAgreement, RotorImbalanceOpenLoop) {
   VehicleCondition c;
   c.rotor_imbalance_N = {0.5, 0.0, 0.0, 0.0};
   const Difference d = fly_both(c, 0.5, 1000.0);
-  EXPECT_LT(d.pos_m, 5e-3);
+  EXPECT_LT(d.pos_W_m, 5e-3);
   EXPECT_LT(d.att_rad, 5e-3);
 }
 
@@ -114,7 +114,7 @@ TEST(PlantAgreement, RotorImbalanceOnEveryRotorOpenLoop) {
     VehicleCondition c;
     c.rotor_imbalance_N[rotor] = 0.5;
     const Difference d = fly_both(c, 0.5, 1000.0);
-    EXPECT_LT(d.pos_m, 5e-3);
+    EXPECT_LT(d.pos_W_m, 5e-3);
     EXPECT_LT(d.att_rad, 5e-3);
   }
 }

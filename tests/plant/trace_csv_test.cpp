@@ -16,7 +16,7 @@ FlightResult two_samples() {
   FlightResult r;
   TraceSample a;
   a.t_s = 0.0;
-  a.pos_m = core::Vec3(0.1, -2.5, 1e-7);
+  a.pos_W_m = core::Vec3(0.1, -2.5, 1e-7);
   a.command.thrust_N = 5.36607;
   TraceSample b = a;
   b.t_s = 0.01;
@@ -46,14 +46,14 @@ TEST(TraceCsv, ReadBackGivesTheSameDoublesAndBytes) {
   // Shortest round-trip text reads back to the identical double, so read(write(t)) == t exactly and
   // writing it again gives the same bytes.
   FlightResult r = two_samples();
-  r.trace[1].dist_est_mps2 = core::Vec3(1.0 / 3.0, -2e-300, 7.25);
+  r.trace[1].dist_est_W_mps2 = core::Vec3(1.0 / 3.0, -2e-300, 7.25);
   r.trace[1].euler_rad = core::Vec3(0.1 + 0.2, -1e-17, 3.14159265358979);
   std::ostringstream first;
   write_trace_csv(first, r);
   std::istringstream in(first.str());
   const FlightResult back = read_trace_csv(in, "mem");
   ASSERT_EQ(back.trace.size(), 2u);
-  EXPECT_EQ(back.trace[1].dist_est_mps2, r.trace[1].dist_est_mps2);
+  EXPECT_EQ(back.trace[1].dist_est_W_mps2, r.trace[1].dist_est_W_mps2);
   EXPECT_EQ(back.trace[1].euler_rad, r.trace[1].euler_rad);
   EXPECT_EQ(back.trace[1].command.thrust_N, r.trace[1].command.thrust_N);
   EXPECT_DOUBLE_EQ(back.end_time_s, 0.01);

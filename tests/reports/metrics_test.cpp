@@ -30,8 +30,8 @@ plant::FlightResult hand_trace(const std::vector<double>& e) {
   for (std::size_t k = 0; k < e.size(); ++k) {
     plant::TraceSample s;
     s.t_s = static_cast<double>(k);
-    s.pos_m.z() = 1.0 + e[k];
-    s.ref_pos_m.z() = 1.0;
+    s.pos_W_m.z() = 1.0 + e[k];
+    s.ref_pos_W_m.z() = 1.0;
     flight.trace.push_back(s);
   }
   return flight;
@@ -207,7 +207,7 @@ TEST(Metrics, DivergedFlightHasNoMetrics) {
 
 TEST(Metrics, NonFiniteSampleInACompletedFlightCountsAsAborted) {
   plant::FlightResult flight = hand_trace({-1.0, 0.0, 0.0, 0.0});
-  flight.trace[2].pos_m.z() = std::numeric_limits<double>::quiet_NaN();
+  flight.trace[2].pos_W_m.z() = std::numeric_limits<double>::quiet_NaN();
   const FlightMetrics m = compute_metrics(flight, unit_step_spec());
   EXPECT_EQ(m.sse_abs_pct.status(), MetricStatus::flight_aborted);
   EXPECT_EQ(m.settling_time_s.status(), MetricStatus::flight_aborted);

@@ -28,10 +28,10 @@ inline plant::FlightResult sampled_flight(double duration_s, double dt_s, int ax
   for (long k = 0; k <= count; ++k) {
     plant::TraceSample s;
     s.t_s = static_cast<double>(k) * dt_s;
-    s.pos_m[axis] = y(s.t_s);
-    s.ref_pos_m[axis] = r(s.t_s);
-    if (dist_est) s.dist_est_mps2[axis] = dist_est(s.t_s);
-    if (dist_true) s.dist_true_mps2[axis] = dist_true(s.t_s);
+    s.pos_W_m[axis] = y(s.t_s);
+    s.ref_pos_W_m[axis] = r(s.t_s);
+    if (dist_est) s.dist_est_W_mps2[axis] = dist_est(s.t_s);
+    if (dist_true) s.dist_true_W_mps2[axis] = dist_true(s.t_s);
     flight.trace.push_back(s);
   }
   flight.end_time_s = flight.trace.back().t_s;
@@ -43,7 +43,7 @@ inline plant::FlightResult sampled_flight(double duration_s, double dt_s, int ax
 inline plant::FlightResult sampled_velocity_flight(double duration_s, double dt_s, int axis, const Signal& v, const Signal& y,
                                                    const Signal& r) {
   plant::FlightResult flight = sampled_flight(duration_s, dt_s, axis, y, r);
-  for (plant::TraceSample& s : flight.trace) s.vel_mps[axis] = v(s.t_s);
+  for (plant::TraceSample& s : flight.trace) s.vel_W_mps[axis] = v(s.t_s);
   return flight;
 }
 

@@ -19,8 +19,8 @@ qp::FlightResult line_flight(const std::function<Vec3(double)>& offset, double d
   for (int k = 0; k <= static_cast<int>(std::lround(10.0 / dt_s)); ++k) {
     qp::TraceSample s;
     s.t_s = k * dt_s;
-    s.ref_pos_m = Vec3(s.t_s, 0.0, 1.0);
-    s.pos_m = s.ref_pos_m + offset(s.t_s);
+    s.ref_pos_W_m = Vec3(s.t_s, 0.0, 1.0);
+    s.pos_W_m = s.ref_pos_W_m + offset(s.t_s);
     f.trace.push_back(s);
   }
   f.end_time_s = 10.0;

@@ -102,7 +102,7 @@ TEST(VelocityMetrics, TheSameTraceJudgedOnPositionUsesTheDecoy) {
 
 TEST(VelocityMetrics, NonFiniteVelocityCountsAsAborted) {
   plant::FlightResult flight = dob_flight();
-  flight.trace[250].vel_mps.x() = std::numeric_limits<double>::infinity();
+  flight.trace[250].vel_W_mps.x() = std::numeric_limits<double>::infinity();
   const FlightMetrics m = compute_metrics(flight, velocity_spec());
   // Every metric is aborted but the position study's members, which do not apply to it.
   for (const MetricColumn& c : kMetricColumns)
@@ -111,7 +111,7 @@ TEST(VelocityMetrics, NonFiniteVelocityCountsAsAborted) {
         << c.key;
   // A non-finite position does not matter to velocity metrics.
   plant::FlightResult decoy = dob_flight();
-  decoy.trace[250].pos_m.x() = std::numeric_limits<double>::quiet_NaN();
+  decoy.trace[250].pos_W_m.x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(compute_metrics(decoy, velocity_spec()).rmse_mps.ok());
 }
 
@@ -121,7 +121,7 @@ TEST(VelocityMetrics, SpecUnitsAndReference) {
   EXPECT_EQ(MetricSpec{}.unit(), "m");
   EXPECT_EQ(to_string(spec.quantity()), "velocity");
   plant::TraceSample sample;
-  sample.ref_pos_m.x() = 7.0;  // ignored for velocity: the reference is the step
+  sample.ref_pos_W_m.x() = 7.0;  // ignored for velocity: the reference is the step
   sample.t_s = kStepTime_s - 0.01;
   EXPECT_EQ(spec.reference(sample), 0.0);
   sample.t_s = kStepTime_s;

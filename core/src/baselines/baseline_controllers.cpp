@@ -26,9 +26,9 @@ bool to_command(const Eigen::Quaterniond& q, double thrust_N, AttitudeCommand& c
 /// Speed control (Fig 8): an axis whose position loop is open tracks the reference velocity only,
 /// so its position error is taken as zero.
 Vec3 position_set_point(const PositionMeasurement& meas, const Reference& ref) noexcept {
-  Vec3 sp = ref.pos_m;
+  Vec3 sp = ref.pos_W_m;
   for (int i = 0; i < 3; ++i)
-    if (ref.position_loop[i] == 0.0) sp[i] = meas.pos_m[i];
+    if (ref.position_loop[i] == 0.0) sp[i] = meas.pos_W_m[i];
   return sp;
 }
 }  // namespace
@@ -40,11 +40,11 @@ PidPositionController::PidPositionController(const Px4PositionGains& gains, cons
 bool PidPositionController::step(const PositionMeasurement& meas, const Reference& ref, double dt_s,
                                  AttitudeCommand& cmd) noexcept {
   Px4PositionInput in;
-  in.pos_m = meas.pos_m;
-  in.vel_mps = meas.vel_mps;
-  in.pos_sp_m = position_set_point(meas, ref);
-  in.vel_ff_mps = ref.vel_mps;
-  in.acc_ff_mps2 = ref.acc_mps2;
+  in.pos_W_m = meas.pos_W_m;
+  in.vel_W_mps = meas.vel_W_mps;
+  in.pos_sp_W_m = position_set_point(meas, ref);
+  in.vel_ff_W_mps = ref.vel_W_mps;
+  in.acc_ff_W_mps2 = ref.acc_W_mps2;
   in.yaw_sp_rad = ref.yaw_rad;
   if (!ref.position_loop.allFinite()) return false;
   Px4PositionControl next = law_;
@@ -96,13 +96,13 @@ bool Se3PositionController::step(const PositionMeasurement& meas, const Referenc
                                  AttitudeCommand& cmd) noexcept {
   if (!(dt_s > 0.0) || !std::isfinite(dt_s) || !ref.position_loop.allFinite()) return false;
   Se3PositionInput in;
-  in.pos_m = meas.pos_m;
-  in.vel_mps = meas.vel_mps;
-  in.pos_d_m = position_set_point(meas, ref);
-  in.vel_d_mps = ref.vel_mps;
-  in.acc_d_mps2 = ref.acc_mps2;
-  in.jerk_d_mps3 = ref.jerk_mps3;
-  in.snap_d_mps4 = ref.snap_mps4;
+  in.pos_W_m = meas.pos_W_m;
+  in.vel_W_mps = meas.vel_W_mps;
+  in.pos_d_W_m = position_set_point(meas, ref);
+  in.vel_d_W_mps = ref.vel_W_mps;
+  in.acc_d_W_mps2 = ref.acc_W_mps2;
+  in.jerk_d_W_mps3 = ref.jerk_W_mps3;
+  in.snap_d_W_mps4 = ref.snap_W_mps4;
   in.yaw_d_rad = ref.yaw_rad;
   in.yaw_rate_d_radps = ref.yaw_rate_radps;
   Se3PositionOutput out;

@@ -49,8 +49,8 @@ Eigen::Quaterniond attitude_from_body_z(const Vec3& body_z_unit, double yaw_rad)
 }
 
 bool all_finite(const Px4PositionInput& in) noexcept {
-  return in.pos_m.allFinite() && in.vel_mps.allFinite() && in.pos_sp_m.allFinite() &&
-         in.vel_ff_mps.allFinite() && in.acc_ff_mps2.allFinite() && std::isfinite(in.yaw_sp_rad) &&
+  return in.pos_W_m.allFinite() && in.vel_W_mps.allFinite() && in.pos_sp_W_m.allFinite() &&
+         in.vel_ff_W_mps.allFinite() && in.acc_ff_W_mps2.allFinite() && std::isfinite(in.yaw_sp_rad) &&
          std::isfinite(in.yawspeed_ff_radps);
 }
 }  // namespace
@@ -98,23 +98,23 @@ bool Px4PositionControl::update(const Px4PositionInput& in, double dt_s, Px4Posi
   const double g = gravity_mps2_;
 
   // (P1) position P with velocity feed-forward and PX4's speed limits.
-  const Vec3 vel_sp_pos = g_.pos_p_per_s.cwiseProduct(in.pos_sp_m - in.pos_m);
+  const Vec3 vel_sp_pos = g_.pos_p_per_s.cwiseProduct(in.pos_sp_W_m - in.pos_W_m);
   Vec3 vel_sp;
-  vel_sp.head<2>() = constrain_xy(vel_sp_pos.head<2>(), in.vel_ff_mps.head<2>(), g_.vel_max_xy_mps);
-  vel_sp.z() = std::clamp(vel_sp_pos.z() + in.vel_ff_mps.z(), -g_.vel_max_down_mps, g_.vel_max_up_mps);
+  vel_sp.head<2>() = constrain_xy(vel_sp_pos.head<2>(), in.vel_ff_W_mps.head<2>(), g_.vel_max_xy_mps);
+  vel_sp.z() = std::clamp(vel_sp_pos.z() + in.vel_ff_W_mps.z(), -g_.vel_max_down_mps, g_.vel_max_up_mps);
 
   // BlockDerivative: backward difference through BlockLowPass, b = w dt / (w dt + 1), w = 2 pi fc.
   Vec3 vel_dot = Vec3::Zero();
   if (have_prev_) {
     const double w_dt = 2.0 * std::numbers::pi * g_.vel_deriv_cutoff_hz * dt_s;
     const double b = w_dt / (w_dt + 1.0);
-    vel_dot = vel_dot_ + b * ((in.vel_mps - vel_prev_) / dt_s - vel_dot_);
+    vel_dot = vel_dot_ + b * ((in.vel_W_mps - vel_prev_) / dt_s - vel_dot_);
   }
 
   // (P2) velocity PID to an acceleration set-point.
-  Vec3 vel_err = vel_sp - in.vel_mps;
+  Vec3 vel_err = vel_sp - in.vel_W_mps;
   const Vec3 acc_sp = g_.vel_p_per_s.cwiseProduct(vel_err) + vel_int_ - g_.vel_d.cwiseProduct(vel_dot) +
-                      in.acc_ff_mps2;
+                      in.acc_ff_W_mps2;
 
   // (P3) body z from the horizontal acceleration against standard gravity, tilt limit, thrust.
   const Vec3 body_z = limit_tilt(Vec3(acc_sp.x(), acc_sp.y(), g).normalized(), g_.tilt_max_rad);
@@ -142,13 +142,13 @@ bool Px4PositionControl::update(const Px4PositionInput& in, double dt_s, Px4Posi
   // (P7) attitude and collective thrust.
   vel_int_ = vel_int;
   vel_dot_ = vel_dot;
-  vel_prev_ = in.vel_mps;
+  vel_prev_ = in.vel_W_mps;
   have_prev_ = true;
   const double thr_norm = thr_sp.norm();
   out.q_sp_WB = attitude_from_body_z(thr_sp / thr_norm, in.yaw_sp_rad);
   out.thrust_N = thr_norm * max_thrust_N_;
   out.yawspeed_ff_radps = in.yawspeed_ff_radps;
-  out.acc_sp_mps2 = acc_sp;
+  out.acc_sp_W_mps2 = acc_sp;
   return true;
 }
 

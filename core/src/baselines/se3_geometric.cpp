@@ -13,8 +13,8 @@ using Mat3 = Eigen::Matrix3d;
 Vec3 vee(const Mat3& s) noexcept { return Vec3(s(2, 1), s(0, 2), s(1, 0)); }
 
 bool finite_input(const Se3PositionInput& in) noexcept {
-  return in.pos_m.allFinite() && in.vel_mps.allFinite() && in.pos_d_m.allFinite() && in.vel_d_mps.allFinite() &&
-         in.acc_d_mps2.allFinite() && in.jerk_d_mps3.allFinite() && in.snap_d_mps4.allFinite() &&
+  return in.pos_W_m.allFinite() && in.vel_W_mps.allFinite() && in.pos_d_W_m.allFinite() && in.vel_d_W_mps.allFinite() &&
+         in.acc_d_W_mps2.allFinite() && in.jerk_d_W_mps3.allFinite() && in.snap_d_W_mps4.allFinite() &&
          std::isfinite(in.yaw_d_rad) && std::isfinite(in.yaw_rate_d_radps);
 }
 }  // namespace
@@ -38,10 +38,10 @@ Se3Position::Se3Position(const Se3Gains& gains, double mass_kg, double gravity_m
 bool Se3Position::update(const Se3PositionInput& in, Se3PositionOutput& out) const noexcept {
   if (!finite_input(in)) return false;
   // (11)-(12), (15): the desired force per unit mass a_d = F_d / m.
-  const Vec3 e_x = in.pos_m - in.pos_d_m;
-  const Vec3 e_v = in.vel_mps - in.vel_d_mps;
+  const Vec3 e_x = in.pos_W_m - in.pos_d_W_m;
+  const Vec3 e_v = in.vel_W_mps - in.vel_d_W_mps;
   const Vec3 a_d = -g_.kx_per_s2.cwiseProduct(e_x) - g_.kv_per_s.cwiseProduct(e_v) +
-                   gravity_mps2_ * Vec3::UnitZ() + in.acc_d_mps2;
+                   gravity_mps2_ * Vec3::UnitZ() + in.acc_d_W_mps2;
   const double f = a_d.norm();
   if (!(f > 1e-9) || !std::isfinite(f)) return false;
   // (18)-(19): R_d from the force direction and the heading.
@@ -55,10 +55,10 @@ bool Se3Position::update(const Se3PositionInput& in, Se3PositionOutput& out) con
   Mat3 r_d;
   r_d << b1d, b2d, b3d;
   // (20) by differential flatness: b3d' and b3d'' from the reference jerk and snap.
-  const double f_dot = b3d.dot(in.jerk_d_mps3);
-  const Vec3 b3d_dot = (in.jerk_d_mps3 - f_dot * b3d) / f;
-  const double f_ddot = b3d_dot.dot(in.jerk_d_mps3) + b3d.dot(in.snap_d_mps4);
-  const Vec3 b3d_ddot = (in.snap_d_mps4 - f_ddot * b3d - 2.0 * f_dot * b3d_dot) / f;
+  const double f_dot = b3d.dot(in.jerk_d_W_mps3);
+  const Vec3 b3d_dot = (in.jerk_d_W_mps3 - f_dot * b3d) / f;
+  const double f_ddot = b3d_dot.dot(in.jerk_d_W_mps3) + b3d.dot(in.snap_d_W_mps4);
+  const Vec3 b3d_ddot = (in.snap_d_W_mps4 - f_ddot * b3d - 2.0 * f_dot * b3d_dot) / f;
   // R_d' = R_d Omega^: b3d' = R_d (q, -p, 0) gives p, q; b2d . b1c = 0 differentiated once
   // (b2d' = -r b1d + p b3d) gives r, twice gives r'.
   const double yaw_rate = in.yaw_rate_d_radps;

@@ -130,8 +130,8 @@ std::string path_plot(const MatrixSpec& spec, const std::string& variant, const 
     const plant::FlightResult flight = read_cell_trace(out_dir, *r);
     data += fmt::format("# {}\n", r->controller);
     for (const auto& s : flight.trace)
-      data += fmt::format("{} {} {} {} {} {} {} {}\n", s.t_s, s.pos_m.x(), s.pos_m.y(), s.pos_m.z(), s.ref_pos_m.x(),
-                          s.ref_pos_m.y(), (s.pos_m - s.ref_pos_m).norm(), s.ref_pos_m.z());
+      data += fmt::format("{} {} {} {} {} {} {} {}\n", s.t_s, s.pos_W_m.x(), s.pos_W_m.y(), s.pos_W_m.z(), s.ref_pos_W_m.x(),
+                          s.ref_pos_W_m.y(), (s.pos_W_m - s.ref_pos_W_m).norm(), s.ref_pos_W_m.z());
     data += "\n\n";
     const std::string title = reports::gnuplot_string(r->controller);
     const std::string source = reports::gnuplot_string(stem + ".dat");

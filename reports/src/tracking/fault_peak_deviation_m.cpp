@@ -20,7 +20,7 @@ Metric fault_peak_deviation(const detail::PairInput& in) {
   for (std::size_t k = 0; k < n; ++k) {
     if (std::abs(faulty[k].t_s - fault_free[k].t_s) > 1e-9) break;
     if (faulty[k].t_s < onset_s) continue;
-    peak = std::max(peak.value_or(0.0), (faulty[k].pos_m - fault_free[k].pos_m).norm());
+    peak = std::max(peak.value_or(0.0), (faulty[k].pos_W_m - fault_free[k].pos_W_m).norm());
   }
   return peak ? Metric::of(*peak) : Metric();
 }

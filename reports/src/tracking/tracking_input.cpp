@@ -22,7 +22,7 @@ double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
 std::vector<Vec3> path_of(const std::vector<plant::TraceSample>& trace) {
   std::vector<Vec3> path;
   for (const auto& s : trace)
-    if (path.empty() || s.ref_pos_m != path.back()) path.push_back(s.ref_pos_m);
+    if (path.empty() || s.ref_pos_W_m != path.back()) path.push_back(s.ref_pos_W_m);
   return path;
 }
 
@@ -44,8 +44,8 @@ TrackingInput tracking_input(const plant::FlightResult& flight, const faults::Tr
   const std::vector<Vec3> reference_path = path_of(flight.trace);
   for (const plant::TraceSample& s : flight.trace) {
     in.t_s.push_back(s.t_s);
-    in.d_m.push_back(s.pos_m - s.ref_pos_m);
-    in.path_error_m.push_back(path_distance(s.pos_m, reference_path));
+    in.d_m.push_back(s.pos_W_m - s.ref_pos_W_m);
+    in.path_error_m.push_back(path_distance(s.pos_W_m, reference_path));
   }
   return in;
 }

@@ -20,7 +20,7 @@ class BacksteppingPositionController final : public PositionController {
   void reset(const PositionMeasurement& initial) noexcept override;
   [[nodiscard]] bool step(const PositionMeasurement& meas, const Reference& ref, double dt_s,
                           AttitudeCommand& cmd) noexcept override;
-  [[nodiscard]] Vec3 disturbance_estimate_mps2() const noexcept override;
+  [[nodiscard]] Vec3 disturbance_estimate_W_mps2() const noexcept override;
 
   /// The velocity error z2 of the last step (eq 13), for tests of eq 30.
   [[nodiscard]] const Vec3& last_velocity_error_mps() const noexcept { return z2_mps_; }

@@ -19,7 +19,7 @@ class PositionController {
   [[nodiscard]] virtual bool step(const PositionMeasurement& meas, const Reference& ref, double dt_s,
                                   AttitudeCommand& cmd) noexcept = 0;
   /// The disturbance estimate w~ (m/s^2, eq 19); zero for a controller without an observer.
-  [[nodiscard]] virtual Vec3 disturbance_estimate_mps2() const noexcept = 0;
+  [[nodiscard]] virtual Vec3 disturbance_estimate_W_mps2() const noexcept = 0;
 };
 
 /// On-board attitude controller plus mixer. step() allocates nothing and never throws.

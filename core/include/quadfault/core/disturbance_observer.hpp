@@ -16,14 +16,14 @@ class DisturbanceObserver {
       : bandwidth_radps_(bandwidth_radps), inverse_bandwidth_s_(1.0 / bandwidth_radps), limit_mps2_(limit_mps2) {}
 
   /// v^(0) = x2(0): the estimate starts at zero.
-  void reset(const Vec3& vel_mps) noexcept {
-    vel_pred_mps_ = vel_mps;
+  void reset(const Vec3& vel_W_mps) noexcept {
+    vel_pred_mps_ = vel_W_mps;
     estimate_mps2_.setZero();
   }
   /// The estimate w~ for the current velocity x2, clipped to Mw (eq 22), with anti-windup.
-  const Vec3& estimate(const Vec3& vel_mps) noexcept {
-    estimate_mps2_ = (bandwidth_radps_ * (vel_mps - vel_pred_mps_)).cwiseMax(-limit_mps2_).cwiseMin(limit_mps2_);
-    vel_pred_mps_ = vel_mps - inverse_bandwidth_s_ * estimate_mps2_;
+  const Vec3& estimate(const Vec3& vel_W_mps) noexcept {
+    estimate_mps2_ = (bandwidth_radps_ * (vel_W_mps - vel_pred_mps_)).cwiseMax(-limit_mps2_).cwiseMin(limit_mps2_);
+    vel_pred_mps_ = vel_W_mps - inverse_bandwidth_s_ * estimate_mps2_;
     return estimate_mps2_;
   }
   /// Integrates v^ over dt_s with the nominal acceleration of the input actually applied.

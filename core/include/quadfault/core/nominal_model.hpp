@@ -11,15 +11,15 @@ namespace quadfault::core {
 /// Eq 10: F0(x) = -(1/m) (kx x'|x'|, ky y'|y'|, kz z'|z'| + m g), m/s^2, with 1/m given
 /// (inverse_mass_per_kg = 1 / v.mass_kg: a product instead of a division in the hot step).
 [[nodiscard]] inline Vec3 nominal_drift_mps2(const VehicleParams& v, double inverse_mass_per_kg,
-                                             const Vec3& vel_mps) noexcept {
-  Vec3 a = -inverse_mass_per_kg * (v.drag_coeff_kgpm.array() * vel_mps.array() * vel_mps.array().abs()).matrix();
+                                             const Vec3& vel_W_mps) noexcept {
+  Vec3 a = -inverse_mass_per_kg * (v.drag_coeff_kgpm.array() * vel_W_mps.array() * vel_W_mps.array().abs()).matrix();
   a.z() -= v.gravity_mps2;
   return a;
 }
 
 /// Eq 10: F0(x) = -(1/m) (kx x'|x'|, ky y'|y'|, kz z'|z'| + m g), m/s^2.
-[[nodiscard]] inline Vec3 nominal_drift_mps2(const VehicleParams& v, const Vec3& vel_mps) noexcept {
-  return nominal_drift_mps2(v, 1.0 / v.mass_kg, vel_mps);
+[[nodiscard]] inline Vec3 nominal_drift_mps2(const VehicleParams& v, const Vec3& vel_W_mps) noexcept {
+  return nominal_drift_mps2(v, 1.0 / v.mass_kg, vel_W_mps);
 }
 
 /// Limits the inversion respects; the applied input is what these limits let through.
@@ -39,7 +39,7 @@ struct InputLimits {
 /// Result of inverting G0 (eq 11-12) for a desired thrust acceleration.
 struct NominalInverse {
   AttitudeCommand command;        ///< u = (phi_d, theta_d, U1) after the limits, psi_d from the reference
-  Vec3 applied_acc_mps2;          ///< G0(x) u for the clamped u: what the nominal model says the input gives
+  Vec3 applied_acc_W_mps2;        ///< G0(x) u for the clamped u: what the nominal model says the input gives
   bool saturated = false;         ///< true when a tilt or thrust limit was active
 };
 
@@ -47,7 +47,7 @@ struct NominalInverse {
 ///   U1 = m a_z / (cos phi cos theta), theta_d = m (a_x cos psi + a_y sin psi) / U1,
 ///   phi_d = m (a_x sin psi - a_y cos psi) / U1,
 /// with cos phi cos theta from the measured attitude (cos_tilt) and psi the measured heading.
-/// Limits are applied to U1 first, then to the angles; applied_acc_mps2 is eq 9 evaluated with the
+/// Limits are applied to U1 first, then to the angles; applied_acc_W_mps2 is eq 9 evaluated with the
 /// clamped values, so it equals a (to rounding) when no limit is active.
 [[nodiscard]] inline NominalInverse invert_nominal(const VehicleParams& v, const InputLimits& limits,
                                                    const Vec3& thrust_acc_mps2, double sin_psi,
@@ -73,7 +73,7 @@ struct NominalInverse {
   out.command = AttitudeCommand::from_euler(Vec3(roll, pitch, yaw_cmd_rad), thrust_N);
   out.saturated = thrust_N != thrust_raw_N || pitch != pitch_raw || roll != roll_raw;
   // Eq 9 evaluated with the clamped input: the acceleration the nominal model predicts.
-  out.applied_acc_mps2 = Vec3(thrust_acc * (pitch * cos_psi + roll * sin_psi),
+  out.applied_acc_W_mps2 = Vec3(thrust_acc * (pitch * cos_psi + roll * sin_psi),
                               thrust_acc * (pitch * sin_psi - roll * cos_psi),
                               thrust_acc * cos_tilt);
   return out;

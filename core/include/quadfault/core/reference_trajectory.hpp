@@ -41,8 +41,8 @@ class RampReference final : public ReferenceTrajectory {
 /// disturbance leaves the speed error eq 30 predicts, w / c2, for plain backstepping.
 class VelocityReference final : public ReferenceTrajectory {
  public:
-  VelocityReference(const Vec3& start_m, const Vec3& vel_mps, double t_start_s, double yaw_rad = 0.0)
-      : start_m_(start_m), vel_mps_(vel_mps), t_start_s_(t_start_s), yaw_rad_(yaw_rad) {}
+  VelocityReference(const Vec3& start_m, const Vec3& vel_W_mps, double t_start_s, double yaw_rad = 0.0)
+      : start_m_(start_m), vel_mps_(vel_W_mps), t_start_s_(t_start_s), yaw_rad_(yaw_rad) {}
   [[nodiscard]] Reference at(double t_s) const noexcept override;
 
  private:

@@ -10,11 +10,11 @@ using Vec4 = Eigen::Vector4d;
 
 /// The trajectory reference y_r(t) and its derivatives (eq 13-16), world frame, Z up.
 struct Reference {
-  Vec3 pos_m = Vec3::Zero();        ///< y_r
-  Vec3 vel_mps = Vec3::Zero();      ///< y_r'
-  Vec3 acc_mps2 = Vec3::Zero();     ///< y_r''
-  Vec3 jerk_mps3 = Vec3::Zero();    ///< y_r''' (for flatness feed-forward; eq 13-22 do not use it)
-  Vec3 snap_mps4 = Vec3::Zero();    ///< y_r'''' (for flatness feed-forward)
+  Vec3 pos_W_m = Vec3::Zero();      ///< y_r
+  Vec3 vel_W_mps = Vec3::Zero();    ///< y_r'
+  Vec3 acc_W_mps2 = Vec3::Zero();   ///< y_r''
+  Vec3 jerk_W_mps3 = Vec3::Zero();  ///< y_r''' (for flatness feed-forward; eq 13-22 do not use it)
+  Vec3 snap_W_mps4 = Vec3::Zero();  ///< y_r'''' (for flatness feed-forward)
   double yaw_rad = 0.0;             ///< desired heading psi_d
   double yaw_rate_radps = 0.0;      ///< psi_d'
   /// Per axis, 1 closes the PI position loop of eq 15; 0 opens it for speed control (Fig 8):
@@ -24,8 +24,8 @@ struct Reference {
 
 /// What the ground station knows of the vehicle (motion capture), world frame.
 struct PositionMeasurement {
-  Vec3 pos_m = Vec3::Zero();        ///< x1 (eq 5)
-  Vec3 vel_mps = Vec3::Zero();      ///< x2 (eq 5)
+  Vec3 pos_W_m = Vec3::Zero();      ///< x1 (eq 5)
+  Vec3 vel_W_mps = Vec3::Zero();    ///< x2 (eq 5)
   Vec3 euler_rad = Vec3::Zero();    ///< (phi, theta, psi), ZYX
 };
 

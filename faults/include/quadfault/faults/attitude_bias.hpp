@@ -33,7 +33,7 @@ struct AttitudeBiasParams {
 class AttitudeBias final : public plant::SensorPerturbation {
  public:
   explicit AttitudeBias(const AttitudeBiasParams& params);
-  void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m, core::Vec3& euler_rad) noexcept override;
+  void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_W_m, core::Vec3& euler_rad) noexcept override;
 
  private:
   AttitudeBiasParams params_;

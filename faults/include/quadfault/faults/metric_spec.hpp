@@ -14,8 +14,8 @@ namespace quadfault::faults {
 
 /// The signal the metrics judge on MetricSpec::axis.
 enum class MeasuredQuantity {
-  position,  ///< y_k = pos_m[axis] against the recorded reference ref_pos_m[axis] (Fig 7, 10-14)
-  velocity,  ///< y_k = vel_mps[axis] against the velocity step itself (the speed-control study, Fig 8)
+  position,  ///< y_k = pos_W_m[axis] against the recorded reference ref_pos_W_m[axis] (Fig 7, 10-14)
+  velocity,  ///< y_k = vel_W_mps[axis] against the velocity step itself (the speed-control study, Fig 8)
 };
 
 /// The step the metrics of reports/metrics.hpp are measured against, and their windows. The step is
@@ -59,9 +59,9 @@ struct MetricSpec {
   [[nodiscard]] double window_start(double t_end_s) const noexcept {
     return std::max(window_end(t_end_s) - window_length_s(), step_time_s);
   }
-  /// The judged signal y_k of `sample` on `axis`: pos_m[axis] or vel_mps[axis].
+  /// The judged signal y_k of `sample` on `axis`: pos_W_m[axis] or vel_W_mps[axis].
   [[nodiscard]] double measured(const plant::TraceSample& sample) const noexcept;
-  /// The reference r_k of `sample` on `axis`. Position: the recorded ref_pos_m[axis]. Velocity: the
+  /// The reference r_k of `sample` on `axis`. Position: the recorded ref_pos_W_m[axis]. Velocity: the
   /// trace records no reference velocity, so r_k is the step itself, initial for
   /// t_k < step_time_s and target from step_time_s on.
   [[nodiscard]] double reference(const plant::TraceSample& sample) const noexcept;

@@ -29,7 +29,7 @@ struct MocapDropoutParams {
 class MocapDropout final : public plant::SensorPerturbation {
  public:
   explicit MocapDropout(const MocapDropoutParams& params);
-  void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m, core::Vec3& euler_rad) noexcept override;
+  void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_W_m, core::Vec3& euler_rad) noexcept override;
   bool drops_sample(double t_s) noexcept override { return params_.schedule.active(t_s); }
 
  private:

@@ -30,12 +30,12 @@ struct MocapFreezeParams {
 class MocapFreeze final : public plant::SensorPerturbation {
  public:
   explicit MocapFreeze(const MocapFreezeParams& params);
-  void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m, core::Vec3& euler_rad) noexcept override;
+  void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_W_m, core::Vec3& euler_rad) noexcept override;
 
  private:
   MocapFreezeParams params_;
   bool held_ = false;   ///< the frozen pose is set
-  core::Vec3 pos_m_ = core::Vec3::Zero(), euler_rad_ = core::Vec3::Zero();
+  core::Vec3 pos_W_m_ = core::Vec3::Zero(), euler_rad_ = core::Vec3::Zero();
 };
 
 }  // namespace quadfault::faults

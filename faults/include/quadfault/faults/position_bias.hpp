@@ -35,7 +35,7 @@ struct PositionBiasParams {
 class PositionBias final : public plant::SensorPerturbation {
  public:
   explicit PositionBias(const PositionBiasParams& params);
-  void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m, core::Vec3& euler_rad) noexcept override;
+  void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_W_m, core::Vec3& euler_rad) noexcept override;
 
  private:
   PositionBiasParams params_;

@@ -44,7 +44,7 @@ struct SensorNoiseParams {
 class SensorNoise final : public plant::SensorPerturbation {
  public:
   explicit SensorNoise(const SensorNoiseParams& params);
-  void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_m,
+  void perturb(double t_s, std::mt19937_64& rng, core::Vec3& pos_W_m,
                core::Vec3& euler_rad) noexcept override;
   void perturb_onboard(double t_s, std::mt19937_64& rng, core::AttitudeMeasurement& meas) noexcept override;
 

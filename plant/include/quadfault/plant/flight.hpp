@@ -30,9 +30,9 @@ struct LoopRates {
 };
 
 struct InitialState {
-  core::Vec3 pos_m = core::Vec3(0.0, 0.0, 1.0);  ///< centre of mass, world frame (Z up)
+  core::Vec3 pos_W_m = core::Vec3(0.0, 0.0, 1.0);  ///< centre of mass, world frame (Z up)
   double yaw_rad = 0.0;
-  /// true: start resting on the ground (pos_m.z replaced by kBodyHalfHeight_m) with rotors at
+  /// true: start resting on the ground (pos_W_m.z replaced by kBodyHalfHeight_m) with rotors at
   /// minimum speed and a zero-thrust command; false: start in hover trim (rotors at the speed that
   /// carries m g, the vehicle holding a level m g command as if it had been hovering).
   bool on_ground = false;
@@ -116,7 +116,7 @@ struct FlightModel {
 /// gyro implies.
 /// A flight in the air starts in hover trim; one on the ground starts idle. The trace records the
 /// body origin (the vehicle's own centre of mass, which motion capture tracks) and, as
-/// dist_true_mps2, w of eq 18 over the last physics step before each sample.
+/// dist_true_W_mps2, w of eq 18 over the last physics step before each sample.
 [[nodiscard]] FlightResult fly(const FlightModel& model, core::PositionController& position,
                                core::AttitudeController& attitude);
 

@@ -30,7 +30,7 @@ class MotionCapture {
   void reset() noexcept;
   /// One sample of the true pose at t_s: adds Gaussian noise (if any), then every perturbation,
   /// then updates the estimate. Allocates nothing.
-  void sample(double t_s, const core::Vec3& pos_m, const core::Vec3& euler_rad, std::mt19937_64& rng,
+  void sample(double t_s, const core::Vec3& pos_W_m, const core::Vec3& euler_rad, std::mt19937_64& rng,
               std::span<const std::unique_ptr<SensorPerturbation>> perturbations) noexcept;
   /// The ground station's latest estimate.
   [[nodiscard]] const core::PositionMeasurement& measurement() const noexcept { return meas_; }

@@ -90,7 +90,7 @@ class SensorPerturbation {
  public:
   virtual ~SensorPerturbation() = default;
   /// Per motion-capture sample (world frame), from the flight's sensors stream. Default: no error.
-  virtual void perturb(double /*t_s*/, std::mt19937_64& /*rng*/, core::Vec3& /*pos_m*/,
+  virtual void perturb(double /*t_s*/, std::mt19937_64& /*rng*/, core::Vec3& /*pos_W_m*/,
                        core::Vec3& /*euler_rad*/) noexcept {}
   /// Whether the sample due at t_s never reaches the ground station (a dropout); asked before
   /// anything is measured.

@@ -23,18 +23,18 @@ struct CommandSample {
 /// One recorded instant of a flight (world frame, Z up).
 struct TraceSample {
   double t_s = 0.0;
-  core::Vec3 ref_pos_m = core::Vec3::Zero();        ///< y_r(t)
-  core::Vec3 pos_m = core::Vec3::Zero();            ///< true position of the centre of mass
-  core::Vec3 vel_mps = core::Vec3::Zero();          ///< true velocity
+  core::Vec3 ref_pos_W_m = core::Vec3::Zero();      ///< y_r(t)
+  core::Vec3 pos_W_m = core::Vec3::Zero();          ///< true position of the centre of mass
+  core::Vec3 vel_W_mps = core::Vec3::Zero();        ///< true velocity
   core::Vec3 euler_rad = core::Vec3::Zero();        ///< true (phi, theta, psi)
   /// Actual rotor speeds (after the lag). Unaligned: an aligned Vec4 would make the sample 16-byte
   /// aligned and pad it from 216 to 224 bytes, 8 KB per 1000 samples of every trace.
   Eigen::Matrix<double, 4, 1, Eigen::DontAlign> rotor_speed_rpm = core::Vec4::Zero();
-  core::Vec3 dist_est_mps2 = core::Vec3::Zero();    ///< the observer's w~ (zero without observer)
+  core::Vec3 dist_est_W_mps2 = core::Vec3::Zero();  ///< the observer's w~ (zero without observer)
   /// The lumped disturbance as the plant knows it: the true acceleration minus F0(v) minus the
   /// commanded thrust U1/m along the commanded body axis (exact rotation). Eq 18's w also holds the
   /// small-angle error of G0 (eq 9), which this leaves out: about 0.2 m/s^2 laterally at 0.5 rad.
-  core::Vec3 dist_true_mps2 = core::Vec3::Zero();
+  core::Vec3 dist_true_W_mps2 = core::Vec3::Zero();
   CommandSample command;                             ///< last command the vehicle received
   /// Age of the motion-capture sample the ground station's estimate rests on (0 when a sample
   /// arrived at t_s; it grows through a dropout, when the ground station's state is stale).

@@ -4,8 +4,8 @@
 //
 // Notation. The trace holds samples (t_k, y_k, r_k), k = 0..N-1, in increasing time, where
 // y_k = faults::MetricSpec::measured and r_k = faults::MetricSpec::reference of sample k: for the position quantity
-// (the default) y_k = pos_m[axis] and r_k = ref_pos_m[axis]; for the velocity quantity (the
-// speed-control study, Fig 8) y_k = vel_mps[axis] and, since the trace records no reference
+// (the default) y_k = pos_W_m[axis] and r_k = ref_pos_W_m[axis]; for the velocity quantity (the
+// speed-control study, Fig 8) y_k = vel_W_mps[axis] and, since the trace records no reference
 // velocity, r_k is the velocity step itself: initial before step_time_s, target from it on.
 // With S = faults::MetricSpec::step(), T = faults::MetricSpec::target and B = faults::MetricSpec::band():
 //   e_k = y_k - T      the error against the target (band metrics: settling, SSE, overshoot, rise),

@@ -3,7 +3,7 @@
 // with the reference, the band and the fault onset (full view above; below, a zoom of at least five
 // band widths around the target that holds every run's final window); for a spec measuring velocity
 // (Fig 8) the response is the velocity on the axis and the reference the velocity step; and
-// each observer's estimate against the true disturbance (dist_est_mps2 vs dist_true_mps2).
+// each observer's estimate against the true disturbance (dist_est_W_mps2 vs dist_true_W_mps2).
 #include <filesystem>
 #include <string>
 #include <vector>

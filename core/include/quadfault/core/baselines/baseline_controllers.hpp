@@ -25,7 +25,7 @@ class PidPositionController final : public PositionController {
   void reset(const PositionMeasurement&) noexcept override { law_.reset(); }
   [[nodiscard]] bool step(const PositionMeasurement& meas, const Reference& ref, double dt_s,
                           AttitudeCommand& cmd) noexcept override;
-  [[nodiscard]] Vec3 disturbance_estimate_mps2() const noexcept override { return Vec3::Zero(); }
+  [[nodiscard]] Vec3 disturbance_estimate_W_mps2() const noexcept override { return Vec3::Zero(); }
 
  private:
   Px4PositionControl law_;
@@ -53,7 +53,7 @@ class Se3PositionController final : public PositionController {
   void reset(const PositionMeasurement&) noexcept override {}
   [[nodiscard]] bool step(const PositionMeasurement& meas, const Reference& ref, double dt_s,
                           AttitudeCommand& cmd) noexcept override;
-  [[nodiscard]] Vec3 disturbance_estimate_mps2() const noexcept override { return Vec3::Zero(); }
+  [[nodiscard]] Vec3 disturbance_estimate_W_mps2() const noexcept override { return Vec3::Zero(); }
 
  private:
   std::string_view name_;

@@ -42,11 +42,11 @@ struct Px4PositionGains {
 };
 
 struct Px4PositionInput {
-  Vec3 pos_m = Vec3::Zero();          ///< measured position, world
-  Vec3 vel_mps = Vec3::Zero();        ///< measured velocity, world
-  Vec3 pos_sp_m = Vec3::Zero();       ///< position set-point
-  Vec3 vel_ff_mps = Vec3::Zero();     ///< velocity feed-forward
-  Vec3 acc_ff_mps2 = Vec3::Zero();    ///< acceleration feed-forward
+  Vec3 pos_W_m = Vec3::Zero();        ///< measured position, world
+  Vec3 vel_W_mps = Vec3::Zero();      ///< measured velocity, world
+  Vec3 pos_sp_W_m = Vec3::Zero();     ///< position set-point
+  Vec3 vel_ff_W_mps = Vec3::Zero();   ///< velocity feed-forward
+  Vec3 acc_ff_W_mps2 = Vec3::Zero();  ///< acceleration feed-forward
   double yaw_sp_rad = 0.0;            ///< heading set-point
   double yawspeed_ff_radps = 0.0;     ///< heading rate feed-forward
 };
@@ -55,7 +55,7 @@ struct Px4PositionOutput {
   Eigen::Quaterniond q_sp_WB = Eigen::Quaterniond::Identity();  ///< attitude set-point (P7)
   double thrust_N = 0.0;              ///< collective thrust: fraction (P7) times the max thrust
   double yawspeed_ff_radps = 0.0;     ///< passed on to the attitude controller
-  Vec3 acc_sp_mps2 = Vec3::Zero();    ///< (P2), before the limits
+  Vec3 acc_sp_W_mps2 = Vec3::Zero();  ///< (P2), before the limits
 };
 
 class Px4PositionControl {

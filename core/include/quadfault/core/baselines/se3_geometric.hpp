@@ -36,13 +36,13 @@ struct Se3Gains {
 };
 
 struct Se3PositionInput {
-  Vec3 pos_m = Vec3::Zero();
-  Vec3 vel_mps = Vec3::Zero();
-  Vec3 pos_d_m = Vec3::Zero();
-  Vec3 vel_d_mps = Vec3::Zero();
-  Vec3 acc_d_mps2 = Vec3::Zero();
-  Vec3 jerk_d_mps3 = Vec3::Zero();
-  Vec3 snap_d_mps4 = Vec3::Zero();
+  Vec3 pos_W_m = Vec3::Zero();
+  Vec3 vel_W_mps = Vec3::Zero();
+  Vec3 pos_d_W_m = Vec3::Zero();
+  Vec3 vel_d_W_mps = Vec3::Zero();
+  Vec3 acc_d_W_mps2 = Vec3::Zero();
+  Vec3 jerk_d_W_mps3 = Vec3::Zero();
+  Vec3 snap_d_W_mps4 = Vec3::Zero();
   double yaw_d_rad = 0.0;
   double yaw_rate_d_radps = 0.0;
 };
