@@ -5,7 +5,7 @@
 namespace quadfault::reports {
 namespace {
 
-Metric rmse_3d(const detail::TrackingInput& in) { return detail::root_mean(in.t_s, detail::squared_errors(in), in.t_s.front()); }
+Metric rmse_3d(const detail::TrackingInput& in) { return detail::root_mean(in.t_s, in.d2_m2, in.t_s.front()); }
 
 }  // namespace
 

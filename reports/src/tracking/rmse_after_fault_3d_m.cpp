@@ -11,7 +11,7 @@ namespace {
 Metric rmse_after_fault_3d(const detail::TrackingInput& in) {
   const std::optional<double>& onset_s = in.spec.fault_onset_s;
   if (!onset_s || *onset_s >= in.t_s.back()) return Metric();
-  return detail::root_mean(in.t_s, detail::squared_errors(in), std::max(*onset_s, in.t_s.front()));
+  return detail::root_mean(in.t_s, in.d2_m2, std::max(*onset_s, in.t_s.front()));
 }
 
 }  // namespace

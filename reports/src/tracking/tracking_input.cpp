@@ -36,24 +36,20 @@ double path_distance(const Vec3& p, const std::vector<Vec3>& path) {
 }  // namespace
 
 TrackingInput tracking_input(const plant::FlightResult& flight, const faults::TrackingSpec& spec) {
-  TrackingInput in{flight, spec, {}, {}, {}};
+  TrackingInput in{flight, spec, {}, {}, {}, {}};
   const std::size_t n = flight.trace.size();
   in.t_s.reserve(n);
   in.d_m.reserve(n);
+  in.d2_m2.reserve(n);
   in.path_error_m.reserve(n);
   const std::vector<Vec3> reference_path = path_of(flight.trace);
   for (const plant::TraceSample& s : flight.trace) {
     in.t_s.push_back(s.t_s);
     in.d_m.push_back(s.pos_W_m - s.ref_pos_W_m);
+    in.d2_m2.push_back(in.d_m.back().squaredNorm());
     in.path_error_m.push_back(path_distance(s.pos_W_m, reference_path));
   }
   return in;
-}
-
-std::vector<double> squared_errors(const TrackingInput& in) {
-  std::vector<double> d2(in.d_m.size());
-  std::transform(in.d_m.begin(), in.d_m.end(), d2.begin(), [](const Vec3& d) { return d.squaredNorm(); });
-  return d2;
 }
 
 Metric root_mean(const std::vector<double>& t_s, const std::vector<double>& f, double t0_s) {

@@ -19,13 +19,11 @@ struct TrackingInput {
   const faults::TrackingSpec& spec;
   std::vector<double> t_s;           ///< t_k
   std::vector<core::Vec3> d_m;       ///< d_k = pos_k - ref_pos_k (world frame)
+  std::vector<double> d2_m2;         ///< |d_k|^2, for the RMS metrics
   std::vector<double> path_error_m;  ///< distance from pos_k to the reference's path
 };
 
 [[nodiscard]] TrackingInput tracking_input(const plant::FlightResult& flight, const faults::TrackingSpec& spec);
-
-/// |d_k|^2 for every sample.
-[[nodiscard]] std::vector<double> squared_errors(const TrackingInput& in);
 
 /// sqrt of the time average of f (already squared) over [t0_s, t_end], or not_applicable.
 [[nodiscard]] Metric root_mean(const std::vector<double>& t_s, const std::vector<double>& f, double t0_s);
