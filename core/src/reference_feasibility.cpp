@@ -1,4 +1,4 @@
-#include "quadfault/core/reference_feasibility.hpp"
+#include "quadfault/core/detail/reference_feasibility.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -3,7 +3,7 @@
 #include <limits>
 
 #include "quadfault/core/attitude_kinematics.hpp"
-#include "quadfault/faults/field_checks.hpp"
+#include "quadfault/faults/detail/field_checks.hpp"
 
 namespace quadfault::faults {
 

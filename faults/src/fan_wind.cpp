@@ -8,7 +8,7 @@
 #include <numbers>
 
 #include "quadfault/faults/fields.hpp"
-#include "quadfault/faults/vector_checks.hpp"
+#include "quadfault/faults/detail/vector_checks.hpp"
 
 namespace quadfault::faults {
 

@@ -1,4 +1,4 @@
-#include "quadfault/faults/input_file.hpp"
+#include "quadfault/faults/detail/input_file.hpp"
 
 #include <fmt/format.h>
 

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "quadfault/faults/field_checks.hpp"
+#include "quadfault/faults/detail/field_checks.hpp"
 
 namespace quadfault::faults {
 

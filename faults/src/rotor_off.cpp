@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include "quadfault/faults/rotor_selection.hpp"
+#include "quadfault/faults/detail/rotor_selection.hpp"
 
 namespace quadfault::faults {
 

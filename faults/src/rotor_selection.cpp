@@ -1,4 +1,4 @@
-#include "quadfault/faults/rotor_selection.hpp"
+#include "quadfault/faults/detail/rotor_selection.hpp"
 
 #include <string>
 

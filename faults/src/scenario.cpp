@@ -1,6 +1,6 @@
 #include "quadfault/faults/scenario.hpp"
 
-#include "quadfault/faults/field_checks.hpp"
+#include "quadfault/faults/detail/field_checks.hpp"
 
 #include <fmt/format.h>
 
@@ -9,7 +9,7 @@
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/scenario_flight.hpp"
-#include "quadfault/faults/vector_checks.hpp"
+#include "quadfault/faults/detail/vector_checks.hpp"
 #include "quadfault/plant/perturbation.hpp"
 
 namespace quadfault::faults {

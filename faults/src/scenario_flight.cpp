@@ -1,7 +1,7 @@
 #include "quadfault/faults/scenario_flight.hpp"
 
 #include "quadfault/core/hover_reference.hpp"
-#include "quadfault/faults/overloaded.hpp"
+#include "quadfault/faults/detail/overloaded.hpp"
 
 namespace quadfault::faults {
 

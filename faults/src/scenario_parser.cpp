@@ -3,7 +3,7 @@
 #include <fmt/format.h>
 
 
-#include "quadfault/faults/input_file.hpp"
+#include "quadfault/faults/detail/input_file.hpp"
 #include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/detail/yaml_reader.hpp"
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <limits>
 
-#include "quadfault/faults/field_checks.hpp"
-#include "quadfault/faults/rotor_selection.hpp"
+#include "quadfault/faults/detail/field_checks.hpp"
+#include "quadfault/faults/detail/rotor_selection.hpp"
 
 namespace quadfault::faults {
 

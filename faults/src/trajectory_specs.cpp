@@ -8,9 +8,9 @@
 #include "quadfault/core/figure8_reference.hpp"
 #include "quadfault/core/lissajous_reference.hpp"
 #include "quadfault/core/min_snap_reference.hpp"
-#include "quadfault/core/reference_feasibility.hpp"
+#include "quadfault/core/detail/reference_feasibility.hpp"
 #include "quadfault/faults/fields.hpp"
-#include "quadfault/faults/vector_checks.hpp"
+#include "quadfault/faults/detail/vector_checks.hpp"
 
 namespace quadfault::faults {
 

@@ -6,7 +6,7 @@
 #include <limits>
 
 #include "quadfault/faults/fields.hpp"
-#include "quadfault/faults/vector_checks.hpp"
+#include "quadfault/faults/detail/vector_checks.hpp"
 
 namespace quadfault::faults {
 

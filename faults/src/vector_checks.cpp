@@ -1,4 +1,4 @@
-#include "quadfault/faults/vector_checks.hpp"
+#include "quadfault/faults/detail/vector_checks.hpp"
 
 #include <fmt/format.h>
 

@@ -1,4 +1,4 @@
-#include "quadfault/plant/command_link.hpp"
+#include "quadfault/plant/detail/command_link.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -8,11 +8,11 @@
 #include <vector>
 
 #include "quadfault/core/types.hpp"
-#include "quadfault/plant/command_link.hpp"
+#include "quadfault/plant/detail/command_link.hpp"
 #include "quadfault/plant/flight.hpp"
-#include "quadfault/plant/motion_capture.hpp"
+#include "quadfault/plant/detail/motion_capture.hpp"
 #include "quadfault/plant/perturbation.hpp"
-#include "quadfault/plant/rotor_telemetry.hpp"
+#include "quadfault/plant/detail/rotor_telemetry.hpp"
 #include "quadfault/plant/trace.hpp"
 
 namespace quadfault::plant::detail {

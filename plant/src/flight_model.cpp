@@ -4,7 +4,7 @@
 
 #include "quadfault/core/validation.hpp"
 #include "quadfault/plant/flight.hpp"
-#include "quadfault/plant/motion_capture.hpp"
+#include "quadfault/plant/detail/motion_capture.hpp"
 
 namespace quadfault::plant {
 namespace {

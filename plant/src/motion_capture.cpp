@@ -1,4 +1,4 @@
-#include "quadfault/plant/motion_capture.hpp"
+#include "quadfault/plant/detail/motion_capture.hpp"
 
 #include <stdexcept>
 #include <string>

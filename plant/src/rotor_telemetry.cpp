@@ -1,4 +1,4 @@
-#include "quadfault/plant/rotor_telemetry.hpp"
+#include "quadfault/plant/detail/rotor_telemetry.hpp"
 
 #include <cmath>
 

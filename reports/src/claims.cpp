@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "quadfault/reports/number_format.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
 
 namespace quadfault::reports {
 

@@ -1,4 +1,4 @@
-#include "quadfault/reports/gnuplot.hpp"
+#include "quadfault/reports/detail/gnuplot.hpp"
 
 #include <fcntl.h>
 #include <fmt/format.h>

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "quadfault/reports/number_format.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
 
 namespace quadfault::reports {
 

@@ -1,4 +1,4 @@
-#include "quadfault/reports/number_format.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
 
 #include <fmt/format.h>
 

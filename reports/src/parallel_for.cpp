@@ -1,4 +1,4 @@
-#include "quadfault/reports/parallel_for.hpp"
+#include "quadfault/reports/detail/parallel_for.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -1,4 +1,4 @@
-#include "quadfault/reports/plots.hpp"
+#include "quadfault/reports/detail/plots.hpp"
 
 #include <fmt/format.h>
 
@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "quadfault/reports/atomic_file.hpp"
-#include "quadfault/reports/gnuplot.hpp"
-#include "quadfault/reports/number_format.hpp"
+#include "quadfault/reports/detail/gnuplot.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
 
 namespace quadfault::reports {
 namespace {

@@ -3,11 +3,11 @@
 #include <algorithm>
 
 #include "quadfault/reports/atomic_file.hpp"
-#include "quadfault/reports/gnuplot.hpp"
-#include "quadfault/reports/parallel_for.hpp"
-#include "quadfault/reports/plots.hpp"
-#include "quadfault/reports/report_json.hpp"
-#include "quadfault/reports/report_tables.hpp"
+#include "quadfault/reports/detail/gnuplot.hpp"
+#include "quadfault/reports/detail/parallel_for.hpp"
+#include "quadfault/reports/detail/plots.hpp"
+#include "quadfault/reports/detail/report_json.hpp"
+#include "quadfault/reports/detail/report_tables.hpp"
 #include "report_pages.hpp"
 
 namespace quadfault::reports {

@@ -1,8 +1,8 @@
-#include "quadfault/reports/report_json.hpp"
+#include "quadfault/reports/detail/report_json.hpp"
 
 #include "quadfault/reports/metric_columns.hpp"
-#include "quadfault/reports/number_format.hpp"
-#include "quadfault/reports/report_tables.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
+#include "quadfault/reports/detail/report_tables.hpp"
 
 namespace quadfault::reports {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 
-#include "quadfault/reports/number_format.hpp"
-#include "quadfault/reports/report_tables.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
+#include "quadfault/reports/detail/report_tables.hpp"
 
 namespace quadfault::reports::detail {
 namespace {

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "quadfault/reports/comparison.hpp"
-#include "quadfault/reports/report_json.hpp"
+#include "quadfault/reports/detail/report_json.hpp"
 
 namespace quadfault::reports::detail {
 

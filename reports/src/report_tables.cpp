@@ -1,9 +1,9 @@
-#include "quadfault/reports/report_tables.hpp"
+#include "quadfault/reports/detail/report_tables.hpp"
 
 #include <fmt/format.h>
 
 #include "quadfault/reports/metric_columns.hpp"
-#include "quadfault/reports/number_format.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
 
 namespace quadfault::reports {
 namespace {

@@ -16,7 +16,7 @@
 #include "quadfault/core/hover_reference.hpp"
 #include "quadfault/core/lissajous_reference.hpp"
 #include "quadfault/core/min_snap_reference.hpp"
-#include "quadfault/core/reference_feasibility.hpp"
+#include "quadfault/core/detail/reference_feasibility.hpp"
 #include "quadfault/core/validation.hpp"
 
 namespace qc = quadfault::core;

@@ -15,7 +15,7 @@
 #include "quadfault/faults/mocap_freeze.hpp"
 #include "quadfault/faults/position_bias.hpp"
 #include "quadfault/plant/flight.hpp"
-#include "quadfault/plant/motion_capture.hpp"
+#include "quadfault/plant/detail/motion_capture.hpp"
 
 namespace quadfault::faults {
 namespace {

@@ -1,8 +1,8 @@
-// The controller ranking of the matrix outputs (reports/matrix/include/quadfault/matrix/ranking.hpp)
+// The controller ranking of the matrix outputs (reports/matrix/include/quadfault/matrix/detail/ranking.hpp)
 // on hand-made cells whose ranks are worked out below.
 #include <gtest/gtest.h>
 
-#include "quadfault/matrix/ranking.hpp"
+#include "quadfault/matrix/detail/ranking.hpp"
 
 namespace quadfault::matrix {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "quadfault/matrix/sha256.hpp"
+#include "quadfault/matrix/detail/sha256.hpp"
 
 namespace quadfault::matrix {
 namespace {

@@ -5,7 +5,7 @@
 #include "quadfault/matrix/cell_runner.hpp"
 #include "quadfault/matrix/cells.hpp"
 #include "quadfault/matrix/matrix_parser.hpp"
-#include "quadfault/matrix/tracking_outputs.hpp"
+#include "quadfault/matrix/detail/tracking_outputs.hpp"
 
 namespace fs = std::filesystem;
 namespace qm = quadfault::matrix;

@@ -1,7 +1,7 @@
 // CommandLink: transport delay, FIFO order, losses, capacity.
 #include <gtest/gtest.h>
 
-#include "quadfault/plant/command_link.hpp"
+#include "quadfault/plant/detail/command_link.hpp"
 
 namespace quadfault::plant {
 namespace {

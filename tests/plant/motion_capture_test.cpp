@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "quadfault/plant/motion_capture.hpp"
+#include "quadfault/plant/detail/motion_capture.hpp"
 
 namespace quadfault::plant {
 namespace {

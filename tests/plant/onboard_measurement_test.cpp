@@ -12,7 +12,7 @@
 #include "quadfault/core/hover_reference.hpp"
 #include "quadfault/plant/flight.hpp"
 #include "quadfault/plant/rotor_model.hpp"
-#include "quadfault/plant/rotor_telemetry.hpp"
+#include "quadfault/plant/detail/rotor_telemetry.hpp"
 #include "fake_controllers.hpp"
 
 namespace quadfault::plant {

@@ -8,7 +8,7 @@
 #include <thread>
 #include <vector>
 
-#include "quadfault/reports/parallel_for.hpp"
+#include "quadfault/reports/detail/parallel_for.hpp"
 
 namespace quadfault::reports {
 namespace {

@@ -10,9 +10,9 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "quadfault/reports/gnuplot.hpp"
+#include "quadfault/reports/detail/gnuplot.hpp"
 #include "quadfault/reports/metric_columns.hpp"
-#include "quadfault/reports/number_format.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
 #include "quadfault/reports/report.hpp"
 #include "report_files.hpp"
 #include "synthetic_traces.hpp"

@@ -7,7 +7,7 @@
 
 #include "quadfault/reports/atomic_file.hpp"
 #include "quadfault/reports/claims.hpp"
-#include "quadfault/reports/number_format.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
 #include "quadfault/reports/table.hpp"
 
 namespace quadfault::reports {

@@ -8,9 +8,9 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
-#include "quadfault/reports/gnuplot.hpp"
+#include "quadfault/reports/detail/gnuplot.hpp"
 #include "quadfault/reports/metrics.hpp"
-#include "quadfault/reports/number_format.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
 #include "quadfault/reports/report.hpp"
 #include "report_files.hpp"
 #include "velocity_traces.hpp"

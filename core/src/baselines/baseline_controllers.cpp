@@ -1,4 +1,4 @@
-#include "quadfault/core/baselines/baseline_controllers.hpp"
+#include "quadfault/core/baselines/detail/baseline_controllers.hpp"
 
 #include <cmath>
 

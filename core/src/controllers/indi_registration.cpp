@@ -8,8 +8,8 @@
 // comparison of the inner loops alone.
 #include <memory>
 
-#include "quadfault/core/baselines/baseline_controllers.hpp"
-#include "quadfault/core/baselines/baseline_gains.hpp"
+#include "quadfault/core/baselines/detail/baseline_controllers.hpp"
+#include "quadfault/core/baselines/detail/baseline_gains.hpp"
 #include "quadfault/core/controller_registry.hpp"
 
 namespace quadfault::core::baselines {

@@ -2,8 +2,8 @@
 // px4_position_control.hpp, px4_attitude_control.hpp).
 #include <memory>
 
-#include "quadfault/core/baselines/baseline_controllers.hpp"
-#include "quadfault/core/baselines/baseline_gains.hpp"
+#include "quadfault/core/baselines/detail/baseline_controllers.hpp"
+#include "quadfault/core/baselines/detail/baseline_gains.hpp"
 #include "quadfault/core/controller_registry.hpp"
 
 namespace quadfault::core::baselines {

@@ -2,8 +2,8 @@
 // (core/include/quadfault/core/baselines/se3_geometric.hpp).
 #include <memory>
 
-#include "quadfault/core/baselines/baseline_controllers.hpp"
-#include "quadfault/core/baselines/baseline_gains.hpp"
+#include "quadfault/core/baselines/detail/baseline_controllers.hpp"
+#include "quadfault/core/baselines/detail/baseline_gains.hpp"
 #include "quadfault/core/controller_registry.hpp"
 
 namespace quadfault::core::baselines {

@@ -1,4 +1,4 @@
-#include "quadfault/matrix/tracking_outputs.hpp"
+#include "quadfault/matrix/detail/tracking_outputs.hpp"
 #include "quadfault/matrix/aggregate.hpp"
 
 #include <map>
@@ -8,16 +8,16 @@
 
 #include "quadfault/faults/fields.hpp"
 #include "quadfault/matrix/cell_runner.hpp"
-#include "quadfault/matrix/junit.hpp"
-#include "quadfault/matrix/ranking.hpp"
-#include "quadfault/matrix/robustness.hpp"
+#include "quadfault/matrix/detail/junit.hpp"
+#include "quadfault/matrix/detail/ranking.hpp"
+#include "quadfault/matrix/detail/robustness.hpp"
 #include "quadfault/matrix/runner.hpp"
 #include "quadfault/reports/atomic_file.hpp"
-#include "quadfault/reports/gnuplot.hpp"
+#include "quadfault/reports/detail/gnuplot.hpp"
 #include "quadfault/reports/metric_columns.hpp"
-#include "quadfault/reports/parallel_for.hpp"
+#include "quadfault/reports/detail/parallel_for.hpp"
 #include "quadfault/reports/report.hpp"
-#include "quadfault/reports/report_tables.hpp"
+#include "quadfault/reports/detail/report_tables.hpp"
 
 namespace quadfault::matrix {
 

@@ -1,4 +1,4 @@
-#include "quadfault/matrix/junit.hpp"
+#include "quadfault/matrix/detail/junit.hpp"
 
 #include <algorithm>
 

@@ -17,7 +17,7 @@
 
 #include "quadfault/core/validation.hpp"
 #include "quadfault/faults/catalog.hpp"
-#include "quadfault/faults/input_file.hpp"
+#include "quadfault/faults/detail/input_file.hpp"
 #include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/scenario_parameters.hpp"
 #include "quadfault/faults/scenario_parser.hpp"

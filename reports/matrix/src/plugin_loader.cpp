@@ -9,7 +9,7 @@
 #include <system_error>
 
 #include "quadfault/matrix/plugin.hpp"
-#include "quadfault/matrix/sha256.hpp"
+#include "quadfault/matrix/detail/sha256.hpp"
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/core/vehicle_params.hpp"
 

@@ -1,4 +1,4 @@
-#include "quadfault/matrix/ranking.hpp"
+#include "quadfault/matrix/detail/ranking.hpp"
 
 #include <algorithm>
 #include <fmt/format.h>
@@ -6,7 +6,7 @@
 
 #include "quadfault/faults/fault_spec.hpp"
 #include "quadfault/reports/metric_columns.hpp"
-#include "quadfault/reports/number_format.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
 
 namespace quadfault::matrix {
 

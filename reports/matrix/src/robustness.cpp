@@ -1,4 +1,4 @@
-#include "quadfault/matrix/robustness.hpp"
+#include "quadfault/matrix/detail/robustness.hpp"
 
 #include <fmt/format.h>
 
@@ -6,7 +6,7 @@
 
 #include "quadfault/faults/fields.hpp"
 #include "quadfault/reports/metric_columns.hpp"
-#include "quadfault/reports/number_format.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
 
 namespace quadfault::matrix {
 

@@ -12,7 +12,7 @@
 #include "quadfault/matrix/progress.hpp"
 #include "quadfault/plant/trace_csv.hpp"
 #include "quadfault/reports/atomic_file.hpp"
-#include "quadfault/reports/parallel_for.hpp"
+#include "quadfault/reports/detail/parallel_for.hpp"
 
 namespace quadfault::matrix {
 

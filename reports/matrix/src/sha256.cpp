@@ -1,6 +1,6 @@
 // SHA-256 as FIPS 180-4 section 6.2 states it: constants K (4.2.2), initial hash H(0) (5.3.3),
 // padding (5.1.1), message schedule and compression (6.2.2).
-#include "quadfault/matrix/sha256.hpp"
+#include "quadfault/matrix/detail/sha256.hpp"
 
 #include <array>
 #include <bit>

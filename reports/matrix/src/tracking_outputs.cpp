@@ -1,4 +1,4 @@
-#include "quadfault/matrix/tracking_outputs.hpp"
+#include "quadfault/matrix/detail/tracking_outputs.hpp"
 
 #include <fmt/format.h>
 
@@ -11,10 +11,10 @@
 #include "quadfault/matrix/cells.hpp"
 #include "quadfault/matrix/runner.hpp"
 #include "quadfault/reports/atomic_file.hpp"
-#include "quadfault/reports/gnuplot.hpp"
+#include "quadfault/reports/detail/gnuplot.hpp"
 #include "quadfault/reports/metric_columns.hpp"
-#include "quadfault/reports/number_format.hpp"
-#include "quadfault/reports/parallel_for.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
+#include "quadfault/reports/detail/parallel_for.hpp"
 #include "quadfault/reports/table.hpp"
 
 namespace quadfault::matrix {

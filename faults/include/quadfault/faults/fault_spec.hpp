@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "quadfault/faults/fault_types.hpp"
-#include "quadfault/faults/typed_variant.hpp"
+#include "quadfault/faults/detail/typed_variant.hpp"
 #include "quadfault/plant/flight.hpp"
 
 namespace quadfault::faults {

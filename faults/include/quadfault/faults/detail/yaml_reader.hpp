@@ -23,7 +23,7 @@
 
 #include "quadfault/core/types.hpp"
 #include "quadfault/faults/fields.hpp"
-#include "quadfault/faults/typed_variant.hpp"
+#include "quadfault/faults/detail/typed_variant.hpp"
 #include "quadfault/faults/scenario_error.hpp"
 
 namespace quadfault::faults::yaml {

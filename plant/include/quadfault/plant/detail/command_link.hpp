@@ -1,6 +1,7 @@
 #pragma once
 // The radio link from the ground station to the vehicle (section 5.3.1, model.md section 3): each
 // packet of the position controller arrives after a transport delay, in order.
+// Internal (detail/): the flight's data (plant/src/flight_data.hpp).
 #include <cstddef>
 #include <vector>
 

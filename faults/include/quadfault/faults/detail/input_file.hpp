@@ -1,6 +1,7 @@
 #pragma once
 // Reading an input file (scenario, matrix) for the strict readers: bounded in size, so that
 // `fly /dev/zero` or a huge file is a clear bad-input error (ScenarioError), not an exhausted memory.
+// Internal (detail/): the scenario and matrix readers.
 #include <cstddef>
 #include <filesystem>
 #include <string>

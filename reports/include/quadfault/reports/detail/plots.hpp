@@ -4,6 +4,7 @@
 // band widths around the target that holds every run's final window); for a spec measuring velocity
 // (Fig 8) the response is the velocity on the axis and the reference the velocity step; and
 // each observer's estimate against the true disturbance (dist_est_W_mps2 vs dist_true_W_mps2).
+// Internal (detail/): write_report.
 #include <filesystem>
 #include <string>
 #include <vector>

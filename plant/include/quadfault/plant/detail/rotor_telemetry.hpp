@@ -6,6 +6,7 @@
 //   y+ = y + (1 - e^(-dt/tau_t)) (Omega - y),
 // the exact response of tau_t y' = Omega - y to a held input, so a step reaches 1 - e^-1 = 63.2 %
 // after tau_t. tau_t = 0 reports the actual speeds.
+// Internal (detail/): the flight's data (plant/src/flight_data.hpp).
 #include "quadfault/core/types.hpp"
 
 namespace quadfault::plant {

@@ -1,6 +1,7 @@
 #pragma once
 // report.json: the whole comparison for machines. Schema (version kReportSchemaVersion) in
 // reports/SCHEMA.md; keys appear in a fixed order, numbers rounded by round_for_machines.
+// Internal (detail/): write_report.
 #include <string>
 #include <vector>
 

@@ -1,6 +1,7 @@
 #pragma once
 // The tables of a comparison report (see SCHEMA.md for the CSV columns). Each returns a Table for
 // to_markdown / to_csv, so the CLI can print the summary and the matrix runner can reuse them.
+// Internal (detail/): write_report and the matrix's outputs.
 #include <string>
 #include <vector>
 

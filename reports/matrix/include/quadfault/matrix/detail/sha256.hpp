@@ -1,5 +1,6 @@
 #pragma once
 // SHA-256 (FIPS 180-4) of a file's bytes: the plugin files' digests in a matrix's resume digest.
+// Internal (detail/): the plugin loader's digests.
 #include <filesystem>
 #include <string>
 #include <string_view>

@@ -2,6 +2,7 @@
 // Robustness curves: for a sweep, each controller's metric against the swept severity, and the
 // breaking point: the first severity (in sweep order) at which the controller leaves the settling
 // band (steady-state error above the scenario's band) or its flight does not complete.
+// Internal (detail/): the matrix's outputs (aggregate.cpp).
 #include <optional>
 #include <string>
 #include <vector>

@@ -7,6 +7,7 @@
 // one (aborted, never settled, n/a) share the ranks after them. A variant in which no controller has
 // a value is not counted. A controller's score is its mean rank over the counted variants; "best" is
 // how often its value was the smallest (ties included); the mean value is over its valued variants.
+// Internal (detail/): the matrix's outputs (aggregate.cpp).
 #include <string>
 #include <vector>
 

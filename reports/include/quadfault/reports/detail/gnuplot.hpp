@@ -1,5 +1,6 @@
 #pragma once
 // Runs gnuplot as an external program (Debian package gnuplot-nox; terminals svg and pngcairo).
+// Internal (detail/): write_report and the matrix's plots.
 #include <filesystem>
 #include <optional>
 #include <string>

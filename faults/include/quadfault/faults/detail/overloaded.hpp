@@ -1,5 +1,6 @@
 #pragma once
 // The usual std::visit helper: one callable from several lambdas.
+// Internal (detail/): scenario_flight.cpp.
 namespace quadfault::faults {
 
 template <class... F>

@@ -1,6 +1,7 @@
 #pragma once
 // Fixed number formatting for every table (fmt, locale-independent): the same double always gives
 // the same bytes.
+// Internal (detail/): the report's and the matrix's tables.
 #include <string>
 
 namespace quadfault::reports {

@@ -2,6 +2,7 @@
 // The registered gains of the three baselines (core/src/controllers/*_registration.cpp): named
 // after the source's parameters (PX4's MPC_* / MC_*, Lee's k_x, k_v, k_R, k_Omega), with the
 // sources' defaults, reflected by the one field mechanism (fields.hpp).
+// Internal (detail/): the baselines' registrations.
 #include <numbers>
 
 #include "quadfault/core/baselines/indi_attitude.hpp"

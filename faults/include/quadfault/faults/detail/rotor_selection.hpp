@@ -1,5 +1,6 @@
 #pragma once
 // Which rotors a rotor failure acts on: one (rotor_index 0..3, eq 1's order) or, when omitted, all four.
+// Internal (detail/): the rotor faults.
 #include <cstddef>
 #include <optional>
 

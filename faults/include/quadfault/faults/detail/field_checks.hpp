@@ -2,6 +2,7 @@
 // Checks every number() and vector() field of a fault's parameters against its FieldDoc range (the
 // parser checks the same at the field's node; this serves validate(), i.e. sweeps and code that
 // builds parameters directly). Fields of other kinds are the struct's own validate()'s business.
+// Internal (detail/): the fault types' validate().
 #include <cstdint>
 #include <optional>
 #include <span>

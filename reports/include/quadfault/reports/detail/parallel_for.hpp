@@ -1,6 +1,7 @@
 #pragma once
 // A worker pool for independent jobs: the matrix's cells and the output phase's plots (each plot is
 // its own gnuplot process, so drawing them one at a time leaves cores idle).
+// Internal (detail/): the matrix runner and the output phases.
 #include <cstddef>
 #include <functional>
 

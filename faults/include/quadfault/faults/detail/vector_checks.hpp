@@ -1,5 +1,6 @@
 #pragma once
 // Validation of vector fields, in the style of core/validation.hpp (key, value text, rule).
+// Internal (detail/): the readers of vector fields (faults, scenarios, trajectories).
 #include <string>
 #include <string_view>
 

@@ -1,6 +1,7 @@
 #pragma once
 // Variants whose alternatives carry their YAML name as kType (faults, references): the names, the
 // alternative of a name, the name of a value.
+// Internal (detail/): fault_spec.hpp and the readers.
 #include <cstddef>
 #include <string>
 #include <string_view>

@@ -2,6 +2,7 @@
 // Can the vehicle fly a reference within its input limits? Eq 9 needs the thrust acceleration
 // a_T = y_r'' - F0(y_r') (eq 10: gravity and drag at the reference velocity); its tilt from the
 // vertical is atan2(|a_T,xy|, a_T,z) and the thrust m |a_T|. Sampled at a fixed step over a span.
+// Internal (detail/): the trajectory readers' feasibility check.
 #include <string>
 
 #include "quadfault/core/nominal_model.hpp"

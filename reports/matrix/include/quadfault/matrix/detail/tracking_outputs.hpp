@@ -8,6 +8,7 @@
 //   tracking/<variant>.svg|png  the path in the horizontal plane per controller against the
 //                           reference, the altitude and the tracking error against time with the
 //                           fault onset (first seed of each study point; needs stored traces).
+// Internal (detail/): the matrix's outputs (aggregate.cpp).
 #include <filesystem>
 #include <string>
 #include <vector>

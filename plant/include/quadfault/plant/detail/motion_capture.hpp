@@ -1,6 +1,7 @@
 #pragma once
 // Motion capture and the ground station's state estimate (section 5.3.1): pose sampled at
 // mocap_hz with optional noise; velocity estimated from the pose samples.
+// Internal (detail/): the flight's data (plant/src/flight_data.hpp).
 #include <array>
 #include <memory>
 #include <random>

@@ -4,6 +4,7 @@
 // board. The adapters pass the attitude set-point as a quaternion (AttitudeCommand::from_attitude)
 // and read the measurement's quaternion and gyro; the torque laws allocate through
 // core/torque_allocation.hpp.
+// Internal (detail/): the baselines' registrations.
 #include <memory>
 
 #include "quadfault/core/baselines/indi_attitude.hpp"
