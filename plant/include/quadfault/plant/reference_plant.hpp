@@ -11,6 +11,7 @@
 
 #include "quadfault/core/detail/fixed_power.hpp"
 
+#include "quadfault/plant/detail/rigid_body.hpp"
 #include "quadfault/plant/perturbation.hpp"
 #include "quadfault/plant/plant_state.hpp"
 
@@ -21,7 +22,7 @@ namespace quadfault::plant {
 ///   loads at the step's mean speed: F_i = e_i kF Omega^eF, M_i = e_i kM Omega^eM   (eq 34-35)
 ///   U1 = sum F_i, U2 = (F4 - F2) L, U3 = (F3 - F1) L, U4 = M1 - M2 + M3 - M4      (eq 1)
 /// held over the step, then RK4 on the 13 rigid-body states (p, v of the combined centre of mass,
-/// q, omega_B):
+/// q, omega_B; plant/src/rigid_body_rk4.hpp, the four stages fused, in pairs of doubles):
 ///   p' = v,
 ///   M v' = R(q) (F_imb_x, F_imb_y, U1)_B - M g e_z - k m_d v_rel .* |v_rel|,  v_rel = v - wind  (eq 3),
 ///   q' = q (x) (0, omega_B) / 2,
@@ -48,15 +49,14 @@ class ReferencePlant {
   /// The 13 rigid-body states RK4 integrates: position (0-2, m) and velocity (3-5, m/s) of the
   /// combined centre of mass in the world frame, q_WB = (w, x, y, z) (6-9, unit between steps),
   /// omega_B (10-12, rad/s).
-  using BodyState = std::array<double, 13>;
+  using BodyState = detail::RigidBodyState;
   /// Mass, combined centre of mass (from the body origin) and inertia about it, body axes.
   struct Mass {
     double mass_kg = 0.0;
     double inv_mass_per_kg = 0.0;  ///< 1 / mass_kg
     core::Vec3 com_B_m = core::Vec3::Zero();
-    Mat3 inertia_B_kgm2 = Mat3::Identity();
-    Mat3 inertia_inv_B = Mat3::Identity();
-    bool principal_axes = true;  ///< both tensors diagonal (exactly: no products of inertia)
+    bool com_offset = false;  ///< com_B_m is not zero
+    detail::RigidBodyInertia inertia;
   };
 
  private:
@@ -65,12 +65,18 @@ class ReferencePlant {
 
   PlantConfig config_;
   core::FixedPower thrust_power_, torque_power_;  ///< Omega^eF, Omega^eM (eq 34-35)
-  double lag_decay_half_ = 0.0, lag_decay_ = 0.0;  ///< e^(-h/2/tau), e^(-h/tau)
-  double lag_mean_gain_ = 0.0;                      ///< tau (1 - e^(-h/tau)) / h: eq 2's mean over a step
+  /// Each rotor's lag over a step h: tau, e^(-h/2/tau), e^(-h/tau), tau (1 - e^(-h/tau)) / h (eq 2's
+  /// mean over a step).
+  struct RotorLag {
+    double tau_s[4], decay_half[4], decay[4], mean_gain[4];
+    void set(int rotor, double tau, double h) noexcept;
+  };
+  RotorLag nominal_lag_{};
   BodyState body_{};
   Mass mass_;
   core::Vec4 rotor_speed_rpm_ = core::Vec4::Zero();
   std::array<double, 4> phase_rad_{};               ///< imbalance phase of each rotor
+  double phase_per_rpm_ = 0.0;                      ///< rad turned per step at 1 RPM: 2 pi / 60 dt
   std::array<AttachedMass, VehicleCondition::kMaxAttached> payloads_{};
   int payload_count_ = 0;
   PlantState state_;
