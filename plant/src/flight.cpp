@@ -36,19 +36,28 @@ namespace {
 using detail::FlightData;
 using detail::TickPlan;
 
-/// Why the state counts as diverged (non-finite or runaway), if it does; a flip is judged apart.
-/// Every step's usual case first, in fewer operations: |pos|^2 and |vel|^2 below 0.98 of the
-/// limits squared (NaN and infinity fail the comparison; the margin covers the rounding of
+/// Every step's usual case in fewer operations than divergence(): |pos|^2 and |vel|^2 below 0.98 of
+/// the limits squared (NaN and infinity fail the comparison; the margin covers the rounding of
 /// norm() = sqrt(squaredNorm()) and of the squares) and a finite sum of R_WB and omega_B (an
-/// infinity or NaN in either makes the sum non-finite) pass the full check below, which decides
-/// everything else and words the message.
+/// infinity or NaN in either makes the sum non-finite). A state that passes is not diverged; one
+/// that fails goes to divergence(), which decides and words the message.
+class DivergenceScreen {
+ public:
+  explicit DivergenceScreen(const DivergenceLimits& limits) noexcept
+      : distance2_m2_(kMargin * limits.max_distance_m * limits.max_distance_m),
+        speed2_m2ps2_(kMargin * limits.max_speed_mps * limits.max_speed_mps) {}
+  [[nodiscard]] bool clearly_within(const PlantState& s) const noexcept {
+    return s.pos_W_m.squaredNorm() < distance2_m2_ && s.vel_W_mps.squaredNorm() < speed2_m2ps2_ &&
+           std::isfinite(s.R_WB.sum() + s.omega_B_radps.sum());
+  }
+
+ private:
+  static constexpr double kMargin = 0.98;
+  double distance2_m2_, speed2_m2ps2_;
+};
+
+/// Why the state counts as diverged (non-finite or runaway), if it does; a flip is judged apart.
 std::optional<std::string> divergence(const PlantState& s, const DivergenceLimits& limits) {
-  constexpr double kMargin = 0.98;
-  const double distance2_m2 = kMargin * limits.max_distance_m * limits.max_distance_m;
-  const double speed2_m2ps2 = kMargin * limits.max_speed_mps * limits.max_speed_mps;
-  if (s.pos_W_m.squaredNorm() < distance2_m2 && s.vel_W_mps.squaredNorm() < speed2_m2ps2 &&
-      std::isfinite(s.R_WB.sum() + s.omega_B_radps.sum()))
-    return std::nullopt;
   if (!s.pos_W_m.allFinite() || !s.vel_W_mps.allFinite() || !s.R_WB.allFinite() ||
       !s.omega_B_radps.allFinite())
     return std::string("non-finite state");
@@ -107,7 +116,13 @@ class FlightLoop {
  public:
   FlightLoop(const FlightModel& model, Plant& plant, FlightData& data, core::PositionController& position,
              core::AttitudeController& attitude)
-      : model_(model), ticks_(model), plant_(plant), data_(data), position_(position), attitude_(attitude) {}
+      : model_(model),
+        ticks_(model),
+        screen_(model.divergence),
+        plant_(plant),
+        data_(data),
+        position_(position),
+        attitude_(attitude) {}
 
   void run() {
     attitude_.reset();
@@ -205,10 +220,13 @@ class FlightLoop {
 
     const double end_s = static_cast<double>(k + 1) * ticks_.dt_s;
     const PlantState& after = plant_.state();
-    if (auto why = divergence(after, model_.divergence))
-      return fail(FlightOutcome::diverged, end_s, fmt::format("diverged at t = {:.6g} s: {}", end_s, *why));
+    if (!screen_.clearly_within(after)) {
+      if (auto why = divergence(after, model_.divergence))
+        return fail(FlightOutcome::diverged, end_s, fmt::format("diverged at t = {:.6g} s: {}", end_s, *why));
+    }
     data_.telemetry.update(plant_.state().rotor_speed_rpm);
-    if (!judge_ground(end_s, after, -vel_before.z())) return false;
+    // judge_ground acts only on a contact or a flipped attitude.
+    if ((after.ground_contact || after.R_WB(2, 2) < 0.0) && !judge_ground(end_s, after, -vel_before.z())) return false;
     if (next_is_traced)
       data_.dist_true_W_mps2 = true_disturbance(model_.vehicle, vel_before, plant_.state().vel_W_mps, ticks_.dt_s,
                                               data_.link.current(), yaw_before_rad);
@@ -243,6 +261,7 @@ class FlightLoop {
 
   const FlightModel& model_;
   const TickPlan ticks_;
+  const DivergenceScreen screen_;
   Plant& plant_;
   FlightData& data_;
   core::PositionController& position_;
