@@ -13,15 +13,15 @@ AttitudeCommand AttitudeCommand::from_euler(const Vec3& euler_des_rad, double th
 }
 
 AttitudeCommand AttitudeCommand::from_attitude(const Eigen::Quaterniond& q_WB_des, double thrust_N,
-                                               const Vec3& body_rate_ff_radps,
-                                               const Vec3& angular_accel_ff_radps2) noexcept {
+                                               const Vec3& body_rate_ff_Bd_radps,
+                                               const Vec3& angular_accel_ff_Bd_radps2) noexcept {
   AttitudeCommand c;
   c.q_WB_des_ = q_WB_des;
   c.quaternion_given_ = true;
   c.euler_des_rad_ = euler_from_quaternion(q_WB_des);
   c.thrust_N = thrust_N;
-  c.body_rate_ff_radps = body_rate_ff_radps;
-  c.angular_accel_ff_radps2 = angular_accel_ff_radps2;
+  c.body_rate_ff_Bd_radps = body_rate_ff_Bd_radps;
+  c.angular_accel_ff_Bd_radps2 = angular_accel_ff_Bd_radps2;
   return c;
 }
 
@@ -34,7 +34,7 @@ bool AttitudeCommand::all_finite() const noexcept {
   const bool rotation_finite =
       !quaternion_given_ || (q_WB_des_.coeffs().allFinite() && q_WB_des_.squaredNorm() > 0.0);
   return rotation_finite && euler_des_rad_.allFinite() &&
-         std::isfinite(thrust_N) && body_rate_ff_radps.allFinite() && angular_accel_ff_radps2.allFinite();
+         std::isfinite(thrust_N) && body_rate_ff_Bd_radps.allFinite() && angular_accel_ff_Bd_radps2.allFinite();
 }
 
 }  // namespace quadfault::core

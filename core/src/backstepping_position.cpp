@@ -41,11 +41,11 @@ BacksteppingPositionController::BacksteppingPositionController(std::string name,
 void BacksteppingPositionController::reset(const PositionMeasurement& initial) noexcept {
   observer_.reset(initial.vel_W_mps);
   pos_error_integral_m_s_.setZero();
-  z2_mps_.setZero();
+  z2_W_mps_.setZero();
 }
 
 Vec3 BacksteppingPositionController::disturbance_estimate_W_mps2() const noexcept {
-  return params_.use_observer ? observer_.last_estimate_mps2() : Vec3::Zero();
+  return params_.use_observer ? observer_.last_estimate_W_mps2() : Vec3::Zero();
 }
 
 bool BacksteppingPositionController::step(const PositionMeasurement& meas, const Reference& ref,
@@ -62,7 +62,7 @@ bool BacksteppingPositionController::step(const PositionMeasurement& meas, const
   const Vec3 alpha1 = (loop * (-c1p * z1 - c1i * pos_error_integral_m_s_).array()).matrix() + ref.vel_W_mps;  // eq 15
   const Vec3 z2 = x2 - alpha1;                                                                         // eq 13
   const Vec3 alpha1_dot = (loop * (-c1p * (x2 - ref.vel_W_mps) - c1i * z1).array()).matrix() + ref.acc_W_mps2;  // eq 16
-  const Vec3 drift = nominal_drift_mps2(nominal_, inverse_mass_per_kg_, x2);    // F0, eq 10
+  const Vec3 drift = nominal_drift_W_mps2(nominal_, inverse_mass_per_kg_, x2);  // F0, eq 10
   const Vec3 estimate = params_.use_observer ? observer_.estimate(x2) : Vec3::Zero();  // eq 19, 22
   const Vec3 thrust_acc = -params_.c2_per_s * z2 + alpha1_dot - drift - estimate;      // eq 21
 
@@ -74,7 +74,7 @@ bool BacksteppingPositionController::step(const PositionMeasurement& meas, const
   // The observer integrates the input actually applied (after the limits), model.md section 4.
   if (params_.use_observer) observer_.propagate(drift + inverse.applied_acc_W_mps2, dt_s);
   pos_error_integral_m_s_ += dt_s * (loop * z1.array()).matrix();
-  z2_mps_ = z2;
+  z2_W_mps_ = z2;
   cmd = inverse.command;
   return true;
 }

@@ -13,7 +13,7 @@ ReferenceDemand reference_demand(const ReferenceTrajectory& ref, double from_s, 
   for (long i = 0; i <= samples; ++i) {
     const double t_s = i == samples ? to_s : from_s + static_cast<double>(i) * step_s;
     const Reference r = ref.at(t_s);
-    const Vec3 thrust_acc = r.acc_W_mps2 - nominal_drift_mps2(vehicle, r.vel_W_mps);
+    const Vec3 thrust_acc = r.acc_W_mps2 - nominal_drift_W_mps2(vehicle, r.vel_W_mps);
     const double tilt_rad = std::atan2(thrust_acc.head<2>().norm(), thrust_acc.z());
     if (tilt_rad > d.peak_tilt_rad) {
       d.peak_tilt_rad = tilt_rad;

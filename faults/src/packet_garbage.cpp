@@ -42,8 +42,8 @@ void PacketGarbage::corrupt(double send_time_s, std::mt19937_64& rng, core::Atti
   core::Vec3 euler_rad = command.euler_rad();
   euler_rad[f == PacketGarbageParams::roll ? 0 : f == PacketGarbageParams::pitch ? 1 : 2] = value;
   core::AttitudeCommand garbled = core::AttitudeCommand::from_euler(euler_rad, command.thrust_N);
-  garbled.body_rate_ff_radps = command.body_rate_ff_radps;
-  garbled.angular_accel_ff_radps2 = command.angular_accel_ff_radps2;
+  garbled.body_rate_ff_Bd_radps = command.body_rate_ff_Bd_radps;
+  garbled.angular_accel_ff_Bd_radps2 = command.angular_accel_ff_Bd_radps2;
   command = garbled;
 }
 

@@ -83,7 +83,7 @@ core::Vec3 true_disturbance(const core::VehicleParams& nominal, const core::Vec3
   const core::Vec3 acc = (vel_after - vel_before) / dt_s;
   const core::Vec3 z_axis =
       rotation_from_euler(core::Vec3(executing.euler_rad().x(), executing.euler_rad().y(), yaw_rad)).col(2);
-  return acc - core::nominal_drift_mps2(nominal, 0.5 * (vel_before + vel_after)) -
+  return acc - core::nominal_drift_W_mps2(nominal, 0.5 * (vel_before + vel_after)) -
          executing.thrust_N / nominal.mass_kg * z_axis;
 }
 

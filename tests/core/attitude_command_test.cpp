@@ -41,7 +41,7 @@ TEST(AttitudeCommand, EulerCommandBecomesTheSameRotationAsAQuaternion) {
     // The Euler form is kept bit for bit (the paper's attitude law reads it), so is the thrust.
     ASSERT_EQ(cmd.euler_rad(), e);
     ASSERT_EQ(cmd.thrust_N, u1);
-    ASSERT_EQ(cmd.body_rate_ff_radps, qc::Vec3::Zero());
+    ASSERT_EQ(cmd.body_rate_ff_Bd_radps, qc::Vec3::Zero());
   }
   std::printf("from_euler: max element error of R_WB against the angle-axis product and eq 4: %.2e\n", worst);
   EXPECT_LT(worst, 1e-14);
@@ -64,8 +64,8 @@ TEST(AttitudeCommand, QuaternionCommandKeepsItsAttitudeAndFeedForward) {
   const qc::Vec3 rate(0.1, -0.2, 0.3), accel(1.0, 2.0, -3.0);
   const qc::AttitudeCommand cmd = qc::AttitudeCommand::from_attitude(q, 5.0, rate, accel);
   EXPECT_EQ(cmd.attitude().coeffs(), q.coeffs());
-  EXPECT_EQ(cmd.body_rate_ff_radps, rate);
-  EXPECT_EQ(cmd.angular_accel_ff_radps2, accel);
+  EXPECT_EQ(cmd.body_rate_ff_Bd_radps, rate);
+  EXPECT_EQ(cmd.angular_accel_ff_Bd_radps2, accel);
   EXPECT_EQ(cmd.thrust_N, 5.0);
   // Its Euler form is the same rotation (ZYX angles of q, within rounding).
   EXPECT_LT((qc::rotation_from_euler(cmd.euler_rad()) - q.toRotationMatrix()).cwiseAbs().maxCoeff(), 1e-15);

@@ -39,7 +39,7 @@ TEST(BacksteppingLaw, FirstStepMatchesEq13To21) {
   EXPECT_NEAR(cmd.thrust_N, 0.547 * az, 1e-9);
   EXPECT_NEAR(cmd.euler_rad().y(), ax / az, 1e-9);
   EXPECT_NEAR(cmd.euler_rad().x(), 0.0, 1e-12);
-  EXPECT_NEAR((ctl.last_velocity_error_mps() - qc::Vec3(-0.8, 0, -1.1)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR((ctl.last_velocity_error_W_mps() - qc::Vec3(-0.8, 0, -1.1)).norm(), 0.0, 1e-12);
 }
 
 TEST(BacksteppingLaw, IntegralEntersAtTheSecondStep) {

@@ -91,8 +91,8 @@ TEST(Px4Position, OneStepOfOneMetreAlongXMatchesHandValues) {
   EXPECT_NEAR(out.thrust_N, 5.446983044016, 1e-9);
   EXPECT_NEAR(out.q_sp_WB.angularDistance(about(qc::Vec3::UnitY(), 0.172577961232)), 0.0, 1e-9);
   // (P6) i_v,x = 0.4 * 0.95 * 0.02 = 0.0076 (no saturation, so (P5) removes nothing).
-  EXPECT_NEAR(pc.velocity_integral_mps2().x(), 0.0076, 1e-15);
-  EXPECT_EQ(pc.velocity_integral_mps2().z(), 0.0);
+  EXPECT_NEAR(pc.velocity_integral_W_mps2().x(), 0.0076, 1e-15);
+  EXPECT_EQ(pc.velocity_integral_W_mps2().z(), 0.0);
 }
 
 TEST(Px4Position, TiltLimitAndHorizontalTrackingAntiWindup) {
@@ -106,7 +106,7 @@ TEST(Px4Position, TiltLimitAndHorizontalTrackingAntiWindup) {
   // e_v,x = 9.5 - (2 / 1.8)(17.1 - 9.81) = 1.4, i_v,x = 0.4 * 1.4 * 0.02 = 0.0112.
   EXPECT_NEAR(out.q_sp_WB.angularDistance(about(qc::Vec3::UnitY(), std::numbers::pi / 4)), 0.0, 1e-12);
   EXPECT_NEAR(out.thrust_N, kMass * kG * std::numbers::sqrt2, 1e-12);
-  EXPECT_NEAR(pc.velocity_integral_mps2().x(), 0.0112, 1e-15);
+  EXPECT_NEAR(pc.velocity_integral_W_mps2().x(), 0.0112, 1e-15);
 }
 
 TEST(Px4Position, VerticalAntiWindupAtMinimumThrust) {
@@ -117,7 +117,7 @@ TEST(Px4Position, VerticalAntiWindupAtMinimumThrust) {
   ASSERT_TRUE(pc.update(in, 0.02, out));
   // v_sp,z = -1.5 (MPC_Z_VEL_MAX_DN), a_z = -6, t = 3.81 / 9.81 th = 0.0915 < 0.12 = t_min with
   // e_v,z < 0: (P4) freezes the integral and the thrust is t_min T_max = 2.733471 N.
-  EXPECT_EQ(pc.velocity_integral_mps2().z(), 0.0);
+  EXPECT_EQ(pc.velocity_integral_W_mps2().z(), 0.0);
   EXPECT_NEAR(out.thrust_N, 0.12 * max_thrust_N(), 1e-12);
 }
 
@@ -127,7 +127,7 @@ TEST(Px4Position, RejectsNonFiniteInputLeavingStateAndOutput) {
   in.pos_sp_W_m = qc::Vec3(1, 0, 0);
   qb::Px4PositionOutput out;
   ASSERT_TRUE(pc.update(in, 0.02, out));
-  const qc::Vec3 integral = pc.velocity_integral_mps2();
+  const qc::Vec3 integral = pc.velocity_integral_W_mps2();
   const double thrust = out.thrust_N;
   for (double* field : {&in.pos_W_m.x(), &in.vel_W_mps.y(), &in.pos_sp_W_m.z(), &in.vel_ff_W_mps.x(), &in.acc_ff_W_mps2.y(),
                         &in.yaw_sp_rad, &in.yawspeed_ff_radps}) {
@@ -137,7 +137,7 @@ TEST(Px4Position, RejectsNonFiniteInputLeavingStateAndOutput) {
     *field = saved;
   }
   EXPECT_FALSE(pc.update(in, 0.0, out));
-  EXPECT_EQ(pc.velocity_integral_mps2(), integral);
+  EXPECT_EQ(pc.velocity_integral_W_mps2(), integral);
   EXPECT_EQ(out.thrust_N, thrust);
 }
 
@@ -360,7 +360,7 @@ TEST(Indi, RollErrorGivesTheHandDerivedSpeedIncrement) {
   // dF/dOmega = 1.37 * 2.56e-5 * 2784.75^0.37 = 6.59981e-4 N/RPM; roll row L/Jx (dF4 - dF2):
   // by symmetry dOmega4 = -dOmega2 = nu / (2 (0.2 / 0.0033) 6.59981e-4) = 68.0017 RPM, rotors 1, 3
   // unchanged (pitch, yaw and thrust rows need no increment to first order).
-  EXPECT_NEAR(out.nu_radps2.x(), 544.0 * 2.0 * std::sin(0.005), 1e-12);
+  EXPECT_NEAR(out.nu_B_radps2.x(), 544.0 * 2.0 * std::sin(0.005), 1e-12);
   EXPECT_NEAR(out.rotor_speed_rpm[3] - hover_rpm, 68.0017056, 1e-6);
   EXPECT_NEAR(out.rotor_speed_rpm[1] - hover_rpm, -68.0017056, 1e-6);
   EXPECT_NEAR(out.rotor_speed_rpm[0] - hover_rpm, 0.0, 1e-9);
@@ -383,7 +383,7 @@ TEST(Indi, IncrementCancelsAMeasuredAngularAcceleration) {
     in.omega_ff_B_radps.x() = in.gyro_B_radps.x();  // rate damping off for this check
     ASSERT_TRUE(indi.update(in, 0.002, out));
   }
-  EXPECT_NEAR(out.angular_accel_f_radps2.x(), d, 1e-9);
+  EXPECT_NEAR(out.angular_accel_f_B_radps2.x(), d, 1e-9);
   const double expected = -d / (2.0 * (0.2 / 0.0033) * 6.599806959168e-4);
   EXPECT_NEAR(out.rotor_speed_rpm[3] - hover_rpm, expected, 1e-6);
   EXPECT_NEAR(out.rotor_speed_rpm[1] - hover_rpm, -expected, 1e-6);
@@ -548,18 +548,18 @@ TEST(RegisteredBaselines, Se3SendsItsFlatnessRatesAndTracksThemOnBoard) {
   const Eigen::Matrix3d r = now.attitude().toRotationMatrix();
   const Eigen::Matrix3d s = r.transpose() * (command_at(t + h).attitude().toRotationMatrix() -
                                              command_at(t - h).attitude().toRotationMatrix()) / (2 * h);
-  EXPECT_NEAR((now.body_rate_ff_radps - qc::Vec3(s(2, 1), s(0, 2), s(1, 0))).norm(), 0.0, 1e-7);
-  const qc::Vec3 alpha_numeric = (command_at(t + h).body_rate_ff_radps - command_at(t - h).body_rate_ff_radps) / (2 * h);
-  EXPECT_NEAR((now.angular_accel_ff_radps2 - alpha_numeric).norm(), 0.0, 1e-6);
-  EXPECT_GT(now.body_rate_ff_radps.norm(), 0.2);
+  EXPECT_NEAR((now.body_rate_ff_Bd_radps - qc::Vec3(s(2, 1), s(0, 2), s(1, 0))).norm(), 0.0, 1e-7);
+  const qc::Vec3 alpha_numeric = (command_at(t + h).body_rate_ff_Bd_radps - command_at(t - h).body_rate_ff_Bd_radps) / (2 * h);
+  EXPECT_NEAR((now.angular_accel_ff_Bd_radps2 - alpha_numeric).norm(), 0.0, 1e-6);
+  EXPECT_GT(now.body_rate_ff_Bd_radps.norm(), 0.2);
 
   qc::AttitudeMeasurement at_command;
   at_command.q_WB = now.attitude();
-  at_command.gyro_B_radps = now.body_rate_ff_radps;
+  at_command.gyro_B_radps = now.body_rate_ff_Bd_radps;
   qc::RotorSpeedCommand rotors;
   ASSERT_TRUE(se3.attitude->step(at_command, now, 0.002, rotors));
-  const qc::Vec3& om = now.body_rate_ff_radps;
-  const qc::Vec3 tau = v.inertia_kgm2.cwiseProduct(now.angular_accel_ff_radps2) + om.cross(v.inertia_kgm2.cwiseProduct(om));
+  const qc::Vec3& om = now.body_rate_ff_Bd_radps;
+  const qc::Vec3 tau = v.inertia_kgm2.cwiseProduct(now.angular_accel_ff_Bd_radps2) + om.cross(v.inertia_kgm2.cwiseProduct(om));
   const qc::Vec4 expected = qc::TorqueAllocation(v, kRotor).allocate(now.thrust_N, tau).speed_rpm;
   EXPECT_LT((rotors.speed_rpm - expected).cwiseAbs().maxCoeff(), 1e-9) << rotors.speed_rpm.transpose();
 }
@@ -615,7 +615,7 @@ TEST(RegisteredBaselines, PidSendsTheYawRateAndAddsItAboutWorldZOnBoard) {
   qc::AttitudeCommand cmd;
   ASSERT_TRUE(pid.position->step(m, ref, 0.02, cmd));
   const qc::Vec3 expected_ff = cmd.attitude().conjugate() * qc::Vec3(0.0, 0.0, 0.5);
-  EXPECT_LT((cmd.body_rate_ff_radps - expected_ff).norm(), 1e-15);
+  EXPECT_LT((cmd.body_rate_ff_Bd_radps - expected_ff).norm(), 1e-15);
   EXPECT_GT(expected_ff.head<2>().norm(), 0.01);  // tilted: not only body z
 
   qc::AttitudeMeasurement at_command;

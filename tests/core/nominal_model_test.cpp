@@ -12,7 +12,7 @@ TEST(NominalModel, DriftIsDragAndGravity) {
   // F0 = -(0.017*1*1, 0.017*(-2)*2, 0.017*0.5*0.5)/0.547 - (0, 0, 9.81)
   //    = (-0.0310786, 0.1243144, -0.0077697 - 9.81).
   const qc::VehicleParams v;
-  const qc::Vec3 f0 = qc::nominal_drift_mps2(v, qc::Vec3(1.0, -2.0, 0.5));
+  const qc::Vec3 f0 = qc::nominal_drift_W_mps2(v, qc::Vec3(1.0, -2.0, 0.5));
   EXPECT_NEAR(f0.x(), -0.017 / 0.547, 1e-12);
   EXPECT_NEAR(f0.y(), 0.068 / 0.547, 1e-12);
   EXPECT_NEAR(f0.z(), -0.00425 / 0.547 - 9.81, 1e-12);

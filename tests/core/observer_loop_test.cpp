@@ -62,13 +62,13 @@ TEST_P(ObserverBandwidth, EstimateIsFirstOrderLowPassOfTheDisturbance) {
   const auto samples = loop.run(ctl, hold, 6.0 / lambda, qc::Vec3(0, 0, 1));
   for (const auto& s : samples) {
     const double k = std::round(s.t_s / 0.02);
-    ASSERT_NEAR(s.estimate_mps2.z(), w.z() * (1.0 - std::pow(1.0 - lambda * 0.02, k)), 1e-9);
-    ASSERT_NEAR(s.estimate_mps2.z(), w.z() * (1.0 - std::exp(-lambda * s.t_s)), 0.02 * std::abs(w.z()))
+    ASSERT_NEAR(s.estimate_W_mps2.z(), w.z() * (1.0 - std::pow(1.0 - lambda * 0.02, k)), 1e-9);
+    ASSERT_NEAR(s.estimate_W_mps2.z(), w.z() * (1.0 - std::exp(-lambda * s.t_s)), 0.02 * std::abs(w.z()))
         << "t = " << s.t_s;
   }
   // One time constant: 63.2 % of w.
   const auto at_tau = samples[static_cast<std::size_t>(std::lround(1.0 / lambda / 0.02))];
-  EXPECT_NEAR(at_tau.estimate_mps2.z() / w.z(), 1.0 - std::exp(-1.0), 0.01);
+  EXPECT_NEAR(at_tau.estimate_W_mps2.z() / w.z(), 1.0 - std::exp(-1.0), 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(PaperAndFaster, ObserverBandwidth, ::testing::Values(0.5, 1.0, 2.0));
@@ -97,7 +97,7 @@ TEST(Observer, VelocityErrorFollowsEq30) {
     meas.vel_W_mps = vel;
     qc::AttitudeCommand cmd;
     ASSERT_TRUE(ctl.step(meas, climb.at(t), 0.001, cmd));
-    const qc::Vec3 z2 = ctl.last_velocity_error_mps();
+    const qc::Vec3 z2 = ctl.last_velocity_error_W_mps();
     const bool around_jump = std::abs(t - 0.5) < 0.0025;
     if (k > 0 && !around_jump) worst = std::max(worst, ((z2 - prev_z2) / 0.001 - prev_rhs).norm());
     prev_rhs = -5.0 * z2 + w - ctl.disturbance_estimate_W_mps2();
@@ -118,10 +118,10 @@ TEST(Observer, SaturatesAtMwWithAntiWindup) {
   qc::BacksteppingPositionController ctl("dob", loop.vehicle, qc::BacksteppingParams{});
   const qc::StepReference hold(qc::Vec3(0, 0, 1), qc::Vec3(0, 0, 1), 0.0);
   const auto samples = loop.run(ctl, hold, 8.0, qc::Vec3(0, 0, 1));
-  for (const auto& s : samples) ASSERT_LE(s.estimate_mps2.cwiseAbs().maxCoeff(), 5.0 + 1e-12);
-  EXPECT_DOUBLE_EQ(samples[199].estimate_mps2.z(), -5.0);  // t = 3.98 s
-  EXPECT_NEAR(samples[201].estimate_mps2.z(), -4.9, 1e-6);  // t = 4.02 s
-  EXPECT_NEAR(samples[250].estimate_mps2.z(), -5.0 * std::pow(0.98, 50), 1e-6);  // t = 5 s
+  for (const auto& s : samples) ASSERT_LE(s.estimate_W_mps2.cwiseAbs().maxCoeff(), 5.0 + 1e-12);
+  EXPECT_DOUBLE_EQ(samples[199].estimate_W_mps2.z(), -5.0);  // t = 3.98 s
+  EXPECT_NEAR(samples[201].estimate_W_mps2.z(), -4.9, 1e-6);  // t = 4.02 s
+  EXPECT_NEAR(samples[250].estimate_W_mps2.z(), -5.0 * std::pow(0.98, 50), 1e-6);  // t = 5 s
 }
 
 TEST(PaperClaim, PlainBacksteppingLeavesSteadyStateErrorTheObserverRemoves) {

@@ -15,8 +15,8 @@ struct LoopSample {
   double t_s = 0.0;
   Vec3 pos_W_m = Vec3::Zero();
   Vec3 vel_W_mps = Vec3::Zero();
-  Vec3 estimate_mps2 = Vec3::Zero();  ///< w~ used at this step
-  Vec3 disturbance_mps2 = Vec3::Zero();  ///< the true w(t) applied during this step
+  Vec3 estimate_W_mps2 = Vec3::Zero();  ///< w~ used at this step
+  Vec3 disturbance_W_mps2 = Vec3::Zero();  ///< the true w(t) applied during this step
 };
 
 struct PointMassLoop {

@@ -16,8 +16,8 @@ bool finite(const AttitudeMeasurement& m) noexcept {
 /// The command over the link: the attitude set-point as given, the collective thrust and the
 /// body-rate / angular-acceleration feed-forward (zero when the law has none).
 bool to_command(const Eigen::Quaterniond& q, double thrust_N, AttitudeCommand& cmd,
-                const Vec3& rate_ff_radps = Vec3::Zero(), const Vec3& accel_ff_radps2 = Vec3::Zero()) noexcept {
-  const AttitudeCommand c = AttitudeCommand::from_attitude(q, thrust_N, rate_ff_radps, accel_ff_radps2);
+                const Vec3& rate_ff_Bd_radps = Vec3::Zero(), const Vec3& accel_ff_Bd_radps2 = Vec3::Zero()) noexcept {
+  const AttitudeCommand c = AttitudeCommand::from_attitude(q, thrust_N, rate_ff_Bd_radps, accel_ff_Bd_radps2);
   if (!c.all_finite()) return false;
   cmd = c;
   return true;
@@ -78,7 +78,7 @@ bool PidAttitudeController::step(const AttitudeMeasurement& meas, const Attitude
   in.q_sp_WB = cmd.attitude();
   // The world-z yaw rate back from the feed-forward (the z component of R_d Omega_ff; exact for
   // what PidPositionController sends), as PX4's (A3) takes it.
-  in.yawspeed_ff_radps = (cmd.attitude() * cmd.body_rate_ff_radps).z();
+  in.yawspeed_ff_radps = (cmd.attitude() * cmd.body_rate_ff_Bd_radps).z();
   in.saturated_positive = last_.saturated_positive;
   in.saturated_negative = last_.saturated_negative;
   Px4AttitudeOutput torque;
@@ -126,8 +126,8 @@ bool Se3AttitudeController::step(const AttitudeMeasurement& meas, const Attitude
   in.gyro_B_radps = meas.gyro_B_radps;
   in.q_d_WB = cmd.attitude();
   in.thrust_N = cmd.thrust_N;
-  in.omega_d_B_radps = cmd.body_rate_ff_radps;
-  in.omega_dot_d_B_radps2 = cmd.angular_accel_ff_radps2;
+  in.omega_d_B_radps = cmd.body_rate_ff_Bd_radps;
+  in.omega_dot_d_B_radps2 = cmd.angular_accel_ff_Bd_radps2;
   Se3AttitudeOutput u;
   if (!law_.update(in, u)) return false;
   out.speed_rpm = allocation_.allocate(u.thrust_N, u.torque_B_Nm).speed_rpm;
@@ -151,8 +151,8 @@ bool IndiAttitudeController::step(const AttitudeMeasurement& meas, const Attitud
   // R^T R_d Omega_d' - Omega x (R^T R_d Omega_d) (Lee et al. 2010 eq 16's feed-forward terms).
   const Eigen::Matrix3d rt_rd = meas.q_WB.normalized().toRotationMatrix().transpose() *
                                 cmd.attitude().normalized().toRotationMatrix();
-  in.omega_ff_B_radps = rt_rd * cmd.body_rate_ff_radps;
-  in.omega_dot_ff_B_radps2 = rt_rd * cmd.angular_accel_ff_radps2 - meas.gyro_B_radps.cross(in.omega_ff_B_radps);
+  in.omega_ff_B_radps = rt_rd * cmd.body_rate_ff_Bd_radps;
+  in.omega_dot_ff_B_radps2 = rt_rd * cmd.angular_accel_ff_Bd_radps2 - meas.gyro_B_radps.cross(in.omega_ff_B_radps);
   IndiOutput u;
   if (!law_.update(in, dt_s, u)) return false;
   out.speed_rpm = u.rotor_speed_rpm;

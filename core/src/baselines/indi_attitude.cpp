@@ -90,8 +90,8 @@ bool IndiAttitude::update(const IndiInput& in, double dt_s, IndiOutput& out) noe
   rotor_filter_ = rotor_filter;
   started_ = true;
   out.rotor_speed_rpm = u_c;
-  out.nu_radps2 = nu;
-  out.angular_accel_f_radps2 = accel_f;
+  out.nu_B_radps2 = nu;
+  out.angular_accel_f_B_radps2 = accel_f;
   return true;
 }
 

@@ -23,7 +23,7 @@ class BacksteppingPositionController final : public PositionController {
   [[nodiscard]] Vec3 disturbance_estimate_W_mps2() const noexcept override;
 
   /// The velocity error z2 of the last step (eq 13), for tests of eq 30.
-  [[nodiscard]] const Vec3& last_velocity_error_mps() const noexcept { return z2_mps_; }
+  [[nodiscard]] const Vec3& last_velocity_error_W_mps() const noexcept { return z2_W_mps_; }
 
  private:
   std::string name_;
@@ -32,7 +32,7 @@ class BacksteppingPositionController final : public PositionController {
   BacksteppingParams params_;
   DisturbanceObserver observer_;
   Vec3 pos_error_integral_m_s_ = Vec3::Zero();  ///< int(z1) dt of eq 15 (m s)
-  Vec3 z2_mps_ = Vec3::Zero();
+  Vec3 z2_W_mps_ = Vec3::Zero();
 };
 
 }  // namespace quadfault::core

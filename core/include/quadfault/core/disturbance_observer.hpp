@@ -17,27 +17,27 @@ class DisturbanceObserver {
 
   /// v^(0) = x2(0): the estimate starts at zero.
   void reset(const Vec3& vel_W_mps) noexcept {
-    vel_pred_mps_ = vel_W_mps;
-    estimate_mps2_.setZero();
+    vel_pred_W_mps_ = vel_W_mps;
+    estimate_W_mps2_.setZero();
   }
   /// The estimate w~ for the current velocity x2, clipped to Mw (eq 22), with anti-windup.
   const Vec3& estimate(const Vec3& vel_W_mps) noexcept {
-    estimate_mps2_ = (bandwidth_radps_ * (vel_W_mps - vel_pred_mps_)).cwiseMax(-limit_mps2_).cwiseMin(limit_mps2_);
-    vel_pred_mps_ = vel_W_mps - inverse_bandwidth_s_ * estimate_mps2_;
-    return estimate_mps2_;
+    estimate_W_mps2_ = (bandwidth_radps_ * (vel_W_mps - vel_pred_W_mps_)).cwiseMax(-limit_mps2_).cwiseMin(limit_mps2_);
+    vel_pred_W_mps_ = vel_W_mps - inverse_bandwidth_s_ * estimate_W_mps2_;
+    return estimate_W_mps2_;
   }
   /// Integrates v^ over dt_s with the nominal acceleration of the input actually applied.
-  void propagate(const Vec3& nominal_acc_mps2, double dt_s) noexcept {
-    vel_pred_mps_ += dt_s * (nominal_acc_mps2 + estimate_mps2_);
+  void propagate(const Vec3& nominal_acc_W_mps2, double dt_s) noexcept {
+    vel_pred_W_mps_ += dt_s * (nominal_acc_W_mps2 + estimate_W_mps2_);
   }
-  [[nodiscard]] const Vec3& last_estimate_mps2() const noexcept { return estimate_mps2_; }
+  [[nodiscard]] const Vec3& last_estimate_W_mps2() const noexcept { return estimate_W_mps2_; }
 
  private:
   double bandwidth_radps_;
   double inverse_bandwidth_s_;  ///< 1 / lambda: a product instead of a division in the hot step
   double limit_mps2_;
-  Vec3 vel_pred_mps_ = Vec3::Zero();
-  Vec3 estimate_mps2_ = Vec3::Zero();
+  Vec3 vel_pred_W_mps_ = Vec3::Zero();
+  Vec3 estimate_W_mps2_ = Vec3::Zero();
 };
 
 }  // namespace quadfault::core

@@ -10,7 +10,7 @@ namespace quadfault::core {
 
 /// Eq 10: F0(x) = -(1/m) (kx x'|x'|, ky y'|y'|, kz z'|z'| + m g), m/s^2, with 1/m given
 /// (inverse_mass_per_kg = 1 / v.mass_kg: a product instead of a division in the hot step).
-[[nodiscard]] inline Vec3 nominal_drift_mps2(const VehicleParams& v, double inverse_mass_per_kg,
+[[nodiscard]] inline Vec3 nominal_drift_W_mps2(const VehicleParams& v, double inverse_mass_per_kg,
                                              const Vec3& vel_W_mps) noexcept {
   Vec3 a = -inverse_mass_per_kg * (v.drag_coeff_kgpm.array() * vel_W_mps.array() * vel_W_mps.array().abs()).matrix();
   a.z() -= v.gravity_mps2;
@@ -18,8 +18,8 @@ namespace quadfault::core {
 }
 
 /// Eq 10: F0(x) = -(1/m) (kx x'|x'|, ky y'|y'|, kz z'|z'| + m g), m/s^2.
-[[nodiscard]] inline Vec3 nominal_drift_mps2(const VehicleParams& v, const Vec3& vel_W_mps) noexcept {
-  return nominal_drift_mps2(v, 1.0 / v.mass_kg, vel_W_mps);
+[[nodiscard]] inline Vec3 nominal_drift_W_mps2(const VehicleParams& v, const Vec3& vel_W_mps) noexcept {
+  return nominal_drift_W_mps2(v, 1.0 / v.mass_kg, vel_W_mps);
 }
 
 /// Limits the inversion respects; the applied input is what these limits let through.
@@ -50,7 +50,7 @@ struct NominalInverse {
 /// Limits are applied to U1 first, then to the angles; applied_acc_W_mps2 is eq 9 evaluated with the
 /// clamped values, so it equals a (to rounding) when no limit is active.
 [[nodiscard]] inline NominalInverse invert_nominal(const VehicleParams& v, const InputLimits& limits,
-                                                   const Vec3& thrust_acc_mps2, double sin_psi,
+                                                   const Vec3& thrust_acc_W_mps2, double sin_psi,
                                                    double cos_psi, double cos_tilt,
                                                    double yaw_cmd_rad) noexcept {
   NominalInverse out;
@@ -58,7 +58,7 @@ struct NominalInverse {
   // Eq 9, z row: U1 cos(phi) cos(theta) = m a_z. One packed division gives a_z / cos_tilt (U1 / m)
   // and cos_tilt / a_z (m / U1) together, so that no division waits for another.
   const Eigen::Array2d quotients =
-      Eigen::Array2d(thrust_acc_mps2.z(), cos_tilt) / Eigen::Array2d(cos_tilt, thrust_acc_mps2.z());
+      Eigen::Array2d(thrust_acc_W_mps2.z(), cos_tilt) / Eigen::Array2d(cos_tilt, thrust_acc_W_mps2.z());
   const double thrust_raw_N = m * quotients[0];
   const double thrust_N = std::clamp(thrust_raw_N, limits.min_thrust_N, limits.max_thrust_N);
   // Eq 9, x and y rows solved for (theta, phi); with no thrust the angles are free: keep level.
@@ -66,8 +66,8 @@ struct NominalInverse {
   const bool thrust_free = thrust_N == thrust_raw_N && thrust_N > 0.0;
   const double thrust_acc = thrust_free ? quotients[0] : thrust_N / m;
   const double inv_thrust = thrust_free ? quotients[1] : (thrust_N > 0.0 ? m / thrust_N : 0.0);
-  const double pitch_raw = inv_thrust * (thrust_acc_mps2.x() * cos_psi + thrust_acc_mps2.y() * sin_psi);
-  const double roll_raw = inv_thrust * (thrust_acc_mps2.x() * sin_psi - thrust_acc_mps2.y() * cos_psi);
+  const double pitch_raw = inv_thrust * (thrust_acc_W_mps2.x() * cos_psi + thrust_acc_W_mps2.y() * sin_psi);
+  const double roll_raw = inv_thrust * (thrust_acc_W_mps2.x() * sin_psi - thrust_acc_W_mps2.y() * cos_psi);
   const double pitch = std::clamp(pitch_raw, -limits.max_tilt_rad, limits.max_tilt_rad);
   const double roll = std::clamp(roll_raw, -limits.max_tilt_rad, limits.max_tilt_rad);
   out.command = AttitudeCommand::from_euler(Vec3(roll, pitch, yaw_cmd_rad), thrust_N);

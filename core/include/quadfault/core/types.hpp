@@ -41,8 +41,8 @@ struct AttitudeCommand {
   [[nodiscard]] static AttitudeCommand from_euler(const Vec3& euler_des_rad, double thrust_N) noexcept;
   /// body_rate_ff / angular_accel_ff: Omega_d and Omega_d' (see the members), zero when unknown.
   [[nodiscard]] static AttitudeCommand from_attitude(const Eigen::Quaterniond& q_WB_des, double thrust_N,
-                                                     const Vec3& body_rate_ff_radps = Vec3::Zero(),
-                                                     const Vec3& angular_accel_ff_radps2 = Vec3::Zero()) noexcept;
+                                                     const Vec3& body_rate_ff_Bd_radps = Vec3::Zero(),
+                                                     const Vec3& angular_accel_ff_Bd_radps2 = Vec3::Zero()) noexcept;
 
   /// R_WB_des as a unit quaternion (from_attitude: as given; from_euler: made from the angles,
   /// quaternion_from_euler of attitude_kinematics.hpp, on each call).
@@ -61,12 +61,12 @@ struct AttitudeCommand {
 
  public:
   double thrust_N = 0.0;  ///< U1 of eq 11: collective thrust along the body Z axis, N
-  /// Omega_d: the desired body rates, rad/s, in the desired body frame (R_WB_des' = R_WB_des
+  /// Omega_d: the desired body rates, rad/s, in the desired body frame Bd (R_WB_des' = R_WB_des
   /// [Omega_d]x, Lee et al. 2010 eq 20); a law tracking them at attitude R_WB uses
   /// R_WB^T R_WB_des Omega_d (Lee eq 22).
-  Vec3 body_rate_ff_radps = Vec3::Zero();
+  Vec3 body_rate_ff_Bd_radps = Vec3::Zero();
   /// Omega_d': its time derivative, rad/s^2, same frame.
-  Vec3 angular_accel_ff_radps2 = Vec3::Zero();
+  Vec3 angular_accel_ff_Bd_radps2 = Vec3::Zero();
 };
 
 /// What the on-board attitude controller knows, all sampled at its step (attitude_hz):

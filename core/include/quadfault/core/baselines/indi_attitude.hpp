@@ -47,8 +47,8 @@ struct IndiInput {
 
 struct IndiOutput {
   Vec4 rotor_speed_rpm = Vec4::Zero();        ///< u_c of (11), clamped to the speed limits
-  Vec3 nu_radps2 = Vec3::Zero();              ///< (19)
-  Vec3 angular_accel_f_radps2 = Vec3::Zero(); ///< Omega'_f
+  Vec3 nu_B_radps2 = Vec3::Zero();            ///< (19)
+  Vec3 angular_accel_f_B_radps2 = Vec3::Zero(); ///< Omega'_f
 };
 
 class IndiAttitude {

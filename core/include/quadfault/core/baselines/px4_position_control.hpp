@@ -68,7 +68,7 @@ class Px4PositionControl {
   void reset() noexcept;
   /// One step; false (state and out untouched) on a non-finite input or dt_s <= 0.
   [[nodiscard]] bool update(const Px4PositionInput& in, double dt_s, Px4PositionOutput& out) noexcept;
-  [[nodiscard]] const Vec3& velocity_integral_mps2() const noexcept { return vel_int_; }
+  [[nodiscard]] const Vec3& velocity_integral_W_mps2() const noexcept { return vel_int_; }
   [[nodiscard]] double hover_thrust() const noexcept { return hover_thrust_; }
 
  private:
