@@ -184,8 +184,8 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
 
   // Imbalance forces at the stage times 0, h/2, h: the phase integrates Omega(t) exactly.
   const auto& imbalance_N = condition.rotor_imbalance_N;
-  const bool imbalanced = (imbalance_N[0] != 0.0) | (imbalance_N[1] != 0.0) | (imbalance_N[2] != 0.0) |
-                          (imbalance_N[3] != 0.0);
+  const bool imbalanced = imbalance_N[0] != 0.0 || imbalance_N[1] != 0.0 || imbalance_N[2] != 0.0 ||
+                          imbalance_N[3] != 0.0;
   const double g = config_.vehicle.gravity_mps2;
   BodyState next;
   if (imbalanced) {
