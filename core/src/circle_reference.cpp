@@ -11,7 +11,7 @@ Vec3 axis(int i) { return Vec3::Unit(i); }
 }  // namespace
 
 void CircleParams::validate() const {
-  for (int i = 0; i < 3; ++i) require_finite("CircleParams", "centre_m", centre_m[i]);
+  for (int i = 0; i < 3; ++i) require_finite("CircleParams", "centre_W_m", centre_W_m[i]);
   require_positive("CircleParams", "radius_m", radius_m);
   require_positive("CircleParams", "speed_mps", speed_mps);
   if (direction != 1 && direction != -1)
@@ -33,7 +33,7 @@ Reference CircleReference::at(double t_s) const noexcept {
   const double angle = p_.phase_rad + th[0];
   const double c = p_.radius_m * std::cos(angle), s = p_.radius_m * std::sin(angle);
   // d^n/dtheta^n of r (cos, sin): (c, s), (-s, c), (-c, -s), (s, -c), (c, s).
-  const CurveDerivatives f{p_.centre_m + c * u_ + s * v_, -s * u_ + c * v_, -c * u_ - s * v_,
+  const CurveDerivatives f{p_.centre_W_m + c * u_ + s * v_, -s * u_ + c * v_, -c * u_ - s * v_,
                            s * u_ - c * v_, c * u_ + s * v_};
   Reference r;
   compose_curve(f, th, r);

@@ -11,7 +11,7 @@ LissajousParams figure8_params(const Figure8Params& p) {
   require_positive("Figure8Params", "amplitude_m", p.amplitude_m);
   require_positive("Figure8Params", "peak_speed_mps", p.peak_speed_mps);
   LissajousParams l;
-  l.centre_m = p.centre_m;
+  l.centre_W_m = p.centre_W_m;
   l.amplitude_m = Vec3(p.amplitude_m, 0.5 * p.amplitude_m, 0.0);
   l.harmonic = Vec3(1.0, 2.0, 0.0);
   l.phase_rad = Vec3::Zero();

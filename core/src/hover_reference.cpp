@@ -4,7 +4,7 @@ namespace quadfault::core {
 
 Reference HoverReference::at(double /*t_s*/) const noexcept {
   Reference r;
-  r.pos_W_m = position_m_;
+  r.pos_W_m = position_W_m_;
   r.yaw_rad = yaw_rad_;
   return r;
 }

@@ -9,7 +9,7 @@ namespace quadfault::core {
 
 void LissajousParams::validate() const {
   for (int i = 0; i < 3; ++i) {
-    require_finite("LissajousParams", "centre_m", centre_m[i]);
+    require_finite("LissajousParams", "centre_W_m", centre_W_m[i]);
     require_non_negative("LissajousParams", "amplitude_m", amplitude_m[i]);
     require_finite("LissajousParams", "harmonic", harmonic[i]);
     require_finite("LissajousParams", "phase_rad", phase_rad[i]);
@@ -32,7 +32,7 @@ Reference LissajousReference::at(double t_s) const noexcept {
     // d^n/dtheta^n of A sin(n theta + phi): A k^n sin(k theta + phi + n pi/2).
     const double k = p_.harmonic[i], A = p_.amplitude_m[i];
     const double s = std::sin(k * th[0] + p_.phase_rad[i]), c = std::cos(k * th[0] + p_.phase_rad[i]);
-    f[0][i] = p_.centre_m[i] + A * s;
+    f[0][i] = p_.centre_W_m[i] + A * s;
     f[1][i] = A * k * c;
     f[2][i] = -A * k * k * s;
     f[3][i] = -A * k * k * k * c;

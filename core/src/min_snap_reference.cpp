@@ -25,13 +25,13 @@ double power_derivative(int j, int n, double s) {
 }  // namespace
 
 void MinSnapParams::validate() const {
-  if (waypoints_m.size() < 2)
-    fail_parameter("MinSnapParams", "waypoints_m", static_cast<double>(waypoints_m.size()),
+  if (waypoints_W_m.size() < 2)
+    fail_parameter("MinSnapParams", "waypoints_W_m", static_cast<double>(waypoints_W_m.size()),
                    "needs at least 2 waypoints");
-  for (std::size_t k = 0; k < waypoints_m.size(); ++k) {
-    for (int i = 0; i < 3; ++i) require_finite("MinSnapParams", "waypoints_m", waypoints_m[k][i]);
-    if (k > 0 && waypoints_m[k] == waypoints_m[k - 1])
-      fail_parameter("MinSnapParams", "waypoints_m", static_cast<double>(k),
+  for (std::size_t k = 0; k < waypoints_W_m.size(); ++k) {
+    for (int i = 0; i < 3; ++i) require_finite("MinSnapParams", "waypoints_W_m", waypoints_W_m[k][i]);
+    if (k > 0 && waypoints_W_m[k] == waypoints_W_m[k - 1])
+      fail_parameter("MinSnapParams", "waypoints_W_m", static_cast<double>(k),
                      "waypoint repeats the one before it (a segment of zero length)");
   }
   require_positive("MinSnapParams", "average_speed_mps", average_speed_mps);
@@ -41,14 +41,14 @@ void MinSnapParams::validate() const {
 
 MinSnapReference::MinSnapReference(const MinSnapParams& p) : yaw_rad_(p.yaw_rad) {
   p.validate();
-  first_m_ = p.waypoints_m.front();
-  last_m_ = p.waypoints_m.back();
-  const int N = static_cast<int>(p.waypoints_m.size()) - 1;
+  first_m_ = p.waypoints_W_m.front();
+  last_m_ = p.waypoints_W_m.back();
+  const int N = static_cast<int>(p.waypoints_W_m.size()) - 1;
   std::vector<double> T(static_cast<std::size_t>(N));
   knot_s_.push_back(p.start_s);
   for (int k = 0; k < N; ++k) {
     const auto uk = static_cast<std::size_t>(k);
-    T[uk] = (p.waypoints_m[uk + 1] - p.waypoints_m[uk]).norm() / p.average_speed_mps;
+    T[uk] = (p.waypoints_W_m[uk + 1] - p.waypoints_W_m[uk]).norm() / p.average_speed_mps;
     knot_s_.push_back(knot_s_.back() + T[uk]);
   }
   const int n = kCoeffs * N;
@@ -59,9 +59,9 @@ MinSnapReference::MinSnapReference(const MinSnapParams& p) : yaw_rad_(p.yaw_rad)
   for (int k = 0; k < N; ++k) {  // through both waypoints of each segment
     const auto uk = static_cast<std::size_t>(k);
     A(row, col(k, 0)) = 1.0;
-    b.row(row++) = p.waypoints_m[uk].transpose();
+    b.row(row++) = p.waypoints_W_m[uk].transpose();
     for (int j = 0; j < kCoeffs; ++j) A(row, col(k, j)) = 1.0;
-    b.row(row++) = p.waypoints_m[uk + 1].transpose();
+    b.row(row++) = p.waypoints_W_m[uk + 1].transpose();
   }
   for (int d = 1; d <= 3; ++d) {  // at rest at both ends: velocity, acceleration, jerk zero
     A(row++, col(0, d)) = power_derivative(d, d, 0.0);

@@ -6,18 +6,18 @@ namespace quadfault::core {
 
 Reference StepReference::at(double t_s) const noexcept {
   Reference r;
-  r.pos_W_m = t_s < t_step_s_ ? start_m_ : target_m_;
+  r.pos_W_m = t_s < t_step_s_ ? start_W_m_ : target_W_m_;
   r.yaw_rad = yaw_rad_;
   return r;
 }
 
-RampReference::RampReference(const Vec3& start_m, const Vec3& target_m, double t_start_s,
+RampReference::RampReference(const Vec3& start_W_m, const Vec3& target_W_m, double t_start_s,
                              double speed_mps, double yaw_rad)
-    : start_m_(start_m), direction_(Vec3::Zero()), target_m_(target_m), t_start_s_(t_start_s),
+    : start_W_m_(start_W_m), direction_(Vec3::Zero()), target_W_m_(target_W_m), t_start_s_(t_start_s),
       speed_mps_(speed_mps), duration_s_(0.0), yaw_rad_(yaw_rad) {
-  const double distance_m = (target_m - start_m).norm();
+  const double distance_m = (target_W_m - start_W_m).norm();
   if (distance_m > 0.0 && speed_mps > 0.0) {
-    direction_ = (target_m - start_m) / distance_m;
+    direction_ = (target_W_m - start_W_m) / distance_m;
     duration_s_ = distance_m / speed_mps;
   }
 }
@@ -27,11 +27,11 @@ Reference RampReference::at(double t_s) const noexcept {
   r.yaw_rad = yaw_rad_;
   const double tau_s = t_s - t_start_s_;
   if (tau_s <= 0.0) {
-    r.pos_W_m = start_m_;
+    r.pos_W_m = start_W_m_;
   } else if (tau_s >= duration_s_) {
-    r.pos_W_m = target_m_;
+    r.pos_W_m = target_W_m_;
   } else {
-    r.pos_W_m = start_m_ + speed_mps_ * tau_s * direction_;
+    r.pos_W_m = start_W_m_ + speed_mps_ * tau_s * direction_;
     r.vel_W_mps = speed_mps_ * direction_;
   }
   return r;
@@ -41,7 +41,7 @@ Reference VelocityReference::at(double t_s) const noexcept {
   Reference r;
   r.yaw_rad = yaw_rad_;
   const double tau_s = std::max(0.0, t_s - t_start_s_);
-  r.pos_W_m = start_m_ + tau_s * vel_mps_;
+  r.pos_W_m = start_W_m_ + tau_s * vel_mps_;
   for (int i = 0; i < 3; ++i)
     if (vel_mps_[i] != 0.0) r.position_loop[i] = 0.0;
   if (t_s >= t_start_s_) r.vel_W_mps = vel_mps_;

@@ -1,6 +1,6 @@
 # Paper Fig 10b (experiment, section 5.3.2): altitude control carrying a 100 g payload.
 # Choices: the vehicle takes off from the ground carrying the payload from t = 0 (the plant rests it
-# on the ground with its centre of mass at z = 0.05 m, so initial.position_m's z is not used), a
+# on the ground with its centre of mass at z = 0.05 m, so initial.position_W_m's z is not used), a
 # 1 m altitude step from 0.05 m to 1.05 m at t = 1 s, steady state judged over [6, 12] s. The test
 # bed's radio link and motion capture are modelled: 0.04 s nominal delay plus a jitter of mean
 # 0.01 s bounded by 0.02 s (Fig 6b: about 0.06 s command-to-response with the 0.017 s rotor lag,
@@ -9,8 +9,8 @@ name: fig10b
 description: altitude step from the ground carrying a 100 g payload
 duration_s: 12
 seed: 1
-initial: {position_m: [0, 0, 0], on_ground: true}
-reference: {type: step, start_m: [0, 0, 0.05], target_m: [0, 0, 1.05], time_s: 1}
+initial: {position_W_m: [0, 0, 0], on_ground: true}
+reference: {type: step, start_W_m: [0, 0, 0.05], target_W_m: [0, 0, 1.05], time_s: 1}
 faults:
   - type: payload_step
     onset_s: 0

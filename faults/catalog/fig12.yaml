@@ -8,8 +8,8 @@ name: fig12
 description: altitude step from the ground with rotor 0 losing 20 % of its thrust and torque
 duration_s: 12
 seed: 1
-initial: {position_m: [0, 0, 0], on_ground: true}
-reference: {type: step, start_m: [0, 0, 0.05], target_m: [0, 0, 1.05], time_s: 1}
+initial: {position_W_m: [0, 0, 0], on_ground: true}
+reference: {type: step, start_W_m: [0, 0, 0.05], target_W_m: [0, 0, 1.05], time_s: 1}
 faults:
   - type: rotor_damage
     onset_s: 0

@@ -8,8 +8,8 @@ name: fig14
 description: ramp along -X into the fan's jet, with the drag board
 duration_s: 14
 seed: 1
-initial: {position_m: [0.6, 0, 0.85], on_ground: false}
-reference: {type: ramp, start_m: [0.6, 0, 0.85], target_m: [-0.25, 0, 0.85], start_s: 1, speed_mps: 0.25}
+initial: {position_W_m: [0.6, 0, 0.85], on_ground: false}
+reference: {type: ramp, start_W_m: [0.6, 0, 0.85], target_W_m: [-0.25, 0, 0.85], start_s: 1, speed_mps: 0.25}
 faults:
   - type: fan_wind
     onset_s: 0

@@ -7,8 +7,8 @@ name: fig7a
 description: 200 g payload attached at 3 s (removed at 14 s) after a 1 m altitude step
 duration_s: 20
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 2], time_s: 0.5}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_W_m: [0, 0, 1], target_W_m: [0, 0, 2], time_s: 0.5}
 faults:
   - type: payload_step
     onset_s: 3

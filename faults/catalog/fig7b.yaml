@@ -5,8 +5,8 @@ name: fig7b
 description: 5 % collective thrust loss at 3 s after a 1 m altitude step
 duration_s: 12
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 2], time_s: 0.5}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_W_m: [0, 0, 1], target_W_m: [0, 0, 2], time_s: 0.5}
 faults:
   - type: rotor_damage     # no rotor_index: collective
     onset_s: 3

@@ -6,8 +6,8 @@ name: fig7c
 description: 4 m/s wind along -X at 3 s after a 1 m step along X
 duration_s: 12
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: step, start_m: [0, 0, 1], target_m: [1, 0, 1], time_s: 0.5}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_W_m: [0, 0, 1], target_W_m: [1, 0, 1], time_s: 0.5}
 faults:
   - type: uniform_wind
     onset_s: 3

@@ -6,8 +6,8 @@ name: fig8
 description: 1 m/s along +X with 4 m/s wind along -X from 3 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: velocity, start_m: [0, 0, 1], velocity_mps: [1, 0, 0], start_s: 1}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: velocity, start_W_m: [0, 0, 1], velocity_W_mps: [1, 0, 0], start_s: 1}
 faults:
   - type: uniform_wind
     onset_s: 3

@@ -6,8 +6,8 @@ name: no-payload
 description: altitude step from the ground, no payload
 duration_s: 12
 seed: 1
-initial: {position_m: [0, 0, 0], on_ground: true}
-reference: {type: step, start_m: [0, 0, 0.05], target_m: [0, 0, 1.05], time_s: 1}
+initial: {position_W_m: [0, 0, 0], on_ground: true}
+reference: {type: step, start_W_m: [0, 0, 0.05], target_W_m: [0, 0, 1.05], time_s: 1}
 faults:
   - type: delay_jitter
     onset_s: 0

@@ -5,8 +5,8 @@ name: attitude-bias-step
 description: yaw reads +0.1 rad from 0.5 s, 1 m step in x at 1 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: step, start_m: [0, 0, 1], target_m: [1, 0, 1], time_s: 1}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_W_m: [0, 0, 1], target_W_m: [1, 0, 1], time_s: 1}
 faults:
   - {type: attitude_bias, onset_s: 0.5, bias_rad: [0, 0, 0.1]}
 metric: {axis: x, step_m: 1.0, window_from_s: 6, window_to_s: 10}

@@ -8,8 +8,8 @@ name: attitude-estimate-bias-hover
 description: hover at 1 m, on-board attitude estimate 0.02 rad off about world Y from 2 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: hold, position_m: [0, 0, 1]}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: hold, position_W_m: [0, 0, 1]}
 faults:
   - {type: attitude_estimate_bias, onset_s: 2, error_W_rad: [0, 0.02, 0]}
 metric: {axis: x, step_m: 1.0, window_from_s: 7, window_to_s: 10}

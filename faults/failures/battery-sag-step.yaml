@@ -5,8 +5,8 @@ name: battery-sag-step
 description: 1 m climb at 2 s, top speed 8000 RPM falling 1000 RPM/s from 1 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 2], time_s: 2}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_W_m: [0, 0, 1], target_W_m: [0, 0, 2], time_s: 2}
 faults:
   - {type: thrust_ceiling, onset_s: 1, max_speed_rpm: 8000, decline_rpm_per_s: 1000}
 metric: {axis: z, step_m: 1.0, window_from_s: 8, window_to_s: 10}

@@ -5,8 +5,8 @@ name: gyro-drift-hover
 description: hover at 1 m, gyro pitch-rate bias growing 0.01 rad/s^2 from 2 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: hold, position_m: [0, 0, 1]}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: hold, position_W_m: [0, 0, 1]}
 faults:
   - {type: gyro_bias, onset_s: 2, drift_B_radps2: [0, 0.01, 0]}
 metric: {axis: x, step_m: 1.0, window_from_s: 7, window_to_s: 10}

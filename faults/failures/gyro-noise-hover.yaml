@@ -7,8 +7,8 @@ name: gyro-noise-hover
 description: hover at 1 m, gyro noise 0.1 rad/s 2-4 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: hold, position_m: [0, 0, 1]}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: hold, position_W_m: [0, 0, 1]}
 faults:
   - {type: sensor_noise, onset_s: 2, end_s: 4, gyro_std_radps: 0.1}
 metric: {axis: x, step_m: 1.0, window_from_s: 5, window_to_s: 10}

@@ -5,8 +5,8 @@ name: mocap-dropout-hover
 description: hover at 1 m, motion capture dropped 2.0-2.2 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: hold, position_m: [0, 0, 1]}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: hold, position_W_m: [0, 0, 1]}
 faults:
   - {type: mocap_dropout, onset_s: 2, end_s: 2.2}
 metric: {axis: x, step_m: 1.0, window_from_s: 7, window_to_s: 10}

@@ -5,8 +5,8 @@ name: packet-garbage-hover
 description: hover at 2 m, 5 % of packets with a garbage field 2-4 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 2], on_ground: false}
-reference: {type: hold, position_m: [0, 0, 2]}
+initial: {position_W_m: [0, 0, 2], on_ground: false}
+reference: {type: hold, position_W_m: [0, 0, 2]}
 faults:
   - {type: packet_garbage, onset_s: 2, end_s: 4, probability: 0.05}
 metric: {axis: z, step_m: 1.0, window_from_s: 7, window_to_s: 10}

@@ -5,8 +5,8 @@ name: position-bias-step
 description: 1 m step in x at 1 s, x reads +0.01 m from 4 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: step, start_m: [0, 0, 1], target_m: [1, 0, 1], time_s: 1}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_W_m: [0, 0, 1], target_W_m: [1, 0, 1], time_s: 1}
 faults:
   - {type: position_bias, onset_s: 4, bias_W_m: [0.01, 0, 0]}
 metric: {axis: x, step_m: 1.0, window_from_s: 8, window_to_s: 10}

@@ -5,8 +5,8 @@ name: power-loss-hover
 description: hover at 3 m, all rotors off at once at 2 s
 duration_s: 4
 seed: 1
-initial: {position_m: [0, 0, 3], on_ground: false}
-reference: {type: hold, position_m: [0, 0, 3]}
+initial: {position_W_m: [0, 0, 3], on_ground: false}
+reference: {type: hold, position_W_m: [0, 0, 3]}
 faults:
   - {type: rotor_off, onset_s: 2, at_once: true}
 metric: {axis: z, step_m: 1.0, window_from_s: 3, window_to_s: 4}

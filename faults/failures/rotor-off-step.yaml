@@ -6,8 +6,8 @@ name: rotor-off-step
 description: 1 m step in x at 2 s at 3 m, rotor 0 off at 2 s
 duration_s: 6
 seed: 1
-initial: {position_m: [0, 0, 3], on_ground: false}
-reference: {type: step, start_m: [0, 0, 3], target_m: [1, 0, 3], time_s: 2}
+initial: {position_W_m: [0, 0, 3], on_ground: false}
+reference: {type: step, start_W_m: [0, 0, 3], target_W_m: [1, 0, 3], time_s: 2}
 faults:
   - {type: rotor_off, onset_s: 2, rotor_index: 0}
 metric: {axis: x, step_m: 1.0, window_from_s: 4, window_to_s: 6}

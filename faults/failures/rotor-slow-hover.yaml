@@ -8,8 +8,8 @@ name: rotor-slow-hover
 description: hover at 1 m with motion-capture noise, rotor 0 with 5 x tau from 0.5 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: hold, position_m: [0, 0, 1]}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: hold, position_W_m: [0, 0, 1]}
 faults:
   - {type: rotor_slow, onset_s: 0.5, rotor_index: 0, time_constant_factor: 5}
   - {type: sensor_noise, onset_s: 0, position_std_m: 0.0003, attitude_std_rad: 0.002}

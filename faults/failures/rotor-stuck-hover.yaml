@@ -9,8 +9,8 @@ name: rotor-stuck-hover
 description: hover at 1 m, rotor 1 stuck at 3100 RPM from 2 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: hold, position_m: [0, 0, 1]}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: hold, position_W_m: [0, 0, 1]}
 faults:
   - {type: rotor_stuck, onset_s: 2, rotor_index: 1, speed_rpm: 3100}
 metric: {axis: z, step_m: 1.0, window_from_s: 7, window_to_s: 10}

@@ -5,8 +5,8 @@ name: rotor-stuck-step
 description: rotor 1 stuck at its hover speed from 2 s, 1 m climb at 3 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 2], time_s: 3}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_W_m: [0, 0, 1], target_W_m: [0, 0, 2], time_s: 3}
 faults:
   - {type: rotor_stuck, onset_s: 2, rotor_index: 1}
 metric: {axis: z, step_m: 1.0, window_from_s: 7, window_to_s: 10}

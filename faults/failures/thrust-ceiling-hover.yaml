@@ -6,8 +6,8 @@ name: thrust-ceiling-hover
 description: hover at 1 m with motion-capture noise, rotor top speed 4000 RPM from 0.5 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: hold, position_m: [0, 0, 1]}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: hold, position_W_m: [0, 0, 1]}
 faults:
   - {type: thrust_ceiling, onset_s: 0.5, max_speed_rpm: 4000}
   - {type: sensor_noise, onset_s: 0, position_std_m: 0.0003, attitude_std_rad: 0.002}

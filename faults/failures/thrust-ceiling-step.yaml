@@ -5,8 +5,8 @@ name: thrust-ceiling-step
 description: rotor top speed 4000 RPM from 0.5 s, 1 m climb at 1 s
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 2], time_s: 1}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_W_m: [0, 0, 1], target_W_m: [0, 0, 2], time_s: 1}
 faults:
   - {type: thrust_ceiling, onset_s: 0.5, max_speed_rpm: 4000}
 metric: {axis: z, step_m: 1.0, window_from_s: 6, window_to_s: 10}

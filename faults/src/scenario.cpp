@@ -34,28 +34,28 @@ void validate_reference(const ReferenceSpec& reference, double duration_s) {
   struct Check {
     double duration_s;
     void operator()(const StepReferenceSpec& r) const {
-      require_finite("start_m", r.start_m);
-      require_finite("target_m", r.target_m);
+      require_finite("start_W_m", r.start_W_m);
+      require_finite("target_W_m", r.target_W_m);
       validate_time("time_s", r.time_s, duration_s);
       require_finite("yaw_rad", r.yaw_rad);
     }
     void operator()(const RampReferenceSpec& r) const {
-      require_finite("start_m", r.start_m);
-      require_finite("target_m", r.target_m);
-      if (!((r.target_m - r.start_m).norm() > 0.0))
-        throw InvalidParameter("target_m", vector_text(r.target_m), "must differ from start_m");
+      require_finite("start_W_m", r.start_W_m);
+      require_finite("target_W_m", r.target_W_m);
+      if (!((r.target_W_m - r.start_W_m).norm() > 0.0))
+        throw InvalidParameter("target_W_m", vector_text(r.target_W_m), "must differ from start_W_m");
       validate_time("start_s", r.start_s, duration_s);
       require_in_range("speed_mps", r.speed_mps, 1e-3, 20.0);
       require_finite("yaw_rad", r.yaw_rad);
     }
     void operator()(const VelocityReferenceSpec& r) const {
-      require_finite("start_m", r.start_m);
-      require_norm_at_most("velocity_mps", r.velocity_mps, 20.0);
+      require_finite("start_W_m", r.start_W_m);
+      require_norm_at_most("velocity_W_mps", r.velocity_W_mps, 20.0);
       validate_time("start_s", r.start_s, duration_s);
       require_finite("yaw_rad", r.yaw_rad);
     }
     void operator()(const HoldReferenceSpec& r) const {
-      require_finite("position_m", r.position_m);
+      require_finite("position_W_m", r.position_W_m);
       require_finite("yaw_rad", r.yaw_rad);
     }
     // Local classes take no member templates: one line per trajectory type.
@@ -151,7 +151,7 @@ void validate(const Scenario& s) {
   if (!(s.duration_s > 0.0 && s.duration_s <= 600.0))
     throw InvalidParameter("duration_s", number_text(s.duration_s), "must be in (0, 600] s");
   within("initial.", [&] {
-    require_finite("position_m", s.initial.position_m);
+    require_finite("position_W_m", s.initial.position_W_m);
     require_finite("yaw_rad", s.initial.yaw_rad);
   });
   within("reference.", [&] { validate_reference(s.reference, s.duration_s); });

@@ -10,18 +10,18 @@ std::shared_ptr<const core::ReferenceTrajectory> make_reference(const ReferenceS
   return std::visit(
       Overloaded{
           [](const StepReferenceSpec& r) -> ReferencePtr {
-            return std::make_shared<core::StepReference>(r.start_m, r.target_m, r.time_s, r.yaw_rad);
+            return std::make_shared<core::StepReference>(r.start_W_m, r.target_W_m, r.time_s, r.yaw_rad);
           },
           [](const RampReferenceSpec& r) -> ReferencePtr {
-            return std::make_shared<core::RampReference>(r.start_m, r.target_m, r.start_s, r.speed_mps,
+            return std::make_shared<core::RampReference>(r.start_W_m, r.target_W_m, r.start_s, r.speed_mps,
                                                          r.yaw_rad);
           },
           [](const VelocityReferenceSpec& r) -> ReferencePtr {
-            return std::make_shared<core::VelocityReference>(r.start_m, r.velocity_mps, r.start_s,
+            return std::make_shared<core::VelocityReference>(r.start_W_m, r.velocity_W_mps, r.start_s,
                                                              r.yaw_rad);
           },
           [](const HoldReferenceSpec& r) -> ReferencePtr {
-            return std::make_shared<core::HoverReference>(r.position_m, r.yaw_rad);
+            return std::make_shared<core::HoverReference>(r.position_W_m, r.yaw_rad);
           },
           [](const auto& trajectory) -> ReferencePtr { return make_trajectory(trajectory); },
       },
@@ -38,7 +38,7 @@ plant::FlightModel make_flight_model(const Scenario& scenario) {
   rates.attitude_hz = r.attitude_hz.value_or(rates.attitude_hz);
   rates.link_delay_s = r.link_delay_s.value_or(rates.link_delay_s);
   rates.rotor_time_constant_s = r.rotor_time_constant_s.value_or(rates.rotor_time_constant_s);
-  model.initial.pos_W_m = scenario.initial.position_m;
+  model.initial.pos_W_m = scenario.initial.position_W_m;
   model.initial.yaw_rad = scenario.initial.yaw_rad;
   model.initial.on_ground = scenario.initial.on_ground;
   model.duration_s = scenario.duration_s;

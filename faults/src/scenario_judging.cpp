@@ -18,10 +18,10 @@ StepOnAxis step_of(const ReferenceSpec& ref, int axis) {
   return std::visit(
       [i](const auto& r) -> StepOnAxis {
         using T = std::decay_t<decltype(r)>;
-        if constexpr (std::is_same_v<T, StepReferenceSpec>) return {r.time_s, r.start_m[i], r.target_m[i]};
-        else if constexpr (std::is_same_v<T, RampReferenceSpec>) return {r.start_s, r.start_m[i], r.target_m[i]};
-        else if constexpr (std::is_same_v<T, VelocityReferenceSpec>) return {r.start_s, 0.0, r.velocity_mps[i]};
-        else if constexpr (std::is_same_v<T, HoldReferenceSpec>) return {0.0, r.position_m[i], r.position_m[i]};
+        if constexpr (std::is_same_v<T, StepReferenceSpec>) return {r.time_s, r.start_W_m[i], r.target_W_m[i]};
+        else if constexpr (std::is_same_v<T, RampReferenceSpec>) return {r.start_s, r.start_W_m[i], r.target_W_m[i]};
+        else if constexpr (std::is_same_v<T, VelocityReferenceSpec>) return {r.start_s, 0.0, r.velocity_W_mps[i]};
+        else if constexpr (std::is_same_v<T, HoldReferenceSpec>) return {0.0, r.position_W_m[i], r.position_W_m[i]};
         else return {r.start_s, 0.0, 0.0};  // a trajectory: no step (tracking metrics judge it)
       },
       ref);

@@ -64,7 +64,7 @@ void RampedStart::validate_start(double duration_s) const {
 
 Ptr make_trajectory(const CircleReferenceSpec& r) {
   core::CircleParams p;
-  p.centre_m = r.centre_m;
+  p.centre_W_m = r.centre_W_m;
   p.radius_m = r.radius_m;
   p.plane = static_cast<core::CirclePlane>(r.plane);
   p.speed_mps = circle_speed_mps(r);
@@ -76,7 +76,7 @@ Ptr make_trajectory(const CircleReferenceSpec& r) {
 
 Ptr make_trajectory(const Figure8ReferenceSpec& r) {
   core::Figure8Params p;
-  p.centre_m = r.centre_m;
+  p.centre_W_m = r.centre_W_m;
   p.amplitude_m = r.amplitude_m;
   p.peak_speed_mps = figure8_peak_speed_mps(r);
   r.copy_start_to(p);
@@ -85,7 +85,7 @@ Ptr make_trajectory(const Figure8ReferenceSpec& r) {
 
 Ptr make_trajectory(const LissajousReferenceSpec& r) {
   core::LissajousParams p;
-  p.centre_m = r.centre_m;
+  p.centre_W_m = r.centre_W_m;
   p.amplitude_m = r.amplitude_m;
   p.harmonic = r.harmonic;
   p.phase_rad = r.phase_rad;
@@ -96,7 +96,7 @@ Ptr make_trajectory(const LissajousReferenceSpec& r) {
 
 Ptr make_trajectory(const MinSnapReferenceSpec& r) {
   core::MinSnapParams p;
-  p.waypoints_m = r.waypoints_m;
+  p.waypoints_W_m = r.waypoints_W_m;
   p.average_speed_mps = r.average_speed_mps;
   p.start_s = r.start_s;
   p.yaw_rad = r.yaw_rad;
@@ -104,7 +104,7 @@ Ptr make_trajectory(const MinSnapReferenceSpec& r) {
 }
 
 void validate_trajectory(const CircleReferenceSpec& r, double duration_s) {
-  require_finite("centre_m", r.centre_m);
+  require_finite("centre_W_m", r.centre_W_m);
   require_positive("radius_m", r.radius_m);
   one_positive("speed_mps", r.speed_mps, "period_s", r.period_s);
   require_finite("phase_rad", r.phase_rad);
@@ -114,7 +114,7 @@ void validate_trajectory(const CircleReferenceSpec& r, double duration_s) {
 }
 
 void validate_trajectory(const Figure8ReferenceSpec& r, double duration_s) {
-  require_finite("centre_m", r.centre_m);
+  require_finite("centre_W_m", r.centre_W_m);
   require_positive("amplitude_m", r.amplitude_m);
   one_positive("peak_speed_mps", r.peak_speed_mps, "period_s", r.period_s);
   r.validate_start(duration_s);
@@ -123,7 +123,7 @@ void validate_trajectory(const Figure8ReferenceSpec& r, double duration_s) {
 }
 
 void validate_trajectory(const LissajousReferenceSpec& r, double duration_s) {
-  require_finite("centre_m", r.centre_m);
+  require_finite("centre_W_m", r.centre_W_m);
   require_finite("amplitude_m", r.amplitude_m);
   for (int i = 0; i < 3; ++i)
     if (r.amplitude_m[i] < 0.0)
@@ -138,13 +138,13 @@ void validate_trajectory(const LissajousReferenceSpec& r, double duration_s) {
 }
 
 void validate_trajectory(const MinSnapReferenceSpec& r, double duration_s) {
-  if (r.waypoints_m.size() < 2)
-    throw InvalidParameter("waypoints_m", std::to_string(r.waypoints_m.size()) + " waypoint(s)",
+  if (r.waypoints_W_m.size() < 2)
+    throw InvalidParameter("waypoints_W_m", std::to_string(r.waypoints_W_m.size()) + " waypoint(s)",
                        "needs at least 2 distinct waypoints");
-  for (std::size_t k = 0; k < r.waypoints_m.size(); ++k) {
-    require_finite(fmt::format("waypoints_m[{}]", k), r.waypoints_m[k]);
-    if (k > 0 && r.waypoints_m[k] == r.waypoints_m[k - 1])
-      throw InvalidParameter(fmt::format("waypoints_m[{}]", k), vector_text(r.waypoints_m[k]),
+  for (std::size_t k = 0; k < r.waypoints_W_m.size(); ++k) {
+    require_finite(fmt::format("waypoints_W_m[{}]", k), r.waypoints_W_m[k]);
+    if (k > 0 && r.waypoints_W_m[k] == r.waypoints_W_m[k - 1])
+      throw InvalidParameter(fmt::format("waypoints_W_m[{}]", k), vector_text(r.waypoints_W_m[k]),
                          "repeats the waypoint before it (a segment of zero length)");
   }
   require_positive("average_speed_mps", r.average_speed_mps);

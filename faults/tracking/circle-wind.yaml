@@ -8,8 +8,8 @@ name: circle-wind
 description: 1 m circle at 2 m/s, 4 m/s wind with turbulence from 8 s
 duration_s: 25
 seed: 1
-initial: {position_m: [1, 0, 1], on_ground: false}
-reference: {type: circle, centre_m: [0, 0, 1], radius_m: 1, speed_mps: 2, start_s: 1, ramp_s: 3}
+initial: {position_W_m: [1, 0, 1], on_ground: false}
+reference: {type: circle, centre_W_m: [0, 0, 1], radius_m: 1, speed_mps: 2, start_s: 1, ramp_s: 3}
 faults:
   - type: uniform_wind
     onset_s: 8

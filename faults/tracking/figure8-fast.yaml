@@ -8,6 +8,6 @@ name: figure8-fast
 description: figure-8 at 3 m/s, no fault
 duration_s: 20
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: figure8, centre_m: [0, 0, 1], amplitude_m: 2.5, peak_speed_mps: 3, start_s: 1, ramp_s: 3}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: figure8, centre_W_m: [0, 0, 1], amplitude_m: 2.5, peak_speed_mps: 3, start_s: 1, ramp_s: 3}
 tracking: {tube_radius_m: 0.2, safety_radius_m: 1.5}

@@ -6,8 +6,8 @@ name: figure8-link
 description: figure-8 at 1 m/s, link jitter up to 30 ms and 5 % loss from 5 s
 duration_s: 25
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: figure8, centre_m: [0, 0, 1], amplitude_m: 1.5, peak_speed_mps: 1, start_s: 1, ramp_s: 2}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: figure8, centre_W_m: [0, 0, 1], amplitude_m: 1.5, peak_speed_mps: 1, start_s: 1, ramp_s: 2}
 faults:
   - {type: delay_jitter, onset_s: 5, mean_extra_s: 0.015, max_extra_s: 0.03, loss_probability: 0.05}
 tracking: {tube_radius_m: 0.1, safety_radius_m: 1.0}

@@ -8,8 +8,8 @@ name: figure8-payload
 description: figure-8 at 1 m/s, 200 g payload at 8 s
 duration_s: 25
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: figure8, centre_m: [0, 0, 1], amplitude_m: 1.5, peak_speed_mps: 1, start_s: 1, ramp_s: 2}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: figure8, centre_W_m: [0, 0, 1], amplitude_m: 1.5, peak_speed_mps: 1, start_s: 1, ramp_s: 2}
 faults:
   - {type: payload_step, onset_s: 8, mass_kg: 0.2}
 tracking: {tube_radius_m: 0.1, safety_radius_m: 1.0}

@@ -9,10 +9,10 @@ name: min-snap-rotor
 description: minimum snap through 6 waypoints, rotor 2 at 80 % with imbalance from 5 s
 duration_s: 20
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
 reference:
   type: min_snap
-  waypoints_m:
+  waypoints_W_m:
     - [0, 0, 1]
     - [1.5, 0.5, 1.3]
     - [2, 2, 1.6]

@@ -161,7 +161,7 @@ TEST(Allocation, EvaluatingEveryTrajectoryReferenceAllocatesNothing) {
   // The loops call at() every control step: built once (min snap allocates its coefficients then),
   // evaluated without touching the heap, before, during and after each trajectory.
   qc::MinSnapParams snap;
-  snap.waypoints_m = {qc::Vec3(0, 0, 1), qc::Vec3(1, 1, 1.5), qc::Vec3(2, 0, 1)};
+  snap.waypoints_W_m = {qc::Vec3(0, 0, 1), qc::Vec3(1, 1, 1.5), qc::Vec3(2, 0, 1)};
   const qc::MinSnapReference min_snap(snap);
   const qc::CircleReference circle(qc::CircleParams{});
   const qc::LissajousReference lissajous(qc::figure8_params(qc::Figure8Params{}));

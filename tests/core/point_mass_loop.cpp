@@ -5,12 +5,12 @@
 namespace quadfault::core::testing {
 
 std::vector<LoopSample> PointMassLoop::run(PositionController& ctl, const ReferenceTrajectory& ref,
-                                           double duration_s, const Vec3& start_m) const {
+                                           double duration_s, const Vec3& start_W_m) const {
   std::vector<LoopSample> out;
   PositionMeasurement meas;
-  meas.pos_W_m = start_m;
+  meas.pos_W_m = start_W_m;
   ctl.reset(meas);
-  Vec3 pos = start_m, vel = Vec3::Zero();
+  Vec3 pos = start_W_m, vel = Vec3::Zero();
   const double h = control_dt_s / substeps;
   const auto steps = static_cast<int>(std::lround(duration_s / control_dt_s));
   for (int k = 0; k < steps; ++k) {

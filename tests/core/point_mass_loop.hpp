@@ -25,9 +25,9 @@ struct PointMassLoop {
   int substeps = 20;               ///< plant steps per control step
   std::function<Vec3(double)> disturbance = [](double) { return Vec3::Zero(); };  ///< w(t), m/s^2
 
-  /// Flies from rest at start_m; one sample per control step, taken before the step.
+  /// Flies from rest at start_W_m; one sample per control step, taken before the step.
   std::vector<LoopSample> run(PositionController& ctl, const ReferenceTrajectory& ref,
-                              double duration_s, const Vec3& start_m) const;
+                              double duration_s, const Vec3& start_W_m) const;
 };
 
 }  // namespace quadfault::core::testing

@@ -57,7 +57,7 @@ void expect_derivatives_match(const qc::ReferenceTrajectory& ref, const std::vec
 
 qc::CircleParams circle_params() {
   qc::CircleParams p;
-  p.centre_m = Vec3(0.5, -0.2, 1.5);
+  p.centre_W_m = Vec3(0.5, -0.2, 1.5);
   p.radius_m = 1.2;
   p.speed_mps = 2.0;
   p.phase_rad = 0.3;
@@ -68,7 +68,7 @@ qc::CircleParams circle_params() {
 
 qc::MinSnapParams six_waypoints() {
   qc::MinSnapParams p;
-  p.waypoints_m = {Vec3(0, 0, 1), Vec3(1, 0.5, 1.2), Vec3(2, 0, 1.5), Vec3(1.5, -1, 1.2), Vec3(0.5, -0.8, 1),
+  p.waypoints_W_m = {Vec3(0, 0, 1), Vec3(1, 0.5, 1.2), Vec3(2, 0, 1.5), Vec3(1.5, -1, 1.2), Vec3(0.5, -0.8, 1),
                    Vec3(0, 0, 1)};
   p.average_speed_mps = 1.0;
   p.start_s = 2.0;
@@ -101,18 +101,18 @@ TEST(Circle, CruisesOnTheCircleAtTheSpeedWithCentripetalAcceleration) {
   for (const double t : {3.5, 5.0, 11.2}) {
     const qc::Reference r = ref.at(t);
     // v^2 / r = 4 / 1.2 m/s^2 towards the centre; no tangential acceleration, jerk v^3 / r^2.
-    EXPECT_NEAR((r.pos_W_m - p.centre_m).norm(), p.radius_m, 1e-12);
-    EXPECT_NEAR(r.pos_W_m.z(), p.centre_m.z(), 1e-12);
+    EXPECT_NEAR((r.pos_W_m - p.centre_W_m).norm(), p.radius_m, 1e-12);
+    EXPECT_NEAR(r.pos_W_m.z(), p.centre_W_m.z(), 1e-12);
     EXPECT_NEAR(r.vel_W_mps.norm(), p.speed_mps, 1e-12);
-    EXPECT_LT((r.acc_W_mps2 + 4.0 / 1.44 * (r.pos_W_m - p.centre_m)).norm(), 1e-12);
+    EXPECT_LT((r.acc_W_mps2 + 4.0 / 1.44 * (r.pos_W_m - p.centre_W_m)).norm(), 1e-12);
     EXPECT_NEAR(r.jerk_W_mps3.norm(), 8.0 / 1.44, 1e-12);
   }
   // Counter-clockwise from +Z: the cross product of radius and velocity points up.
   const qc::Reference r = ref.at(4.0);
-  EXPECT_GT((r.pos_W_m - p.centre_m).cross(r.vel_W_mps).z(), 0.0);
+  EXPECT_GT((r.pos_W_m - p.centre_W_m).cross(r.vel_W_mps).z(), 0.0);
   // The start point is held before start_s, at the phase angle, with everything else zero.
   const qc::Reference held = ref.at(0.5);
-  EXPECT_LT((held.pos_W_m - (p.centre_m + 1.2 * Vec3(std::cos(0.3), std::sin(0.3), 0.0))).norm(), 1e-15);
+  EXPECT_LT((held.pos_W_m - (p.centre_W_m + 1.2 * Vec3(std::cos(0.3), std::sin(0.3), 0.0))).norm(), 1e-15);
   EXPECT_EQ(held.vel_W_mps + held.acc_W_mps2, Vec3::Zero());
 }
 
@@ -154,7 +154,7 @@ TEST(Lissajous, DerivativesMatchFiniteDifferences) {
 
 TEST(Figure8, IsGeronosLemniscateWithThePeakSpeedAtTheCrossing) {
   qc::Figure8Params f;
-  f.centre_m = Vec3(0, 0, 1);
+  f.centre_W_m = Vec3(0, 0, 1);
   f.amplitude_m = 1.5;
   f.peak_speed_mps = 3.0;
   f.ramp_s = 2.0;
@@ -165,7 +165,7 @@ TEST(Figure8, IsGeronosLemniscateWithThePeakSpeedAtTheCrossing) {
   const double rate = 3.0 / (std::numbers::sqrt2 * 1.5);
   const double t_cross = 2.0 + (std::numbers::pi - rate * 1.0) / rate;
   const qc::Reference crossing = ref.at(t_cross);
-  EXPECT_LT((crossing.pos_W_m - f.centre_m).norm(), 1e-12);
+  EXPECT_LT((crossing.pos_W_m - f.centre_W_m).norm(), 1e-12);
   EXPECT_NEAR(crossing.vel_W_mps.norm(), 3.0, 1e-12);
   for (double t = 2.0; t < 12.0; t += 0.37) {
     const qc::Reference r = ref.at(t);
@@ -180,7 +180,7 @@ TEST(Figure8, IsGeronosLemniscateWithThePeakSpeedAtTheCrossing) {
 TEST(MinSnap, TwoWaypointsGiveTheClosedFormRestToRestPolynomial) {
   qc::MinSnapParams p;
   const Vec3 w0(1, 2, 1), w1(3, -1, 2.5);
-  p.waypoints_m = {w0, w1};
+  p.waypoints_W_m = {w0, w1};
   p.average_speed_mps = 0.8;
   p.start_s = 1.0;
   const qc::MinSnapReference ref(p);
@@ -211,12 +211,12 @@ TEST(MinSnap, HitsEveryWaypointAtItsTimeAndIsContinuousToSnap) {
   const qc::MinSnapParams p = six_waypoints();
   const qc::MinSnapReference ref(p);
   double t_s = p.start_s;
-  for (std::size_t k = 0; k < p.waypoints_m.size(); ++k) {
-    if (k > 0) t_s += (p.waypoints_m[k] - p.waypoints_m[k - 1]).norm() / p.average_speed_mps;
+  for (std::size_t k = 0; k < p.waypoints_W_m.size(); ++k) {
+    if (k > 0) t_s += (p.waypoints_W_m[k] - p.waypoints_W_m[k - 1]).norm() / p.average_speed_mps;
     EXPECT_NEAR(ref.waypoint_time_s(k), t_s, 1e-12);
-    EXPECT_LT((ref.at(t_s).pos_W_m - p.waypoints_m[k]).norm(), 1e-9) << "waypoint " << k;
+    EXPECT_LT((ref.at(t_s).pos_W_m - p.waypoints_W_m[k]).norm(), 1e-9) << "waypoint " << k;
   }
-  for (std::size_t k = 1; k + 1 < p.waypoints_m.size(); ++k) {
+  for (std::size_t k = 1; k + 1 < p.waypoints_W_m.size(); ++k) {
     const double knot = ref.waypoint_time_s(k);
     const qc::Reference before = ref.at(knot - 1e-9), after = ref.at(knot + 1e-9);
     // Over 2e-9 s derivative n moves by 2e-9 |d^(n+1)| (< 1e3 here): 1e-6 bounds a continuous one;
@@ -246,10 +246,10 @@ TEST(MinSnap, HasLessSnapThanTheSameWaypointsContinuousOnlyAtTheirPositions) {
   const qc::MinSnapParams p = six_waypoints();
   const qc::MinSnapReference ref(p);
   double optimal = 0.0, stopping = 0.0;
-  for (std::size_t k = 0; k + 1 < p.waypoints_m.size(); ++k) {
+  for (std::size_t k = 0; k + 1 < p.waypoints_W_m.size(); ++k) {
     const double t0 = ref.waypoint_time_s(k), T = ref.waypoint_time_s(k + 1) - t0;
     qc::MinSnapParams one;
-    one.waypoints_m = {p.waypoints_m[k], p.waypoints_m[k + 1]};
+    one.waypoints_W_m = {p.waypoints_W_m[k], p.waypoints_W_m[k + 1]};
     one.average_speed_mps = p.average_speed_mps;
     one.start_s = t0;
     const qc::MinSnapReference piece(one);
@@ -264,13 +264,13 @@ TEST(MinSnap, HasLessSnapThanTheSameWaypointsContinuousOnlyAtTheirPositions) {
 
 TEST(MinSnap, RejectsTooFewOrRepeatedWaypoints) {
   qc::MinSnapParams p;
-  p.waypoints_m = {Vec3(0, 0, 1)};
+  p.waypoints_W_m = {Vec3(0, 0, 1)};
   EXPECT_THROW(qc::MinSnapReference{p}, qc::InvalidParameter);
-  p.waypoints_m = {Vec3(0, 0, 1), Vec3(0, 0, 1)};
+  p.waypoints_W_m = {Vec3(0, 0, 1), Vec3(0, 0, 1)};
   EXPECT_THROW(qc::MinSnapReference{p}, qc::InvalidParameter);
-  p.waypoints_m = {Vec3(0, 0, 1), Vec3(1, 0, std::nan(""))};
+  p.waypoints_W_m = {Vec3(0, 0, 1), Vec3(1, 0, std::nan(""))};
   EXPECT_THROW(qc::MinSnapReference{p}, qc::InvalidParameter);
-  p.waypoints_m = {Vec3(0, 0, 1), Vec3(1, 0, 1)};
+  p.waypoints_W_m = {Vec3(0, 0, 1), Vec3(1, 0, 1)};
   p.average_speed_mps = 0.0;
   EXPECT_THROW(qc::MinSnapReference{p}, qc::InvalidParameter);
 }

@@ -86,8 +86,8 @@ core::Vec4 mean_rotor_thrust_N(const plant::FlightResult& r, double t_from_s, co
 constexpr const char* kHold = R"(name: hold
 duration_s: 12
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: hold, position_m: [0, 0, 1]}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: hold, position_W_m: [0, 0, 1]}
 metric: {axis: z, step_m: 1.0, window_from_s: 8, window_to_s: 12}
 )";
 

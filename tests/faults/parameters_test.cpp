@@ -12,8 +12,8 @@ namespace {
 constexpr const char* kText = R"(name: sweep
 duration_s: 10
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 2], time_s: 0.5}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_W_m: [0, 0, 1], target_W_m: [0, 0, 2], time_s: 0.5}
 faults:
   - {type: payload_step, onset_s: 3, mass_kg: 0.2}
   - type: uniform_wind
@@ -29,7 +29,7 @@ bool has(const std::vector<std::string>& names, const std::string& name) {
 
 TEST(ScenarioParameters, NamesAreThePathsInTheFile) {
   const std::vector<std::string> names = parameter_names(parse_scenario_text(kText, "sweep.yaml"));
-  for (const char* n : {"duration_s", "initial.position_m[2]", "reference.target_m[2]", "reference.time_s",
+  for (const char* n : {"duration_s", "initial.position_W_m[2]", "reference.target_W_m[2]", "reference.time_s",
                         "faults[0].onset_s", "faults[0].mass_kg", "faults[0].offset_B_m[0]",
                         "faults[1].wind_W_mps[0]", "faults[1].ramp_s", "faults[1].turbulence.intensity_mps",
                         "metric.step_m", "metric.window_from_s"})

@@ -14,8 +14,8 @@ constexpr const char* kFull = R"(name: full
 description: every section
 duration_s: 12
 seed: 42
-initial: {position_m: [0.5, 0, 1], yaw_rad: 0.1, on_ground: false}
-reference: {type: ramp, start_m: [0.5, 0, 1], target_m: [-0.25, 0, 1], start_s: 1, speed_mps: 0.25}
+initial: {position_W_m: [0.5, 0, 1], yaw_rad: 0.1, on_ground: false}
+reference: {type: ramp, start_W_m: [0.5, 0, 1], target_W_m: [-0.25, 0, 1], start_s: 1, speed_mps: 0.25}
 rates: {physics_hz: 2000, link_delay_s: 0.06}
 faults:
   - {type: payload_step, onset_s: 3, end_s: 8, mass_kg: 0.1, offset_B_m: [0, 0, -0.02]}
@@ -45,10 +45,10 @@ TEST(ScenarioParser, ReadsEveryField) {
   EXPECT_EQ(s.source_file, "full.yaml");
   EXPECT_EQ(s.duration_s, 12.0);
   EXPECT_EQ(s.seed, 42u);
-  EXPECT_EQ(s.initial.position_m, core::Vec3(0.5, 0.0, 1.0));
+  EXPECT_EQ(s.initial.position_W_m, core::Vec3(0.5, 0.0, 1.0));
   EXPECT_EQ(s.initial.yaw_rad, 0.1);
   const auto& ramp = std::get<RampReferenceSpec>(s.reference);
-  EXPECT_EQ(ramp.target_m, core::Vec3(-0.25, 0.0, 1.0));
+  EXPECT_EQ(ramp.target_W_m, core::Vec3(-0.25, 0.0, 1.0));
   EXPECT_EQ(ramp.speed_mps, 0.25);
   EXPECT_EQ(s.rates.physics_hz, 2000.0);
   EXPECT_EQ(s.rates.link_delay_s, 0.06);

@@ -20,8 +20,8 @@ constexpr double kEnd_s = 7.5;
 
 /// A scenario holding one fault, written in YAML: the registered type's own example.
 std::string scenario_with(std::string_view fault_yaml) {
-  return "name: probe\nduration_s: 20\nseed: 1\ninitial: {position_m: [0, 0, 1], on_ground: false}\n"
-         "reference: {type: hold, position_m: [0, 0, 1]}\n"
+  return "name: probe\nduration_s: 20\nseed: 1\ninitial: {position_W_m: [0, 0, 1], on_ground: false}\n"
+         "reference: {type: hold, position_W_m: [0, 0, 1]}\n"
          "metric: {axis: z, step_m: 1.0, window_from_s: 10, window_to_s: 20}\n"
          "faults:\n  - " + std::string(fault_yaml) + "\n";
 }

@@ -15,13 +15,13 @@ namespace quadfault::faults {
 namespace {
 
 std::string scenario_with(const std::string& reference) {
-  return "name: t\nduration_s: 20\nseed: 1\ninitial: {position_m: [1, 0, 1], on_ground: false}\n"
+  return "name: t\nduration_s: 20\nseed: 1\ninitial: {position_W_m: [1, 0, 1], on_ground: false}\n"
          "reference: " + reference + "\ntracking: {tube_radius_m: 0.1}\n";
 }
 
 TEST(TrajectoryScenario, CircleReadsBackAndFliesTheCoreCircle) {
   const Scenario s = parse_scenario_text(
-      scenario_with("{type: circle, centre_m: [0, 0, 1], radius_m: 1, plane: xy, period_s: 6.283185307179586, "
+      scenario_with("{type: circle, centre_W_m: [0, 0, 1], radius_m: 1, plane: xy, period_s: 6.283185307179586, "
                     "direction: cw, start_s: 1, ramp_s: 3}"),
       "circle.yaml");
   const auto& c = std::get<CircleReferenceSpec>(s.reference);
@@ -38,36 +38,36 @@ TEST(TrajectoryScenario, CircleReadsBackAndFliesTheCoreCircle) {
 
 TEST(TrajectoryScenario, Figure8AndLissajousAndMinSnapRead) {
   const Scenario f = parse_scenario_text(
-      scenario_with("{type: figure8, centre_m: [1, 0, 1], amplitude_m: 1.5, peak_speed_mps: 1, start_s: 1}"), "f.yaml");
+      scenario_with("{type: figure8, centre_W_m: [1, 0, 1], amplitude_m: 1.5, peak_speed_mps: 1, start_s: 1}"), "f.yaml");
   // The figure-8 starts at its crossing and flies at the crossing's height.
   const auto figure8 = make_reference(f.reference);
   EXPECT_EQ(figure8->at(0.0).pos_W_m, core::Vec3(1, 0, 1));
   EXPECT_GT(figure8->at(5.0).vel_W_mps.norm(), 0.1);
   EXPECT_EQ(figure8->at(5.0).pos_W_m.z(), 1.0);
   const Scenario l = parse_scenario_text(
-      scenario_with("{type: lissajous, centre_m: [1, 0, 1], amplitude_m: [1, 1, 0.2], harmonic: [1, 3, 2], "
+      scenario_with("{type: lissajous, centre_W_m: [1, 0, 1], amplitude_m: [1, 1, 0.2], harmonic: [1, 3, 2], "
                     "period_s: 20, start_s: 0}"),
       "l.yaml");
   EXPECT_EQ(std::get<LissajousReferenceSpec>(l.reference).harmonic, core::Vec3(1, 3, 2));
   const Scenario m = parse_scenario_text(
-      scenario_with("{type: min_snap, waypoints_m: [[1, 0, 1], [2, 1, 1.5], [1, 2, 1]], average_speed_mps: 0.5, "
+      scenario_with("{type: min_snap, waypoints_W_m: [[1, 0, 1], [2, 1, 1.5], [1, 2, 1]], average_speed_mps: 0.5, "
                     "start_s: 2}"),
       "m.yaml");
   const auto& spec = std::get<MinSnapReferenceSpec>(m.reference);
-  ASSERT_EQ(spec.waypoints_m.size(), 3u);
-  EXPECT_EQ(spec.waypoints_m[1], core::Vec3(2, 1, 1.5));
+  ASSERT_EQ(spec.waypoints_W_m.size(), 3u);
+  EXPECT_EQ(spec.waypoints_W_m[1], core::Vec3(2, 1, 1.5));
   EXPECT_EQ(make_reference(m.reference)->at(100.0).pos_W_m, core::Vec3(1, 2, 1));
   // Waypoints are sweepable by their dotted names.
-  EXPECT_EQ(parameter(m, "reference.waypoints_m[1][2]"), 1.5);
+  EXPECT_EQ(parameter(m, "reference.waypoints_W_m[1][2]"), 1.5);
   Scenario moved = m;
-  set_parameter(moved, "reference.waypoints_m[1][2]", 1.25);
-  EXPECT_EQ(std::get<MinSnapReferenceSpec>(moved.reference).waypoints_m[1].z(), 1.25);
+  set_parameter(moved, "reference.waypoints_W_m[1][2]", 1.25);
+  EXPECT_EQ(std::get<MinSnapReferenceSpec>(moved.reference).waypoints_W_m[1].z(), 1.25);
 }
 
 TEST(TrajectoryScenario, BeyondTheTiltLimitNamesThePeakAndTheLimit) {
   try {
     (void)parse_scenario_text(
-        scenario_with("{type: figure8, centre_m: [1, 0, 1], amplitude_m: 0.5, peak_speed_mps: 3, start_s: 1}"),
+        scenario_with("{type: figure8, centre_W_m: [1, 0, 1], amplitude_m: 0.5, peak_speed_mps: 3, start_s: 1}"),
         "fast.yaml");
     ADD_FAILURE() << "accepted";
   } catch (const ScenarioError& e) {

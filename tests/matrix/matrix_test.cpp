@@ -211,7 +211,7 @@ TEST_F(MatrixRun, AFailingCellIsReportedAndIsolated) {
   spec.controllers[1].resolved->set("ka_per_s", 300.0);
   spec.controllers[1].resolved->set("kr_s_per_rad", 300.0);
   auto cells = qm::expand(spec);
-  for (auto& cell : cells) quadfault::faults::set_parameter(cell.flown, "reference.target_m[0]", 1.0);
+  for (auto& cell : cells) quadfault::faults::set_parameter(cell.flown, "reference.target_W_m[0]", 1.0);
   const qm::CellRun bad = qm::run_cell(cells[1], spec.digest);
   EXPECT_EQ(bad.result.outcome, "crashed");
   EXPECT_FALSE(bad.result.message.empty());

@@ -14,8 +14,8 @@ inline FlightModel step_flight(const core::Vec3& step_m, double duration_s) {
   FlightModel config;
   config.duration_s = duration_s;
   config.trace_decimation = 10;
-  const core::Vec3 start_m = config.initial.pos_W_m;
-  config.reference = std::make_shared<core::StepReference>(start_m, start_m + step_m, 1.0);
+  const core::Vec3 start_W_m = config.initial.pos_W_m;
+  config.reference = std::make_shared<core::StepReference>(start_W_m, start_W_m + step_m, 1.0);
   return config;
 }
 

@@ -12,7 +12,7 @@ namespace quadfault::core {
 enum class CirclePlane { xy, xz, yz };
 
 struct CircleParams {
-  Vec3 centre_m = Vec3(0.0, 0.0, 1.0);
+  Vec3 centre_W_m = Vec3(0.0, 0.0, 1.0);
   double radius_m = 1.0;                 ///< > 0
   CirclePlane plane = CirclePlane::xy;
   double speed_mps = 1.0;                ///< cruise speed along the circle, > 0 (period = 2 pi r / v)

@@ -9,7 +9,7 @@
 namespace quadfault::core {
 
 struct Figure8Params {
-  Vec3 centre_m = Vec3(0.0, 0.0, 1.0);   ///< the crossing; the flight starts there
+  Vec3 centre_W_m = Vec3(0.0, 0.0, 1.0);   ///< the crossing; the flight starts there
   double amplitude_m = 1.0;              ///< a: half the length of the figure along x, > 0
   double peak_speed_mps = 1.0;           ///< speed at the crossing once ramped in, > 0
   double start_s = 0.0;

@@ -6,12 +6,12 @@ namespace quadfault::core {
 
 class HoverReference final : public ReferenceTrajectory {
  public:
-  explicit HoverReference(const Vec3& position_m, double yaw_rad = 0.0) noexcept
-      : position_m_(position_m), yaw_rad_(yaw_rad) {}
+  explicit HoverReference(const Vec3& position_W_m, double yaw_rad = 0.0) noexcept
+      : position_W_m_(position_W_m), yaw_rad_(yaw_rad) {}
   [[nodiscard]] Reference at(double t_s) const noexcept override;
 
  private:
-  Vec3 position_m_;
+  Vec3 position_W_m_;
   double yaw_rad_;
 };
 

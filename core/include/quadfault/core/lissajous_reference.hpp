@@ -9,7 +9,7 @@
 namespace quadfault::core {
 
 struct LissajousParams {
-  Vec3 centre_m = Vec3(0.0, 0.0, 1.0);
+  Vec3 centre_W_m = Vec3(0.0, 0.0, 1.0);
   Vec3 amplitude_m = Vec3(1.0, 1.0, 0.0);   ///< per axis, >= 0, not all zero
   Vec3 harmonic = Vec3(1.0, 2.0, 0.0);      ///< per-axis multiple of the base phase, finite
   Vec3 phase_rad = Vec3::Zero();            ///< per-axis phase offset

@@ -19,7 +19,7 @@
 namespace quadfault::core {
 
 struct MinSnapParams {
-  std::vector<Vec3> waypoints_m;       ///< >= 2, consecutive ones distinct, finite
+  std::vector<Vec3> waypoints_W_m;       ///< >= 2, consecutive ones distinct, finite
   double average_speed_mps = 1.0;      ///< > 0
   double start_s = 0.0;                ///< leaves the first waypoint here; holds it before
   double yaw_rad = 0.0;

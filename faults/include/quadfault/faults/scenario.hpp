@@ -22,64 +22,64 @@
 
 namespace quadfault::faults {
 
-/// Holds start_m until time_s, then target_m (the paper's step reference, Fig 7, 10, 12).
+/// Holds start_W_m until time_s, then target_W_m (the paper's step reference, Fig 7, 10, 12).
 struct StepReferenceSpec {
   static constexpr std::string_view kType = "step";
-  core::Vec3 start_m = core::Vec3::Zero();
-  core::Vec3 target_m = core::Vec3::Zero();
+  core::Vec3 start_W_m = core::Vec3::Zero();
+  core::Vec3 target_W_m = core::Vec3::Zero();
   double time_s = 0.0;
   double yaw_rad = 0.0;
   template <class V>
   void visit(V& v) {
-    v.vector("start_m", start_m, Need::required);
-    v.vector("target_m", target_m, Need::required);
+    v.vector("start_W_m", start_W_m, Need::required);
+    v.vector("target_W_m", target_W_m, Need::required);
     v.number("time_s", time_s, Need::required);
     v.number("yaw_rad", yaw_rad, Need::optional);
   }
 };
 
-/// Holds start_m until start_s, moves to target_m at speed_mps, then holds (Fig 14).
+/// Holds start_W_m until start_s, moves to target_W_m at speed_mps, then holds (Fig 14).
 struct RampReferenceSpec {
   static constexpr std::string_view kType = "ramp";
-  core::Vec3 start_m = core::Vec3::Zero();
-  core::Vec3 target_m = core::Vec3::Zero();
+  core::Vec3 start_W_m = core::Vec3::Zero();
+  core::Vec3 target_W_m = core::Vec3::Zero();
   double start_s = 0.0;
   double speed_mps = 0.0;
   double yaw_rad = 0.0;
   template <class V>
   void visit(V& v) {
-    v.vector("start_m", start_m, Need::required);
-    v.vector("target_m", target_m, Need::required);
+    v.vector("start_W_m", start_W_m, Need::required);
+    v.vector("target_W_m", target_W_m, Need::required);
     v.number("start_s", start_s, Need::required);
     v.number("speed_mps", speed_mps, Need::required);
     v.number("yaw_rad", yaw_rad, Need::optional);
   }
 };
 
-/// Holds start_m until start_s, then flies at velocity_mps (Fig 8's speed control).
+/// Holds start_W_m until start_s, then flies at velocity_W_mps (Fig 8's speed control).
 struct VelocityReferenceSpec {
   static constexpr std::string_view kType = "velocity";
-  core::Vec3 start_m = core::Vec3::Zero();
-  core::Vec3 velocity_mps = core::Vec3::Zero();
+  core::Vec3 start_W_m = core::Vec3::Zero();
+  core::Vec3 velocity_W_mps = core::Vec3::Zero();
   double start_s = 0.0;
   double yaw_rad = 0.0;
   template <class V>
   void visit(V& v) {
-    v.vector("start_m", start_m, Need::required);
-    v.vector("velocity_mps", velocity_mps, Need::required);
+    v.vector("start_W_m", start_W_m, Need::required);
+    v.vector("velocity_W_mps", velocity_W_mps, Need::required);
     v.number("start_s", start_s, Need::required);
     v.number("yaw_rad", yaw_rad, Need::optional);
   }
 };
 
-/// Holds position_m for the whole flight.
+/// Holds position_W_m for the whole flight.
 struct HoldReferenceSpec {
   static constexpr std::string_view kType = "hold";
-  core::Vec3 position_m = core::Vec3::Zero();
+  core::Vec3 position_W_m = core::Vec3::Zero();
   double yaw_rad = 0.0;
   template <class V>
   void visit(V& v) {
-    v.vector("position_m", position_m, Need::required);
+    v.vector("position_W_m", position_W_m, Need::required);
     v.number("yaw_rad", yaw_rad, Need::optional);
   }
 };
@@ -90,12 +90,12 @@ using ReferenceSpec =
 
 /// Where the flight starts (plant::InitialState).
 struct InitialSpec {
-  core::Vec3 position_m = core::Vec3(0.0, 0.0, 1.0);  ///< centre of mass, world frame, Z up
+  core::Vec3 position_W_m = core::Vec3(0.0, 0.0, 1.0);  ///< centre of mass, world frame, Z up
   double yaw_rad = 0.0;
   bool on_ground = false;   ///< true: resting on the ground with the rotors at minimum speed
   template <class V>
   void visit(V& v) {
-    v.vector("position_m", position_m, Need::required);
+    v.vector("position_W_m", position_W_m, Need::required);
     v.number("yaw_rad", yaw_rad, Need::optional);
     v.flag("on_ground", on_ground, Need::required);
   }

@@ -1,6 +1,6 @@
 #pragma once
 // Sweeps (issue 6): every numeric parameter of a parsed scenario by a stable dotted name, which is
-// its path in the YAML file: "duration_s", "initial.position_m[2]", "reference.target_m[2]",
+// its path in the YAML file: "duration_s", "initial.position_W_m[2]", "reference.target_W_m[2]",
 // "rates.link_delay_s", "faults[0].mass_kg", "faults[1].turbulence.intensity_mps",
 // "metric.window_from_s". A sweep patches the parsed Scenario (not the YAML) and the result is
 // validated as a parsed file would be, so a swept value that breaks a rule is an error, not a flight.

@@ -43,7 +43,7 @@ struct RampedStart {
 /// core::CircleParams; exactly one of speed_mps and period_s.
 struct CircleReferenceSpec : RampedStart {
   static constexpr std::string_view kType = "circle";
-  core::Vec3 centre_m = core::Vec3::Zero();
+  core::Vec3 centre_W_m = core::Vec3::Zero();
   double radius_m = 0.0;
   int plane = 0;                       ///< index into kCirclePlaneNames
   std::optional<double> speed_mps;
@@ -52,7 +52,7 @@ struct CircleReferenceSpec : RampedStart {
   double phase_rad = 0.0;
   template <class V>
   void visit(V& v) {
-    v.vector("centre_m", centre_m, Need::required);
+    v.vector("centre_W_m", centre_W_m, Need::required);
     v.number("radius_m", radius_m, Need::required);
     v.choice("plane", plane, kCirclePlaneNames, Need::optional);
     v.optional_number("speed_mps", speed_mps);
@@ -66,13 +66,13 @@ struct CircleReferenceSpec : RampedStart {
 /// core::Figure8Params (Gerono's lemniscate); exactly one of peak_speed_mps and period_s.
 struct Figure8ReferenceSpec : RampedStart {
   static constexpr std::string_view kType = "figure8";
-  core::Vec3 centre_m = core::Vec3::Zero();
+  core::Vec3 centre_W_m = core::Vec3::Zero();
   double amplitude_m = 0.0;
   std::optional<double> peak_speed_mps;
   std::optional<double> period_s;      ///< of one figure: peak speed = sqrt 2 amplitude 2 pi / period
   template <class V>
   void visit(V& v) {
-    v.vector("centre_m", centre_m, Need::required);
+    v.vector("centre_W_m", centre_W_m, Need::required);
     v.number("amplitude_m", amplitude_m, Need::required);
     v.optional_number("peak_speed_mps", peak_speed_mps);
     v.optional_number("period_s", period_s);
@@ -83,14 +83,14 @@ struct Figure8ReferenceSpec : RampedStart {
 /// core::LissajousParams.
 struct LissajousReferenceSpec : RampedStart {
   static constexpr std::string_view kType = "lissajous";
-  core::Vec3 centre_m = core::Vec3::Zero();
+  core::Vec3 centre_W_m = core::Vec3::Zero();
   core::Vec3 amplitude_m = core::Vec3::Zero();
   core::Vec3 harmonic = core::Vec3::Zero();
   core::Vec3 phase_rad = core::Vec3::Zero();
   double period_s = 0.0;
   template <class V>
   void visit(V& v) {
-    v.vector("centre_m", centre_m, Need::required);
+    v.vector("centre_W_m", centre_W_m, Need::required);
     v.vector("amplitude_m", amplitude_m, Need::required);
     v.vector("harmonic", harmonic, Need::required);
     v.vector("phase_rad", phase_rad, Need::optional);
@@ -102,13 +102,13 @@ struct LissajousReferenceSpec : RampedStart {
 /// core::MinSnapParams.
 struct MinSnapReferenceSpec {
   static constexpr std::string_view kType = "min_snap";
-  std::vector<core::Vec3> waypoints_m;
+  std::vector<core::Vec3> waypoints_W_m;
   double average_speed_mps = 0.0;
   double start_s = 0.0;
   double yaw_rad = 0.0;
   template <class V>
   void visit(V& v) {
-    v.vector_list("waypoints_m", waypoints_m, Need::required);
+    v.vector_list("waypoints_W_m", waypoints_W_m, Need::required);
     v.number("average_speed_mps", average_speed_mps, Need::required);
     v.number("start_s", start_s, Need::required);
     v.number("yaw_rad", yaw_rad, Need::optional);

@@ -4,8 +4,8 @@ name: constant-wind
 description: uniform 4 m/s wind along -X from 2 s, hovering at 1 m
 duration_s: 30
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 1], time_s: 0.5}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_W_m: [0, 0, 1], target_W_m: [0, 0, 1], time_s: 0.5}
 faults:
   - type: uniform_wind
     onset_s: 2

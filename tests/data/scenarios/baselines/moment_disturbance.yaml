@@ -6,8 +6,8 @@ name: moment-disturbance
 description: rotor 0 loses 20 % and a 100 g payload is attached 5 cm off centre at 2 s, hovering
 duration_s: 8
 seed: 1
-initial: {position_m: [0, 0, 1], on_ground: false}
-reference: {type: step, start_m: [0, 0, 1], target_m: [0, 0, 1], time_s: 0.5}
+initial: {position_W_m: [0, 0, 1], on_ground: false}
+reference: {type: step, start_W_m: [0, 0, 1], target_W_m: [0, 0, 1], time_s: 0.5}
 faults:
   - type: rotor_damage
     onset_s: 2

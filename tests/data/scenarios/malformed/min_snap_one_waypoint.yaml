@@ -1,12 +1,12 @@
-# expect: 9:16 reference.waypoints_m
+# expect: 9:18 reference.waypoints_W_m
 # why: a minimum-snap trajectory needs at least 2 distinct waypoints
 name: bad
 duration_s: 20
 seed: 1
-initial: {position_m: [1, 0, 1], on_ground: false}
+initial: {position_W_m: [1, 0, 1], on_ground: false}
 reference:
   type: min_snap
-  waypoints_m: [[1, 0, 1]]
+  waypoints_W_m: [[1, 0, 1]]
   average_speed_mps: 1
   start_s: 1
 tracking: {tube_radius_m: 0.1}

@@ -1,12 +1,12 @@
-# expect: 12:7 reference.waypoints_m[2]
+# expect: 12:7 reference.waypoints_W_m[2]
 # why: consecutive waypoints must differ
 name: bad
 duration_s: 20
 seed: 1
-initial: {position_m: [1, 0, 1], on_ground: false}
+initial: {position_W_m: [1, 0, 1], on_ground: false}
 reference:
   type: min_snap
-  waypoints_m:
+  waypoints_W_m:
     - [1, 0, 1]
     - [2, 0, 1]
     - [2, 0, 1]
