@@ -24,14 +24,13 @@ constexpr int kPos = 0, kVel = kPos + 3, kQuat = kVel + 3, kOmega = kQuat + 4, k
 using BodyState = ReferencePlant::BodyState;
 static_assert(std::tuple_size_v<BodyState> == kStates, "the layout must fill the state exactly");
 
-/// R(q / |q|) without normalising q first: R = 1 + s (w [v]x + [v]x^2), s = 2 / |q|^2.
+/// R(q) of the state's unit q (renormalised every step): R = 1 + 2 (w [v]x + [v]x^2).
 Mat3 rotation_of(const BodyState& x) noexcept {
   const double w = x[kQuat], a = x[kQuat + 1], b = x[kQuat + 2], c = x[kQuat + 3];
-  const double s = 2.0 / (w * w + a * a + b * b + c * c);
   Mat3 R;
-  R << 1.0 - s * (b * b + c * c), s * (a * b - w * c), s * (a * c + w * b),
-       s * (a * b + w * c), 1.0 - s * (a * a + c * c), s * (b * c - w * a),
-       s * (a * c - w * b), s * (b * c + w * a), 1.0 - s * (a * a + b * b);
+  R << 1.0 - 2.0 * (b * b + c * c), 2.0 * (a * b - w * c), 2.0 * (a * c + w * b),
+       2.0 * (a * b + w * c), 1.0 - 2.0 * (a * a + c * c), 2.0 * (b * c - w * a),
+       2.0 * (a * c - w * b), 2.0 * (b * c + w * a), 1.0 - 2.0 * (a * a + b * b);
   return R;
 }
 
@@ -60,8 +59,8 @@ Eigen::Map<core::Vec3> segment3(BodyState& x, int i) noexcept { return Eigen::Ma
 
 ReferencePlant::ReferencePlant(const PlantConfig& config, const PlantInitialState& initial)
     : config_((config.validate(), config)),
-      thrust_power_(config_.rotor.thrust_exponent),
-      torque_power_(config_.rotor.torque_exponent) {
+      rotor_powers_(config_.rotor.thrust_exponent, config_.rotor.torque_exponent),
+      curve_coeffs_(config_.rotor.thrust_coeff, config_.rotor.torque_coeff) {
   for (int i = 0; i < 4; ++i) nominal_lag_.set(i, config_.rotor_time_constant_s, config_.dt_s);
   phase_per_rpm_ = kRpmToRadps * config_.dt_s;
   segment3(body_, kPos) = initial.pos_W_m;
@@ -157,16 +156,17 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
   core::Vec4 mean_rpm;
   for (int i = 0; i < 4; ++i) mean_rpm[i] = cmd_rpm[i] + lag->mean_gain[i] * gap_rpm[i];
 
-  // Eq 34-35 at the mean speed (Omega^e by core::FixedPower: inline, relative error < 1e-15 against
-  // std::pow, without its call's latency); a stopped rotor (mean speed 0) carries nothing.
+  // Eq 34-35 at the mean speed (Omega^eF and Omega^eM together by core::FixedPowerPair: inline,
+  // relative error < 1e-15 against std::pow); a stopped rotor (mean speed 0) carries nothing.
   double F[4], M[4];
   for (int i = 0; i < 4; ++i) {
     const double e = condition.rotor_efficiency[static_cast<std::size_t>(i)];
     F[i] = M[i] = 0.0;
     if (!(mean_rpm[i] > 0.0)) continue;
-    const auto [thrust_power, torque_power] = core::FixedPower::pair(thrust_power_, torque_power_, mean_rpm[i]);
-    F[i] = e * curve.thrust_coeff * thrust_power;
-    M[i] = e * curve.torque_coeff * torque_power;
+    const Eigen::Array2d loads_per_power = e * curve_coeffs_;
+    const Eigen::Array2d thrust_torque = loads_per_power * rotor_powers_(mean_rpm[i]);
+    F[i] = thrust_torque[0];
+    M[i] = thrust_torque[1];
   }
   const double L = config_.vehicle.arm_m;
   const double U1 = F[0] + F[1] + F[2] + F[3];
@@ -206,9 +206,9 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
         }
       }
     }
-    detail::rigid_body_rk4_step(body_, mass_.inertia, turned[0], turned[1], turned[2], true, g, h, next);
+    detail::rigid_body_rk4_step(body_, mass_.inertia, turned[0], turned[1], turned[2], g, h, next);
   } else {
-    detail::rigid_body_rk4_step(body_, mass_.inertia, loads, loads, loads, false, g, h, next);
+    detail::rigid_body_rk4_step(body_, mass_.inertia, loads, g, h, next);
   }
 
   floor_contact_ = config_.ground_enabled && origin_height_m(next, mass_) < kBodyHalfHeight_m;

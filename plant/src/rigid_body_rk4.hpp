@@ -148,12 +148,11 @@ struct RateSum {
 };
 
 template <bool kInPlane, bool kPrincipal>
-inline void step(const RigidBodyState& in, const RigidBodyInertia& body, const StageLoads& start,
-                 const StageLoads& middle, const StageLoads& end, double gravity_mps2, double h,
-                 RigidBodyState& out) noexcept {
+[[gnu::always_inline]] inline void step(const RigidBodyState& in, const RigidBodyInertia& body, const PackedLoads& l0,
+                                        const PackedLoads& l1, const PackedLoads& l2, double gravity_mps2, double h,
+                                        RigidBodyState& out) noexcept {
   const Packed x{{in[0], in[1]}, {in[2], 0.0},  {in[3], in[4]},   {in[5], 0.0},
                  {in[6], in[7]}, {in[8], in[9]}, {in[10], in[11]}, {in[12], 0.0}};
-  const PackedLoads l0 = packed(start, body), l1 = packed(middle, body), l2 = packed(end, body);
   const Rates k1 = rates<kInPlane, kPrincipal>(x, l0, body, gravity_mps2);
   RateSum sum{x.v01, x.v2, k1.v01, k1.v2, k1.q01, k1.q23, k1.w01, k1.w2};
   const Packed x2 = advanced(x, 0.5 * h, k1);
@@ -169,27 +168,48 @@ inline void step(const RigidBodyState& in, const RigidBodyInertia& body, const S
   const d2 p01 = x.p01 + h6 * sum.p01, p2 = x.p2 + h6 * sum.p2, v01 = x.v01 + h6 * sum.v01,
            v2 = x.v2 + h6 * sum.v2, w01 = x.w01 + h6 * sum.w01, w2 = x.w2 + h6 * sum.w2;
   d2 q01 = x.q01 + h12 * sum.q01, q23 = x.q23 + h12 * sum.q23;
+  // Renormalised: 1 / |q| by one Newton step from 1, (3 - |q|^2) / 2, whose relative error
+  // 3/8 (|q|^2 - 1)^2 is below 4e-17 while ||q|^2 - 1| < 1e-8 (RK4's error in the norm is about
+  // (h |omega|)^5, 1e-10 at 100 rad/s); beyond that 1 / sqrt(|q|^2). No square root or division on
+  // the chain from one step's q to the next.
   const d2 norm2 = q01 * q01 + q23 * q23;
-  const d2 inv_norm = splat(1.0 / std::sqrt(norm2[0] + norm2[1]));
+  const double n2 = norm2[0] + norm2[1];
+  const d2 inv_norm = splat(std::abs(n2 - 1.0) < 1e-8 ? 0.5 * (3.0 - n2) : 1.0 / std::sqrt(n2));
   q01 *= inv_norm;
   q23 *= inv_norm;
   out = {p01[0], p01[1], p2[0], v01[0], v01[1], v2[0], q01[0], q01[1], q23[0], q23[1], w01[0], w01[1], w2[0]};
 }
 
+template <bool kPrincipal>
+void step_held(const RigidBodyState& in, const RigidBodyInertia& body, const StageLoads& loads, double gravity_mps2,
+               double h, RigidBodyState& out) noexcept {
+  const PackedLoads l = packed(loads, body);
+  step<false, kPrincipal>(in, body, l, l, l, gravity_mps2, h, out);
+}
+
+template <bool kPrincipal>
+void step_turning(const RigidBodyState& in, const RigidBodyInertia& body, const StageLoads& start,
+                  const StageLoads& middle, const StageLoads& end, double gravity_mps2, double h,
+                  RigidBodyState& out) noexcept {
+  step<true, kPrincipal>(in, body, packed(start, body), packed(middle, body), packed(end, body), gravity_mps2, h, out);
+}
+
 }  // namespace rk4_detail
 
-/// One RK4 step h of eq 3 from `in` to `out`, the loads as they are at the stage times 0, h/2 (the
-/// second and third stages) and h. in_plane: some stage has in-plane force components.
+/// One RK4 step h of eq 3 from `in` to `out` under loads held over the step, with no in-plane force.
+inline void rigid_body_rk4_step(const RigidBodyState& in, const RigidBodyInertia& body, const StageLoads& loads,
+                                double gravity_mps2, double h, RigidBodyState& out) noexcept {
+  if (body.principal_axes) return rk4_detail::step_held<true>(in, body, loads, gravity_mps2, h, out);
+  rk4_detail::step_held<false>(in, body, loads, gravity_mps2, h, out);
+}
+
+/// The same with the loads as they are at the stage times 0, h/2 (the second and third stages) and
+/// h, in-plane force components included (a rotor imbalance turning).
 inline void rigid_body_rk4_step(const RigidBodyState& in, const RigidBodyInertia& body, const StageLoads& start,
-                                const StageLoads& middle, const StageLoads& end, bool in_plane, double gravity_mps2,
-                                double h, RigidBodyState& out) noexcept {
-  using rk4_detail::step;
-  if (body.principal_axes) {
-    if (in_plane) return step<true, true>(in, body, start, middle, end, gravity_mps2, h, out);
-    return step<false, true>(in, body, start, middle, end, gravity_mps2, h, out);
-  }
-  if (in_plane) return step<true, false>(in, body, start, middle, end, gravity_mps2, h, out);
-  step<false, false>(in, body, start, middle, end, gravity_mps2, h, out);
+                                const StageLoads& middle, const StageLoads& end, double gravity_mps2, double h,
+                                RigidBodyState& out) noexcept {
+  if (body.principal_axes) return rk4_detail::step_turning<true>(in, body, start, middle, end, gravity_mps2, h, out);
+  rk4_detail::step_turning<false>(in, body, start, middle, end, gravity_mps2, h, out);
 }
 
 }  // namespace quadfault::plant::detail

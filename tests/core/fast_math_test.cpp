@@ -157,6 +157,32 @@ TEST(FixedPower, PairIsBothPowersOfOneSplit) {
   EXPECT_LE(worst, 1e-15);
 }
 
+TEST(FixedPowerPair, IsBothFixedPowersBitForBitAndWithinOneInTenToTheFifteenOfStdPow) {
+  // FixedPowerPair(a, b)(x) claims {FixedPower(a)(x), FixedPower(b)(x)} exactly (the same operations
+  // in each lane), so equality is exact; against std::pow (independent) the bound of
+  // fixed_power.hpp, 1e-15 (measured 4.4e-16 for eq 34-35's 1.37 and 1.25 over the rotors' range):
+  // seeded speeds, the domain's edges and the fallbacks (0, a negative, infinity, outside
+  // [2^-32, 2^32), an exponent not served).
+  const qc::FixedPower thrust(1.37), torque(1.25), steep(5.0);
+  const qc::FixedPowerPair rotor(1.37, 1.25), with_steep(5.0, 1.37);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> log2_x(-8.0, 14.0);
+  std::vector<double> xs = {0.0, -2.0, std::numeric_limits<double>::infinity(), std::ldexp(1.0, -32),
+                            std::ldexp(1.0, 32), std::ldexp(1.0, 40), 1.0, 8000.0};
+  for (int i = 0; i < 20000; ++i) xs.push_back(std::exp2(log2_x(rng)));
+  double worst = 0.0;
+  for (const double x : xs) {
+    const Eigen::Array2d fm = rotor(x), st = with_steep(x);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(fm[0]), std::bit_cast<std::uint64_t>(thrust(x))) << "x = " << x;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(fm[1]), std::bit_cast<std::uint64_t>(torque(x))) << "x = " << x;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(st[0]), std::bit_cast<std::uint64_t>(steep(x))) << "x = " << x;
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(st[1]), std::bit_cast<std::uint64_t>(thrust(x))) << "x = " << x;
+    if (x > 0.0 && std::isfinite(x))
+      worst = std::max({worst, std::abs(fm[0] / std::pow(x, 1.37) - 1.0), std::abs(fm[1] / std::pow(x, 1.25) - 1.0)});
+  }
+  EXPECT_LE(worst, 1e-15);
+}
+
 TEST(Mixer, ScaledThrustMatchesTheInverseOfEq34) {
   // kT U1 = (thrust / 4 / kF)^(1/eF) (inverse of eq 34) with std::pow, over thrusts from 10 mN to
   // 30 N: relative 1e-15 (FixedPower's bound; the extra product by kF^(-1/eF) / kT adds an ulp).

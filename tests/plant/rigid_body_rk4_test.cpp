@@ -59,7 +59,8 @@ RigidBodyInertia inertia_of(const Mat3& J) {
 }
 
 /// A random state (tilted, turning at up to 3 rad/s, moving at up to 5 m/s) and loads (thrust about
-/// 1 g, torques up to 0.05 N m, wind up to 4 m/s; in-plane force components if asked).
+/// 1 g, torques up to 0.05 N m, wind up to 4 m/s): with in_plane, three different stage loads with
+/// in-plane force components (the turning-loads overload), otherwise one load held.
 struct Case {
   Vec13 x;
   StageLoads loads[3];
@@ -87,6 +88,7 @@ Case random_case(std::mt19937_64& rng, bool in_plane) {
       l.wind_W_mps[i] = 4.0 * u(rng);
     }
   }
+  if (!in_plane) c.loads[1] = c.loads[2] = c.loads[0];  // the held-loads overload
   return c;
 }
 
@@ -102,7 +104,10 @@ double worst_difference(const Mat3& J, bool in_plane, unsigned seed) {
     Vec13 reference = c.x;
     for (int step = 0; step < 1000; ++step) {
       RigidBodyState next;
-      rigid_body_rk4_step(x, body, c.loads[0], c.loads[1], c.loads[2], in_plane, 9.81, 1e-3, next);
+      if (in_plane)
+        rigid_body_rk4_step(x, body, c.loads[0], c.loads[1], c.loads[2], 9.81, 1e-3, next);
+      else
+        rigid_body_rk4_step(x, body, c.loads[0], 9.81, 1e-3, next);
       x = next;
       reference = textbook_rk4(reference, J, c.loads, 9.81, 1e-3);
     }

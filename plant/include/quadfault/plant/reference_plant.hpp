@@ -1,7 +1,7 @@
 #pragma once
 // An independent plant (no Bullet, none of BulletPlant's code): the rigid-body equations of eq 3
 // with full rotation (unit quaternion) integrated by classic Runge-Kutta 4, the rotor lag of eq 2
-// solved exactly, the rotor curves of eq 34-35 (powers by core's FixedPower kernel) and the payloads'
+// solved exactly, the rotor curves of eq 34-35 (powers by core's FixedPowerPair kernel) and the payloads'
 // mass properties computed here in its own few lines. Cross-checks fly it beside BulletPlant; sweeps
 // use it as the fast plant.
 #include <array>
@@ -64,7 +64,8 @@ class ReferencePlant {
   void read_state() noexcept;
 
   PlantConfig config_;
-  core::FixedPower thrust_power_, torque_power_;  ///< Omega^eF, Omega^eM (eq 34-35)
+  core::FixedPowerPair rotor_powers_;  ///< (Omega^eF, Omega^eM) (eq 34-35)
+  Eigen::Array2d curve_coeffs_;       ///< (kF, kM) (eq 34-35)
   /// Each rotor's lag over a step h: tau, e^(-h/2/tau), e^(-h/tau), tau (1 - e^(-h/tau)) / h (eq 2's
   /// mean over a step).
   struct RotorLag {

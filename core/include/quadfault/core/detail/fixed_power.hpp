@@ -40,12 +40,47 @@ inline constexpr std::array<double, kIntervals> kInverseCentre = [] {
   for (std::size_t j = 0; j < kIntervals; ++j) inv[j] = 1.0 / interval_centre(j);
   return inv;
 }();
+inline constexpr int kMinExponent = -32;  ///< smallest binary exponent e served by the tables
+inline constexpr int kMaxExponent = 31;   ///< largest binary exponent e served by the tables
+inline constexpr std::size_t kExponentCount = static_cast<std::size_t>(kMaxExponent - kMinExponent + 1);
+
+/// x = 2^e m_j (1 + r): the tables' row e - kMinExponent and interval j, r and r^2.
+struct Split {
+  std::size_t exponent_row = 0, interval = 0;
+  double r = 0.0, r2 = 0.0;
+};
+
+/// x split for the tables; false where they do not serve it (see the header comment).
+[[nodiscard]] inline bool split_of(double x, Split& out) noexcept {
+  constexpr std::uint64_t kMantissaMask = (std::uint64_t{1} << 52) - 1;
+  constexpr std::uint64_t kOneBits = std::uint64_t{1023} << 52;
+  const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
+  // The biased exponent field; a sign bit set (negative x) makes it > 2047 and fails the check.
+  const std::uint64_t biased = bits >> 52;
+  const std::uint64_t index = biased - static_cast<std::uint64_t>(1023 + kMinExponent);
+  if (index >= kExponentCount) return false;
+  const std::size_t j = static_cast<std::size_t>((bits >> (52 - kIntervalBits)) & (kIntervals - 1));
+  const double m = std::bit_cast<double>((bits & kMantissaMask) | kOneBits);
+  // r = m / m_j - 1 = (m - m_j) / m_j; m - m_j is exact (Sterbenz).
+  out.exponent_row = static_cast<std::size_t>(index);
+  out.interval = j;
+  out.r = (m - kCentre[j]) * kInverseCentre[j];
+  out.r2 = out.r * out.r;
+  return true;
+}
+
+/// (1 + r)^a = 1 + c1 r + ... + c6 r^6 by Estrin's scheme, c = binom(a, n) (c[0] unused). T is
+/// double, or Eigen::Array2d for two exponents at once (the same operations in each lane).
+template <class T>
+[[nodiscard]] inline T binomial_series(const std::array<T, 7>& c, const T& r, const T& r2) noexcept {
+  return (1.0 + c[1] * r) + r2 * ((c[2] + c[3] * r) + r2 * (c[4] + c[5] * r + c[6] * r2));
+}
 }  // namespace fixed_power_detail
 
 class FixedPower {
  public:
-  static constexpr int kMinExponent = -32;  ///< smallest binary exponent e served by the tables
-  static constexpr int kMaxExponent = 31;   ///< largest binary exponent e served by the tables
+  static constexpr int kMinExponent = fixed_power_detail::kMinExponent;
+  static constexpr int kMaxExponent = fixed_power_detail::kMaxExponent;
   static constexpr double kMaxExponentServed = 4.0;  ///< the series bound above holds for 0 < a <= this
 
   explicit FixedPower(double exponent) noexcept : exponent_(exponent) {
@@ -83,40 +118,15 @@ class FixedPower {
   }
 
  private:
-  static constexpr int kIntervalBits = fixed_power_detail::kIntervalBits;
+  friend class FixedPowerPair;
   static constexpr std::size_t kIntervals = fixed_power_detail::kIntervals;
-  static constexpr std::size_t kExponentCount = static_cast<std::size_t>(kMaxExponent - kMinExponent + 1);
-  static constexpr std::uint64_t kMantissaMask = (std::uint64_t{1} << 52) - 1;
-  static constexpr std::uint64_t kOneBits = std::uint64_t{1023} << 52;
+  static constexpr std::size_t kExponentCount = fixed_power_detail::kExponentCount;
+  using Split = fixed_power_detail::Split;
+  static bool split_of(double x, Split& out) noexcept { return fixed_power_detail::split_of(x, out); }
 
-  /// x = 2^e m_j (1 + r): the tables' row e - kMinExponent and interval j, r and r^2.
-  struct Split {
-    std::size_t exponent_row = 0, interval = 0;
-    double r = 0.0, r2 = 0.0;
-  };
-
-  /// x split for the tables; false where they do not serve it (see the header comment).
-  [[nodiscard]] static bool split_of(double x, Split& out) noexcept {
-    const std::uint64_t bits = std::bit_cast<std::uint64_t>(x);
-    // The biased exponent field; a sign bit set (negative x) makes it > 2047 and fails the check.
-    const std::uint64_t biased = bits >> 52;
-    const std::uint64_t index = biased - static_cast<std::uint64_t>(1023 + kMinExponent);
-    if (index >= kExponentCount) return false;
-    const std::size_t j = static_cast<std::size_t>((bits >> (52 - kIntervalBits)) & (kIntervals - 1));
-    const double m = std::bit_cast<double>((bits & kMantissaMask) | kOneBits);
-    // r = m / m_j - 1 = (m - m_j) / m_j; m - m_j is exact (Sterbenz).
-    out.exponent_row = static_cast<std::size_t>(index);
-    out.interval = j;
-    out.r = (m - fixed_power_detail::kCentre[j]) * fixed_power_detail::kInverseCentre[j];
-    out.r2 = out.r * out.r;
-    return true;
-  }
-
-  /// x^a = (2^e)^a m_j^a (1 + r)^a, (1 + r)^a = 1 + c1 r + ... + c6 r^6 by Estrin's scheme.
+  /// x^a = (2^e)^a m_j^a (1 + r)^a.
   [[nodiscard]] double power(const Split& x) const noexcept {
-    const double r = x.r, r2 = x.r2;
-    const double series = (1.0 + series_[1] * r) + r2 * ((series_[2] + series_[3] * r) +
-                                                         r2 * (series_[4] + series_[5] * r + series_[6] * r2));
+    const double series = fixed_power_detail::binomial_series(series_, x.r, x.r2);
     return power_of_two_[x.exponent_row] * centre_power_[x.interval] * series;
   }
 
@@ -128,6 +138,37 @@ class FixedPower {
   std::array<double, kExponentCount> power_of_two_{};
   std::array<double, kIntervals> centre_power_{};
   std::array<double, 7> series_{};  ///< binom(a, n), n = 0..6 (index 0 unused: the series starts with 1)
+};
+
+/// x^a and x^b for two exponents fixed at construction: {FixedPower(a)(x), FixedPower(b)(x)} bit for
+/// bit (each lane runs FixedPower's operations on FixedPower's table entries), one split of x, the
+/// two tables interleaved so that each lookup is one load and the two series one Array2d.
+class FixedPowerPair {
+ public:
+  FixedPowerPair(double first_exponent, double second_exponent) noexcept
+      : first_(first_exponent), second_(second_exponent) {
+    for (std::size_t i = 0; i < power_of_two_.size(); ++i)
+      power_of_two_[i] = Eigen::Array2d(first_.power_of_two_[i], second_.power_of_two_[i]);
+    for (std::size_t j = 0; j < centre_power_.size(); ++j)
+      centre_power_[j] = Eigen::Array2d(first_.centre_power_[j], second_.centre_power_[j]);
+    for (std::size_t n = 0; n < series_.size(); ++n) series_[n] = Eigen::Array2d(first_.series_[n], second_.series_[n]);
+  }
+
+  /// (x^a, x^b); outside FixedPower's domain (or for an exponent it does not serve) std::pow's.
+  [[nodiscard]] Eigen::Array2d operator()(double x) const noexcept {
+    fixed_power_detail::Split split;
+    if (!(first_.fast_ && second_.fast_) || !fixed_power_detail::split_of(x, split)) [[unlikely]]
+      return Eigen::Array2d(first_(x), second_(x));
+    const Eigen::Array2d r = Eigen::Array2d::Constant(split.r), r2 = Eigen::Array2d::Constant(split.r2);
+    const Eigen::Array2d series = fixed_power_detail::binomial_series(series_, r, r2);
+    return power_of_two_[split.exponent_row] * centre_power_[split.interval] * series;
+  }
+
+ private:
+  FixedPower first_, second_;
+  std::array<Eigen::Array2d, fixed_power_detail::kExponentCount> power_of_two_;
+  std::array<Eigen::Array2d, fixed_power_detail::kIntervals> centre_power_;
+  std::array<Eigen::Array2d, 7> series_;
 };
 
 }  // namespace quadfault::core
