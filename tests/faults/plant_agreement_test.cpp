@@ -26,10 +26,13 @@ plant::FlightResult fly_on(const Scenario& s, std::string_view controller, plant
 /// loads held over each 1 ms step; the loop corrects their difference instead of letting it grow.
 /// Flights that start in the air: tolerance 1 mm in position (measured at most 6.7e-4 m, fig7c dob),
 /// 5 mrad in attitude (measured at most 3.3e-3). Flights that start on the ground (fig10a-c, fig12,
-/// no-payload) hold the step's start, 5 cm, for 1 s: the thrust then nearly balances the weight
-/// and Bullet's box rocks and slides on its contact points with mocap noise and a damaged rotor,
-/// which the reference's sticking floor does not model. Those differ by up to 5.5 mm (no-payload)
-/// and 25 mrad before take-off and converge after it; tolerance 1 cm and 50 mrad.
+/// no-payload) hold the step's start, 5 cm, for 1 s. With a payload (fig10a-c) the thrust stays
+/// below the weight and the vehicle sits: within 0.92 mm. Without one (no-payload, fig12) the
+/// commanded thrust crosses the weight with the mocap noise (5.07-5.58 N against m g = 5.37 N), the
+/// vehicle hops up to 8 mm off the floor and touches down again and again, and Bullet's box contact
+/// (friction, rocking on its corners) and the reference's sticking floor (velocity and rates zeroed)
+/// answer each touchdown differently: up to 5.5 mm (no-payload, horizontal drift) and 25 mrad before
+/// take-off, converging after it; tolerance 1 cm and 50 mrad.
 TEST(PlantAgreement, EveryCatalogFlightWithinOneMillimetreInTheAir) {
   double worst_air_m = 0.0, worst_ground_m = 0.0;
   for (const Scenario& s : load_catalog(QUADFAULT_CATALOG_DIR)) {
