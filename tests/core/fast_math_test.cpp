@@ -45,6 +45,17 @@ double max_power_error(double a, double lo, double hi, int n, std::uint64_t seed
   return worst;
 }
 
+/// 20,000 seeded rotor speeds log-uniform in [2^-8, 2^14] RPM, then the domain's edges and the
+/// fallbacks of fixed_power.hpp: 0, a negative, infinity, 2^-32, 2^32, 2^40, 1 and 8000.
+std::vector<double> speeds_and_edges(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> log2_x(-8.0, 14.0);
+  std::vector<double> xs = {0.0, -2.0, std::numeric_limits<double>::infinity(), std::ldexp(1.0, -32),
+                            std::ldexp(1.0, 32), std::ldexp(1.0, 40), 1.0, 8000.0};
+  for (int i = 0; i < 20000; ++i) xs.push_back(std::exp2(log2_x(rng)));
+  return xs;
+}
+
 }  // namespace
 
 TEST(FastTrig, SinCosMatchesLibmWithinTwoUlpOfOne) {
@@ -138,11 +149,7 @@ TEST(FixedPower, PairIsBothPowersOfOneSplit) {
   // seeded speeds over the rotors' range (eq 34-35's exponents 1.37, 1.25), the domain's edges and
   // the fallbacks (0, a negative, infinity, outside [2^-32, 2^32), an exponent not served).
   const qc::FixedPower thrust(1.37), torque(1.25), steep(5.0);
-  std::mt19937_64 rng(8);
-  std::uniform_real_distribution<double> log2_x(-8.0, 14.0);
-  std::vector<double> xs = {0.0, -2.0, std::numeric_limits<double>::infinity(), std::ldexp(1.0, -32),
-                            std::ldexp(1.0, 32), std::ldexp(1.0, 40), 1.0, 8000.0};
-  for (int i = 0; i < 20000; ++i) xs.push_back(std::exp2(log2_x(rng)));
+  const std::vector<double> xs = speeds_and_edges(8);
   double worst = 0.0;
   for (const double x : xs) {
     const auto [f, m] = qc::FixedPower::pair(thrust, torque, x);
@@ -165,11 +172,7 @@ TEST(FixedPowerPair, IsBothFixedPowersBitForBitAndWithinOneInTenToTheFifteenOfSt
   // [2^-32, 2^32), an exponent not served).
   const qc::FixedPower thrust(1.37), torque(1.25), steep(5.0);
   const qc::FixedPowerPair rotor(1.37, 1.25), with_steep(5.0, 1.37);
-  std::mt19937_64 rng(9);
-  std::uniform_real_distribution<double> log2_x(-8.0, 14.0);
-  std::vector<double> xs = {0.0, -2.0, std::numeric_limits<double>::infinity(), std::ldexp(1.0, -32),
-                            std::ldexp(1.0, 32), std::ldexp(1.0, 40), 1.0, 8000.0};
-  for (int i = 0; i < 20000; ++i) xs.push_back(std::exp2(log2_x(rng)));
+  const std::vector<double> xs = speeds_and_edges(9);
   double worst = 0.0;
   for (const double x : xs) {
     const Eigen::Array2d fm = rotor(x), st = with_steep(x);
