@@ -225,8 +225,7 @@ class FlightLoop {
         return fail(FlightOutcome::diverged, end_s, fmt::format("diverged at t = {:.6g} s: {}", end_s, *why));
     }
     data_.telemetry.update(plant_.state().rotor_speed_rpm);
-    // judge_ground acts only on a contact or a flipped attitude.
-    if ((after.ground_contact || after.R_WB(2, 2) < 0.0) && !judge_ground(end_s, after, -vel_before.z())) return false;
+    if (!judge_ground(end_s, after, -vel_before.z())) return false;
     if (next_is_traced)
       data_.dist_true_W_mps2 = true_disturbance(model_.vehicle, vel_before, plant_.state().vel_W_mps, ticks_.dt_s,
                                               data_.link.current(), yaw_before_rad);
@@ -236,7 +235,13 @@ class FlightLoop {
   /// Crash detection (CrashLimits) and the flip rule: a ground contact while descending faster
   /// than the limit, or after a flip, ends the flight crashed; a flip without a ground ends it
   /// diverged at once, with a ground the flight goes on to the impact it leads to.
+  /// Every step's usual case (no contact, not flipped) returns at once; the rest is judge_contact_or_flip.
   bool judge_ground(double end_s, const PlantState& after, double descent_mps) {
+    if (!after.ground_contact && !(after.R_WB(2, 2) < 0.0)) return true;
+    return judge_contact_or_flip(end_s, after, descent_mps);
+  }
+
+  [[gnu::noinline]] bool judge_contact_or_flip(double end_s, const PlantState& after, double descent_mps) {
     if (after.ground_contact && (descent_mps > model_.crash.impact_speed_mps || flip_)) {
       data_.result.impact = Impact{end_s, descent_mps};
       return fail(FlightOutcome::crashed, end_s,

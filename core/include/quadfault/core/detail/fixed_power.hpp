@@ -21,6 +21,8 @@
 #include <cstddef>
 #include <cstdint>
 
+#include <Eigen/Core>
+
 namespace quadfault::core {
 
 namespace fixed_power_detail {
