@@ -1,8 +1,8 @@
 #include "quadfault/core/attitude_backstepping.hpp"
 
-#include <cmath>
 #include <numbers>
 
+#include "quadfault/core/detail/every_finite.hpp"
 #include "quadfault/core/validation.hpp"
 
 namespace quadfault::core {
@@ -38,9 +38,7 @@ Vec3 AttitudeBacksteppingController::torque_inputs(const AttitudeMeasurement& me
 
 bool AttitudeBacksteppingController::step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd,
                                           double dt_s, RotorSpeedCommand& out) noexcept {
-  if (!(dt_s > 0.0) || !meas.euler_rad.allFinite() || !meas.euler_rate_radps.allFinite() ||
-      !cmd.euler_rad().allFinite() || !std::isfinite(cmd.thrust_N))
-    return false;
+  if (!(dt_s > 0.0) || !every_finite(meas.euler_rad, meas.euler_rate_radps, cmd.euler_rad(), cmd.thrust_N)) return false;
   ScaledInputs u;
   u.thrust = mixer_.scaled_thrust(cmd.thrust_N);
   u.torque = torque_inputs(meas, cmd);

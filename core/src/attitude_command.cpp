@@ -5,13 +5,6 @@
 
 namespace quadfault::core {
 
-AttitudeCommand AttitudeCommand::from_euler(const Vec3& euler_des_rad, double thrust_N) noexcept {
-  AttitudeCommand c;
-  c.euler_des_rad_ = euler_des_rad;
-  c.thrust_N = thrust_N;
-  return c;
-}
-
 AttitudeCommand AttitudeCommand::from_attitude(const Eigen::Quaterniond& q_WB_des, double thrust_N,
                                                const Vec3& body_rate_ff_Bd_radps,
                                                const Vec3& angular_accel_ff_Bd_radps2) noexcept {

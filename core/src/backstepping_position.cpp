@@ -1,9 +1,9 @@
 #include "quadfault/core/backstepping_position.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <utility>
 
+#include "quadfault/core/detail/every_finite.hpp"
 #include "quadfault/core/detail/fast_trig.hpp"
 #include "quadfault/core/validation.hpp"
 
@@ -13,15 +13,6 @@ namespace {
 // Below this cos(phi) cos(theta) (about 78 deg of tilt) eq 9's inversion is meaningless; the
 // controller keeps commanding as if the tilt were this large instead of dividing by ~0.
 constexpr double kMinCosTilt = 0.2;
-
-bool finite_inputs(const PositionMeasurement& m, const Reference& r, double dt_s) noexcept {
-  // x - x is 0 for a finite x and NaN for an infinite or NaN one, so the sum of these differences
-  // is 0 exactly when every input is finite (one comparison instead of one per vector).
-  const Vec3 probe = (m.pos_W_m - m.pos_W_m) + (m.vel_W_mps - m.vel_W_mps) + (m.euler_rad - m.euler_rad) +
-                     (r.pos_W_m - r.pos_W_m) + (r.vel_W_mps - r.vel_W_mps) + (r.acc_W_mps2 - r.acc_W_mps2) +
-                     (r.position_loop - r.position_loop);
-  return dt_s > 0.0 && probe.sum() + (r.yaw_rad - r.yaw_rad) + (dt_s - dt_s) == 0.0;
-}
 }  // namespace
 
 void BacksteppingParams::validate() const {
@@ -50,7 +41,6 @@ Vec3 BacksteppingPositionController::disturbance_estimate_W_mps2() const noexcep
 
 bool BacksteppingPositionController::step(const PositionMeasurement& meas, const Reference& ref,
                                           double dt_s, AttitudeCommand& cmd) noexcept {
-  if (!finite_inputs(meas, ref, dt_s)) return false;
   const Vec3& x1 = meas.pos_W_m;
   const Vec3& x2 = meas.vel_W_mps;
   const double c1p = params_.c1p_per_s;
@@ -68,11 +58,15 @@ bool BacksteppingPositionController::step(const PositionMeasurement& meas, const
 
   // fast_trig.hpp instead of std::sin/std::cos: inline, within 2 ulp.
   const SinCos yaw = sin_cos(meas.euler_rad.z());
-  const double cos_tilt = std::max(cos_product(meas.euler_rad.x(), meas.euler_rad.y()), kMinCosTilt);
+  const double cos_product_raw = cos_product(meas.euler_rad.x(), meas.euler_rad.y());
+  // Every input reaches one of these, and a non-finite input makes it NaN or infinite: one test
+  // instead of one per input. Nothing has been changed yet.
+  if (!(dt_s > 0.0) || !every_finite(thrust_acc, yaw.sin, cos_product_raw, ref.yaw_rad, dt_s)) return false;
+  const double cos_tilt = std::max(cos_product_raw, kMinCosTilt);
   const NominalInverse inverse =
       invert_nominal(nominal_, params_.limits, thrust_acc, yaw.sin, yaw.cos, cos_tilt, ref.yaw_rad);
   // The observer integrates the input actually applied (after the limits), model.md section 4.
-  if (params_.use_observer) observer_.propagate(drift + inverse.applied_acc_W_mps2, dt_s);
+  if (params_.use_observer) observer_.update(x2, estimate, drift + inverse.applied_acc_W_mps2, dt_s);
   pos_error_integral_m_s_ += dt_s * (loop * z1.array()).matrix();
   z2_W_mps_ = z2;
   cmd = inverse.command;

@@ -20,14 +20,17 @@ class DisturbanceObserver {
     vel_pred_W_mps_ = vel_W_mps;
     estimate_W_mps2_.setZero();
   }
-  /// The estimate w~ for the current velocity x2, clipped to Mw (eq 22), with anti-windup.
-  const Vec3& estimate(const Vec3& vel_W_mps) noexcept {
-    estimate_W_mps2_ = (bandwidth_radps_ * (vel_W_mps - vel_pred_W_mps_)).cwiseMax(-limit_mps2_).cwiseMin(limit_mps2_);
-    vel_pred_W_mps_ = vel_W_mps - inverse_bandwidth_s_ * estimate_W_mps2_;
-    return estimate_W_mps2_;
+  /// The estimate w~ for the current velocity x2, clipped to Mw (eq 22). Changes nothing: update()
+  /// keeps it once the step has used it.
+  [[nodiscard]] Vec3 estimate(const Vec3& vel_W_mps) const noexcept {
+    return (bandwidth_radps_ * (vel_W_mps - vel_pred_W_mps_)).cwiseMax(-limit_mps2_).cwiseMin(limit_mps2_);
   }
-  /// Integrates v^ over dt_s with the nominal acceleration of the input actually applied.
-  void propagate(const Vec3& nominal_acc_W_mps2, double dt_s) noexcept {
+  /// Keeps this step's estimate, moves v^ so that lambda (x2 - v^) equals it (anti-windup, eq 22),
+  /// then integrates v^ over dt_s with the nominal acceleration of the input actually applied.
+  void update(const Vec3& vel_W_mps, const Vec3& estimate_W_mps2, const Vec3& nominal_acc_W_mps2,
+              double dt_s) noexcept {
+    estimate_W_mps2_ = estimate_W_mps2;
+    vel_pred_W_mps_ = vel_W_mps - inverse_bandwidth_s_ * estimate_W_mps2_;
     vel_pred_W_mps_ += dt_s * (nominal_acc_W_mps2 + estimate_W_mps2_);
   }
   [[nodiscard]] const Vec3& last_estimate_W_mps2() const noexcept { return estimate_W_mps2_; }

@@ -38,7 +38,13 @@ struct PositionMeasurement {
 /// for it); from_attitude() keeps the quaternion as given and computes the angles. Default: level,
 /// heading 0, no thrust, no feed-forward.
 struct AttitudeCommand {
-  [[nodiscard]] static AttitudeCommand from_euler(const Vec3& euler_des_rad, double thrust_N) noexcept;
+  /// Inline: the position laws make one every step, and a call would spill the step's registers.
+  [[nodiscard]] static AttitudeCommand from_euler(const Vec3& euler_des_rad, double thrust_N) noexcept {
+    AttitudeCommand c;
+    c.euler_des_rad_ = euler_des_rad;
+    c.thrust_N = thrust_N;
+    return c;
+  }
   /// body_rate_ff / angular_accel_ff: Omega_d and Omega_d' (see the members), zero when unknown.
   [[nodiscard]] static AttitudeCommand from_attitude(const Eigen::Quaterniond& q_WB_des, double thrust_N,
                                                      const Vec3& body_rate_ff_Bd_radps = Vec3::Zero(),
