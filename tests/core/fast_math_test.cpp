@@ -143,27 +143,6 @@ TEST(FixedPower, FallsBackToStdPowOutsideItsDomain) {
   EXPECT_EQ(negative(3.7), std::pow(3.7, -1.3));
 }
 
-TEST(FixedPower, PairIsBothPowersOfOneSplit) {
-  // pair(a, b, x) claims the same two numbers as a(x) and b(x) (the plants' thrust and torque curves
-  // at one rotor speed), so equality is exact, and within fixed_power.hpp's 1e-15 of std::pow:
-  // seeded speeds over the rotors' range (eq 34-35's exponents 1.37, 1.25), the domain's edges and
-  // the fallbacks (0, a negative, infinity, outside [2^-32, 2^32), an exponent not served).
-  const qc::FixedPower thrust(1.37), torque(1.25), steep(5.0);
-  const std::vector<double> xs = speeds_and_edges(8);
-  double worst = 0.0;
-  for (const double x : xs) {
-    const auto [f, m] = qc::FixedPower::pair(thrust, torque, x);
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(f), std::bit_cast<std::uint64_t>(thrust(x))) << "x = " << x;
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(m), std::bit_cast<std::uint64_t>(torque(x))) << "x = " << x;
-    const auto [s, t] = qc::FixedPower::pair(steep, thrust, x);
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(s), std::bit_cast<std::uint64_t>(std::pow(x, 5.0))) << "x = " << x;
-    EXPECT_EQ(std::bit_cast<std::uint64_t>(t), std::bit_cast<std::uint64_t>(thrust(x))) << "x = " << x;
-    if (x > 0.0 && std::isfinite(x))
-      worst = std::max({worst, std::abs(f / std::pow(x, 1.37) - 1.0), std::abs(m / std::pow(x, 1.25) - 1.0)});
-  }
-  EXPECT_LE(worst, 1e-15);
-}
-
 TEST(FixedPowerPair, IsBothFixedPowersBitForBitAndWithinOneInTenToTheFifteenOfStdPow) {
   // FixedPowerPair(a, b)(x) claims {FixedPower(a)(x), FixedPower(b)(x)} exactly (the same operations
   // in each lane), so equality is exact; against std::pow (independent) the bound of

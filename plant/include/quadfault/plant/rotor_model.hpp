@@ -36,11 +36,11 @@ struct RotorLoads {
 };
 
 /// Eq 34-35 for the four rotors, with the powers precomputed for the curve's exponents
-/// (core::FixedPower, relative error < 1e-15 against std::pow, about 3x faster).
+/// (core::FixedPowerPair, relative error < 1e-15 against std::pow, about 3x faster).
 class RotorModel {
  public:
   explicit RotorModel(const core::RotorCurve& curve)
-      : curve_(curve), thrust_power_(curve.thrust_exponent), torque_power_(curve.torque_exponent) {}
+      : curve_(curve), powers_(curve.thrust_exponent, curve.torque_exponent) {}
 
   /// F_i = e_i kF Omega_i^eF, M_i = e_i kM Omega_i^eM, e_i the rotor's efficiency.
   [[nodiscard]] RotorLoads loads(const core::Vec4& speed_rpm,
@@ -48,9 +48,9 @@ class RotorModel {
     RotorLoads out;
     for (int i = 0; i < kRotorCount; ++i) {
       const double e = efficiency[static_cast<std::size_t>(i)];
-      const auto [thrust_power, torque_power] = core::FixedPower::pair(thrust_power_, torque_power_, speed_rpm[i]);
-      out.thrust_N[i] = e * curve_.thrust_coeff * thrust_power;
-      out.torque_Nm[i] = e * curve_.torque_coeff * torque_power;
+      const Eigen::Array2d thrust_torque_power = powers_(speed_rpm[i]);  // (Omega^eF, Omega^eM)
+      out.thrust_N[i] = e * curve_.thrust_coeff * thrust_torque_power[0];
+      out.torque_Nm[i] = e * curve_.torque_coeff * thrust_torque_power[1];
     }
     return out;
   }
@@ -58,8 +58,7 @@ class RotorModel {
 
  private:
   core::RotorCurve curve_;
-  core::FixedPower thrust_power_;
-  core::FixedPower torque_power_;
+  core::FixedPowerPair powers_;  ///< (Omega^eF, Omega^eM) from one split of Omega
 };
 
 /// The command clamped to the rotor's speed limits [min_speed_rpm, max_speed_rpm] (section 5.1).

@@ -13,8 +13,8 @@
 // measures at most 6.7e-16 against std::pow over seeded sweeps).
 // Outside 2^kMinExponent <= x < 2^(kMaxExponent + 1), for non-finite or non-positive x and for
 // exponents outside 0 < a <= 4 it returns std::pow(x, a).
-// FixedPower::pair(a, b, x) gives x^a and x^b (a rotor's thrust and torque curves at one speed) from
-// one split of x into 2^e m_j (1 + r): the same two numbers as a(x) and b(x).
+// FixedPowerPair(a, b)(x) gives x^a and x^b (a rotor's thrust and torque curves at one speed) from
+// one split of x into 2^e m_j (1 + r): the same two numbers as FixedPower(a)(x) and FixedPower(b)(x).
 #include <array>
 #include <bit>
 #include <cmath>
@@ -107,16 +107,6 @@ class FixedPower {
     if (!fast_ || !split_of(x, split)) [[unlikely]]
       return pow_libm(x, exponent_);
     return power(split);
-  }
-
-  /// {x^a, x^b} for a = first's exponent, b = second's: first(x) and second(x), with x split once.
-  [[nodiscard]] static std::array<double, 2> pair(const FixedPower& first, const FixedPower& second,
-                                                  double x) noexcept {
-    Split split;
-    if (!split_of(x, split)) [[unlikely]]
-      return {pow_libm(x, first.exponent_), pow_libm(x, second.exponent_)};
-    return {first.fast_ ? first.power(split) : pow_libm(x, first.exponent_),
-            second.fast_ ? second.power(split) : pow_libm(x, second.exponent_)};
   }
 
  private:
