@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "quadfault/core/attitude_backstepping.hpp"
@@ -51,15 +52,34 @@ TEST(AttitudeBackstepping, YawErrorTurnsTheShortWay) {
   EXPECT_NEAR(ctl.torque_inputs(m, cmd).z(), -12.0 * 10.0 * (6.2 - 2.0 * M_PI), 1e-9);
 }
 
-TEST(AttitudeBackstepping, RejectsNonFinite) {
+TEST(AttitudeBackstepping, RejectsEachNonFiniteInputLeavingTheOutput) {
+  // Ten scalar inputs: the measured Euler angles and rates, the commanded angles and thrust; each
+  // NaN or infinite in turn makes the step return false with out as it was.
   qc::AttitudeBacksteppingController ctl{qc::AttitudeParams{}};
-  qc::AttitudeMeasurement m;
-  m.euler_rate_radps.x() = std::nan("");
+  const double bad[] = {std::nan(""), std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
+  for (int field = 0; field < 10; ++field)
+    for (const double value : bad) {
+      qc::AttitudeMeasurement m;
+      qc::Vec3 euler_des_rad = qc::Vec3::Zero();
+      double thrust_N = 5.0;
+      double* slots[10];
+      for (int i = 0; i < 3; ++i) {
+        slots[i] = &m.euler_rad[i];
+        slots[3 + i] = &m.euler_rate_radps[i];
+        slots[6 + i] = &euler_des_rad[i];
+      }
+      slots[9] = &thrust_N;
+      *slots[field] = value;
+      qc::RotorSpeedCommand out;
+      out.speed_rpm.setConstant(7.0);
+      EXPECT_FALSE(ctl.step(m, qc::AttitudeCommand::from_euler(euler_des_rad, thrust_N), 0.002, out))
+          << "field " << field << " = " << value;
+      EXPECT_EQ(out.speed_rpm, qc::Vec4::Constant(7.0));
+    }
   qc::RotorSpeedCommand out;
-  out.speed_rpm.setConstant(7.0);
-  EXPECT_FALSE(ctl.step(m, qc::AttitudeCommand::from_euler(qc::Vec3(0, 0, 0), 5.0), 0.002, out));
-  EXPECT_FALSE(ctl.step(qc::AttitudeMeasurement{}, qc::AttitudeCommand::from_euler(qc::Vec3(0, 0, 0), std::nan("")), 0.002, out));
-  EXPECT_EQ(out.speed_rpm, qc::Vec4::Constant(7.0));
+  EXPECT_TRUE(ctl.step(qc::AttitudeMeasurement{}, qc::AttitudeCommand::from_euler(qc::Vec3::Zero(), 5.0), 0.002, out));
+  EXPECT_FALSE(ctl.step(qc::AttitudeMeasurement{}, qc::AttitudeCommand::from_euler(qc::Vec3::Zero(), 5.0), 0.0, out));
 }
 
 TEST(Mixer, UnmixInvertsMixInTheUnclampedRange) {
