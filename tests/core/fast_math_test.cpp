@@ -81,6 +81,23 @@ TEST(FastTrig, SinCosAtQuadrantBoundariesAndZero) {
   EXPECT_EQ(qc::sin_cos(0.0).cos, 1.0);
 }
 
+TEST(FastTrig, SinCosWithoutTheReductionIsTheReductionsBits) {
+  // Below kNoReductionLimit_rad (0.78 < pi/4) sin_cos skips the reduction, which there gives k = 0,
+  // r = x and quadrant 0: the results must be the reduced path's bit for bit (the controllers'
+  // matrices depend on it). Seeded angles over the shortcut's range, and its edges: +-0, the
+  // smallest subnormal, the largest angle below the limit, the limit itself (the reduced path).
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-qc::kNoReductionLimit_rad, qc::kNoReductionLimit_rad);
+  std::vector<double> xs = {0.0, -0.0, std::numeric_limits<double>::denorm_min(), qc::kNoReductionLimit_rad,
+                            std::nextafter(qc::kNoReductionLimit_rad, 0.0), -std::nextafter(qc::kNoReductionLimit_rad, 0.0)};
+  for (int i = 0; i < 100000; ++i) xs.push_back(angle(rng));
+  for (const double x : xs) {
+    const qc::SinCos fast = qc::sin_cos(x), reduced = qc::fast_trig_detail::sin_cos_reduced(x);
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(fast.sin), std::bit_cast<std::uint64_t>(reduced.sin)) << "x = " << x;
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(fast.cos), std::bit_cast<std::uint64_t>(reduced.cos)) << "x = " << x;
+  }
+}
+
 TEST(FastTrig, SinCosFallsBackToLibmOutsideItsDomain) {
   // Beyond kSinCosFastLimit_rad and for non-finite angles it is libm's result exactly.
   const double big = 3.0e7;

@@ -89,8 +89,9 @@ namespace fast_trig_detail {
 /// The libm fallback of sin_cos, out of line and cold so that the hot path keeps its registers.
 [[gnu::cold, gnu::noinline]] inline SinCos sin_cos_libm(double x) noexcept { return {std::sin(x), std::cos(x)}; }
 
-/// sin(x) and cos(x); see the header comment for the method and the accuracy.
-[[nodiscard]] inline SinCos sin_cos(double x) noexcept {
+namespace fast_trig_detail {
+/// sin(x) and cos(x) through the reduction, for any x (the libm fallback included).
+[[nodiscard]] inline SinCos sin_cos_reduced(double x) noexcept {
   if (!(std::abs(x) <= kSinCosFastLimit_rad)) [[unlikely]]
     return sin_cos_libm(x);
   constexpr double kTwoOverPi = 6.36619772367581382433e-01;
@@ -105,7 +106,7 @@ namespace fast_trig_detail {
   const std::uint64_t quadrant = std::bit_cast<std::uint64_t>(shifted) & 3U;
   const double r = ((x - k * kPio2Part1) - k * kPio2Part2) - k * kPio2Part3;
 
-  const fast_trig_detail::Pair kernels = fast_trig_detail::sin_cos_kernels(r);
+  const Pair kernels = sin_cos_kernels(r);
   const double sin_r = kernels[0];
   const double cos_r = kernels[1];
 
@@ -118,6 +119,20 @@ namespace fast_trig_detail {
   const std::uint64_t sin_sign = (quadrant & 2U) << 62;
   const std::uint64_t cos_sign = ((quadrant + 1U) & 2U) << 62;
   return {std::bit_cast<double>(sin_bits ^ sin_sign), std::bit_cast<double>(cos_bits ^ cos_sign)};
+}
+}  // namespace fast_trig_detail
+
+/// |x| below which sin_cos skips the reduction: there it gives k = 0 and r = x exactly (quadrant 0),
+/// so the kernels of x alone are the same bits (a level flight's heading, half-angles of a tilt).
+inline constexpr double kNoReductionLimit_rad = 0.78;
+
+/// sin(x) and cos(x); see the header comment for the method and the accuracy.
+[[nodiscard]] inline SinCos sin_cos(double x) noexcept {
+  if (std::abs(x) < kNoReductionLimit_rad) {
+    const fast_trig_detail::Pair kernels = fast_trig_detail::sin_cos_kernels(x);
+    return {kernels[0], kernels[1]};
+  }
+  return fast_trig_detail::sin_cos_reduced(x);
 }
 
 /// cos(a) cos(b), the cos(phi) cos(theta) of eq 9: the kernels alone while both angles are within
