@@ -12,6 +12,9 @@ namespace {
 
 constexpr double kRpmToRadps = 0.10471975511965977;  // 2 pi / 60
 constexpr double kPi = 3.14159265358979323846;
+/// The floor's Coulomb coefficient: the one BulletPlant's contact ends up with, the product of
+/// btRigidBody's default friction 0.5 for the body and for the ground box (floor_contact.hpp).
+constexpr double kFloorFriction = 0.5 * 0.5;
 
 /// Rotor hubs of eq 1 in units of the arm L: 1 at +X_B, 2 at -Y_B, 3 at -X_B, 4 at +Y_B; each spins
 /// opposite to the reaction torque eq 1 gives it (U4 = M1 - M2 + M3 - M4), i.e. -Z_B for 1 and 3.
@@ -46,12 +49,6 @@ double wrapped(double angle_rad) noexcept {
   return angle_rad - 2.0 * kPi * std::floor((angle_rad + kPi) / (2.0 * kPi));
 }
 
-/// The body origin's height: the centre of mass minus R(q) c along Z.
-double origin_height_m(const BodyState& x, const ReferencePlant::Mass& mass) noexcept {
-  if (!mass.com_offset) return x[kPos + 2];
-  return x[kPos + 2] - rotation_of(x).row(2).dot(mass.com_B_m);
-}
-
 /// Three-vector segment i of the state.
 Eigen::Map<core::Vec3> segment3(BodyState& x, int i) noexcept { return Eigen::Map<core::Vec3>(x.data() + i); }
 
@@ -60,7 +57,8 @@ Eigen::Map<core::Vec3> segment3(BodyState& x, int i) noexcept { return Eigen::Ma
 ReferencePlant::ReferencePlant(const PlantConfig& config, const PlantInitialState& initial)
     : config_((config.validate(), config)),
       rotor_powers_(config_.rotor.thrust_exponent, config_.rotor.torque_exponent),
-      curve_coeffs_(config_.rotor.thrust_coeff, config_.rotor.torque_coeff) {
+      curve_coeffs_(config_.rotor.thrust_coeff, config_.rotor.torque_coeff),
+      floor_(core::Vec3(config_.vehicle.arm_m, config_.vehicle.arm_m, kBodyHalfHeight_m), kFloorFriction) {
   for (int i = 0; i < 4; ++i) nominal_lag_.set(i, config_.rotor_time_constant_s, config_.dt_s);
   phase_per_rpm_ = kRpmToRadps * config_.dt_s;
   segment3(body_, kPos) = initial.pos_W_m;
@@ -112,6 +110,7 @@ void ReferencePlant::set_mass(const VehicleCondition& condition) noexcept {
     }
   }
   mass_.inertia.set_derived();
+  floor_.set_centre_of_mass(mass_.com_B_m);
 
   segment3(body_, kPos) = origin_W + R_WB * mass_.com_B_m;
   segment3(body_, kVel) = origin_vel_W + omega_W.cross(R_WB * mass_.com_B_m);
@@ -211,14 +210,9 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
     detail::rigid_body_rk4_step(body_, mass_.inertia, loads, g, h, next);
   }
 
-  floor_contact_ = config_.ground_enabled && origin_height_m(next, mass_) < kBodyHalfHeight_m;
-  if (floor_contact_) {
-    // Resting (or landing): held on the floor as it was, the body origin at the floor's height.
-    const double lift_m = kBodyHalfHeight_m - origin_height_m(body_, mass_);
-    next = body_;
-    next[kPos + 2] += lift_m;
-    for (int i = 0; i < 3; ++i) next[kVel + i] = next[kOmega + i] = 0.0;
-  }
+  // The floor (floor_contact.hpp): only when a corner of the box can reach it.
+  floor_contact_ = config_.ground_enabled && next[kPos + 2] < floor_.reach_m() &&
+                   floor_.resolve(next, mass_.inertia, mass_.inv_mass_per_kg, h);
   body_ = next;
   // Eq 2 at t = h; each rotor turns by h times its mean speed over the step (the stage phases' turn
   // at t = h).

@@ -24,16 +24,18 @@ plant::FlightResult fly_on(const Scenario& s, std::string_view controller, plant
 
 /// Bullet integrates by semi-implicit Euler (first order), the reference by RK4 with the same
 /// loads held over each 1 ms step; the loop corrects their difference instead of letting it grow.
-/// Flights that start in the air: tolerance 1 mm in position (measured at most 6.7e-4 m, fig7c dob),
-/// 5 mrad in attitude (measured at most 3.3e-3). Flights that start on the ground (fig10a-c, fig12,
-/// no-payload) hold the step's start, 5 cm, for 1 s. With a payload (fig10a-c) the thrust stays
-/// below the weight and the vehicle sits: within 0.92 mm. Without one (no-payload, fig12) the
-/// commanded thrust crosses the weight with the mocap noise (5.07-5.58 N against m g = 5.37 N), the
-/// vehicle hops up to 8 mm off the floor and touches down again and again, and Bullet's box contact
-/// (friction, rocking on its corners) and the reference's sticking floor (velocity and rates zeroed)
-/// answer each touchdown differently: up to 5.5 mm (no-payload, horizontal drift) and 25 mrad before
-/// take-off, converging after it; tolerance 1 cm and 50 mrad.
-TEST(PlantAgreement, EveryCatalogFlightWithinOneMillimetreInTheAir) {
+/// Tolerance 1 mm in position and 5 mrad in attitude for every flight. Flights that start in the
+/// air: measured at most 6.7e-4 m (fig7c dob) and 3.3e-3 rad. Flights that start on the ground
+/// (fig10a-c, fig12, no-payload) hold the step's start, 5 cm, for 1 s; without a payload (fig12,
+/// no-payload) the commanded thrust crosses the weight with the mocap noise (5.07-5.58 N against
+/// m g = 5.37 N): near the weight the attitude loop's torque tips the box onto an edge, it lifts off
+/// and hops up to 8 mm. Both plants answer with a box on the floor: Bullet's box-box contact, the
+/// reference's own corners with Coulomb friction (plant/src/floor_contact.cpp). Measured at most
+/// 6.73e-4 m (no-payload dob and bs, at 1.22 s in the climb after the step, where the air flights
+/// differ most too; before the step 4.9e-4 m, no-payload bs), fig12 5.6e-4 m, fig10a-c 6.1e-4 m,
+/// and 2.1e-3 rad (no-payload dob, fig12 dob); with the old sticking floor (velocity and rates zeroed,
+/// level) no-payload was 5.5e-3 m and 25e-3 rad off and fig12 1.5e-3 m.
+TEST(PlantAgreement, EveryCatalogFlightWithinOneMillimetre) {
   double worst_air_m = 0.0, worst_ground_m = 0.0;
   for (const Scenario& s : load_catalog(QUADFAULT_CATALOG_DIR)) {
     for (const char* controller : {"dob", "bs"}) {
@@ -52,8 +54,8 @@ TEST(PlantAgreement, EveryCatalogFlightWithinOneMillimetreInTheAir) {
                   att_rad);
       double& worst_m = s.initial.on_ground ? worst_ground_m : worst_air_m;
       worst_m = std::max(worst_m, pos_W_m);
-      EXPECT_LT(pos_W_m, s.initial.on_ground ? 1e-2 : 1e-3);
-      EXPECT_LT(att_rad, s.initial.on_ground ? 5e-2 : 5e-3);
+      EXPECT_LT(pos_W_m, 1e-3);
+      EXPECT_LT(att_rad, 5e-3);
     }
   }
   std::printf("largest position difference: %.3e m in the air, %.3e m from the ground\n", worst_air_m, worst_ground_m);

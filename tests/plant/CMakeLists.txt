@@ -1,5 +1,5 @@
 quadfault_add_test(plant_physics_test SOURCES bullet_plant_test.cpp reference_plant_test.cpp imu_test.cpp
-                   plant_agreement_test.cpp rigid_body_rk4_test.cpp LIBS quadfault::plant quadfault::bullet)
+                   plant_agreement_test.cpp rigid_body_rk4_test.cpp floor_contact_test.cpp LIBS quadfault::plant quadfault::bullet)
 # rigid_body_rk4_test.cpp tests the reference plant's internal RK4 kernel (plant/src/rigid_body_rk4.hpp).
 target_include_directories(plant_physics_test PRIVATE ${PROJECT_SOURCE_DIR}/plant/src)
 quadfault_add_test(plant_loop_test SOURCES command_link_test.cpp motion_capture_test.cpp

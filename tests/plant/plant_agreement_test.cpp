@@ -1,7 +1,8 @@
 // Cross-check: Bullet (semi-implicit Euler, exact rotor lag) against the independent RK4 reference
-// (exact rotor lag, its own rotor curves and mass properties), open loop. The reference's own error
-// is negligible at these steps (4th order), so the difference is Bullet's first-order integration
-// error: it must be small and shrink in proportion to dt.
+// (exact rotor lag, its own rotor curves, mass properties and floor), open loop, in free air and on
+// the floor. The reference's own error is negligible at these steps (4th order), so in the air the
+// difference is Bullet's first-order integration error: it must be small and shrink in proportion
+// to dt.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -21,6 +22,14 @@ using testing::spinning_at;
 
 struct Difference {
   double pos_W_m = 0.0, att_rad = 0.0, omega_radps = 0.0, rotor_rpm = 0.0;
+  /// Raises each largest difference to that of the two plants' states after a step.
+  void widen(const PlantState& sb, const PlantState& sr) {
+    pos_W_m = std::max(pos_W_m, (sb.pos_W_m - sr.pos_W_m).norm());
+    const Eigen::AngleAxisd rel(Mat3(sb.R_WB.transpose() * sr.R_WB));
+    att_rad = std::max(att_rad, std::abs(rel.angle()));
+    omega_radps = std::max(omega_radps, (sb.omega_B_radps - sr.omega_B_radps).norm());
+    rotor_rpm = std::max(rotor_rpm, (sb.rotor_speed_rpm - sr.rotor_speed_rpm).cwiseAbs().maxCoeff());
+  }
 };
 
 /// Flies both plants open loop for duration_s at physics_hz with a rotor command that excites every
@@ -40,13 +49,7 @@ Difference fly_both(const VehicleCondition& condition, double duration_s, double
     const core::Vec4 cmd(trim + 30.0 - b + y, trim + 30.0 - a - y, trim + 30.0 + b + y, trim + 30.0 + a - y);
     bullet.step(cmd, condition);
     reference.step(cmd, condition);
-    const PlantState& sb = bullet.state();
-    const PlantState& sr = reference.state();
-    d.pos_W_m = std::max(d.pos_W_m, (sb.pos_W_m - sr.pos_W_m).norm());
-    const Eigen::AngleAxisd rel(Mat3(sb.R_WB.transpose() * sr.R_WB));
-    d.att_rad = std::max(d.att_rad, std::abs(rel.angle()));
-    d.omega_radps = std::max(d.omega_radps, (sb.omega_B_radps - sr.omega_B_radps).norm());
-    d.rotor_rpm = std::max(d.rotor_rpm, (sb.rotor_speed_rpm - sr.rotor_speed_rpm).cwiseAbs().maxCoeff());
+    d.widen(bullet.state(), reference.state());
   }
   std::printf("%6.0f Hz, %.2f s: max |d pos| %.3e m, |d att| %.3e rad, |d omega| %.3e rad/s, |d rotor| %.3e RPM\n",
               physics_hz, duration_s, d.pos_W_m, d.att_rad, d.omega_radps, d.rotor_rpm);
@@ -117,6 +120,54 @@ TEST(PlantAgreement, RotorImbalanceOnEveryRotorOpenLoop) {
     EXPECT_LT(d.pos_W_m, 5e-3);
     EXPECT_LT(d.att_rad, 5e-3);
   }
+}
+
+/// Both plants from rest on the floor (body origin kBodyHalfHeight_m up), rotors at speed_rpm held,
+/// no drag, starting at vel_W_mps, for n steps; the largest differences.
+Difference on_the_floor_both(const core::Vec4& speed_rpm, const core::Vec3& vel_W_mps, int n) {
+  PlantConfig config;
+  PlantInitialState start = spinning_at(speed_rpm, core::Vec3(0.0, 0.0, kBodyHalfHeight_m));
+  start.vel_W_mps = vel_W_mps;
+  BulletPlant bullet(config, start);
+  ReferencePlant reference(config, start);
+  VehicleCondition still_air;
+  still_air.drag_multiplier = 0.0;
+  Difference d;
+  for (int k = 0; k < n; ++k) {
+    bullet.step(speed_rpm, still_air);
+    reference.step(speed_rpm, still_air);
+    d.widen(bullet.state(), reference.state());
+  }
+  const PlantState& sr = reference.state();
+  std::printf("on the floor, %d steps: max |d pos| %.3e m, |d att| %.3e rad, |d omega| %.3e rad/s; reference at "
+              "(%.3e, %.3e, %.3e) m, |omega| %.3e rad/s\n",
+              n, d.pos_W_m, d.att_rad, d.omega_radps, sr.pos_W_m.x(), sr.pos_W_m.y(), sr.pos_W_m.z(),
+              sr.omega_B_radps.norm());
+  return d;
+}
+
+TEST(PlantAgreement, TipsOverAnEdgeOfTheFloorOpenLoop) {
+  // Thrust 99.9 % of the weight with a roll differential of +-200 RPM on rotors 2 and 4 (U2 about
+  // 0.1 N m, far above the tipping moment (m g - U) L = 1.1e-3 N m): the box tips over its -Y edge,
+  // which the floor holds by friction, and leaves the floor as it turns (after 0.4 s 33 mm up and
+  // 20 mm along -Y). Bullet's box-box contact against the reference's corners (floor_contact.hpp):
+  // tolerances 1 mm (measured 1.5e-4 m), 2e-3 rad (measured 6.0e-4).
+  const PlantConfig config;
+  const double trim = config.rotor.speed_for_thrust_rpm(0.999 * config.vehicle.mass_kg * config.vehicle.gravity_mps2 / 4.0);
+  const Difference d = on_the_floor_both(core::Vec4(trim, trim - 200.0, trim, trim + 200.0), core::Vec3::Zero(), 400);
+  EXPECT_LT(d.pos_W_m, 1e-3);
+  EXPECT_LT(d.att_rad, 2e-3);
+}
+
+TEST(PlantAgreement, SlidesToAStopOnTheFloorOpenLoop) {
+  // Rotors idle, sliding at 0.1 m/s along X: Coulomb friction mu = 0.25 (Bullet's 0.5 x 0.5) stops
+  // it after v0^2 / (2 mu g) = 2.04 mm in both plants (Bullet: friction along each contact point's
+  // slip, first-order steps): tolerances 0.1 mm (measured 5.1e-5 m), 1e-5 rad (measured 1.1e-6).
+  const PlantConfig config;
+  const Difference d =
+      on_the_floor_both(core::Vec4::Constant(config.rotor.min_speed_rpm), core::Vec3(0.1, 0.0, 0.0), 100);
+  EXPECT_LT(d.pos_W_m, 1e-4);
+  EXPECT_LT(d.att_rad, 1e-5);
 }
 
 }  // namespace

@@ -35,7 +35,8 @@ struct PlantState {
   core::Vec3 omega_B_radps = core::Vec3::Zero();     ///< body angular velocity, body frame
   core::Vec4 rotor_speed_rpm = core::Vec4::Zero();   ///< actual speeds after the lag (eq 2)
   /// The ground held the vehicle in this step (Bullet: the solver applied an impulse at a contact
-  /// of the body box with the ground box, or the boxes overlap; reference: its floor stopped it).
+  /// of the body box with the ground box, or the boxes overlap; reference: its floor pushed on a
+  /// corner of the same box, or lifted one out of it).
   bool ground_contact = false;
   /// What an accelerometer at the body origin reads, body frame (m/s^2): the specific force
   /// (acceleration minus gravity) over the last step, as an IMU's delta-velocity gives it, in the

@@ -11,6 +11,7 @@
 
 #include "quadfault/core/detail/fixed_power.hpp"
 
+#include "quadfault/plant/detail/floor_contact.hpp"
 #include "quadfault/plant/detail/rigid_body.hpp"
 #include "quadfault/plant/perturbation.hpp"
 #include "quadfault/plant/plant_state.hpp"
@@ -32,10 +33,11 @@ namespace quadfault::plant {
 /// rotor's ceiling, the command replaced by a forced speed (stuck; 0 stops it, then it carries no
 /// load), the speed set to it at once if so asked, and tau multiplied by the rotor's factor.
 /// A payload change keeps the rigid velocity field (as BulletPlant does).
-/// Ground (config.ground_enabled): a level floor with the body origin resting kBodyHalfHeight_m
-/// above z = 0. A step that would take the origin below it ends resting there, level as it was,
-/// with zero velocity and body rates (an inelastic, sticking contact): the vehicle stays put
-/// until the thrust lifts it, as it does on Bullet's ground box.
+/// Ground (config.ground_enabled): the level floor z = 0 under the vehicle's collision box (half
+/// extents L, L, kBodyHalfHeight_m about the body origin, as Bullet's), its corners unilateral
+/// contacts with Coulomb friction (mu = 0.25, as Bullet's contact ends up with), resolved by impulses
+/// after each free step (detail/floor_contact.hpp): the vehicle rests, slides or tips over an edge
+/// as the loads say.
 class ReferencePlant {
  public:
   /// Throws std::invalid_argument naming the field when config fails validate().
@@ -66,6 +68,7 @@ class ReferencePlant {
   PlantConfig config_;
   core::FixedPowerPair rotor_powers_;  ///< (Omega^eF, Omega^eM) (eq 34-35)
   Eigen::Array2d curve_coeffs_;       ///< (kF, kM) (eq 34-35)
+  detail::FloorContact floor_;        ///< the collision box against the floor
   /// Each rotor's lag over a step h: tau, e^(-h/2/tau), e^(-h/tau), tau (1 - e^(-h/tau)) / h (eq 2's
   /// mean over a step).
   struct RotorLag {
@@ -81,7 +84,7 @@ class ReferencePlant {
   std::array<AttachedMass, VehicleCondition::kMaxAttached> payloads_{};
   int payload_count_ = 0;
   PlantState state_;
-  bool floor_contact_ = false;                      ///< the floor held the vehicle up in the last step
+  bool floor_contact_ = false;                      ///< the floor pushed on the vehicle in the last step
   std::int64_t step_count_ = 0;
 };
 
