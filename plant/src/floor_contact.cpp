@@ -136,9 +136,9 @@ bool FloorContact::resolve(RigidBodyState& x, const RigidBodyInertia& inertia, d
       double tx_Ns = impulse[1] - twist.along(0, rows[c][1]) * rows[c][1].inv_effective_mass;
       double ty_Ns = impulse[2] - twist.along(1, rows[c][2]) * rows[c][2].inv_effective_mass;
       const double limit_Ns = friction_ * normal_Ns;
-      const double magnitude_Ns = std::hypot(tx_Ns, ty_Ns);
-      if (magnitude_Ns > limit_Ns) {
-        const double scale = limit_Ns > 0.0 ? limit_Ns / magnitude_Ns : 0.0;
+      const double magnitude2_Ns2 = tx_Ns * tx_Ns + ty_Ns * ty_Ns;
+      if (magnitude2_Ns2 > limit_Ns * limit_Ns) {
+        const double scale = limit_Ns > 0.0 ? limit_Ns / std::sqrt(magnitude2_Ns2) : 0.0;
         tx_Ns *= scale;
         ty_Ns *= scale;
       }
