@@ -103,8 +103,8 @@ class FixedPower {
 
   /// x^a; see the header comment for the method, the domain and the accuracy.
   [[nodiscard]] double operator()(double x) const noexcept {
-    Split split;
-    if (!fast_ || !split_of(x, split)) [[unlikely]]
+    fixed_power_detail::Split split;
+    if (!fast_ || !fixed_power_detail::split_of(x, split)) [[unlikely]]
       return pow_libm(x, exponent_);
     return power(split);
   }
@@ -113,11 +113,9 @@ class FixedPower {
   friend class FixedPowerPair;
   static constexpr std::size_t kIntervals = fixed_power_detail::kIntervals;
   static constexpr std::size_t kExponentCount = fixed_power_detail::kExponentCount;
-  using Split = fixed_power_detail::Split;
-  static bool split_of(double x, Split& out) noexcept { return fixed_power_detail::split_of(x, out); }
 
   /// x^a = (2^e)^a m_j^a (1 + r)^a.
-  [[nodiscard]] double power(const Split& x) const noexcept {
+  [[nodiscard]] double power(const fixed_power_detail::Split& x) const noexcept {
     const double series = fixed_power_detail::binomial_series(series_, x.r, x.r2);
     return power_of_two_[x.exponent_row] * centre_power_[x.interval] * series;
   }
