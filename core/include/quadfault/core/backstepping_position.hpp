@@ -26,6 +26,12 @@ class BacksteppingPositionController final : public PositionController {
   [[nodiscard]] const Vec3& last_velocity_error_W_mps() const noexcept { return z2_W_mps_; }
 
  private:
+  /// The law of step(). kAllAxesClosed: every axis's position loop is closed (position_loop =
+  /// (1, 1, 1), the usual case), so the products by position_loop are skipped (by 1: the same bits).
+  template <bool kAllAxesClosed>
+  [[nodiscard]] bool step_law(const PositionMeasurement& meas, const Reference& ref, double dt_s,
+                              AttitudeCommand& cmd) noexcept;
+
   std::string name_;
   VehicleParams nominal_;
   double inverse_mass_per_kg_;  ///< 1 / nominal_.mass_kg: a product instead of a division in the step
