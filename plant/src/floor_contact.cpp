@@ -59,10 +59,6 @@ void turn(RigidBodyState& x, const core::Vec3& theta_B_rad) noexcept {
   x[9] = turned.z();
 }
 
-Matrix3 rotation(const RigidBodyState& x) noexcept {
-  return Eigen::Quaterniond(x[6], x[7], x[8], x[9]).toRotationMatrix();
-}
-
 }  // namespace
 
 FloorContact::FloorContact(const core::Vec3& half_extents_B_m, double friction) noexcept
@@ -84,7 +80,7 @@ bool FloorContact::resolve(RigidBodyState& x, const RigidBodyInertia& inertia, d
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) inertia_inv_B(i, j) = inertia.inertia_inv_B[i][j];
   const Twist free{core::Vec3(x[3], x[4], x[5]), core::Vec3(x[10], x[11], x[12])};
-  Matrix3 R_WB = rotation(x);
+  Matrix3 R_WB = rotation_W_B(x);
   // Candidates: the corners below the floor, or near it, at the end of the free step (gap d, normal
   // velocity u). The impulse acts as a force held over the step, so it moves the corner by
   // h (u+ - u) / 2: the end gap is d + h (u+ - u) / 2. Each one's normal target b (u+ >= b):
@@ -165,7 +161,7 @@ bool FloorContact::resolve(RigidBodyState& x, const RigidBodyInertia& inertia, d
   turn(x, 0.5 * h * domega_B);
 
   // Position level: lift what is still below the floor out of it (normal rows, no friction).
-  R_WB = rotation(x);
+  R_WB = rotation_W_B(x);
   double depth_m[kCorners];
   count = 0;
   for (int k = 0; k < kCorners; ++k) {

@@ -27,16 +27,6 @@ constexpr int kPos = 0, kVel = kPos + 3, kQuat = kVel + 3, kOmega = kQuat + 4, k
 using BodyState = ReferencePlant::BodyState;
 static_assert(std::tuple_size_v<BodyState> == kStates, "the layout must fill the state exactly");
 
-/// R(q) of the state's unit q (renormalised every step): R = 1 + 2 (w [v]x + [v]x^2).
-Mat3 rotation_of(const BodyState& x) noexcept {
-  const double w = x[kQuat], a = x[kQuat + 1], b = x[kQuat + 2], c = x[kQuat + 3];
-  Mat3 R;
-  R << 1.0 - 2.0 * (b * b + c * c), 2.0 * (a * b - w * c), 2.0 * (a * c + w * b),
-       2.0 * (a * b + w * c), 1.0 - 2.0 * (a * a + c * c), 2.0 * (b * c - w * a),
-       2.0 * (a * c - w * b), 2.0 * (b * c + w * a), 1.0 - 2.0 * (a * a + b * b);
-  return R;
-}
-
 /// Inertia of a point mass at r about the origin: m (|r|^2 1 - r r^T) (parallel-axis theorem).
 Mat3 point_inertia(double mass_kg, const core::Vec3& r_m) noexcept {
   return mass_kg * (r_m.squaredNorm() * Mat3::Identity() - r_m * r_m.transpose());
@@ -80,7 +70,7 @@ void ReferencePlant::RotorLag::set(int rotor, double tau, double h) noexcept {
 
 void ReferencePlant::set_mass(const VehicleCondition& condition) noexcept {
   // Keep the rigid velocity field: the body origin's pose and velocity and omega stay as they are.
-  const Mat3 R_WB = rotation_of(body_);
+  const Mat3 R_WB = detail::rotation_W_B(body_);
   const core::Vec3 omega_W = R_WB * segment3(body_, kOmega);
   const core::Vec3 origin_W = segment3(body_, kPos) - R_WB * mass_.com_B_m;
   const core::Vec3 origin_vel_W = segment3(body_, kVel) - omega_W.cross(R_WB * mass_.com_B_m);
@@ -232,7 +222,7 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
 }
 
 void ReferencePlant::read_state() noexcept {
-  state_.R_WB = rotation_of(body_);
+  state_.R_WB = detail::rotation_W_B(body_);
   state_.omega_B_radps = segment3(body_, kOmega);
   state_.pos_W_m = segment3(body_, kPos);
   state_.vel_W_mps = segment3(body_, kVel);

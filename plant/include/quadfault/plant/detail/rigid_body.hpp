@@ -1,6 +1,7 @@
 #pragma once
 // The reference plant's rigid body as its RK4 kernel (plant/src/rigid_body_rk4.hpp) reads it: the
 // 13 states and the inertia. Internal (detail/): ReferencePlant holds them.
+#include <Eigen/Core>
 #include <array>
 
 namespace quadfault::plant::detail {
@@ -8,6 +9,17 @@ namespace quadfault::plant::detail {
 /// Position (0-2, m) and velocity (3-5, m/s) of the combined centre of mass in the world frame,
 /// q_WB = (w, x, y, z) (6-9, unit between steps), omega_B (10-12, rad/s).
 using RigidBodyState = std::array<double, 13>;
+
+/// R_WB of the state's q_WB = (w, a, b, c), unit between steps: R = 1 + 2 (w [v]x + [v]x^2),
+/// v = (a, b, c). The plant's step and its floor both read the attitude through this one function.
+[[nodiscard]] inline Eigen::Matrix3d rotation_W_B(const RigidBodyState& x) noexcept {
+  const double w = x[6], a = x[7], b = x[8], c = x[9];
+  Eigen::Matrix3d R;
+  R << 1.0 - 2.0 * (b * b + c * c), 2.0 * (a * b - w * c), 2.0 * (a * c + w * b),
+       2.0 * (a * b + w * c), 1.0 - 2.0 * (a * a + c * c), 2.0 * (b * c - w * a),
+       2.0 * (a * c - w * b), 2.0 * (b * c + w * a), 1.0 - 2.0 * (a * a + b * b);
+  return R;
+}
 
 /// The inertia about the combined centre of mass, body axes, and its inverse.
 struct RigidBodyInertia {
