@@ -1,6 +1,6 @@
 #pragma once
 // The reference plant's rigid body as its RK4 kernel (plant/src/rigid_body_rk4.hpp) reads it: the
-// 13 states and the inertia. Internal (detail/): ReferencePlant holds them.
+// 13 states, their rotation R(q) and the inertia. Internal (detail/): ReferencePlant holds them.
 #include <Eigen/Core>
 #include <array>
 
