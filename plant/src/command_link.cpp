@@ -1,12 +1,21 @@
 #include "quadfault/plant/detail/command_link.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 namespace quadfault::plant {
 namespace {
 constexpr double kArrivalTolerance_s = 1e-9;
+}
+
+std::size_t fixed_delay_capacity(double delay_s, double send_period_s, double deliver_period_s) noexcept {
+  const double earlier = std::floor((delay_s + deliver_period_s) / send_period_s);
+  // Beyond 2^53 (or not a number) the count means nothing: as good as unbounded.
+  if (!(earlier < 0x1p53)) return std::numeric_limits<std::size_t>::max();
+  return static_cast<std::size_t>(std::max(0.0, earlier)) + 2;
 }
 
 CommandLink::CommandLink(std::size_t capacity) : ring_(capacity) {

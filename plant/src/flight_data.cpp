@@ -1,5 +1,6 @@
 #include "flight_data.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -9,6 +10,18 @@ namespace {
 /// Packets the link can hold in flight: 1.28 s of delay at 50 Hz, 30 times the nominal 0.04 s and
 /// 10 times the largest delay of the catalog and matrices (0.1 s); a packet beyond it is dropped.
 constexpr std::size_t kLinkCapacity = 64;
+
+/// kLinkCapacity, or fewer where fewer can be in flight: without a link fault every packet has the
+/// delay link_delay_s, and fixed_delay_capacity() bounds the packets then held at once (3 at the
+/// nominal 0.04 s; the ring of 64 is 9 KiB of each flight's heap). Never more than kLinkCapacity, so
+/// a flight drops the packets it dropped before. A link fault's extra delay has no bound the plant
+/// knows (a plugin's may be anything): kLinkCapacity.
+std::size_t link_capacity(const FlightModel& model, const TickPlan& ticks) noexcept {
+  if (!model.link_faults.empty()) return kLinkCapacity;
+  const double position_period_s = static_cast<double>(ticks.position_every) * ticks.dt_s;
+  const double attitude_period_s = static_cast<double>(ticks.attitude_every) * ticks.dt_s;
+  return std::min(kLinkCapacity, fixed_delay_capacity(model.rates.link_delay_s, position_period_s, attitude_period_s));
+}
 
 std::uint64_t splitmix64(std::uint64_t& state) noexcept {
   std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
@@ -53,7 +66,7 @@ FlightData::FlightData(const FlightModel& model, const core::AttitudeCommand& in
       sensor_perturbations(instances(model.sensor_faults)),
       mocap(1.0 / model.rates.mocap_hz, model.sensors.velocity_window_samples,
             model.sensors.mocap_pos_noise_std_m, model.sensors.mocap_att_noise_std_rad),
-      link(kLinkCapacity),
+      link(link_capacity(model, TickPlan(model))),
       ground_command(initial_command),
       rotor_cmd{initial_rotor_speed_rpm},
       telemetry(model.sensors.rotor_telemetry_time_constant_s, 1.0 / model.rates.physics_hz,
