@@ -50,13 +50,13 @@ struct Twist {
 
 /// q (x) (1, theta_B / 2), renormalised: q turned by the small body-frame angle theta_B.
 void turn(RigidBodyState& x, const core::Vec3& theta_B_rad) noexcept {
-  const Eigen::Quaterniond q(x[6], x[7], x[8], x[9]);
+  const Eigen::Quaterniond q(x[kQuat], x[kQuat + 1], x[kQuat + 2], x[kQuat + 3]);
   const Eigen::Quaterniond dq(1.0, 0.5 * theta_B_rad.x(), 0.5 * theta_B_rad.y(), 0.5 * theta_B_rad.z());
   const Eigen::Quaterniond turned = (q * dq).normalized();
-  x[6] = turned.w();
-  x[7] = turned.x();
-  x[8] = turned.y();
-  x[9] = turned.z();
+  x[kQuat] = turned.w();
+  x[kQuat + 1] = turned.x();
+  x[kQuat + 2] = turned.y();
+  x[kQuat + 3] = turned.z();
 }
 
 }  // namespace
@@ -79,7 +79,7 @@ bool FloorContact::resolve(RigidBodyState& x, const RigidBodyInertia& inertia, d
   Matrix3 inertia_inv_B;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) inertia_inv_B(i, j) = inertia.inertia_inv_B[i][j];
-  const Twist free{core::Vec3(x[3], x[4], x[5]), core::Vec3(x[10], x[11], x[12])};
+  const Twist free{core::Vec3(x[kVel], x[kVel + 1], x[kVel + 2]), core::Vec3(x[kOmega], x[kOmega + 1], x[kOmega + 2])};
   Matrix3 R_WB = rotation_W_B(x);
   // Candidates: the corners below the floor, or near it, at the end of the free step (gap d, normal
   // velocity u). The impulse acts as a force held over the step, so it moves the corner by
@@ -99,7 +99,7 @@ bool FloorContact::resolve(RigidBodyState& x, const RigidBodyInertia& inertia, d
   const core::Vec3 up_B = R_WB.row(2).transpose();
   for (int k = 0; k < kCorners; ++k) {
     const core::Vec3& r_B = corner_B_m_[static_cast<std::size_t>(k)];
-    const double height_m = x[2] + up_B.dot(r_B);
+    const double height_m = x[kPos + 2] + up_B.dot(r_B);
     const double normal_mps = free.vel_W_mps.z() + free.omega_B_radps.dot(r_B.cross(up_B));
     if (height_m >= kSpeculative_m && height_m + h * normal_mps >= 0.0) {
       impulse_Ns_[static_cast<std::size_t>(k)] = {0.0, 0.0, 0.0};
@@ -154,9 +154,9 @@ bool FloorContact::resolve(RigidBodyState& x, const RigidBodyInertia& inertia, d
   const core::Vec3 dv_W = twist.vel_W_mps - free.vel_W_mps;
   const core::Vec3 domega_B = twist.omega_B_radps - free.omega_B_radps;
   for (int i = 0; i < 3; ++i) {
-    x[i] += 0.5 * h * dv_W[i];
-    x[3 + i] = twist.vel_W_mps[i];
-    x[10 + i] = twist.omega_B_radps[i];
+    x[kPos + i] += 0.5 * h * dv_W[i];
+    x[kVel + i] = twist.vel_W_mps[i];
+    x[kOmega + i] = twist.omega_B_radps[i];
   }
   turn(x, 0.5 * h * domega_B);
 
@@ -165,7 +165,7 @@ bool FloorContact::resolve(RigidBodyState& x, const RigidBodyInertia& inertia, d
   double depth_m[kCorners];
   count = 0;
   for (int k = 0; k < kCorners; ++k) {
-    const double height_m = x[2] + R_WB.row(2).dot(corner_B_m_[static_cast<std::size_t>(k)]);
+    const double height_m = x[kPos + 2] + R_WB.row(2).dot(corner_B_m_[static_cast<std::size_t>(k)]);
     if (height_m < -kPenetrationSlop_m) {
       rows[count][0].set(corner_B_m_[static_cast<std::size_t>(k)], R_WB.row(2).transpose(), inertia_inv_B,
                          inv_mass);
@@ -187,7 +187,7 @@ bool FloorContact::resolve(RigidBodyState& x, const RigidBodyInertia& inertia, d
     }
     if (largest_change_Ns < kConverged_Ns) break;
   }
-  for (int i = 0; i < 3; ++i) x[i] += h * pseudo.vel_W_mps[i];
+  for (int i = 0; i < 3; ++i) x[kPos + i] += h * pseudo.vel_W_mps[i];
   turn(x, h * pseudo.omega_B_radps);
   return true;
 }

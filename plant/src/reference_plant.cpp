@@ -22,10 +22,9 @@ constexpr double kHubX[4] = {1.0, 0.0, -1.0, 0.0};
 constexpr double kHubY[4] = {0.0, -1.0, 0.0, 1.0};
 constexpr double kSpinAboutZ[4] = {-1.0, 1.0, -1.0, 1.0};
 
-// Layout of ReferencePlant::BodyState: p 3, v 3, q 4, omega_B 3, each block where the last ends.
-constexpr int kPos = 0, kVel = kPos + 3, kQuat = kVel + 3, kOmega = kQuat + 4, kStates = kOmega + 3;
+// ReferencePlant::BodyState's layout: kPos, kVel, kQuat, kOmega of rigid_body.hpp.
+using detail::kOmega, detail::kPos, detail::kQuat, detail::kVel;
 using BodyState = ReferencePlant::BodyState;
-static_assert(std::tuple_size_v<BodyState> == kStates, "the layout must fill the state exactly");
 
 /// Inertia of a point mass at r about the origin: m (|r|^2 1 - r r^T) (parallel-axis theorem).
 Mat3 point_inertia(double mass_kg, const core::Vec3& r_m) noexcept {

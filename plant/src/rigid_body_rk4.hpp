@@ -151,8 +151,11 @@ template <bool kInPlane, bool kPrincipal>
 [[gnu::always_inline]] inline void step(const RigidBodyState& in, const RigidBodyInertia& body, const PackedLoads& l0,
                                         const PackedLoads& l1, const PackedLoads& l2, double gravity_mps2, double h,
                                         RigidBodyState& out) noexcept {
-  const Packed x{{in[0], in[1]}, {in[2], 0.0},  {in[3], in[4]},   {in[5], 0.0},
-                 {in[6], in[7]}, {in[8], in[9]}, {in[10], in[11]}, {in[12], 0.0}};
+  static_assert(kPos == 0 && kVel == 3 && kQuat == 6 && kOmega == 10 && kStates == 13,
+                "out below lists the states in this order");
+  const Packed x{{in[kPos], in[kPos + 1]},   {in[kPos + 2], 0.0},         {in[kVel], in[kVel + 1]},
+                 {in[kVel + 2], 0.0},        {in[kQuat], in[kQuat + 1]},  {in[kQuat + 2], in[kQuat + 3]},
+                 {in[kOmega], in[kOmega + 1]}, {in[kOmega + 2], 0.0}};
   const Rates k1 = rates<kInPlane, kPrincipal>(x, l0, body, gravity_mps2);
   RateSum sum{x.v01, x.v2, k1.v01, k1.v2, k1.q01, k1.q23, k1.w01, k1.w2};
   const Packed x2 = advanced(x, 0.5 * h, k1);

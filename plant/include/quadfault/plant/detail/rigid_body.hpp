@@ -6,14 +6,18 @@
 
 namespace quadfault::plant::detail {
 
-/// Position (0-2, m) and velocity (3-5, m/s) of the combined centre of mass in the world frame,
-/// q_WB = (w, x, y, z) (6-9, unit between steps), omega_B (10-12, rad/s).
-using RigidBodyState = std::array<double, 13>;
+/// Where each block of RigidBodyState starts: position p_W (m) and velocity v_W (m/s) of the
+/// combined centre of mass, world frame; q_WB = (w, x, y, z), unit between steps; omega_B (rad/s).
+/// Each block starts where the last ends (p 3, v 3, q 4, omega 3).
+inline constexpr int kPos = 0, kVel = kPos + 3, kQuat = kVel + 3, kOmega = kQuat + 4, kStates = kOmega + 3;
+
+/// The 13 states, laid out as above.
+using RigidBodyState = std::array<double, kStates>;
 
 /// R_WB of the state's q_WB = (w, a, b, c), unit between steps: R = 1 + 2 (w [v]x + [v]x^2),
 /// v = (a, b, c). The plant's step and its floor both read the attitude through this one function.
 [[nodiscard]] inline Eigen::Matrix3d rotation_W_B(const RigidBodyState& x) noexcept {
-  const double w = x[6], a = x[7], b = x[8], c = x[9];
+  const double w = x[kQuat], a = x[kQuat + 1], b = x[kQuat + 2], c = x[kQuat + 3];
   Eigen::Matrix3d R;
   R << 1.0 - 2.0 * (b * b + c * c), 2.0 * (a * b - w * c), 2.0 * (a * c + w * b),
        2.0 * (a * b + w * c), 1.0 - 2.0 * (a * a + c * c), 2.0 * (b * c - w * a),
