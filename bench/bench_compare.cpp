@@ -2,17 +2,23 @@
 // For every benchmark in both runs it takes the per-repetition times (cpu_time; real_time for the
 // matrix benchmarks, whose work runs on worker threads) and applies the Mann-Whitney U test, as
 // Google Benchmark's tools/compare.py does: exact two-sided p-value for small samples without ties,
-// otherwise the normal approximation with tie and continuity corrections. A benchmark moved when
-// p < alpha; the change is the ratio of the medians.
+// otherwise the normal approximation with tie and continuity corrections (bench/mann_whitney.hpp).
+// A benchmark moved when p < alpha; the change is the ratio of the medians.
+// A shared machine's speed drifts between runs, and five repetitions make a 1 % drift significant for
+// every benchmark. The reference benchmarks time code outside quadfault (libm's sin, cos and pow, a
+// bare Bullet world: --reference); their median change is the machine's, and each benchmark's change
+// is also given against it.
 //
-//   bench_compare --baseline OLD_DIR --current NEW_DIR [--alpha 0.05] [--out compare.md]
-// OLD_DIR and NEW_DIR hold the *_bench.json files of a run (REPORT_DIR/bench or REPORT_DIR).
+//   bench_compare --baseline OLD_DIR --current NEW_DIR [--alpha 0.05] [--reference REGEX] [--out compare.md]
+// OLD_DIR and NEW_DIR hold the *_bench.json files of a run (REPORT_DIR/bench or REPORT_DIR). Bad
+// input (a missing folder, a malformed file or entry, a bad --reference) is exit 2, nothing written.
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <regex>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -20,9 +26,14 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "mann_whitney.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
+
+using quadfault::bench::mann_whitney_p;
+using quadfault::bench::median;
 
 /// Per-repetition times (ns) of every benchmark in the run's JSON files, in file order of names.
 struct Run {
@@ -31,10 +42,54 @@ struct Run {
 };
 
 double unit_ns(const std::string& unit) {
+  if (unit == "ns") return 1.0;
   if (unit == "us") return 1e3;
   if (unit == "ms") return 1e6;
   if (unit == "s") return 1e9;
-  return 1.0;
+  throw std::runtime_error("field 'time_unit' is not ns, us, ms or s: \"" + unit + "\"");
+}
+
+/// b[key], which must be there and be of the JSON type `is` tests; else an error naming the field
+/// and its value.
+const nlohmann::json& field(const nlohmann::json& b, const char* key, bool (nlohmann::json::*is)() const noexcept,
+                            const char* type) {
+  const auto it = b.find(key);
+  if (it == b.end()) throw std::runtime_error(std::string("field '") + key + "' is missing");
+  if (!((*it).*is)()) throw std::runtime_error(std::string("field '") + key + "' is not " + type + ": " + it->dump());
+  return *it;
+}
+
+/// Appends one Google Benchmark JSON file's repetitions to run; a malformed file or entry is an error
+/// naming the file, the entry and the field (nlohmann's message says which and, for a syntax error,
+/// the line and column).
+void read_file(const fs::path& file, Run& run) {
+  std::ifstream in(file);
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(file.string() + ": not JSON: " + e.what());
+  }
+  if (!doc.contains("benchmarks") || !doc["benchmarks"].is_array())
+    throw std::runtime_error(file.string() + ": no \"benchmarks\" array (Google Benchmark's JSON output?)");
+  const nlohmann::json& benchmarks = doc["benchmarks"];
+  for (std::size_t index = 0; index < benchmarks.size(); ++index) {
+    const nlohmann::json& b = benchmarks[index];
+    if (!b.is_object()) throw std::runtime_error(file.string() + ": benchmarks[" + std::to_string(index) + "] is not an object");
+    try {
+      if (b.value("run_type", "iteration") != "iteration" || b.value("error_occurred", false)) continue;
+      const std::string name = field(b, "run_name", &nlohmann::json::is_string, "a string").get<std::string>();
+      // The matrix benchmarks' work runs on worker threads: their wall time is the cost.
+      const bool wall = name.find("workers:") != std::string::npos;
+      const double t = field(b, wall ? "real_time" : "cpu_time", &nlohmann::json::is_number, "a number").get<double>() *
+                       unit_ns(b.contains("time_unit") ? field(b, "time_unit", &nlohmann::json::is_string, "a string").get<std::string>() : "ns");
+      auto [it, fresh] = run.times.try_emplace(name);
+      if (fresh) run.order.push_back(name);
+      it->second.push_back(t);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(file.string() + ": benchmarks[" + std::to_string(index) + "]: " + e.what());
+    }
+  }
 }
 
 Run read_run(const fs::path& dir_arg) {
@@ -45,125 +100,101 @@ Run read_run(const fs::path& dir_arg) {
     if (entry.path().extension() == ".json" && entry.path().stem().string().ends_with("_bench")) files.push_back(entry.path());
   std::sort(files.begin(), files.end());
   if (files.empty()) throw std::runtime_error(dir.string() + ": no *_bench.json (a bench/run.sh output folder?)");
-  for (const fs::path& file : files) {
-    std::ifstream in(file);
-    const nlohmann::json doc = nlohmann::json::parse(in);
-    for (const auto& b : doc.at("benchmarks")) {
-      if (b.value("run_type", "iteration") != "iteration" || b.value("error_occurred", false)) continue;
-      const std::string name = b.at("run_name").get<std::string>();
-      const bool wall = name.find("workers:") != std::string::npos;
-      const double t = b.at(wall ? "real_time" : "cpu_time").get<double>() * unit_ns(b.value("time_unit", "ns"));
-      auto [it, fresh] = run.times.try_emplace(name);
-      if (fresh) run.order.push_back(name);
-      it->second.push_back(t);
-    }
-  }
+  for (const fs::path& file : files) read_file(file, run);
   return run;
 }
 
-double median(std::vector<double> x) {
-  std::sort(x.begin(), x.end());
-  const std::size_t n = x.size();
-  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
+/// The change of the benchmarks of code outside quadfault (names matching the pattern): what the
+/// machine's own speed did between the runs.
+std::vector<double> reference_changes(const Run& old_run, const Run& new_run, const std::regex& reference) {
+  std::vector<double> changes;
+  for (const std::string& name : new_run.order) {
+    const auto it = old_run.times.find(name);
+    if (it != old_run.times.end() && std::regex_search(name, reference))
+      changes.push_back(median(new_run.times.at(name)) / median(it->second) - 1.0);
+  }
+  return changes;
 }
 
-/// Number of arrangements of n1 + n2 distinct values whose U statistic is u, for every u (the exact
-/// null distribution, by the recurrence c(n1, n2, u) = c(n1 - 1, n2, u - n2) + c(n1, n2 - 1, u)).
-std::vector<double> exact_u_counts(int n1, int n2) {
-  // table[a][b] is the distribution for sizes (a, b); built up in b for each a.
-  std::vector<std::vector<std::vector<double>>> t(static_cast<std::size_t>(n1 + 1),
-                                                  std::vector<std::vector<double>>(static_cast<std::size_t>(n2 + 1)));
-  for (int a = 0; a <= n1; ++a)
-    for (int b = 0; b <= n2; ++b) {
-      auto& d = t[static_cast<std::size_t>(a)][static_cast<std::size_t>(b)];
-      d.assign(static_cast<std::size_t>(a * b + 1), 0.0);
-      if (a == 0 || b == 0) { d[0] = 1.0; continue; }
-      const auto& left = t[static_cast<std::size_t>(a - 1)][static_cast<std::size_t>(b)];
-      const auto& down = t[static_cast<std::size_t>(a)][static_cast<std::size_t>(b - 1)];
-      for (std::size_t u = 0; u < d.size(); ++u) {
-        if (u >= static_cast<std::size_t>(b) && u - static_cast<std::size_t>(b) < left.size()) d[u] += left[u - static_cast<std::size_t>(b)];
-        if (u < down.size()) d[u] += down[u];
-      }
-    }
-  return t[static_cast<std::size_t>(n1)][static_cast<std::size_t>(n2)];
-}
-
-/// Two-sided p-value of the Mann-Whitney U test of x against y.
-double u_test_p(const std::vector<double>& x, const std::vector<double>& y) {
-  const int n1 = static_cast<int>(x.size()), n2 = static_cast<int>(y.size());
-  std::vector<std::pair<double, int>> all;
-  for (double v : x) all.push_back({v, 0});
-  for (double v : y) all.push_back({v, 1});
-  std::sort(all.begin(), all.end());
-  // Mid-ranks; tie term sum (t^3 - t).
-  double rank_sum_x = 0.0, ties = 0.0;
-  for (std::size_t i = 0; i < all.size();) {
-    std::size_t j = i;
-    while (j < all.size() && all[j].first == all[i].first) ++j;
-    const double mid = 0.5 * static_cast<double>(i + j + 1);
-    for (std::size_t k = i; k < j; ++k) rank_sum_x += all[k].second == 0 ? mid : 0.0;
-    const double t = static_cast<double>(j - i);
-    ties += t * t * t - t;
-    i = j;
+std::string compare(const Run& old_run, const Run& new_run, const std::string& baseline_dir, double alpha,
+                    const std::string& reference_pattern) {
+  std::string md = fmt::format(
+      "## Comparison with {}\n\nMann-Whitney U test per benchmark over the repetitions of each run (cpu_time; real "
+      "time for the matrix), two-sided, alpha = {}. A benchmark moved when p < alpha; \"within noise\" otherwise. "
+      "Change = current median / baseline median - 1.\n\n",
+      baseline_dir, alpha);
+  std::vector<double> references = reference_changes(old_run, new_run, std::regex(reference_pattern));
+  double reference = 0.0;
+  if (references.empty()) {
+    md += fmt::format("No reference benchmark (a name matching `{}`) is in both runs, so what the machine's own speed "
+                      "did between them is not known.\n\n",
+                      reference_pattern);
+  } else {
+    reference = median(references);
+    const auto [low, high] = std::minmax_element(references.begin(), references.end());
+    md += fmt::format(
+        "Reference benchmarks (names matching `{}`: code outside quadfault, such as libm or a bare Bullet world): {} "
+        "in both runs, changes {:+.1f} % to {:+.1f} %, median {:+.1f} %. Their move is the machine's speed between the "
+        "runs, not the code's; the last column divides it out: (1 + change) / {:.4f} - 1.\n\n",
+        reference_pattern, references.size(), 100.0 * *low, 100.0 * *high, 100.0 * reference, 1.0 + reference);
   }
-  const double U = rank_sum_x - n1 * (n1 + 1) / 2.0;
-  const double mean = n1 * n2 / 2.0;
-  if (ties == 0.0 && n1 * n2 <= 2500) {
-    const std::vector<double> counts = exact_u_counts(n1, n2);
-    double total = 0.0, tail = 0.0;
-    const double u_low = std::min(U, n1 * n2 - U);
-    for (std::size_t u = 0; u < counts.size(); ++u) {
-      total += counts[u];
-      if (static_cast<double>(u) <= u_low) tail += counts[u];
-    }
-    return std::min(1.0, 2.0 * tail / total);
+  md += "| benchmark | baseline median | current median | change | repetitions | p | verdict | change against the reference |\n"
+        "|---|---:|---:|---:|---:|---:|---|---:|\n";
+  int moved = 0, compared = 0;
+  for (const std::string& name : new_run.order) {
+    const auto it = old_run.times.find(name);
+    if (it == old_run.times.end()) continue;
+    const std::vector<double>& a = it->second;
+    const std::vector<double>& b = new_run.times.at(name);
+    const double ma = median(a), mb = median(b), p = mann_whitney_p(a, b);
+    const double change = mb / ma - 1.0;
+    std::string verdict = "within noise";
+    if (a.size() < 2 || b.size() < 2) verdict = "too few repetitions";
+    else if (p < alpha) verdict = change < 0.0 ? "faster" : "slower";
+    moved += verdict == "faster" || verdict == "slower";
+    ++compared;
+    const std::string against =
+        references.empty() ? "-" : fmt::format("{:+.1f} %", 100.0 * ((1.0 + change) / (1.0 + reference) - 1.0));
+    md += fmt::format("| {} | {:.4g} ns | {:.4g} ns | {:+.1f} % | {} vs {} | {:.4f} | {} | {} |\n", name, ma, mb,
+                      100.0 * change, a.size(), b.size(), p, verdict, against);
   }
-  const double n = n1 + n2;
-  const double var = n1 * n2 / 12.0 * ((n + 1.0) - ties / (n * (n - 1.0)));
-  if (var <= 0.0) return 1.0;
-  const double z = (std::abs(U - mean) - 0.5) / std::sqrt(var);
-  return std::erfc(std::max(z, 0.0) / std::sqrt(2.0));
+  md += fmt::format("\n{} of {} benchmarks moved beyond the noise.", moved, compared);
+  if (!references.empty()) md += fmt::format(" The machine's own speed moved by {:+.1f} %: see the last column.", 100.0 * reference);
+  return md + "\n";
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app("Which benchmarks moved beyond the noise between two bench/run.sh outputs (Mann-Whitney U test)");
-  std::string baseline_dir, current_dir, out_path;
+  std::string baseline_dir, current_dir, out_path, reference_pattern = "^BM_(Std|BareWorld)";
   double alpha = 0.05;
   app.add_option("--baseline", baseline_dir, "Output folder of the earlier run")->required()->check(CLI::ExistingDirectory);
   app.add_option("--current", current_dir, "Output folder of this run")->required()->check(CLI::ExistingDirectory);
   app.add_option("--alpha", alpha, "Significance level of the two-sided test")->capture_default_str();
+  app.add_option("--reference", reference_pattern,
+                 "Benchmarks of code outside quadfault (ECMAScript regex on the name): their change is the machine's")
+      ->capture_default_str();
   app.add_option("--out", out_path, "Also write the Markdown table here");
-  CLI11_PARSE(app, argc, argv);
   try {
-    const Run old_run = read_run(baseline_dir), new_run = read_run(current_dir);
-    std::string md = fmt::format(
-        "## Comparison with {}\n\nMann-Whitney U test per benchmark over the repetitions of each run (cpu_time; real "
-        "time for the matrix), two-sided, alpha = {}. A benchmark moved when p < alpha; \"within noise\" otherwise. "
-        "Change = current median / baseline median - 1.\n\n"
-        "| benchmark | baseline median | current median | change | repetitions | p | verdict |\n"
-        "|---|---:|---:|---:|---:|---:|---|\n",
-        baseline_dir, alpha);
-    int moved = 0, compared = 0;
-    for (const std::string& name : new_run.order) {
-      const auto it = old_run.times.find(name);
-      if (it == old_run.times.end()) continue;
-      const std::vector<double>& a = it->second;
-      const std::vector<double>& b = new_run.times.at(name);
-      const double ma = median(a), mb = median(b), p = u_test_p(a, b);
-      const double change = mb / ma - 1.0;
-      std::string verdict = "within noise";
-      if (a.size() < 2 || b.size() < 2) verdict = "too few repetitions";
-      else if (p < alpha) verdict = change < 0.0 ? "faster" : "slower";
-      moved += verdict == "faster" || verdict == "slower";
-      ++compared;
-      md += fmt::format("| {} | {:.4g} ns | {:.4g} ns | {:+.1f} % | {} vs {} | {:.4f} | {} |\n", name, ma, mb,
-                        100.0 * change, a.size(), b.size(), p, verdict);
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? 0 : 2;  // --help is 0; a bad argument is bad input: 2
+  }
+  try {
+    std::regex check(reference_pattern);
+  } catch (const std::regex_error& e) {
+    std::cerr << "bench_compare: --reference '" << reference_pattern << "' is not a regular expression: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    const std::string md = compare(read_run(baseline_dir), read_run(current_dir), baseline_dir, alpha, reference_pattern);
+    if (!out_path.empty()) {
+      std::ofstream out(out_path);
+      out << md;
+      if (!out) throw std::runtime_error(out_path + ": cannot be written");
     }
-    md += fmt::format("\n{} of {} benchmarks moved beyond the noise.\n", moved, compared);
     std::cout << md;
-    if (!out_path.empty()) std::ofstream(out_path) << md;
   } catch (const std::exception& e) {
     std::cerr << "bench_compare: " << e.what() << "\n";
     return 2;

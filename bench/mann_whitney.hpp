@@ -1,0 +1,21 @@
+#pragma once
+// The Mann-Whitney U test of two samples of benchmark times, as Google Benchmark's tools/compare.py
+// applies it (scipy.stats.mannwhitneyu, two-sided): bench_compare's verdict of whether a benchmark
+// moved between two runs. tests/bench/mann_whitney_test.cpp checks it against scipy's values.
+#include <vector>
+
+namespace quadfault::bench {
+
+/// The median of x (the mean of the middle two for an even count); x must not be empty.
+[[nodiscard]] double median(std::vector<double> x);
+
+/// The exact null distribution of U for samples of n1 and n2 distinct values: element u is the
+/// number of the C(n1 + n2, n1) orders of the pooled values in which U = u (u = 0 .. n1 n2).
+[[nodiscard]] std::vector<double> exact_u_counts(int n1, int n2);
+
+/// The two-sided p-value of the Mann-Whitney U test of x against y: exact (exact_u_counts) when
+/// there are no ties and n1 n2 <= 2500, otherwise the normal approximation with the tie correction
+/// of the variance and the continuity correction. 1 when the pooled values are all equal.
+[[nodiscard]] double mann_whitney_p(const std::vector<double>& x, const std::vector<double>& y);
+
+}  // namespace quadfault::bench

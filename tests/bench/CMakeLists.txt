@@ -1,0 +1,5 @@
+# bench/'s own logic: the Mann-Whitney U test and bench_compare end to end.
+quadfault_add_test(mann_whitney_test SOURCES mann_whitney_test.cpp LIBS quadfault_bench_stats)
+quadfault_add_test(bench_compare_test SOURCES bench_compare_test.cpp)
+target_compile_definitions(bench_compare_test PRIVATE QUADFAULT_BENCH_COMPARE="$<TARGET_FILE:bench_compare>")
+add_dependencies(bench_compare_test bench_compare)

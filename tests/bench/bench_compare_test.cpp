@@ -1,0 +1,147 @@
+// bench_compare end to end (bench/run.sh --compare): its table on two synthetic runs whose verdicts
+// and changes against the reference benchmarks are derived by hand, and its errors on bad input
+// (exit 2, the file, entry and field named, no output written).
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kData = std::string(QUADFAULT_TEST_DATA_DIR) + "/bench_compare";
+
+struct Result {
+  int exit_code = -1;
+  std::string output;  ///< stdout and stderr
+};
+
+Result run_compare(const std::string& args) {
+  const std::string command = std::string(QUADFAULT_BENCH_COMPARE) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return r;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+fs::path fresh_dir(const std::string& name) {
+  // The process id keeps two builds' test runs (Release and sanitizers, ctest -j) apart.
+  const fs::path dir = fs::temp_directory_path() / ("quadfault-bench-compare-" + name + "-" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read(const fs::path& file) {
+  std::ifstream in(file);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+TEST(BenchCompare, TableOfTwoRuns) {
+  // tests/data/bench_compare: five repetitions of each benchmark per run (cpu_time, ns):
+  //   BM_Moved 10..14 -> 20..24: medians 12 -> 22 (+83.3 %), all five above: U = 0, p = 2/252 = 0.0079;
+  //   BM_Faster the reverse (-45.5 %); BM_Same 1,3,5,7,9 -> 2,4,6,8,10: U = 10, p = 174/252 = 0.6905;
+  //   BM_Micro the same five times in us in both: 1200 ns, all tied pairwise, p = 1;
+  //   BM_Once one repetition each; BM_OnlyInBaseline is not in the current run (not compared);
+  //   the matrix benchmark on real time (its cpu_time is 1 ms in both): 102 -> 202 ms (+98.0 %).
+  // The aggregate rows (BM_Moved_median) and the errored repetition (1000 ns) are not repetitions.
+  // The reference benchmarks, one in each file (the default --reference ^BM_(Std|BareWorld)):
+  // BM_StdSinCosThreeAngles 100 -> 110 ns and BM_BareWorldStep 200 -> 220 ns, both +10 %: each change
+  // against them is (1 + change) / 1.1 - 1: BM_Moved 22/12/1.1 = 1.6667, BM_Faster 12/22/1.1 = 0.4959,
+  // BM_Same 1.2/1.1, BM_Micro 1/1.1, BM_Once (4/3)/1.1 = 1.2121, the matrix (202/102)/1.1 = 1.8004.
+  const fs::path out = fresh_dir("table") / "compare.md";
+  const Result r = run_compare("--baseline " + kData + "/baseline --current " + kData + "/current --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string rows[] = {
+      "2 in both runs, changes +10.0 % to +10.0 %, median +10.0 %.",
+      "(1 + change) / 1.1000 - 1.\n",
+      "| BM_StdSinCosThreeAngles | 100 ns | 110 ns | +10.0 % | 5 vs 5 | 0.0079 | slower | +0.0 % |\n",
+      "| BM_Moved | 12 ns | 22 ns | +83.3 % | 5 vs 5 | 0.0079 | slower | +66.7 % |\n",
+      "| BM_Faster | 22 ns | 12 ns | -45.5 % | 5 vs 5 | 0.0079 | faster | -50.4 % |\n",
+      "| BM_Same | 5 ns | 6 ns | +20.0 % | 5 vs 5 | 0.6905 | within noise | +9.1 % |\n",
+      "| BM_Micro | 1200 ns | 1200 ns | +0.0 % | 5 vs 5 | 1.0000 | within noise | -9.1 % |\n",
+      "| BM_Once | 3 ns | 4 ns | +33.3 % | 1 vs 1 | 1.0000 | too few repetitions | +21.2 % |\n",
+      "| BM_Matrix/workers:2/iterations:1 | 1.02e+08 ns | 2.02e+08 ns | +98.0 % | 5 vs 5 | 0.0079 | slower | +80.0 % |\n",
+      "| BM_BareWorldStep | 200 ns | 220 ns | +10.0 % | 5 vs 5 | 0.0079 | slower | +0.0 % |\n",
+      "\n5 of 8 benchmarks moved beyond the noise. The machine's own speed moved by +10.0 %: see the last column.\n",
+  };
+  for (const std::string& row : rows) EXPECT_NE(r.output.find(row), std::string::npos) << row << "in:\n" << r.output;
+  EXPECT_EQ(r.output.find("BM_OnlyInBaseline"), std::string::npos);
+  EXPECT_EQ(r.output.find("BM_Moved_median"), std::string::npos);
+  EXPECT_EQ(read(out), r.output);
+}
+
+TEST(BenchCompare, WithoutReferenceBenchmarksTheDriftIsUnknown) {
+  const Result r = run_compare("--baseline " + kData + "/baseline --current " + kData + "/current --reference '^BM_None$'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("No reference benchmark (a name matching `^BM_None$`) is in both runs"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| BM_Moved | 12 ns | 22 ns | +83.3 % | 5 vs 5 | 0.0079 | slower | - |\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\n5 of 8 benchmarks moved beyond the noise.\n"), std::string::npos) << r.output;
+}
+
+TEST(BenchCompare, BadReferencePatternIsBadInput) {
+  const fs::path out = fresh_dir("bad_reference") / "compare.md";
+  const Result r = run_compare("--baseline " + kData + "/baseline --current " + kData + "/current --reference '(' --out " +
+                               out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--reference '(' is not a regular expression"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(BenchCompare, MalformedJsonNamesTheFileLineAndColumn) {
+  // tests/data/bench_compare/malformed: a stray comma at line 3, column 40.
+  const fs::path out = fresh_dir("malformed") / "compare.md";
+  const Result r = run_compare("--baseline " + kData + "/malformed --current " + kData + "/current --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("malformed/controller_bench.json: not JSON"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("line 3, column 40"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(BenchCompare, BadEntryNamesTheEntryFieldAndValue) {
+  const fs::path dir = fresh_dir("bad_entry");
+  std::ofstream(dir / "plant_bench.json")
+      << R"({"benchmarks": [{"run_name": "BM_A", "run_type": "iteration", "cpu_time": 1.0},
+                          {"run_name": "BM_A", "run_type": "iteration", "cpu_time": "fast"}]})";
+  const fs::path out = dir / "compare.md";
+  const Result r = run_compare("--baseline " + dir.string() + " --current " + kData + "/current --out " + out.string());
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("plant_bench.json: benchmarks[1]: field 'cpu_time' is not a number: \"fast\""), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+
+  std::ofstream(dir / "plant_bench.json")
+      << R"({"benchmarks": [{"run_name": "BM_A", "run_type": "iteration", "cpu_time": 1.0, "time_unit": "fortnight"}]})";
+  const Result unit = run_compare("--baseline " + dir.string() + " --current " + kData + "/current");
+  EXPECT_EQ(unit.exit_code, 2) << unit.output;
+  EXPECT_NE(unit.output.find("benchmarks[0]: field 'time_unit' is not ns, us, ms or s: \"fortnight\""), std::string::npos)
+      << unit.output;
+}
+
+TEST(BenchCompare, FolderWithoutRunsAndMissingFolderAreBadInput) {
+  const fs::path empty = fresh_dir("empty");
+  const Result none = run_compare("--baseline " + empty.string() + " --current " + kData + "/current");
+  EXPECT_EQ(none.exit_code, 2) << none.output;
+  EXPECT_NE(none.output.find(empty.string() + ": no *_bench.json"), std::string::npos) << none.output;
+
+  const Result missing = run_compare("--baseline " + (empty / "nowhere").string() + " --current " + kData + "/current");
+  EXPECT_EQ(missing.exit_code, 2) << missing.output;
+  EXPECT_NE(missing.output.find("nowhere"), std::string::npos) << missing.output;
+}
+
+}  // namespace
