@@ -1,11 +1,12 @@
 // bench_compare (issue 15): which benchmarks moved beyond the noise between two runs of bench/run.sh.
 // For every benchmark in both runs it takes the per-repetition times (cpu_time; real_time for the
 // matrix benchmarks, whose work runs on worker threads) and applies the Mann-Whitney U test, as
-// Google Benchmark's tools/compare.py does: exact two-sided p-value for small samples without ties,
-// otherwise the normal approximation with tie and continuity corrections (bench/mann_whitney.hpp).
+// Google Benchmark's tools/compare.py does (scipy's default): exact two-sided p-value when a sample has
+// at most 8 values and none are tied, otherwise the normal approximation with tie and continuity
+// corrections (bench/mann_whitney.hpp).
 // A benchmark moved when p < alpha; the change is the ratio of the medians.
-// A shared machine's speed drifts between runs, and five repetitions make a 1 % drift significant for
-// every benchmark. The reference benchmarks time code outside quadfault (libm's sin, cos and pow, a
+// A shared machine's speed drifts between runs, and five repetitions can make a 1 % drift significant
+// for every benchmark whose repetitions spread less than that. The reference benchmarks time code outside quadfault (libm's sin, cos and pow, a
 // bare Bullet world: --reference); their median change is the machine's, and each benchmark's change
 // is also given against it.
 //
@@ -13,6 +14,7 @@
 // OLD_DIR and NEW_DIR hold the *_bench.json files of a run (REPORT_DIR/bench or REPORT_DIR). Bad
 // input (a missing folder, a malformed file or entry, a bad --reference) is exit 2, nothing written.
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -77,12 +79,19 @@ void read_file(const fs::path& file, Run& run) {
     const nlohmann::json& b = benchmarks[index];
     if (!b.is_object()) throw std::runtime_error(file.string() + ": benchmarks[" + std::to_string(index) + "] is not an object");
     try {
-      if (b.value("run_type", "iteration") != "iteration" || b.value("error_occurred", false)) continue;
+      const std::string run_type =
+          b.contains("run_type") ? field(b, "run_type", &nlohmann::json::is_string, "a string").get<std::string>() : "iteration";
+      const bool errored = b.contains("error_occurred") &&
+                           field(b, "error_occurred", &nlohmann::json::is_boolean, "true or false").get<bool>();
+      if (run_type != "iteration" || errored) continue;  // aggregates and failed runs are not repetitions
       const std::string name = field(b, "run_name", &nlohmann::json::is_string, "a string").get<std::string>();
       // The matrix benchmarks' work runs on worker threads: their wall time is the cost.
-      const bool wall = name.find("workers:") != std::string::npos;
-      const double t = field(b, wall ? "real_time" : "cpu_time", &nlohmann::json::is_number, "a number").get<double>() *
-                       unit_ns(b.contains("time_unit") ? field(b, "time_unit", &nlohmann::json::is_string, "a string").get<std::string>() : "ns");
+      const char* time_key = name.find("workers:") != std::string::npos ? "real_time" : "cpu_time";
+      const double time = field(b, time_key, &nlohmann::json::is_number, "a number").get<double>();
+      if (!(std::isfinite(time) && time > 0.0))
+        throw std::runtime_error(std::string("field '") + time_key + "' is not a positive time: " + b[time_key].dump());
+      const double t =
+          time * unit_ns(b.contains("time_unit") ? field(b, "time_unit", &nlohmann::json::is_string, "a string").get<std::string>() : "ns");
       auto [it, fresh] = run.times.try_emplace(name);
       if (fresh) run.order.push_back(name);
       it->second.push_back(t);
@@ -181,6 +190,10 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;  // --help is 0; a bad argument is bad input: 2
   }
+  if (!(alpha > 0.0 && alpha < 1.0)) {
+    std::cerr << "bench_compare: --alpha " << alpha << " must be in (0, 1)\n";
+    return 2;
+  }
   try {
     std::regex check(reference_pattern);
   } catch (const std::regex_error& e) {
@@ -190,9 +203,23 @@ int main(int argc, char** argv) {
   try {
     const std::string md = compare(read_run(baseline_dir), read_run(current_dir), baseline_dir, alpha, reference_pattern);
     if (!out_path.empty()) {
-      std::ofstream out(out_path);
+      // Written beside and renamed into place: a failed write leaves no file.
+      const fs::path partial = out_path + ".partial";
+      std::ofstream out(partial);
       out << md;
-      if (!out) throw std::runtime_error(out_path + ": cannot be written");
+      out.close();
+      if (!out) {
+        std::error_code ignored;
+        fs::remove(partial, ignored);
+        throw std::runtime_error(out_path + ": cannot be written");
+      }
+      std::error_code renamed;
+      fs::rename(partial, out_path, renamed);
+      if (renamed) {
+        std::error_code ignored;
+        fs::remove(partial, ignored);
+        throw std::runtime_error(out_path + ": cannot be written (" + renamed.message() + ")");
+      }
     }
     std::cout << md;
   } catch (const std::exception& e) {

@@ -53,7 +53,10 @@ double mann_whitney_p(const std::vector<double>& x, const std::vector<double>& y
   }
   const double U = rank_sum_x - n1 * (n1 + 1) / 2.0;
   const double mean = n1 * n2 / 2.0;
-  if (ties == 0.0 && n1 * n2 <= 2500) {
+  // scipy's choice (_mwu_choose_method, the default compare.py gets): exact when a sample has at most
+  // 8 values and nothing is tied, else the normal approximation; and the normal approximation beyond
+  // n1 n2 = 2500 (8 against more than 312), where exact_u_counts' table would grow large.
+  if (ties == 0.0 && (n1 <= 8 || n2 <= 8) && n1 * n2 <= 2500) {
     const std::vector<double> counts = exact_u_counts(n1, n2);
     double total = 0.0, tail = 0.0;
     const double u_low = std::min(U, n1 * n2 - U);

@@ -13,9 +13,10 @@ namespace quadfault::bench {
 /// number of the C(n1 + n2, n1) orders of the pooled values in which U = u (u = 0 .. n1 n2).
 [[nodiscard]] std::vector<double> exact_u_counts(int n1, int n2);
 
-/// The two-sided p-value of the Mann-Whitney U test of x against y: exact (exact_u_counts) when
-/// there are no ties and n1 n2 <= 2500, otherwise the normal approximation with the tie correction
-/// of the variance and the continuity correction. 1 when the pooled values are all equal.
+/// The two-sided p-value of the Mann-Whitney U test of x against y, as scipy's default method gives
+/// it: exact (exact_u_counts) when one sample has at most 8 values and there are no ties, otherwise
+/// the normal approximation with the tie correction of the variance and the continuity correction
+/// (also, unlike scipy, for 8 against more than 312 values). 1 when the pooled values are all equal.
 [[nodiscard]] double mann_whitney_p(const std::vector<double>& x, const std::vector<double>& y);
 
 }  // namespace quadfault::bench

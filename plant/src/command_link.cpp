@@ -13,8 +13,8 @@ constexpr double kArrivalTolerance_s = 1e-9;
 
 std::size_t fixed_delay_capacity(double delay_s, double send_period_s, double deliver_period_s) noexcept {
   const double earlier = std::floor((delay_s + deliver_period_s) / send_period_s);
-  // Beyond 2^53 (or not a number) the count means nothing: as good as unbounded.
-  if (!(earlier < 0x1p53)) return std::numeric_limits<std::size_t>::max();
+  // Beyond 2^31 packets (or not a number) as good as unbounded, and within a 32-bit size_t's range.
+  if (!(earlier < 0x1p31)) return std::numeric_limits<std::size_t>::max();
   return static_cast<std::size_t>(std::max(0.0, earlier)) + 2;
 }
 

@@ -12,10 +12,11 @@ namespace {
 constexpr std::size_t kLinkCapacity = 64;
 
 /// kLinkCapacity, or fewer where fewer can be in flight: without a link fault every packet has the
-/// delay link_delay_s, and fixed_delay_capacity() bounds the packets then held at once (3 at the
-/// nominal 0.04 s; the ring of 64 is 9 KiB of each flight's heap). Never more than kLinkCapacity, so
-/// a flight drops the packets it dropped before. A link fault's extra delay has no bound the plant
-/// knows (a plugin's may be anything): kLinkCapacity.
+/// delay link_delay_s, and fixed_delay_capacity() is at least the packets then held at once (a ring
+/// of 4 for the 3 held at the nominal 0.04 s; the ring of 64 is 9 KiB of each flight's heap). So a
+/// ring below 64 never fills, and one of 64 is the ring of before: every flight drops the packets it
+/// dropped before. A link fault's extra delay has no bound the plant knows (a plugin's may be
+/// anything): kLinkCapacity.
 std::size_t link_capacity(const FlightModel& model, const TickPlan& ticks) noexcept {
   if (!model.link_faults.empty()) return kLinkCapacity;
   const double position_period_s = static_cast<double>(ticks.position_every) * ticks.dt_s;

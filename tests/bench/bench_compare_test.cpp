@@ -12,12 +12,21 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 
 namespace {
 
 namespace fs = std::filesystem;
 
-const std::string kData = std::string(QUADFAULT_TEST_DATA_DIR) + "/bench_compare";
+/// A path as one shell word (single quotes; a quote inside closes, escapes and reopens them).
+std::string quoted(const fs::path& path) {
+  std::string out = "'";
+  for (const char c : path.string()) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+const fs::path kData = fs::path(QUADFAULT_TEST_DATA_DIR) / "bench_compare";
+const std::string kRuns = "--baseline " + quoted(kData / "baseline") + " --current " + quoted(kData / "current");
 
 struct Result {
   int exit_code = -1;
@@ -25,7 +34,7 @@ struct Result {
 };
 
 Result run_compare(const std::string& args) {
-  const std::string command = std::string(QUADFAULT_BENCH_COMPARE) + " " + args + " 2>&1";
+  const std::string command = quoted(QUADFAULT_BENCH_COMPARE) + " " + args + " 2>&1";
   Result r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -37,14 +46,6 @@ Result run_compare(const std::string& args) {
   return r;
 }
 
-fs::path fresh_dir(const std::string& name) {
-  // The process id keeps two builds' test runs (Release and sanitizers, ctest -j) apart.
-  const fs::path dir = fs::temp_directory_path() / ("quadfault-bench-compare-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 std::string read(const fs::path& file) {
   std::ifstream in(file);
   std::stringstream s;
@@ -52,7 +53,22 @@ std::string read(const fs::path& file) {
   return s.str();
 }
 
-TEST(BenchCompare, TableOfTwoRuns) {
+/// Each test's own fresh folder (mkdtemp), removed afterwards.
+class BenchCompare : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string name = (fs::temp_directory_path() / "quadfault-bench-compare-XXXXXX").string();
+    ASSERT_NE(mkdtemp(name.data()), nullptr);
+    dir_ = name;
+  }
+  void TearDown() override {
+    std::error_code ignored;
+    fs::remove_all(dir_, ignored);
+  }
+  fs::path dir_;
+};
+
+TEST_F(BenchCompare, TableOfTwoRuns) {
   // tests/data/bench_compare: five repetitions of each benchmark per run (cpu_time, ns):
   //   BM_Moved 10..14 -> 20..24: medians 12 -> 22 (+83.3 %), all five above: U = 0, p = 2/252 = 0.0079;
   //   BM_Faster the reverse (-45.5 %); BM_Same 1,3,5,7,9 -> 2,4,6,8,10: U = 10, p = 174/252 = 0.6905;
@@ -64,8 +80,8 @@ TEST(BenchCompare, TableOfTwoRuns) {
   // BM_StdSinCosThreeAngles 100 -> 110 ns and BM_BareWorldStep 200 -> 220 ns, both +10 %: each change
   // against them is (1 + change) / 1.1 - 1: BM_Moved 22/12/1.1 = 1.6667, BM_Faster 12/22/1.1 = 0.4959,
   // BM_Same 1.2/1.1, BM_Micro 1/1.1, BM_Once (4/3)/1.1 = 1.2121, the matrix (202/102)/1.1 = 1.8004.
-  const fs::path out = fresh_dir("table") / "compare.md";
-  const Result r = run_compare("--baseline " + kData + "/baseline --current " + kData + "/current --out " + out.string());
+  const fs::path out = dir_ / "compare.md";
+  const Result r = run_compare(kRuns + " --out " + quoted(out));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string rows[] = {
       "2 in both runs, changes +10.0 % to +10.0 %, median +10.0 %.",
@@ -86,40 +102,40 @@ TEST(BenchCompare, TableOfTwoRuns) {
   EXPECT_EQ(read(out), r.output);
 }
 
-TEST(BenchCompare, WithoutReferenceBenchmarksTheDriftIsUnknown) {
-  const Result r = run_compare("--baseline " + kData + "/baseline --current " + kData + "/current --reference '^BM_None$'");
+TEST_F(BenchCompare, WithoutReferenceBenchmarksTheDriftIsUnknown) {
+  const Result r = run_compare(kRuns + " --reference '^BM_None$'");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("No reference benchmark (a name matching `^BM_None$`) is in both runs"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("| BM_Moved | 12 ns | 22 ns | +83.3 % | 5 vs 5 | 0.0079 | slower | - |\n"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("\n5 of 8 benchmarks moved beyond the noise.\n"), std::string::npos) << r.output;
 }
 
-TEST(BenchCompare, BadReferencePatternIsBadInput) {
-  const fs::path out = fresh_dir("bad_reference") / "compare.md";
-  const Result r = run_compare("--baseline " + kData + "/baseline --current " + kData + "/current --reference '(' --out " +
-                               out.string());
+TEST_F(BenchCompare, BadReferencePatternIsBadInput) {
+  const fs::path out = dir_ / "compare.md";
+  const Result r = run_compare(kRuns + " --reference '(' --out " + quoted(out));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("--reference '(' is not a regular expression"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
 
-TEST(BenchCompare, MalformedJsonNamesTheFileLineAndColumn) {
+TEST_F(BenchCompare, MalformedJsonNamesTheFileLineAndColumn) {
   // tests/data/bench_compare/malformed: a stray comma at line 3, column 40.
-  const fs::path out = fresh_dir("malformed") / "compare.md";
-  const Result r = run_compare("--baseline " + kData + "/malformed --current " + kData + "/current --out " + out.string());
+  const fs::path out = dir_ / "compare.md";
+  const Result r = run_compare("--baseline " + quoted(kData / "malformed") + " --current " + quoted(kData / "current") +
+                               " --out " + quoted(out));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("malformed/controller_bench.json: not JSON"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("line 3, column 40"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
 
-TEST(BenchCompare, BadEntryNamesTheEntryFieldAndValue) {
-  const fs::path dir = fresh_dir("bad_entry");
+TEST_F(BenchCompare, BadEntryNamesTheEntryFieldAndValue) {
+  const fs::path& dir = dir_;
   std::ofstream(dir / "plant_bench.json")
       << R"({"benchmarks": [{"run_name": "BM_A", "run_type": "iteration", "cpu_time": 1.0},
                           {"run_name": "BM_A", "run_type": "iteration", "cpu_time": "fast"}]})";
   const fs::path out = dir / "compare.md";
-  const Result r = run_compare("--baseline " + dir.string() + " --current " + kData + "/current --out " + out.string());
+  const Result r = run_compare("--baseline " + quoted(dir) + " --current " + quoted(kData / "current") + " --out " + quoted(out));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("plant_bench.json: benchmarks[1]: field 'cpu_time' is not a number: \"fast\""), std::string::npos)
       << r.output;
@@ -127,19 +143,55 @@ TEST(BenchCompare, BadEntryNamesTheEntryFieldAndValue) {
 
   std::ofstream(dir / "plant_bench.json")
       << R"({"benchmarks": [{"run_name": "BM_A", "run_type": "iteration", "cpu_time": 1.0, "time_unit": "fortnight"}]})";
-  const Result unit = run_compare("--baseline " + dir.string() + " --current " + kData + "/current");
+  const Result unit = run_compare("--baseline " + quoted(dir) + " --current " + quoted(kData / "current"));
   EXPECT_EQ(unit.exit_code, 2) << unit.output;
   EXPECT_NE(unit.output.find("benchmarks[0]: field 'time_unit' is not ns, us, ms or s: \"fortnight\""), std::string::npos)
       << unit.output;
 }
 
-TEST(BenchCompare, FolderWithoutRunsAndMissingFolderAreBadInput) {
-  const fs::path empty = fresh_dir("empty");
-  const Result none = run_compare("--baseline " + empty.string() + " --current " + kData + "/current");
+TEST_F(BenchCompare, ZeroTimesAndBadFieldTypesAreBadInput) {
+  // A time of 0 would make a change of inf %; a run_type that is not a string is named as a field.
+  const std::pair<const char*, const char*> cases[] = {
+      {R"({"benchmarks": [{"run_name": "BM_A", "cpu_time": 0.0}]})", "benchmarks[0]: field 'cpu_time' is not a positive time: 0.0"},
+      {R"({"benchmarks": [{"run_name": "BM_A", "cpu_time": -3}]})", "benchmarks[0]: field 'cpu_time' is not a positive time: -3"},
+      {R"({"benchmarks": [{"run_name": "BM_A", "run_type": 7, "cpu_time": 1.0}]})", "benchmarks[0]: field 'run_type' is not a string: 7"},
+      {R"({"benchmarks": [{"run_name": "BM_A", "error_occurred": "no", "cpu_time": 1.0}]})",
+       "benchmarks[0]: field 'error_occurred' is not true or false: \"no\""},
+      {R"({"benchmarks": [{"cpu_time": 1.0}]})", "benchmarks[0]: field 'run_name' is missing"},
+      {R"({"runs": []})", "plant_bench.json: no \"benchmarks\" array"},
+  };
+  for (const auto& [json, message] : cases) {
+    std::ofstream(dir_ / "plant_bench.json") << json;
+    const Result r = run_compare("--baseline " + quoted(dir_) + " --current " + quoted(kData / "current"));
+    EXPECT_EQ(r.exit_code, 2) << json << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << message << " in:\n" << r.output;
+  }
+}
+
+TEST_F(BenchCompare, AlphaOutsideZeroToOneIsBadInput) {
+  for (const char* alpha : {"0", "1", "-0.1", "nan"}) {
+    const Result r = run_compare(kRuns + " --alpha " + alpha + " --out " + quoted(dir_ / "compare.md"));
+    EXPECT_EQ(r.exit_code, 2) << alpha << "\n" << r.output;
+    EXPECT_NE(r.output.find("must be in (0, 1)"), std::string::npos) << alpha << "\n" << r.output;
+    EXPECT_FALSE(fs::exists(dir_ / "compare.md"));
+  }
+}
+
+TEST_F(BenchCompare, UnwritableOutIsBadInputAndLeavesNothing) {
+  const fs::path out = dir_ / "no-such-folder" / "compare.md";
+  const Result r = run_compare(kRuns + " --out " + quoted(out));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find(out.string() + ": cannot be written"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out.parent_path()));
+}
+
+TEST_F(BenchCompare, FolderWithoutRunsAndMissingFolderAreBadInput) {
+  const fs::path& empty = dir_;
+  const Result none = run_compare("--baseline " + quoted(empty) + " --current " + quoted(kData / "current"));
   EXPECT_EQ(none.exit_code, 2) << none.output;
   EXPECT_NE(none.output.find(empty.string() + ": no *_bench.json"), std::string::npos) << none.output;
 
-  const Result missing = run_compare("--baseline " + (empty / "nowhere").string() + " --current " + kData + "/current");
+  const Result missing = run_compare("--baseline " + quoted(empty / "nowhere") + " --current " + quoted(kData / "current"));
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   EXPECT_NE(missing.output.find("nowhere"), std::string::npos) << missing.output;
 }

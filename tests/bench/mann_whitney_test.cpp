@@ -59,6 +59,25 @@ TEST(MannWhitney, NormalApproximationWithTies) {
   EXPECT_NEAR(mann_whitney_p({10, 10, 11, 12, 12}, {12, 13, 13, 14, 15}), 0.019243565799074828, 1e-15);
 }
 
+TEST(MannWhitney, ExactOnlyWhileASampleHasAtMostEightValues) {
+  // scipy's default method (compare.py's): 9 against 9, no ties, x = 0..8, y = x + 3.5: U = 15
+  // (each x above the y's at least 3.5 below it: 5 + 4 + ... + 1), asymptotic p = 0.0272753837615853
+  // (exact would be 0.024434389140271493).
+  std::vector<double> x9, y9;
+  for (int i = 0; i < 9; ++i) {
+    x9.push_back(i);
+    y9.push_back(i + 3.5);
+  }
+  EXPECT_NEAR(mann_whitney_p(x9, y9), 0.0272753837615853, 1e-15);
+  // 5 against 20, no ties, x = 0..4, y = 1.5 + 0..19: U = 6 (2, 3, 4 above 1, 2, 3 of the y's);
+  // exact, p = 0.0010916619612271786 (asymptotic
+  // would be 0.003124228096371357).
+  std::vector<double> x5, y20;
+  for (int i = 0; i < 5; ++i) x5.push_back(i);
+  for (int i = 0; i < 20; ++i) y20.push_back(i + 1.5);
+  EXPECT_NEAR(mann_whitney_p(x5, y20), 0.0010916619612271786, 1e-17);
+}
+
 TEST(MannWhitney, LargeSamplesUseTheNormalApproximation) {
   // 60 against 60 (n1 n2 = 3600 > 2500): x = 0..59, y = x + 20.5, no ties; U = 780. scipy:
   // asymptotic 8.747567722893498e-08 (exact would be 2.8357974783560163e-08).

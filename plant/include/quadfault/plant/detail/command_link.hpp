@@ -15,7 +15,7 @@ namespace quadfault::plant {
 /// it is still held if no delivery since has reached that time, and the last one was at most
 /// deliver_period_s before s: k send_period_s < delay_s + deliver_period_s. So at most
 /// floor((delay_s + deliver_period_s) / send_period_s) earlier packets, the new one, and one more
-/// for the rounding of the send times. SIZE_MAX when that count is beyond 2^53 or not a number.
+/// for the rounding of the send times. SIZE_MAX when that count is beyond 2^31 or not a number.
 [[nodiscard]] std::size_t fixed_delay_capacity(double delay_s, double send_period_s, double deliver_period_s) noexcept;
 
 /// A FIFO of packets in a ring buffer preallocated at construction; send() and deliver() allocate
