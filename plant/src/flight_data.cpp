@@ -17,11 +17,10 @@ constexpr std::size_t kLinkCapacity = 64;
 /// ring below 64 never fills, and one of 64 is the ring of before: every flight drops the packets it
 /// dropped before. A link fault's extra delay has no bound the plant knows (a plugin's may be
 /// anything): kLinkCapacity.
-std::size_t link_capacity(const FlightModel& model, const TickPlan& ticks) noexcept {
+std::size_t link_capacity(const FlightModel& model) noexcept {
   if (!model.link_faults.empty()) return kLinkCapacity;
-  const double position_period_s = static_cast<double>(ticks.position_every) * ticks.dt_s;
-  const double attitude_period_s = static_cast<double>(ticks.attitude_every) * ticks.dt_s;
-  return std::min(kLinkCapacity, fixed_delay_capacity(model.rates.link_delay_s, position_period_s, attitude_period_s));
+  const LoopRates& rates = model.rates;  // a packet per position step, delivered at each attitude step
+  return std::min(kLinkCapacity, fixed_delay_capacity(rates.link_delay_s, 1.0 / rates.position_hz, 1.0 / rates.attitude_hz));
 }
 
 std::uint64_t splitmix64(std::uint64_t& state) noexcept {
@@ -67,7 +66,7 @@ FlightData::FlightData(const FlightModel& model, const core::AttitudeCommand& in
       sensor_perturbations(instances(model.sensor_faults)),
       mocap(1.0 / model.rates.mocap_hz, model.sensors.velocity_window_samples,
             model.sensors.mocap_pos_noise_std_m, model.sensors.mocap_att_noise_std_rad),
-      link(link_capacity(model, TickPlan(model))),
+      link(link_capacity(model)),
       ground_command(initial_command),
       rotor_cmd{initial_rotor_speed_rpm},
       telemetry(model.sensors.rotor_telemetry_time_constant_s, 1.0 / model.rates.physics_hz,

@@ -2,4 +2,5 @@
 quadfault_add_test(mann_whitney_test SOURCES mann_whitney_test.cpp LIBS quadfault_bench_stats)
 quadfault_add_test(bench_compare_test SOURCES bench_compare_test.cpp)
 target_compile_definitions(bench_compare_test PRIVATE QUADFAULT_BENCH_COMPARE="$<TARGET_FILE:bench_compare>")
+target_include_directories(bench_compare_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/reports)  # report_files.hpp
 add_dependencies(bench_compare_test bench_compare)

@@ -10,9 +10,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <utility>
+
+#include "report_files.hpp"
 
 namespace {
 
@@ -44,13 +45,6 @@ Result run_compare(const std::string& args) {
   const int status = pclose(pipe);
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
-}
-
-std::string read(const fs::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 /// Each test's own fresh folder (mkdtemp), removed afterwards.
@@ -99,7 +93,7 @@ TEST_F(BenchCompare, TableOfTwoRuns) {
   for (const std::string& row : rows) EXPECT_NE(r.output.find(row), std::string::npos) << row << "in:\n" << r.output;
   EXPECT_EQ(r.output.find("BM_OnlyInBaseline"), std::string::npos);
   EXPECT_EQ(r.output.find("BM_Moved_median"), std::string::npos);
-  EXPECT_EQ(read(out), r.output);
+  EXPECT_EQ(quadfault::reports::testing::read(out), r.output);
 }
 
 TEST_F(BenchCompare, WithoutReferenceBenchmarksTheDriftIsUnknown) {
