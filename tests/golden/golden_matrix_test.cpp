@@ -2,8 +2,10 @@
 // the open controller API and the refactors of issues 10 and 12), which promise not to move the
 // paper's numbers. Runs the installed CLI end to end (`quadfault matrix run`) and compares, for
 // every recorded cell: outcome, end time, sample count, every metric's status and exact value, and
-// every recorded trace column (FNV-1a 64 of its text, so a renamed or added column does not count
-// as a change but any changed number does). Cells added since (new controllers) are not compared.
+// every recorded trace column (FNV-1a 64 of its text; a column is compared under its recorded name,
+// and only a recorded name the new trace no longer has may be found by its hash, on a new column no
+// other recorded name takes: a renamed or added column does not count as a change, any changed
+// number does). Cells added since (new controllers) are not compared.
 // Re-recording (tests/golden/record_golden.py) is only for a change an issue asks for, explained in
 // the commit that does it.
 #include <gtest/gtest.h>
@@ -13,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -87,12 +90,21 @@ void expect_matches_golden(const std::string& matrix) {
                               "\" --no-resume -j 2 > \"" + out.string() + ".log\" 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << command << "\n" << read_file(out.string() + ".log");
 
-  std::istringstream golden(read_file(fs::path(QUADFAULT_TEST_DATA_DIR) / "golden" / (matrix + ".golden")));
-  std::string line, loaded_id;
+  const std::vector<std::string> golden =
+      split(read_file(fs::path(QUADFAULT_TEST_DATA_DIR) / "golden" / (matrix + ".golden")), '\n');
+  // Per cell, the column names the golden file records: a new column under one of these names is
+  // that column, never another recorded column's rename.
+  std::map<std::string, std::set<std::string>> recorded_columns;
+  for (const std::string& line : golden)
+    if (const std::vector<std::string> f = split(line, ' '); f.size() == 4 && f[1] == "column")
+      recorded_columns[f[0]].insert(f[2]);
+
+  std::string loaded_id;
   nlohmann::json cell;
   std::map<std::string, std::string> columns;
+  std::set<std::string> renamed_to;  ///< new columns already taken by a renamed recorded column
   int facts = 0;
-  while (std::getline(golden, line)) {
+  for (const std::string& line : golden) {
     const std::vector<std::string> f = split(line, ' ');
     ASSERT_GE(f.size(), 3u) << line;
     const std::string& id = f[0];
@@ -102,6 +114,7 @@ void expect_matches_golden(const std::string& matrix) {
       cell = nlohmann::json::parse(read_file(json_path));
       const fs::path trace = out / "cells" / (id + ".trace.csv");
       columns = fs::exists(trace) ? column_hashes(trace) : std::map<std::string, std::string>{};
+      renamed_to.clear();
       loaded_id = id;
     }
     ++facts;
@@ -118,10 +131,19 @@ void expect_matches_golden(const std::string& matrix) {
       EXPECT_EQ(m.contains("value") ? number_text(m.at("value")) : "-", number_text(f[4])) << id << " " << f[2];
     } else if (f[1] == "column") {
       ASSERT_EQ(f.size(), 4u) << line;
-      // A column is found by its recorded name, or by its hash under a new name (a rename).
-      bool found = columns.contains(f[2]) && columns.at(f[2]) == f[3];
-      for (const auto& [name, hash] : columns) found = found || hash == f[3];
-      EXPECT_TRUE(found) << id << ": trace column " << f[2] << " changed";
+      if (columns.contains(f[2])) {
+        EXPECT_EQ(columns.at(f[2]), f[3]) << id << ": trace column " << f[2] << " changed";
+      } else {
+        // Renamed: a new column with the recorded text, not recorded itself, not taken by another.
+        const std::set<std::string>& recorded = recorded_columns.at(id);
+        bool found = false;
+        for (const auto& [name, hash] : columns) {
+          if (found || hash != f[3] || recorded.contains(name) || renamed_to.contains(name)) continue;
+          renamed_to.insert(name);
+          found = true;
+        }
+        EXPECT_TRUE(found) << id << ": trace column " << f[2] << " is gone or changed";
+      }
     } else {
       FAIL() << "unknown golden fact: " << line;
     }
