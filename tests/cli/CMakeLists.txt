@@ -3,11 +3,24 @@
 set(data ${PROJECT_SOURCE_DIR}/tests/data)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
 
-# quadfault_cli_test(NAME EXPECTED TEXT_REGEX ARGS...)
+# quadfault_cli_test(NAME EXPECTED TEXT_REGEX [UNCHANGED PATH] [FILE PATH FILE_LINES N [FILE_TEXT REGEX]] ARGS...)
+# UNCHANGED: a file or folder the run must leave as it was; FILE: a file the run must write, with
+# N lines matching REGEX (expect_exit.cmake).
 function(quadfault_cli_test name expected text)
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "UNCHANGED;FILE;FILE_LINES;FILE_TEXT" "")
+  set(checks -DEXPECT_NO_PATH=${out}/${name}-never)
+  if(DEFINED arg_UNCHANGED)
+    list(APPEND checks -DEXPECT_UNCHANGED=${arg_UNCHANGED})
+  endif()
+  if(DEFINED arg_FILE)
+    list(APPEND checks -DEXPECT_FILE=${arg_FILE} -DEXPECT_FILE_LINES=${arg_FILE_LINES})
+  endif()
+  if(DEFINED arg_FILE_TEXT)
+    list(APPEND checks -DEXPECT_FILE_TEXT=${arg_FILE_TEXT})
+  endif()
   add_test(NAME cli_${name}
-           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:quadfault>;${ARGN}" -DEXPECTED=${expected}
-                   -DEXPECT_TEXT=${text} -DEXPECT_NO_PATH=${out}/${name}-never -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:quadfault>;${arg_UNPARSED_ARGUMENTS}" -DEXPECTED=${expected}
+                   -DEXPECT_TEXT=${text} ${checks} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 endfunction()
 
 # The small matrix has a gate no controller can hold: exit 1, and the gate is named.
@@ -25,13 +38,23 @@ quadfault_cli_test(bad_shard 2 "--shard '3/2'" matrix run ${data}/matrix/small.y
                    --catalog ${data}/matrix --shard 3/2)
 quadfault_cli_test(bad_gain 2 "unknown gain 'c9'" fly -g c9=1 -o ${out}/bad_gain-never)
 # A merge of an incomplete set of shards: exit 2, the missing shard named.
+# The setup is a fixture: `ctest -R cli_merge_missing_shard$` runs it first, afresh (--no-resume).
 add_test(NAME cli_merge_missing_shard_setup
-         COMMAND $<TARGET_FILE:quadfault> matrix run ${data}/matrix/small.yaml --out ${out}/shard1 --catalog ${data}/matrix --shard 1/2)
+         COMMAND $<TARGET_FILE:quadfault> matrix run ${data}/matrix/small.yaml --out ${out}/shard1 --catalog ${data}/matrix
+                 --shard 1/2 --no-resume)
 quadfault_cli_test(merge_missing_shard 2 "shard 2/2 is missing" matrix merge ${data}/matrix/small.yaml
                    --out ${out}/merge_missing_shard-never --catalog ${data}/matrix ${out}/shard1)
-set_tests_properties(cli_merge_missing_shard PROPERTIES DEPENDS cli_merge_missing_shard_setup)
-# The fly command writes its trace.
-quadfault_cli_test(fly_writes_trace 0 "dob: completed at t = 10.000 s" fly -o ${out}/trace.csv)
+set_tests_properties(cli_merge_missing_shard_setup PROPERTIES FIXTURES_SETUP cli_shard1)
+set_tests_properties(cli_merge_missing_shard PROPERTIES FIXTURES_REQUIRED cli_shard1)
+# The fly command writes its trace: the built-in climb from 1 m to 2 m is 10 s of 1 kHz physics
+# sampled every 20 steps, so the header and 10 / 0.02 + 1 = 501 rows, the first at t = 0 on the
+# start (z = 1), the last at t = 10 with the reference at 2 m and z within its 2 % band (measured
+# 2.0145 m). Each test writes a file of its own, removed first, so an earlier run's file cannot pass.
+file(REMOVE ${out}/fly_writes_trace.csv)
+quadfault_cli_test(fly_writes_trace 0 "dob: completed at t = 10.000 s; .*501 samples" FILE ${out}/fly_writes_trace.csv
+                   FILE_LINES 502
+                   FILE_TEXT "^t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,[^\n]*,cmd_thrust_N,mocap_age_s\n0,0,0,1,0,0,1,.*\n10,0,0,2,0,0,(1\\.9[6-9]|2\\.0[0-3]|2\\.04,|2,)[^\n]*\n$"
+                   fly -o ${out}/fly_writes_trace.csv)
 # An output folder that cannot be written is an internal error (exit 3) with the path named.
 quadfault_cli_test(unwritable_output 3 "internal error: .*/proc/quadfault" matrix run ${data}/matrix/holds.yaml
                    --out /proc/quadfault --catalog ${data}/matrix)
@@ -51,9 +74,10 @@ quadfault_cli_test(gain_out_of_range 2 "dob\\.c1p_per_s = -1: must be > 0" fly -
 set(scenario ${data}/matrix/hover-jitter.yaml)
 file(MAKE_DIRECTORY ${out}/a-directory)
 file(COPY ${scenario} DESTINATION ${out}/input-copy)
-quadfault_cli_test(fly_out_is_input 2 "is the input" fly ${out}/input-copy/hover-jitter.yaml
-                   -o ${out}/input-copy/hover-jitter.yaml)
-quadfault_cli_test(fly_out_not_regular 2 "is not a regular file" fly ${scenario} -o ${out}/a-directory)
+quadfault_cli_test(fly_out_is_input 2 "is the input" UNCHANGED ${out}/input-copy/hover-jitter.yaml
+                   fly ${out}/input-copy/hover-jitter.yaml -o ${out}/input-copy/hover-jitter.yaml)
+quadfault_cli_test(fly_out_not_regular 2 "is not a regular file" UNCHANGED ${out}/a-directory
+                   fly ${scenario} -o ${out}/a-directory)
 quadfault_cli_test(fly_out_directory_shaped 2 "names a directory" fly ${scenario} -o ${out}/fly_out_directory_shaped-never/)
 quadfault_cli_test(fly_out_empty 2 "--out: 1 required" fly ${scenario} --out=)
 quadfault_cli_test(fly_seed_negative 2 "--seed '-1': expected an integer" fly ${scenario} --seed=-1
@@ -64,8 +88,9 @@ quadfault_cli_test(fly_endless_input 2 "larger than the limit of 1048576 bytes" 
 quadfault_cli_test(matrix_threads_negative 2 "threads" matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix
                    -j -1 --out ${out}/matrix_threads_negative-never)
 quadfault_cli_test(matrix_out_empty 2 "--out: 1 required" matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix --out=)
-quadfault_cli_test(matrix_out_is_a_file 2 "exists and is not a directory" matrix run ${data}/matrix/holds.yaml
-                   --catalog ${data}/matrix --out ${data}/matrix/holds.yaml)
+file(COPY ${data}/matrix/holds.yaml DESTINATION ${out}/out-is-a-file)
+quadfault_cli_test(matrix_out_is_a_file 2 "exists and is not a directory" UNCHANGED ${out}/out-is-a-file/holds.yaml
+                   matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix --out ${out}/out-is-a-file/holds.yaml)
 # A catalog entry that is a symlink loop: exit 2 naming the entry (it once escaped as exit 3).
 file(MAKE_DIRECTORY ${out}/loop-catalog)
 file(CREATE_LINK loop.yaml ${out}/loop-catalog/loop.yaml SYMBOLIC)
