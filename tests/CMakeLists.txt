@@ -16,6 +16,7 @@ function(quadfault_add_test name)
   # type uses the anonymous namespace" (-Wsubobject-linkage). A test file is never a header.
   target_compile_options(${name} PRIVATE $<$<CXX_COMPILER_ID:GNU>:-Wno-subobject-linkage>)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main quadfault::warnings)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/common)  # thrown.hpp
   target_compile_definitions(${name} PRIVATE QUADFAULT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
                                               QUADFAULT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set(cost "")

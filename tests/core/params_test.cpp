@@ -6,18 +6,12 @@
 #include "quadfault/core/backstepping_gains.hpp"
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/core/validation.hpp"
+#include "thrown.hpp"
 
 namespace qc = quadfault::core;
 
 namespace {
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const qc::InvalidParameter& e) {
-    return e.what();
-  }
-  return "no error";
-}
+std::string message_of(const std::function<void()>& f) { return quadfault::testing::thrown_message<qc::InvalidParameter>(f); }
 }  // namespace
 
 TEST(Params, PaperDefaultsValidate) {
@@ -61,13 +55,17 @@ TEST(Registry, PaperVariants) {
   EXPECT_FALSE(qc::default_gains("bs").as<qc::BacksteppingGains>().position.use_observer);
   EXPECT_DOUBLE_EQ(qc::default_gains("bs").get("c1i_per_s2"), 0.05);
   EXPECT_DOUBLE_EQ(qc::default_gains("bs-hi").get("c1i_per_s2"), 0.5);
-  EXPECT_THROW((void)qc::default_gains("no-such-law"), std::invalid_argument);
+  EXPECT_NE(quadfault::testing::thrown_message<std::invalid_argument>([] { (void)qc::default_gains("no-such-law"); })
+                .find("unknown controller 'no-such-law' (known: "),
+            std::string::npos);
   qc::GainSet g = qc::default_gains("dob");
   g.set("observer_limit_mps2", 3.0);
   EXPECT_DOUBLE_EQ(g.as<qc::BacksteppingGains>().position.observer_limit_mps2, 3.0);
   EXPECT_THROW(g.set("c3", 1.0), qc::UnknownGain);
   // The gains of one registration cannot build another (bs has no observer; dob's gains would switch it on).
-  EXPECT_THROW((void)qc::make_controller("bs", qc::default_gains("dob"), qc::VehicleParams{}), std::invalid_argument);
+  EXPECT_EQ(quadfault::testing::thrown_message<std::invalid_argument>(
+                [] { (void)qc::make_controller("bs", qc::default_gains("dob"), qc::VehicleParams{}); }),
+            "controller 'bs' given the gains of 'dob'");
   g.set("c1p_per_s", -1.0);
   EXPECT_THROW((void)qc::make_controller("dob", g, qc::VehicleParams{}), qc::InvalidParameter);
 }

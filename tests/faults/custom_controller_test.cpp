@@ -10,12 +10,14 @@
 #include <memory>
 
 #include "flight_judge.hpp"
+#include "thrown.hpp"
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/core/mixer.hpp"
 #include "quadfault/faults/scenario_parser.hpp"
 
 namespace quadfault::faults {
 namespace {
+namespace testing_helpers = quadfault::testing;
 
 /// The test law's gains, reflected through the field mechanism like any law in the tree.
 struct PdGains {
@@ -99,11 +101,14 @@ void register_test_pd_once() {
 }
 
 TEST(CustomController, UnknownUntilRegisteredThenListed) {
+  // ctest runs each case in a process of its own, and this file's first case runs first otherwise.
   const auto before = core::controller_names();
-  if (std::find(before.begin(), before.end(), "test-pd") == before.end()) {
-    EXPECT_FALSE(core::is_registered("test-pd"));
-    EXPECT_THROW((void)core::default_gains("test-pd"), std::invalid_argument);
-  }
+  ASSERT_EQ(std::find(before.begin(), before.end(), "test-pd"), before.end())
+      << "test-pd is registered already: run this case in a fresh process (ctest does)";
+  EXPECT_FALSE(core::is_registered("test-pd"));
+  EXPECT_NE(testing_helpers::thrown_message<std::invalid_argument>([] { (void)core::default_gains("test-pd"); })
+                .find("unknown controller 'test-pd'"),
+            std::string::npos);
   register_test_pd_once();
   const auto names = core::controller_names();
   EXPECT_NE(std::find(names.begin(), names.end(), "test-pd"), names.end());

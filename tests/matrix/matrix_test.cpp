@@ -16,6 +16,7 @@
 #include "quadfault/matrix/matrix_parser.hpp"
 #include "quadfault/matrix/merge.hpp"
 #include "quadfault/matrix/runner.hpp"
+#include "thrown.hpp"
 
 namespace fs = std::filesystem;
 namespace qm = quadfault::matrix;
@@ -156,8 +157,14 @@ TEST_F(MatrixRun, MergedShardsEqualASingleRun) {
 TEST_F(MatrixRun, MergeRejectsMissingAndDuplicatedShards) {
   std::vector<fs::path> shards;
   for (int k = 1; k <= 2; ++k) shards.push_back(run("s" + std::to_string(k), 1, qm::Shard{k, 2}));
-  EXPECT_THROW(qm::merge_shards(spec_, cells_, {shards[0]}, root_ / "m1"), std::runtime_error);
-  EXPECT_THROW(qm::merge_shards(spec_, cells_, {shards[0], shards[0], shards[1]}, root_ / "m2"), std::runtime_error);
+  EXPECT_EQ(quadfault::testing::thrown_message<qm::MergeError>([&] { qm::merge_shards(spec_, cells_, {shards[0]}, root_ / "m1"); }),
+            "shard 2/2 is missing");
+  EXPECT_NE(quadfault::testing::thrown_message<qm::MergeError>(
+                [&] { qm::merge_shards(spec_, cells_, {shards[0], shards[0], shards[1]}, root_ / "m2"); })
+                .find("shard 1/2 given twice: "),
+            std::string::npos);
+  EXPECT_FALSE(fs::exists(root_ / "m1"));  // a failed merge writes nothing
+  EXPECT_FALSE(fs::exists(root_ / "m2"));
   // A shard folder that also holds another shard's cell: the cell is in two shards.
   fs::path doctored = run("s2b", 1, qm::Shard{2, 2});
   {

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <limits>
 
+#include "quadfault/core/validation.hpp"
 #include "quadfault/reports/metric_columns.hpp"
 #include "quadfault/reports/metrics.hpp"
 #include "metric_value.hpp"
 #include "synthetic_traces.hpp"
+#include "thrown.hpp"
 
 namespace quadfault::reports {
 namespace {
@@ -267,10 +269,14 @@ TEST(MetricSpec, ValidateNamesTheField) {
   }
   spec = unit_step_spec();
   spec.axis = 3;
-  EXPECT_THROW(spec.validate_resolved(), std::invalid_argument);
+  EXPECT_NE(quadfault::testing::thrown_message<core::InvalidParameter>([&] { spec.validate_resolved(); })
+                .find("MetricSpec.axis = 3: must be 0 (x), 1 (y) or 2 (z)"),
+            std::string::npos);
   spec = unit_step_spec();
   spec.band_pct = 0.0;
-  EXPECT_THROW(spec.validate_resolved(), std::invalid_argument);
+  EXPECT_NE(quadfault::testing::thrown_message<core::InvalidParameter>([&] { spec.validate_resolved(); })
+                .find("MetricSpec.band_pct = 0: must be in (0, 100]"),
+            std::string::npos);
 }
 
 }  // namespace

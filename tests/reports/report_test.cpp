@@ -16,6 +16,7 @@
 #include "quadfault/reports/report.hpp"
 #include "report_files.hpp"
 #include "synthetic_traces.hpp"
+#include "thrown.hpp"
 
 namespace quadfault::reports {
 namespace {
@@ -186,19 +187,20 @@ class ReportTest : public ::testing::Test {
 TEST_F(ReportTest, WritesTheExpectedFilesRowsAndVerdicts) {
   const std::filesystem::path dir = fresh_dir("a");
   const ReportResult result = write(dir);
-  const bool have_gnuplot = !gnuplot_unavailable_reason("gnuplot").has_value();
+  // gnuplot is one of the packages scripts/setup.sh installs; without it the plots below would go
+  // unchecked (WithoutGnuplotTheTablesComeWithANote covers a machine without it).
+  const auto missing = gnuplot_unavailable_reason("gnuplot");
+  ASSERT_FALSE(missing.has_value()) << "gnuplot is missing: run scripts/setup.sh (" << missing.value_or("") << ")";
   std::vector<std::string> expected{"claims.csv", "index.md", "report.json", "scenarios/payload-step.md",
                                     "scenarios/wind-diverged.md", "summary.csv", "summary.md"};
-  if (have_gnuplot) {
-    for (const std::string f : {"payload-step.dat", "payload-step_observer.gp", "payload-step_observer.png",
-                                "payload-step_observer.svg", "payload-step_response.gp", "payload-step_response.png",
-                                "payload-step_response.svg", "wind-diverged.dat", "wind-diverged_response.gp",
-                                "wind-diverged_response.png", "wind-diverged_response.svg"})
-      expected.push_back("plots/" + f);
-    std::sort(expected.begin(), expected.end());
-  }
+  for (const std::string f : {"payload-step.dat", "payload-step_observer.gp", "payload-step_observer.png",
+                              "payload-step_observer.svg", "payload-step_response.gp", "payload-step_response.png",
+                              "payload-step_response.svg", "wind-diverged.dat", "wind-diverged_response.gp",
+                              "wind-diverged_response.png", "wind-diverged_response.svg"})
+    expected.push_back("plots/" + f);
+  std::sort(expected.begin(), expected.end());
   EXPECT_EQ(result.files, expected);
-  EXPECT_EQ(result.plots_drawn, have_gnuplot) << result.plot_note;
+  EXPECT_TRUE(result.plots_drawn) << result.plot_note;
   for (const std::string& f : result.files) EXPECT_TRUE(std::filesystem::is_regular_file(dir / f)) << f;
   // No temporary file is left behind.
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir))
@@ -238,11 +240,9 @@ TEST_F(ReportTest, WritesTheExpectedFilesRowsAndVerdicts) {
   EXPECT_NE(read(dir / "scenarios/wind-diverged.md").find("90 deg \\| \"tumbling\""), std::string::npos);
   EXPECT_EQ(claims[1].at("paper_figure"), "SSE 10 %, c1i = 0.05");
   EXPECT_EQ(summary[1].at("paper_figure"), "SSE 10 %, c1i = 0.05");
-  if (have_gnuplot) {
-    EXPECT_NE(read(dir / "scenarios/payload-step.md").find("![plots/payload-step_response.png](../plots/payload-step_response.png)"),
-              std::string::npos);
-    EXPECT_NE(read(dir / "scenarios/wind-diverged.md").find("no observer plot"), std::string::npos);
-  }
+  EXPECT_NE(read(dir / "scenarios/payload-step.md").find("![plots/payload-step_response.png](../plots/payload-step_response.png)"),
+            std::string::npos);
+  EXPECT_NE(read(dir / "scenarios/wind-diverged.md").find("no observer plot"), std::string::npos);
 }
 
 TEST_F(ReportTest, CsvJsonAndMarkdownAgree) {
@@ -327,7 +327,8 @@ TEST_F(ReportTest, RejectsBadCatalogs) {
   catalog[1].id = catalog[0].id;
   ReportOptions options;
   options.output_dir = fresh_dir("a");
-  EXPECT_THROW(static_cast<void>(write_report(catalog, options)), std::invalid_argument);
+  EXPECT_EQ(quadfault::testing::thrown_message<std::invalid_argument>([&] { (void)write_report(catalog, options); }),
+            "scenario id '" + catalog[0].id + "' appears twice");
   catalog = small_catalog();
   catalog[0].id = "../escape";
   try {
@@ -338,7 +339,9 @@ TEST_F(ReportTest, RejectsBadCatalogs) {
   }
   catalog = small_catalog();
   catalog[0].runs.push_back(catalog[0].runs[0]);
-  EXPECT_THROW(static_cast<void>(write_report(catalog, options)), std::invalid_argument);
+  EXPECT_EQ(quadfault::testing::thrown_message<std::invalid_argument>([&] { (void)write_report(catalog, options); }),
+            "scenario '" + catalog[0].id + "': controller '" + catalog[0].runs[0].controller + "' is run twice");
+  EXPECT_FALSE(std::filesystem::exists(options.output_dir));  // rejected before anything is written
 }
 
 }  // namespace

@@ -93,7 +93,9 @@ TEST_F(VelocityReportTest, TablesAndJsonSayMetresPerSecond) {
 }
 
 TEST_F(VelocityReportTest, ResponsePlotShowsVelocityWithTheBand) {
-  if (const auto reason = gnuplot_unavailable_reason("gnuplot")) GTEST_SKIP() << "no plot files without gnuplot: " << *reason;
+  // gnuplot is one of the packages scripts/setup.sh installs (without it there is no plot to check).
+  const auto missing = gnuplot_unavailable_reason("gnuplot");
+  ASSERT_FALSE(missing.has_value()) << "gnuplot is missing: run scripts/setup.sh (" << missing.value_or("") << ")";
   const std::string data = read(dir_ / "plots/fig8-speed.dat");
   EXPECT_TRUE(contains(data, "# one block per controller: t_s vel_mps ref_vel_mps dist_est_mps2 dist_true_mps2")) << data.substr(0, 300);
   // Column 2 is the velocity (not the decoy position t), column 3 the step: at t = 1.5 s the dob
