@@ -38,7 +38,9 @@ int main(int argc, char** argv) {
   });
   app.require_subcommand(1);
   std::vector<std::string> plugins;  // loaded by plugin_paths() before parsing; declared for --help
-  app.add_option("--plugin", plugins, "Load controllers from a plugin (a shared library; repeatable)");
+  // One path per --plugin (as plugin_paths() reads them): a second word is not a second plugin.
+  app.add_option("--plugin", plugins, "Load controllers from a plugin (a shared library; repeatable)")
+      ->allow_extra_args(false);
   try {
     quadfault::matrix::load_plugins(plugin_paths(argc, argv));
   } catch (const quadfault::matrix::PluginError& e) {

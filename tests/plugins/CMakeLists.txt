@@ -18,6 +18,12 @@ foreach(broken NO_ENTRY STAMP DUPLICATE FACTORY)
   quadfault_test_plugin(broken_${lower} broken_plugin.cpp)
   target_compile_definitions(broken_${lower} PRIVATE BROKEN_${broken})
 endforeach()
+# The plugin cut after its first 4096 bytes, inside its first loadable segment (4776 bytes at 0 in
+# this build): mapped, it killed the process with SIGBUS before the loader checked the segments.
+add_custom_command(OUTPUT ${plugins}/truncated_pd_plugin.so DEPENDS pd_plugin
+                   COMMAND sh -c "head -c 4096 \"$1\" > \"$2\"" sh $<TARGET_FILE:pd_plugin> ${plugins}/truncated_pd_plugin.so
+                   VERBATIM)
+add_custom_target(truncated_pd_plugin ALL DEPENDS ${plugins}/truncated_pd_plugin.so)
 # A matrix naming the plugin relative to itself (both in ${plugins}).
 file(WRITE ${plugins}/pd-matrix.yaml "name: pd-plugin\nplugins: [pd_plugin.so]\nscenarios: [climb-payload]\ncontrollers: [pd, dob]\ngates:\n  - {name: no-divergence, kind: no_divergence}\n")
 file(WRITE ${plugins}/missing-plugin.yaml "name: missing\nplugins: [nowhere.so]\nscenarios: [climb-payload]\ncontrollers: [dob]\n")
@@ -39,6 +45,11 @@ plugin_cli_test(missing_file 2 "plugin .*/nowhere.so: no such file" --plugin ${p
                 --out ${out}/missing_file-never)
 plugin_cli_test(not_shared_object 2 "plugin .*holds.yaml: not a shared library" --plugin ${data}/matrix/holds.yaml
                 ${holds} --out ${out}/not_shared_object-never)
+plugin_cli_test(truncated 2 "truncated_pd_plugin.so: truncated or damaged: its loadable segment 0 \\([0-9]+ bytes at byte 0\\) ends past the end of the 4096-byte file"
+                --plugin ${plugins}/truncated_pd_plugin.so ${holds} --out ${out}/truncated-never)
+# One path per --plugin: a second word after it is refused, not dropped unread.
+plugin_cli_test(two_words 2 "argument was not expected: .*nowhere.so" --plugin ${plugins}/pd_plugin.so ${plugins}/nowhere.so
+                ${holds} --out ${out}/two_words-never)
 plugin_cli_test(no_entry_point 2 "broken_no_entry.so: no entry point quadfault_plugin_entry_v1"
                 --plugin ${plugins}/broken_no_entry.so ${holds} --out ${out}/no_entry_point-never)
 plugin_cli_test(other_build 2 "broken_stamp.so: built against quadfault [0-9.]+ \\(sources 0000000000000000"
