@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "exit_codes.hpp"
+#include "quadfault/reports/atomic_file.hpp"
 
 namespace quadfault::cli {
 
@@ -28,6 +29,14 @@ void check_output_file(const std::string& option, const std::string& path, const
   const fs::path out(path);
   if (!out.has_filename() || out.filename() == "." || out.filename() == "..")
     throw UsageError(fmt::format("{} '{}': names a directory, expected a file path", option, path));
+  // The file is written beside itself first (reports::write_file_atomically): that name must fit too.
+  const std::size_t name_bytes = out.filename().native().size();
+  if (name_bytes + reports::kLongestTemporarySuffix.size() > reports::kMaxFileNameBytes)
+    throw UsageError(fmt::format("{} '{}': the file name is {} bytes; with the temporary suffix of up to {} bytes it "
+                                 "is written under first, it must be at most {} bytes (the file-system limit is {})",
+                                 option, path, name_bytes, reports::kLongestTemporarySuffix.size(),
+                                 reports::kMaxFileNameBytes - reports::kLongestTemporarySuffix.size(),
+                                 reports::kMaxFileNameBytes));
   std::error_code ec;
   const fs::file_status status = fs::symlink_status(out, ec);
   if (ec && ec != std::errc::no_such_file_or_directory)
@@ -48,6 +57,10 @@ void check_output_dir(const std::string& option, const std::string& path, const 
     throw UsageError(fmt::format("{} '{}': {}", option, path, ec.message()));
   if (fs::exists(status) && !fs::is_directory(status))
     throw UsageError(fmt::format("{} '{}': exists and is not a directory", option, path));
+  // A symlink to a folder is followed; one to nothing would stand where the folder is to be made.
+  if (!fs::exists(status) && fs::is_symlink(fs::symlink_status(out, ec)))
+    throw UsageError(fmt::format("{} '{}': is a symlink to '{}', which does not exist", option, path,
+                                 fs::read_symlink(out, ec).string()));
   require_not_an_input(option, out, inputs);
 }
 

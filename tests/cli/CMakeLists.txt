@@ -91,6 +91,16 @@ quadfault_cli_test(matrix_out_empty 2 "--out: 1 required" matrix run ${data}/mat
 file(COPY ${data}/matrix/holds.yaml DESTINATION ${out}/out-is-a-file)
 quadfault_cli_test(matrix_out_is_a_file 2 "exists and is not a directory" UNCHANGED ${out}/out-is-a-file/holds.yaml
                    matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix --out ${out}/out-is-a-file/holds.yaml)
+# A file name that fits the file system (255 bytes) but not with the temporary suffix it is first
+# written under: exit 2 before the flight (it flew, then failed as exit 3).
+string(REPEAT "a" 250 long_name)
+quadfault_cli_test(fly_out_name_too_long 2 "the file name is 250 bytes; .* it must be at most 219 bytes" fly ${scenario}
+                   -o ${out}/${long_name})
+# An --out that is a symlink to nothing: exit 2 naming its target (it was exit 3, "File exists").
+file(CREATE_LINK nowhere ${out}/dangling-out SYMBOLIC)
+quadfault_cli_test(matrix_out_dangling_symlink 2 "--out '.*dangling-out': is a symlink to 'nowhere', which does not exist"
+                   UNCHANGED ${out}/dangling-out matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix
+                   --out ${out}/dangling-out)
 # A catalog entry that is a symlink loop: exit 2 naming the entry (it once escaped as exit 3).
 file(MAKE_DIRECTORY ${out}/loop-catalog)
 file(CREATE_LINK loop.yaml ${out}/loop-catalog/loop.yaml SYMBOLIC)

@@ -2,14 +2,17 @@
 # output contains EXPECT_TEXT. Used by the CLI tests: ctest cannot check an exact exit code itself.
 # Optional checks after the run:
 #   EXPECT_NO_PATH      a path that must not exist (nothing written);
-#   EXPECT_UNCHANGED    a file or folder whose contents (a folder: its entries' names and bytes)
-#                       must be what they were before the run;
+#   EXPECT_UNCHANGED    a file, folder or symlink whose contents (a folder: its entries' names and
+#                       bytes; a symlink: its target) must be what they were before the run;
 #   EXPECT_FILE         a file that must exist, with EXPECT_FILE_LINES lines and, when given,
 #                       contents matching EXPECT_FILE_TEXT.
 
-# The contents of a file, or of every entry below a folder, as one SHA-256.
+# The contents of a file, of every entry below a folder, or a symlink's target, as one SHA-256.
 function(contents_digest path result)
-  if(IS_DIRECTORY "${path}")
+  if(IS_SYMLINK "${path}")
+    file(READ_SYMLINK "${path}" target)
+    string(SHA256 digest "symlink ${target}")
+  elseif(IS_DIRECTORY "${path}")
     file(GLOB_RECURSE entries LIST_DIRECTORIES true RELATIVE "${path}" "${path}/*")
     list(SORT entries)
     set(text "folder")

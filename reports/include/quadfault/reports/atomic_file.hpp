@@ -1,5 +1,6 @@
 #pragma once
 // Writing output files so that a reader (or a resumed run) never sees half a file.
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -19,6 +20,11 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 /// A temporary name beside `path` for the same purpose ("<path>.tmp-<pid>-<n>"), for outputs that
 /// another program writes (gnuplot) before the caller renames them with commit_file.
 [[nodiscard]] std::filesystem::path temporary_path_for(const std::filesystem::path& path);
+
+/// NAME_MAX of Linux file systems: the longest file name, in bytes.
+inline constexpr std::size_t kMaxFileNameBytes = 255;
+/// The longest suffix temporary_path_for adds (the largest pid and counter).
+inline constexpr std::string_view kLongestTemporarySuffix = ".tmp-4294967295-18446744073709551615";
 
 /// Renames `temporary` over `path` (atomic on one file system); throws std::runtime_error naming
 /// both on failure.
