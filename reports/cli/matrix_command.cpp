@@ -24,7 +24,8 @@ struct MatrixOptions {
 void add_common(CLI::App* cmd, MatrixOptions& opt) {
   cmd->add_option("matrix", opt.file, "Matrix YAML file")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", opt.out, "Output folder")->capture_default_str();
-  cmd->add_option("--catalog", opt.catalog, "Scenario catalog folder (default: the built-in faults/catalog)");
+  cmd->add_option("--catalog", opt.catalog,
+                  "Scenario catalog folder, instead of the file's `catalog:` (default: the file's, else the built-in faults/catalog)");
   cmd->add_option("--plant", opt.plant, "bullet or reference (the fast RK4 plant): instead of the file's `plant:`")
       ->check(CLI::IsMember({"bullet", "reference"}));
 }
@@ -59,6 +60,7 @@ int merge(const MatrixOptions& opt) {
   std::vector<std::filesystem::path> dirs(opt.shard_dirs.begin(), opt.shard_dirs.end());
   std::vector<std::filesystem::path> inputs = dirs;
   inputs.emplace_back(opt.file);
+  inputs.push_back(spec.catalog_dir);
   check_output_dir("--out", opt.out, inputs);
   const auto merge_error = [](const matrix::MergeError& e) {
     std::cerr << "error: " << e.what() << "\n";

@@ -28,7 +28,14 @@ int finish_matrix(const matrix::MatrixSpec& spec, const std::vector<matrix::Cell
 
 matrix::MatrixSpec load_matrix(const std::filesystem::path& matrix_file, const std::filesystem::path& catalog,
                                std::optional<plant::PlantKind> plant) {
-  matrix::MatrixSpec spec = matrix::parse_matrix_file(matrix_file, catalog.empty() ? default_catalog_dir() : catalog);
+  if (!catalog.empty()) {
+    std::error_code ec;
+    const std::filesystem::file_status status = std::filesystem::status(catalog, ec);
+    if (!std::filesystem::is_directory(status))
+      throw UsageError(fmt::format("--catalog '{}': {}", catalog.string(),
+                                   std::filesystem::exists(status) ? "is not a folder" : "does not exist"));
+  }
+  matrix::MatrixSpec spec = matrix::parse_matrix_file(matrix_file, default_catalog_dir(), catalog);
   if (plant) matrix::choose_plant(spec, *plant);
   return spec;
 }
@@ -45,7 +52,7 @@ matrix::OutputLock lock_output(const std::filesystem::path& out_dir, const std::
 int run_matrix(const MatrixRunRequest& request) {
   const matrix::MatrixSpec spec = load_matrix(request.matrix_file, request.catalog, request.plant);
   const std::vector<matrix::Cell> cells = matrix::expand(spec);
-  const matrix::OutputLock lock = lock_output(request.options.out_dir, {request.matrix_file, request.catalog.empty() ? std::filesystem::path(default_catalog_dir()) : request.catalog});
+  const matrix::OutputLock lock = lock_output(request.options.out_dir, {request.matrix_file, spec.catalog_dir});
   const matrix::RunCounts counts = matrix::run_cells(spec, cells, request.options);
   std::cerr << fmt::format("matrix {}: {} cells, {} flown, {} already done\n", spec.name, counts.total, counts.flown,
                            counts.skipped);

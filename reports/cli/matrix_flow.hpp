@@ -18,7 +18,8 @@ struct MatrixRunRequest {
   matrix::RunOptions options;
 };
 
-/// Parses the matrix file with the command line's catalog and plant choice.
+/// Parses the matrix file with the command line's catalog (a folder, which wins over the file's
+/// `catalog:`; empty: the file's, else the built-in one) and plant choice.
 [[nodiscard]] matrix::MatrixSpec load_matrix(const std::filesystem::path& matrix_file,
                                              const std::filesystem::path& catalog,
                                              std::optional<plant::PlantKind> plant);

@@ -5,6 +5,7 @@
 #include <system_error>
 
 #include "exit_codes.hpp"
+#include "quadfault/matrix/plugin_loader.hpp"
 #include "quadfault/reports/atomic_file.hpp"
 
 namespace quadfault::cli {
@@ -13,7 +14,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-void require_not_an_input(const std::string& option, const fs::path& out, const std::vector<fs::path>& inputs) {
+void require_not_an_input(const std::string& option, const fs::path& out, std::vector<fs::path> inputs) {
+  // The plugin libraries this process loaded (--plugin, a matrix's `plugins:`) are inputs too.
+  for (const matrix::LoadedPlugin& plugin : matrix::loaded_plugins()) inputs.push_back(plugin.file);
   for (const fs::path& input : inputs) {
     std::error_code ec;
     if (!input.empty() && fs::equivalent(out, input, ec))

@@ -101,6 +101,18 @@ file(CREATE_LINK nowhere ${out}/dangling-out SYMBOLIC)
 quadfault_cli_test(matrix_out_dangling_symlink 2 "--out '.*dangling-out': is a symlink to 'nowhere', which does not exist"
                    UNCHANGED ${out}/dangling-out matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix
                    --out ${out}/dangling-out)
+# --catalog wins over the file's `catalog:` (a folder that does not exist here): it was ignored.
+file(WRITE ${out}/own-catalog/m.yaml "name: own-catalog\ncatalog: no-such-folder\nscenarios: [climb-payload]\ncontrollers: [dob]\n")
+quadfault_cli_test(catalog_option_wins 0 "^climb-payload~dob\n$" matrix cells ${out}/own-catalog/m.yaml --catalog ${data}/matrix)
+quadfault_cli_test(catalog_option_missing 2 "--catalog '.*no-such-catalog': does not exist" matrix cells
+                   ${data}/matrix/holds.yaml --catalog ${out}/no-such-catalog)
+quadfault_cli_test(catalog_option_not_a_folder 2 "--catalog '.*holds.yaml': is not a folder" matrix cells
+                   ${data}/matrix/holds.yaml --catalog ${data}/matrix/holds.yaml)
+# The catalog a file's `catalog:` names is an input: --out on it is refused, the folder unchanged.
+file(COPY ${data}/matrix/climb-payload.yaml DESTINATION ${out}/files-catalog/cat)
+file(WRITE ${out}/files-catalog/m.yaml "name: files-catalog\ncatalog: cat\nscenarios: [climb-payload]\ncontrollers: [dob]\n")
+quadfault_cli_test(out_is_the_files_catalog 2 "--out '.*files-catalog/cat': is the input" UNCHANGED ${out}/files-catalog/cat
+                   matrix run ${out}/files-catalog/m.yaml --out ${out}/files-catalog/cat)
 # A catalog entry that is a symlink loop: exit 2 naming the entry (it once escaped as exit 3).
 file(MAKE_DIRECTORY ${out}/loop-catalog)
 file(CREATE_LINK loop.yaml ${out}/loop-catalog/loop.yaml SYMBOLIC)

@@ -23,7 +23,10 @@ endforeach()
 add_custom_command(OUTPUT ${plugins}/truncated_pd_plugin.so DEPENDS pd_plugin
                    COMMAND sh -c "head -c 4096 \"$1\" > \"$2\"" sh $<TARGET_FILE:pd_plugin> ${plugins}/truncated_pd_plugin.so
                    VERBATIM)
-add_custom_target(truncated_pd_plugin ALL DEPENDS ${plugins}/truncated_pd_plugin.so)
+# A whole copy, loaded and then named as the output (it was overwritten by the trace).
+add_custom_command(OUTPUT ${plugins}/victim_pd_plugin.so DEPENDS pd_plugin
+                   COMMAND ${CMAKE_COMMAND} -E copy $<TARGET_FILE:pd_plugin> ${plugins}/victim_pd_plugin.so VERBATIM)
+add_custom_target(pd_plugin_copies ALL DEPENDS ${plugins}/truncated_pd_plugin.so ${plugins}/victim_pd_plugin.so)
 # A matrix naming the plugin relative to itself (both in ${plugins}).
 file(WRITE ${plugins}/pd-matrix.yaml "name: pd-plugin\nplugins: [pd_plugin.so]\nscenarios: [climb-payload]\ncontrollers: [pd, dob]\ngates:\n  - {name: no-divergence, kind: no_divergence}\n")
 file(WRITE ${plugins}/missing-plugin.yaml "name: missing\nplugins: [nowhere.so]\nscenarios: [climb-payload]\ncontrollers: [dob]\n")
@@ -47,6 +50,11 @@ plugin_cli_test(not_shared_object 2 "plugin .*holds.yaml: not a shared library" 
                 ${holds} --out ${out}/not_shared_object-never)
 plugin_cli_test(truncated 2 "truncated_pd_plugin.so: truncated or damaged: its loadable segment 0 \\([0-9]+ bytes at byte 0\\) ends past the end of the 4096-byte file"
                 --plugin ${plugins}/truncated_pd_plugin.so ${holds} --out ${out}/truncated-never)
+# A loaded plugin library is an input: -o on it is refused and the library unchanged.
+add_test(NAME plugin_out_is_the_library
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:quadfault>;--plugin;${plugins}/victim_pd_plugin.so;fly;-c;pd;--plant;reference;-o;${plugins}/victim_pd_plugin.so"
+                 -DEXPECTED=2 "-DEXPECT_TEXT=-o '.*victim_pd_plugin.so': is the input" -DEXPECT_UNCHANGED=${plugins}/victim_pd_plugin.so
+                 -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
 # One path per --plugin: a second word after it is refused, not dropped unread.
 plugin_cli_test(two_words 2 "argument was not expected: .*nowhere.so" --plugin ${plugins}/pd_plugin.so ${plugins}/nowhere.so
                 ${holds} --out ${out}/two_words-never)

@@ -304,7 +304,7 @@ void read_plugins(Context& ctx, MapReader& top, const fs::path& base_dir) {
 
 }  // namespace
 
-MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catalog) {
+MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catalog, const fs::path& given_catalog) {
   const std::string text = read_text(file);
   Context ctx(file.string());
   MatrixSpec spec;
@@ -320,8 +320,13 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
     top.text("description", description, Need::optional);
     top.text("catalog", catalog_text, Need::optional);
     const fs::path base_dir = file.parent_path();
-    const fs::path catalog = catalog_text.empty() ? default_catalog : base_dir / catalog_text;
-    const std::optional<YAML::Node> catalog_node = top.get("catalog", Need::optional);
+    const fs::path catalog = !given_catalog.empty() ? given_catalog
+                             : catalog_text.empty() ? default_catalog
+                                                    : base_dir / catalog_text;
+    spec.catalog_dir = catalog;
+    // A catalog problem is the file's `catalog:` key only when that key chose the folder.
+    const std::optional<YAML::Node> catalog_node =
+        given_catalog.empty() ? top.get("catalog", Need::optional) : std::optional<YAML::Node>{};
     read_scenarios(ctx, top, base_dir, catalog, catalog_node, spec, texts);
     read_plugins(ctx, top, base_dir);
     read_controllers(ctx, top, spec);

@@ -2,6 +2,7 @@
 // A fault matrix: controllers x scenarios x fault severities x seeds, and the gates CI holds it to.
 // Parsed from a YAML file of the scenario family (matrix_parser.hpp; format in reports/matrix/README.md).
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <utility>
@@ -55,6 +56,7 @@ struct Gate {
 struct MatrixSpec {
   std::string name;
   std::string source_file;
+  std::filesystem::path catalog_dir;         ///< the folder catalog names resolved in (an input: never an output)
   std::vector<faults::Scenario> scenarios;   ///< in file order
   std::vector<ControllerVariant> controllers;///< in file order
   std::vector<Sweep> sweeps;
