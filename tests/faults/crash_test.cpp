@@ -3,6 +3,7 @@
 // from its height; a gentle touch is no crash; a flip without a ground stays a divergence.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 
@@ -51,8 +52,12 @@ TEST_P(Crash, AllRotorsOffFallsFromItsHeightAndEndsCrashed) {
   const double v_drag = std::sqrt(vt2 * (1.0 - std::exp(-2.0 * g * h / vt2)));
   EXPECT_LT(r.impact->speed_mps, v_free);
   EXPECT_NEAR(r.impact->speed_mps, v_drag, 0.02);
-  // The fall time with drag is longer than sqrt(2 h / g) = 0.7756 s by about 1 %.
-  EXPECT_NEAR(r.impact->t_s - 1.0, std::sqrt(2.0 * h / g), 0.015);
+  // The fall time with drag: x(t) = (vt^2 / g) ln cosh(g t / vt) = h gives t = (vt / g)
+  // acosh(exp(g h / vt^2)) = 0.78742 s, 11.9 ms longer than the drag-free sqrt(2 h / g) = 0.77552 s.
+  // The impact is the end of the 1 ms physics step that touches: measured 0.788 s in both plants
+  // (+0.58 ms); tolerance one physics step, a band wholly above the drag-free time.
+  const double t_drag = std::sqrt(vt2) / g * std::acosh(std::exp(g * h / vt2));
+  EXPECT_NEAR(r.impact->t_s - 1.0, t_drag, 1e-3);
   EXPECT_EQ(r.end_time_s, r.impact->t_s);
   EXPECT_NE(r.message.find("crashed"), std::string::npos) << r.message;
 }
@@ -88,6 +93,13 @@ TEST_P(Crash, OneRotorOffFlipsTheVehicleAndItCrashes) {
   ASSERT_TRUE(r.impact.has_value());
   EXPECT_GT(r.impact->t_s, 1.0);
   EXPECT_LT(r.impact->t_s, 3.0);
+  EXPECT_NE(r.message.find("after a flip"), std::string::npos) << r.message;
+  // The flip in the trace itself: R_WB(2,2) = cos(roll) cos(pitch) < 0, the body Z axis pointing
+  // down, before the impact (measured down to -0.765 Bullet, -0.773 reference, at t = 1.42 s).
+  double lowest_r22 = 1.0;
+  for (const plant::TraceSample& t : r.trace)
+    if (t.t_s < r.impact->t_s) lowest_r22 = std::min(lowest_r22, std::cos(t.euler_rad.x()) * std::cos(t.euler_rad.y()));
+  EXPECT_LT(lowest_r22, 0.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothPlants, Crash, ::testing::Values(plant::PlantKind::bullet, plant::PlantKind::reference),
