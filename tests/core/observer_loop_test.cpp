@@ -150,8 +150,14 @@ TEST(PaperClaim, SpeedControlLeavesWOverC2ForPlainBackstepping) {
   // Fig 8: 1 m/s along X from t = 1 s, then a constant w = -0.5 m/s^2 along X from t = 3 s (a
   // head wind). The X axis is speed-controlled (VelocityReference opens its position loop), so eq 30
   // holds alone: z2' = -c2 z2 + w - w~. Plain BS: z2 -> w / c2 = -0.1 m/s, a 10 % speed error
-  // (the paper: 8 %). DOB: w~ -> w with tau = 1 s, so 5-7 s after the onset the error is
-  // |w| e^{-5} / c2 < 0.001 m/s. Window [8, 10] s; tolerances 0.005 m/s (BS) and 0.005 m/s (DOB).
+  // (the paper: 8 %). Exactly: eq 9 commands the pitch theta = m a_x / U1 = a_x cos(theta) / g and
+  // the point mass flies g tan(theta), so the balance g tan(theta) = |w| leaves -c2 z2 = g theta /
+  // cos(theta), z2 = -0.1000432 m/s; measured equal to 1e-10, tolerance 1e-8 m/s. DOB: the 50 Hz
+  // observer leaves w - w~ = w 0.98^k, k control steps after the onset, i.e. w e^(-l t) with
+  // l = -ln(0.98) / 0.02 = 1.0101/s, so z2 = w (e^(-l t) - e^(-c2 t)) / (c2 - l); its mean over the
+  // window [8, 10] s (5-7 s after the onset) is w (e^(-5 l) - e^(-7 l)) / (2 l (c2 - l)) =
+  // -3.446e-4 m/s. Measured -3.455e-4 m/s (the 50 Hz hold and the window's 100 samples shift it by
+  // about 1 %); tolerance 1e-5 m/s (3 %).
   const PointMassLoop loop = constant_disturbance(qc::Vec3(-0.5, 0, 0), 3.0);
   const qc::VelocityReference cruise(qc::Vec3(0, 0, 1), qc::Vec3(1, 0, 0), 1.0);
   EXPECT_EQ(cruise.at(0.0).position_loop, qc::Vec3(0, 1, 1));
@@ -166,6 +172,9 @@ TEST(PaperClaim, SpeedControlLeavesWOverC2ForPlainBackstepping) {
       }
     return sum / n;
   };
-  EXPECT_NEAR(speed_error("bs"), -0.1, 0.005);
-  EXPECT_NEAR(speed_error("dob"), 0.0, 0.005);
+  const double g = 9.81, c2 = 5.0, w = -0.5;
+  const double theta = std::atan(-w / g);
+  EXPECT_NEAR(speed_error("bs"), -g * theta / (c2 * std::cos(theta)), 1e-8);
+  const double l = -std::log(0.98) / 0.02;
+  EXPECT_NEAR(speed_error("dob"), w * (std::exp(-5.0 * l) - std::exp(-7.0 * l)) / (2.0 * l * (c2 - l)), 1e-5);
 }

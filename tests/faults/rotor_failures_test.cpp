@@ -66,8 +66,21 @@ TYPED_TEST(RotorFailures, StuckRotorHoldsItsOnsetSpeedWhileItsCommandChanges) {
     step(plant, stuck, k * kDt_s, core::Vec4::Constant(cmd_rpm));
     EXPECT_EQ(plant.state().rotor_speed_rpm[0], at_onset_rpm) << k;
   }
-  // Rotor 1 tracks the ramp (5000 / 0.3 RPM/s) with the first-order lag's ramp error rate x tau.
-  EXPECT_NEAR(plant.state().rotor_speed_rpm[1], 7000.0 - 5000.0 / 0.3 * kTau_s, 20.0);
+  // Rotor 1 follows eq 2's lag, exact over each step with its command held: Omega_{k+1} = c_k +
+  // (Omega_k - c_k) a, a = e^(-dt / tau). On the ramp c_k = 2000 + d (k - 100), d = 5000 / 300 RPM
+  // per step, the solution is Omega_{k+1} = c_k - E + D a^(k - 99): the lag E = d a / (1 - a) =
+  // 275.08 RPM (the continuous rate x tau = 283.33 RPM less rate x dt / 2, to O(dt^2)), D from the
+  // speed at the ramp's start Omega_100 = 4000 - 1000 a^100 = c_99 - E + D. After the last
+  // command c_399 = 6983.33 RPM: Omega_400 = c_399 - E + D a^300 = 6708.25 RPM.
+  const double a = std::exp(-kDt_s / kTau_s), d_rpm = 5000.0 / 300.0;
+  const double lag_rpm = d_rpm * a / (1.0 - a);
+  const double start_rpm = 4000.0 - 1000.0 * std::pow(a, 100);
+  const double transient_rpm = start_rpm - (2000.0 - d_rpm - lag_rpm);
+  const double expected_rpm = 2000.0 + d_rpm * 299 - lag_rpm + transient_rpm * std::pow(a, 300);
+  // Measured 6708.251688 RPM in both plants, equal to the closed form to the last bit; tolerance
+  // 1e-6 RPM for rounding in another order. The continuous ramp error 7000 - rate x tau = 6716.67 RPM
+  // is 8.4 RPM off.
+  EXPECT_NEAR(plant.state().rotor_speed_rpm[1], expected_rpm, 1e-6);
 }
 
 TYPED_TEST(RotorFailures, StuckAtAGivenSpeedGoesThereThroughTheLag) {

@@ -193,8 +193,8 @@ TEST(FlightLoop, OneModelFlownTwiceAndOnTwoThreadsAtOnceGivesOneTrace) {
 TEST(FlightLoop, BulletAndReferenceAgreeOverAWholeClosedLoopFlight) {
   // The DOB controller flies a (1, 0, 0.5) m step for 10 s on each plant. The loop corrects
   // the integrators' differences instead of letting them grow, so the traces stay within a few
-  // millimetres of each other even though the step saturates the tilt. Tolerance 1 cm in position,
-  // 10 mrad in attitude (measured: printed below).
+  // millimetres of each other even though the step saturates the tilt. Measured 6.37e-4 m and
+  // 3.16e-3 rad; tolerance 1 mm and 5 mrad, as for every catalog flight (faults' PlantAgreement).
   FlightModel config = step_flight(core::Vec3(1.0, 0.0, 0.5), 10.0);
   const FlightResult bullet = fly_with(config, "dob");
   config.plant = PlantKind::reference;
@@ -208,14 +208,16 @@ TEST(FlightLoop, BulletAndReferenceAgreeOverAWholeClosedLoopFlight) {
     att_rad = std::max(att_rad, (bullet.trace[i].euler_rad - reference.trace[i].euler_rad).cwiseAbs().maxCoeff());
   }
   std::printf("closed loop 10 s: max |d pos| %.3e m, max |d euler| %.3e rad\n", pos_W_m, att_rad);
-  EXPECT_LT(pos_W_m, 1e-2);
-  EXPECT_LT(att_rad, 1e-2);
+  EXPECT_LT(pos_W_m, 1e-3);
+  EXPECT_LT(att_rad, 5e-3);
 }
 
 TEST(FlightLoop, TrueDisturbanceOfAPayloadAndTheObserverThatTracksIt) {
   // Hovering with 200 g more than the nominal model knows (Fig 7a): at equilibrium U1 = (m + 0.2) g,
   // so w_z = a - F0 - U1 / m = 0 + g - (m + 0.2) g / m = -0.2 g / m = -3.587 m/s^2 (eq 18), within
-  // the observer's limit Mw = 5. The DOB estimate (1 rad/s low-pass of w) must track it.
+  // the observer's limit Mw = 5. The DOB estimate (1 rad/s low-pass of w) must track it: 11 s after
+  // the payload it lags w by 3.587 0.98^550 = 5.4e-5 m/s^2 (50 Hz). Measured at 12 s: w_true 4.7e-6
+  // and w_est 8.3e-5 m/s^2 from -0.2 g / m; tolerances 1e-5 and 2e-4 m/s^2.
   FlightModel config = step_flight(core::Vec3::Zero(), 12.0);
   config.vehicle_faults.push_back([] { return std::make_unique<PayloadFrom>(0.2, 1.0); });
   const FlightResult r = fly_with(config, "dob");
@@ -224,8 +226,8 @@ TEST(FlightLoop, TrueDisturbanceOfAPayloadAndTheObserverThatTracksIt) {
   const double w_z = -0.2 * config.vehicle.gravity_mps2 / config.vehicle.mass_kg;
   std::printf("payload: w_true %.4f, w_est %.4f (expected %.4f) m/s^2, z error %.4f m\n",
               last.dist_true_W_mps2.z(), last.dist_est_W_mps2.z(), w_z, last.pos_W_m.z() - 1.0);
-  EXPECT_NEAR(last.dist_true_W_mps2.z(), w_z, 0.05);
-  EXPECT_NEAR(last.dist_est_W_mps2.z(), w_z, 0.05);
+  EXPECT_NEAR(last.dist_true_W_mps2.z(), w_z, 1e-5);
+  EXPECT_NEAR(last.dist_est_W_mps2.z(), w_z, 2e-4);
   EXPECT_LT(std::abs(last.pos_W_m.z() - 1.0), 0.02);  // the paper's 2 % band (of a 1 m reference)
   // Before the payload, in hover, w = 0 (tolerance 1e-6 m/s^2: the loop holds trim exactly).
   EXPECT_LT(r.trace[90].dist_true_W_mps2.norm(), 1e-6);
