@@ -585,13 +585,37 @@ TEST(RegisteredBaselines, IndiIncrementsFromTheMeasuredRotorSpeeds) {
   m.rotor_speed_rpm[1] = hover - 100.0;
   const qc::ControllerPair indi = qc::make_controller("indi", qc::default_gains("indi"), v);
   ASSERT_TRUE(indi.attitude->step(m, level, 0.002, out));
-  const qb::IndiAttitude law(qb::IndiGains{}, v, kRotor, 0.002);
-  const Eigen::Matrix4d g = law.effectiveness(m.rotor_speed_rpm);
+  // G written out from eq 1 and the slopes of eq 34-35 (F' = 1.37 kF w^0.37, M' = 1.25 kM w^0.25,
+  // kF = 2.56e-5, kM = 1.2e-6), L = 0.2 m, J = (0.0033, 0.0033, 0.0058) kg m^2: rows roll (F4 - F2) L / Jx,
+  // pitch (F3 - F1) L / Jy, yaw (M1 - M2 + M3 - M4) / Jz, thrust sum F.
+  Eigen::Matrix4d g;
+  qc::Vec4 df, dm;
   double thrust_f = 0.0;
-  for (int i = 0; i < 4; ++i) thrust_f += kRotor.thrust_N(m.rotor_speed_rpm[i]);
+  for (int i = 0; i < 4; ++i) {
+    const double w = m.rotor_speed_rpm[i];
+    df[i] = 1.37 * 2.56e-5 * std::pow(w, 0.37);
+    dm[i] = 1.25 * 1.2e-6 * std::pow(w, 0.25);
+    thrust_f += 2.56e-5 * std::pow(w, 1.37);
+  }
+  const double lx = 0.2 / 0.0033, ly = 0.2 / 0.0033, iz = 1.0 / 0.0058;
+  g << 0.0, -lx * df[1], 0.0, lx * df[3],
+      -ly * df[0], 0.0, ly * df[2], 0.0,
+      iz * dm[0], -iz * dm[1], iz * dm[2], -iz * dm[3],
+      df[0], df[1], df[2], df[3];
   const qc::Vec4 du = g.inverse() * qc::Vec4(0.0, 0.0, 0.0, v.mass_kg * v.gravity_mps2 - thrust_f);
   EXPECT_LT((out.speed_rpm - (m.rotor_speed_rpm + du)).cwiseAbs().maxCoeff(), 1e-6) << out.speed_rpm.transpose();
   EXPECT_GT((out.speed_rpm - qc::Vec4::Constant(hover)).cwiseAbs().maxCoeff(), 1.0);
+  // Through eq 1 forward (forward_eq1): the output meets m g but for Taylor's second-order term
+  // sum F''(u_f) du^2 / 2, F'' = 0.37 1.37 kF w^-0.63, 1.095e-4 N here (du = 24.8-25.1 RPM; the
+  // deficit is 0.0656 N); measured 1.093e-4 N, 2e-7 N off (the third order): tolerance 1e-6 N. Its
+  // torques are the telemetry's (that of rotor 2 being slow) to second order: measured 2.8e-7 N m
+  // apart, tolerance 1e-6 N m, where 1 RPM more on rotor 4 alone is 1.3e-4 N m.
+  const auto [thrust_N, torque_Nm] = forward_eq1(out.speed_rpm);
+  double second_order_N = 0.0;
+  for (int i = 0; i < 4; ++i)
+    second_order_N += 0.5 * 0.37 * 1.37 * 2.56e-5 * std::pow(m.rotor_speed_rpm[i], -0.63) * du[i] * du[i];
+  EXPECT_NEAR(thrust_N - v.mass_kg * v.gravity_mps2, second_order_N, 1e-6);
+  EXPECT_LT((torque_Nm - forward_eq1(m.rotor_speed_rpm).second).norm(), 1e-6);
   const qc::RotorSpeedCommand kept = out;
   m.rotor_speed_rpm[2] = std::nan("");
   EXPECT_FALSE(indi.attitude->step(m, level, 0.002, out));

@@ -112,7 +112,11 @@ TEST(TrackingMetrics, FaultEffectAgainstTheFaultFreeFlight) {
   step_b.sse_abs_pct = qr::Metric::of(1.25);
   qr::add_fault_effect(a, faulty, step_a, b, free, step_b, spec.fault_onset_s);
   EXPECT_NEAR(*a.fault_peak_deviation_m.value(), 0.1, 1e-12);
-  EXPECT_NEAR(*a.fault_delta_rmse_3d_m.value(), *a.rmse_3d_m.value() - 0.03, 1e-15);
+  // The faulty RMSE by the trapezoid rule on the 0.01 s samples: |d|^2 = 0.0009 m^2 throughout plus
+  // 0.01 m^2 from the sample at 5 s, whose interval (4.99, 5] counts half: the integral is
+  // 0.0009 x 10 + 0.01 x 5 + 0.5 x 0.01 x 0.01 = 0.05905 m^2 s, the RMSE sqrt(0.005905) = 0.0768440 m
+  // and the delta against the fault-free 0.03 m is 0.0468440 m. Measured 2e-16 m off; tolerance 1e-12.
+  EXPECT_NEAR(*a.fault_delta_rmse_3d_m.value(), std::sqrt(0.005905) - 0.03, 1e-12);
   EXPECT_GT(*a.fault_delta_rmse_3d_m.value(), 0.0);
   EXPECT_NEAR(*a.fault_delta_sse_abs_pct.value(), 1.75, 1e-12);
   // After the onset the faulty error is sqrt(0.03^2 + 0.1^2) throughout.
