@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <memory>
 
+#include "fault_probe.hpp"
+#include "quadfault/faults/scenario_flight.hpp"
 #include "quadfault/faults/scenario_parameters.hpp"
 #include "quadfault/faults/scenario_parser.hpp"
 
@@ -47,6 +50,16 @@ TEST(ScenarioParameters, SetThenGetAndTheFlightUsesIt) {
   EXPECT_EQ(std::get<UniformWindParams>(s.faults[1]).wind_W_mps.x(), -8.0);
   set_parameter(s, "rates.link_delay_s", 0.06);  // absent optional: created
   EXPECT_EQ(s.rates.link_delay_s, 0.06);
+  // The flight model made from s: the payload perturbation attaches 0.3 kg from its 3 s onset (none
+  // before), and the link runs with the set delay.
+  const plant::FlightModel model = make_flight_model(s);
+  ASSERT_EQ(model.vehicle_faults.size(), 2u);
+  const std::unique_ptr<plant::VehiclePerturbation> payload = model.vehicle_faults[0]();
+  EXPECT_EQ(testing::condition_at(*payload, 2.999).attached_count, 0);
+  const plant::VehicleCondition loaded = testing::condition_at(*payload, 3.0);
+  ASSERT_EQ(loaded.attached_count, 1);
+  EXPECT_EQ(loaded.attached[0].mass_kg, 0.3);
+  EXPECT_EQ(model.rates.link_delay_s, 0.06);
 }
 
 TEST(ScenarioParameters, AValueThatBreaksARuleIsRejectedAndChangesNothing) {
