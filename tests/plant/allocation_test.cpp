@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <new>
+#include <string>
 
 #include "flight_helpers.hpp"
 #include "plant_test_helpers.hpp"
@@ -16,13 +17,17 @@
 namespace {
 std::atomic<long> g_allocations{0};
 std::atomic<long> g_bytes{0};
+std::atomic<long> g_bullet_bytes{0};  ///< the part of g_bytes that came through Bullet's hook
 
 void* counted(std::size_t n) {
   ++g_allocations;
   g_bytes += static_cast<long>(n);
   return std::malloc(n == 0 ? 1 : n);
 }
-void* bullet_alloc(std::size_t n) { return counted(n); }
+void* bullet_alloc(std::size_t n) {
+  g_bullet_bytes += static_cast<long>(n);
+  return counted(n);
+}
 void bullet_free(void* p) { std::free(p); }
 }  // namespace
 
@@ -98,7 +103,8 @@ TEST_F(Allocations, ReferencePlantStepAllocatesNothing) {
 
 TEST_F(Allocations, FlightAllocationsDoNotGrowWithDuration) {
   // A flight allocates at setup (world, trace reserve) only: 2 s and 8 s flights make the same
-  // number of allocations. Bytes are printed for the 256 KB heap target of issue 7.
+  // number of allocations (measured 44 each; more than none, so the counter counts). The heap
+  // target itself is TwentySecondFlightsStayWithinTheHeapTarget's.
   core::ControllerPair pair = core::make_controller("dob", core::default_gains("dob"), core::VehicleParams{});
   long counts[2] = {0, 0};
   const double durations[2] = {2.0, 8.0};
@@ -111,7 +117,34 @@ TEST_F(Allocations, FlightAllocationsDoNotGrowWithDuration) {
     std::printf("%.0f s flight: %ld allocations, %ld bytes (of which trace %ld)\n", durations[i], counts[i],
                 g_bytes - b0, trace_bytes);
   }
+  EXPECT_GT(counts[0], 0);
   EXPECT_EQ(counts[0], counts[1]);
+}
+
+TEST_F(Allocations, TwentySecondFlightsStayWithinTheHeapTarget) {
+  // Issue 7's target: the heap of one 20 s flight, trace included, at most 256 KiB = 262,144 B, for
+  // the flight bench/plant_bench measures: a 1 m altitude step flown by dob (here at 1 s, not 0.5 s),
+  // the default trace decimation 20, so 20 s x 1000 Hz / 20 + 1 = 1001 samples of 224 B. Measured
+  // 259,775 B Bullet (2,369 B under the target; 9,599 B of it through Bullet's hook, the positive
+  // control that the hook counts) and 224,800 B reference (no Bullet world: 0 B through the hook),
+  // the README's 253.7 and 219.5 KiB.
+  core::ControllerPair pair = core::make_controller("dob", core::default_gains("dob"), core::VehicleParams{});
+  for (const PlantKind kind : {PlantKind::bullet, PlantKind::reference}) {
+    SCOPED_TRACE(std::string(to_string(kind)));
+    FlightModel config = testing::step_flight(core::Vec3(0.0, 0.0, 1.0), 20.0);
+    config.trace_decimation = FlightModel{}.trace_decimation;
+    config.plant = kind;
+    const long b0 = g_bytes, bullet_b0 = g_bullet_bytes;
+    const FlightResult r = fly(config, *pair.position, *pair.attitude);
+    const long bytes = g_bytes - b0, bullet_bytes = g_bullet_bytes - bullet_b0;
+    std::printf("20 s %s flight: %ld bytes (%ld through Bullet's hook, trace %zu samples)\n",
+                std::string(to_string(kind)).c_str(), bytes, bullet_bytes, r.trace.size());
+    ASSERT_EQ(r.outcome, FlightOutcome::completed) << r.message;
+    EXPECT_EQ(r.trace.size(), 1001u);
+    EXPECT_LE(bytes, 256 * 1024);
+    if (kind == PlantKind::bullet) EXPECT_GT(bullet_bytes, 0);
+    else EXPECT_EQ(bullet_bytes, 0);
+  }
 }
 
 }  // namespace
