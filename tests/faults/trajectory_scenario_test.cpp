@@ -71,11 +71,16 @@ TEST(TrajectoryScenario, BeyondTheTiltLimitNamesThePeakAndTheLimit) {
         "fast.yaml");
     ADD_FAILURE() << "accepted";
   } catch (const ScenarioError& e) {
-    // theta' = 3 / (sqrt 2 0.5) = 4.24 rad/s; the y axis (a/2 sin 2 theta) peaks at (a/2) 4 theta'^2
-    // = 18 m/s^2 at the turns: far beyond g tan 0.5 = 5.36 m/s^2.
+    // x = a sin(theta), y = (a / 2) sin(2 theta) with theta' = 3 / (sqrt 2 0.5) = 4.243 rad/s at
+    // cruise: y'' = -2 a theta'^2 sin(2 theta) peaks at 18 m/s^2 at the turns, but the vector
+    // |(x'', y'')| = a theta'^2 sqrt(sin^2 theta + 4 sin^2 2 theta) peaks at sqrt(289 / 64) a theta'^2
+    // = 19.125 m/s^2 where sin^2 theta = 17 / 32. With eq 10's drag, (k / m) v |v| per axis, the
+    // largest tilt atan(|a_xy + (k / m) v_xy |v_xy|| / g) is 1.097 rad, at a phase where |a| is
+    // still 19.125 m/s^2 to 1e-4 (a scan of 2e5 phases): "needs a tilt of 1.1 rad (peak
+    // acceleration 19.1 m/s^2" at %.3g, far beyond g tan 0.5 = 5.36 m/s^2. Measured: that text.
     const std::string what = e.what();
     EXPECT_EQ(e.key(), "reference.peak_speed_mps");
-    EXPECT_NE(what.find("peak acceleration"), std::string::npos) << what;
+    EXPECT_NE(what.find("needs a tilt of 1.1 rad (peak acceleration 19.1 m/s^2"), std::string::npos) << what;
     EXPECT_NE(what.find("tilt limit 0.5 rad (5.36 m/s^2 in level flight)"), std::string::npos) << what;
   }
 }
