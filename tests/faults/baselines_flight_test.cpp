@@ -11,7 +11,9 @@
 #include <memory>
 #include <string>
 #include <utility>
+#include <vector>
 
+#include "paper_catalog.hpp"
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/core/reference_trajectory.hpp"
 #include "quadfault/faults/catalog.hpp"
@@ -242,7 +244,9 @@ TEST(BaselineFlight, PidIntegralRemovesAConstantWindErrorThatPAloneKeeps) {
 TEST(BaselineFlight, EveryCatalogStudyFliesInBothPlants) {
   // The reference plant has no ground: a study that starts on the ground starts there hovering at
   // the reference's start instead.
-  for (const Scenario& s : load_catalog(QUADFAULT_CATALOG_DIR))
+  const std::vector<Scenario> catalog = load_catalog(QUADFAULT_CATALOG_DIR);
+  ASSERT_EQ(catalog.size(), testing::kPaperStudies);
+  for (const Scenario& s : catalog)
     for (const plant::PlantKind kind : {plant::PlantKind::bullet, plant::PlantKind::reference})
       for (const char* name : kBaselines) {
         SCOPED_TRACE(s.name + " " + name + " " + std::string(plant::to_string(kind)));

@@ -2,10 +2,13 @@
 // choices, and each gives a valid flight model.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <vector>
 
+#include "paper_catalog.hpp"
 #include "quadfault/faults/catalog.hpp"
 #include "quadfault/faults/scenario_flight.hpp"
 
@@ -14,6 +17,7 @@ namespace {
 
 TEST(Catalog, HasOneFilePerPaperStudyAndEveryFileParses) {
   const std::vector<Scenario> catalog = load_catalog(QUADFAULT_CATALOG_DIR);
+  ASSERT_EQ(catalog.size(), testing::kPaperStudies);
   std::set<std::string> names;
   for (const Scenario& s : catalog) names.insert(s.name);
   const std::set<std::string> expected = {"fig7a", "fig7b", "fig7c", "fig8", "fig10a", "fig10b",
@@ -27,7 +31,9 @@ TEST(Catalog, HasOneFilePerPaperStudyAndEveryFileParses) {
 }
 
 TEST(Catalog, EveryFileStartsWithTheChoicesItMade) {
-  for (const auto& file : list_catalog(QUADFAULT_CATALOG_DIR)) {
+  const std::vector<std::filesystem::path> files = list_catalog(QUADFAULT_CATALOG_DIR);
+  ASSERT_EQ(files.size(), testing::kPaperStudies);
+  for (const auto& file : files) {
     std::ifstream in(file);
     std::string first;
     std::getline(in, first);
@@ -36,7 +42,9 @@ TEST(Catalog, EveryFileStartsWithTheChoicesItMade) {
 }
 
 TEST(Catalog, EachScenarioGivesAValidFlightWithOnePerturbationPerFault) {
-  for (const Scenario& s : load_catalog(QUADFAULT_CATALOG_DIR)) {
+  const std::vector<Scenario> catalog = load_catalog(QUADFAULT_CATALOG_DIR);
+  ASSERT_EQ(catalog.size(), testing::kPaperStudies);
+  for (const Scenario& s : catalog) {
     SCOPED_TRACE(s.name);
     const plant::FlightModel model = make_flight_model(s);
     EXPECT_NO_THROW(model.validate());

@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <vector>
 
 #include "flight_judge.hpp"
+#include "paper_catalog.hpp"
 #include "quadfault/faults/catalog.hpp"
 #include "quadfault/faults/scenario_parser.hpp"
 
@@ -32,7 +34,9 @@ TEST(CatalogFlight, EveryScenarioFliesAndDobKeepsItsErrorBelowPlainBacksteppings
   // paper's ordering: DOB's steady-state error is at most 2.5 % of the step (the bound of the CI
   // gate dob-payload-near-band; worst measured fig10c 2.38 %) and below plain backstepping's
   // (closest measured: no-payload, DOB 1.55 % against BS 1.63 %). Both are deterministic flights.
-  for (const Scenario& s : load_catalog(QUADFAULT_CATALOG_DIR)) {
+  const std::vector<Scenario> catalog = load_catalog(QUADFAULT_CATALOG_DIR);
+  ASSERT_EQ(catalog.size(), testing::kPaperStudies);
+  for (const Scenario& s : catalog) {
     SCOPED_TRACE(s.name);
     Judgement j[2];
     for (int c = 0; c < 2; ++c) {

@@ -6,7 +6,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <vector>
 
+#include "paper_catalog.hpp"
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/faults/catalog.hpp"
 #include "quadfault/faults/scenario_flight.hpp"
@@ -37,7 +39,9 @@ plant::FlightResult fly_on(const Scenario& s, std::string_view controller, plant
 /// level) no-payload was 5.5e-3 m and 25e-3 rad off and fig12 1.5e-3 m.
 TEST(PlantAgreement, EveryCatalogFlightWithinOneMillimetre) {
   double worst_air_m = 0.0, worst_ground_m = 0.0;
-  for (const Scenario& s : load_catalog(QUADFAULT_CATALOG_DIR)) {
+  const std::vector<Scenario> catalog = load_catalog(QUADFAULT_CATALOG_DIR);
+  ASSERT_EQ(catalog.size(), testing::kPaperStudies);
+  for (const Scenario& s : catalog) {
     for (const char* controller : {"dob", "bs"}) {
       SCOPED_TRACE(s.name + " " + controller);
       const plant::FlightResult bullet = fly_on(s, controller, plant::PlantKind::bullet);
