@@ -11,6 +11,7 @@
 #include "quadfault/faults/scenario_flight.hpp"
 #include "quadfault/faults/detail/vector_checks.hpp"
 #include "quadfault/plant/perturbation.hpp"
+#include "quadfault/plant/plant_state.hpp"
 
 namespace quadfault::faults {
 
@@ -153,6 +154,12 @@ void validate(const Scenario& s) {
   within("initial.", [&] {
     require_finite("position_W_m", s.initial.position_W_m);
     require_finite("yaw_rad", s.initial.yaw_rad);
+    // Below its half height the body box starts inside the ground (z = 0), where the two plants
+    // resolve the overlap differently; on_ground: true places it on the ground instead.
+    if (!s.initial.on_ground && s.initial.position_W_m.z() < plant::kBodyHalfHeight_m)
+      throw InvalidParameter("position_W_m", vector_text(s.initial.position_W_m),
+                             fmt::format("z must be >= {} m, the body's half height above the ground, unless on_ground: true",
+                                         number_text(plant::kBodyHalfHeight_m)));
   });
   within("reference.", [&] { validate_reference(s.reference, s.duration_s); });
   within("rates.", [&] { validate_rates(s.rates); });
