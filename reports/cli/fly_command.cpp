@@ -139,7 +139,7 @@ Action add_fly_command(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--decimation", opt->decimation,
                   "Record one sample every N physics steps (default: the plant's, 20 = 50 Hz at 1 kHz)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()));
   cmd->add_option("-o,--out", opt->out, "Trace CSV to write")->capture_default_str();
   cmd->add_flag("--paired", opt->paired,
                 "Also fly the scenario without its faults (same seed) and print the fault's own effect");

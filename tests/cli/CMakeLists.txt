@@ -84,6 +84,8 @@ quadfault_cli_test(fly_seed_negative 2 "--seed '-1': expected an integer" fly ${
                    -o ${out}/fly_seed_negative-never)
 quadfault_cli_test(fly_seed_too_large 2 "--seed '18446744073709551616'" fly ${scenario} --seed 18446744073709551616
                    -o ${out}/fly_seed_too_large-never)
+quadfault_cli_test(fly_decimation_zero 2 "--decimation: Value 0 not in range 1 to 2147483647" fly ${scenario} --decimation 0
+                   -o ${out}/fly_decimation_zero-never)
 quadfault_cli_test(fly_endless_input 2 "larger than the limit of 1048576 bytes" fly /dev/zero -o ${out}/fly_endless_input-never)
 quadfault_cli_test(matrix_threads_negative 2 "threads" matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix
                    -j -1 --out ${out}/matrix_threads_negative-never)

@@ -46,6 +46,8 @@ plugin_cli_test(matrix_file 0 "gate no-divergence +holds" matrix run ${plugins}/
                 --catalog ${data}/matrix --out ${out}/pd-matrix --no-resume)
 plugin_cli_test(missing_file 2 "plugin .*/nowhere.so: no such file" --plugin ${plugins}/nowhere.so ${holds}
                 --out ${out}/missing_file-never)
+plugin_cli_test(folder 2 "plugin .*/lib: not a regular file \\(a folder, device or FIFO\\)" --plugin ${plugins} ${holds}
+                --out ${out}/folder-never)
 plugin_cli_test(not_shared_object 2 "plugin .*holds.yaml: not a shared library" --plugin ${data}/matrix/holds.yaml
                 ${holds} --out ${out}/not_shared_object-never)
 plugin_cli_test(truncated 2 "truncated_pd_plugin.so: truncated or damaged: its loadable segment 0 \\([0-9]+ bytes at byte 0\\) ends past the end of the 4096-byte file"

@@ -100,7 +100,9 @@ void probe_factories(const std::filesystem::path& file, const std::vector<std::s
 
 LoadedPlugin load_plugin(const std::filesystem::path& file) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) fail(file, "no such file");
+  const std::filesystem::file_status status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status)) fail(file, "no such file");
+  if (!std::filesystem::is_regular_file(status)) fail(file, "not a regular file (a folder, device or FIFO)");
   const std::filesystem::path canonical = std::filesystem::canonical(file, ec);
   for (const LoadedPlugin& p : loaded())
     if (p.file == canonical) return p;
