@@ -1,8 +1,7 @@
 #pragma once
 // Output paths are checked before anything is written (issue 11): nothing that is not a regular
 // file is replaced, no output is one of the inputs (those given, and the plugin libraries loaded),
-// and an empty or directory-shaped file path is
-// refused; each failure is a UsageError (exit 2).
+// and an empty or directory-shaped file path is refused; each failure is a UsageError (exit 2).
 #include <filesystem>
 #include <string>
 #include <vector>

@@ -40,8 +40,11 @@ std::string elf_problem(const std::filesystem::path& file) {
   Elf64_Ehdr header{};
   in.read(reinterpret_cast<char*>(&header), sizeof header);
   if (ec || !in || std::memcmp(header.e_ident, ELFMAG, SELFMAG) != 0) return "not a shared library (no ELF header)";
-  if (header.e_ident[EI_CLASS] != ELFCLASS64 || header.e_phentsize != sizeof(Elf64_Phdr))
+  if (header.e_ident[EI_CLASS] != ELFCLASS64)
     return "not a 64-bit ELF object (ELF class " + std::to_string(header.e_ident[EI_CLASS]) + ")";
+  if (header.e_phentsize != sizeof(Elf64_Phdr))
+    return "damaged: program headers of " + std::to_string(header.e_phentsize) + " bytes, not " +
+           std::to_string(sizeof(Elf64_Phdr));
   // [offset, offset + length) lies within the file (written so that no sum can wrap).
   const auto within = [&](std::uintmax_t offset_B, std::uintmax_t length_B) {
     return offset_B <= size_B && length_B <= size_B - offset_B;
