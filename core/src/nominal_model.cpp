@@ -7,8 +7,7 @@ namespace quadfault::core {
 void InputLimits::validate() const {
   constexpr std::string_view kOwner = "InputLimits";
   require_fields(kOwner, *this);
-  if (!(max_thrust_N > min_thrust_N))
-    fail_parameter(kOwner, "max_thrust_N", max_thrust_N, "must be > min_thrust_N");
+  require_greater(kOwner, "max_thrust_N", max_thrust_N, "min_thrust_N", min_thrust_N);
 }
 
 }  // namespace quadfault::core

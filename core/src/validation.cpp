@@ -22,4 +22,9 @@ void fail_parameter(std::string_view owner, std::string_view field, double value
   throw InvalidParameter(std::string(owner), std::string(field), number_text(value), std::string(rule));
 }
 
+void require_greater(std::string_view owner, std::string_view field, double value, std::string_view other, double bound) {
+  if (!(value > bound))
+    fail_parameter(owner, field, value, "must be > " + std::string(other) + " (" + number_text(bound) + ")");
+}
+
 }  // namespace quadfault::core

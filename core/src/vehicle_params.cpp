@@ -26,8 +26,7 @@ void RotorCurve::validate() const {
   require_positive(kOwner, "torque_exponent", torque_exponent);
   require_positive(kOwner, "min_speed_rpm", min_speed_rpm);
   require_positive(kOwner, "max_speed_rpm", max_speed_rpm);
-  if (!(max_speed_rpm > min_speed_rpm))
-    fail_parameter(kOwner, "max_speed_rpm", max_speed_rpm, "must be > min_speed_rpm");
+  require_greater(kOwner, "max_speed_rpm", max_speed_rpm, "min_speed_rpm", min_speed_rpm);
 }
 
 }  // namespace quadfault::core

@@ -4,12 +4,14 @@
 
 #include <charconv>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 namespace quadfault::cli {
 
 core::GainSet gains_with_overrides(const std::string& controller, const std::vector<std::string>& overrides) {
   core::GainSet gains = core::default_gains(controller);
+  std::map<std::string, std::string> given;  // key -> "key=value" as typed
   for (const std::string& item : overrides) {
     const auto eq = item.find('=');
     if (eq == std::string::npos)
@@ -21,10 +23,21 @@ core::GainSet gains_with_overrides(const std::string& controller, const std::vec
       throw UsageError("--gain " + key + ": value '" + text + "' is not a finite number");
     try {
       gains.set(key, value);
-      gains.validate();
-    } catch (const std::invalid_argument& e) {
+    } catch (const core::UnknownGain& e) {
       throw UsageError("--gain " + item + ": " + e.what());
     }
+    given[key] = item;
+  }
+  // Validated once every key is set: a rule across two gains does not depend on the order given.
+  try {
+    gains.validate();
+  } catch (const core::InvalidParameter& e) {
+    const auto it = given.find(e.field());
+    std::string named;
+    if (it != given.end()) named = it->second;
+    else
+      for (const std::string& item : overrides) named += (named.empty() ? "" : " ") + item;
+    throw UsageError("--gain " + named + ": " + e.what());
   }
   return gains;
 }

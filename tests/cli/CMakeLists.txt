@@ -45,6 +45,12 @@ quadfault_cli_test(list_gains 0 "c1i_per_s2\t0\\.5\t1/s\\^2\tc1i of eq 15" list 
 quadfault_cli_test(list_faults 0 "payload_step\ta point mass[^\n]*\t\\{type: payload_step, onset_s: 3" list faults)
 quadfault_cli_test(list_gains_unknown 2 "unknown controller 'pd' \\(known: [^)]*dob" list gains pd)
 quadfault_cli_test(gain_out_of_range 2 "dob\\.c1p_per_s = -1: must be > 0" fly -g c1p_per_s=-1 -o ${out}/gain_out_of_range-never)
+# Gains are validated once all are set: a valid pair is accepted in either order (min first was once
+# refused against max's default), and a broken rule across two gains names both values.
+quadfault_cli_test(gain_pair_any_order 0 "dob: completed" fly --plant reference -g min_thrust_N=25 -g max_thrust_N=30
+                   -o ${out}/gain_pair_any_order.csv)
+quadfault_cli_test(gain_pair_broken 2 "--gain min_thrust_N=25: dob\\.max_thrust_N = 22: must be > min_thrust_N \\(25\\)"
+                   fly --plant reference -g min_thrust_N=25 -o ${out}/gain_pair_broken-never)
 
 # Issue 11: bad input and dangerous output paths are exit 2 with a located message, before anything
 # is written; values are never reinterpreted.

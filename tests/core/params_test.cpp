@@ -34,7 +34,7 @@ TEST(Params, MessagesNameFieldAndValue) {
   EXPECT_EQ(message_of([&] { p.validate(); }), "BacksteppingParams.c2_per_s = nan: must be finite");
   qc::MixerParams m;
   m.rotor.max_speed_rpm = 0.5;
-  EXPECT_EQ(message_of([&] { m.validate(); }), "RotorCurve.max_speed_rpm = 0.5: must be > min_speed_rpm");
+  EXPECT_EQ(message_of([&] { m.validate(); }), "RotorCurve.max_speed_rpm = 0.5: must be > min_speed_rpm (1)");
   qc::InputLimits l;
   l.max_tilt_rad = 2.0;
   EXPECT_EQ(message_of([&] { l.validate(); }), "InputLimits.max_tilt_rad = 2: must be in [0.001, 1.5]");
@@ -52,7 +52,7 @@ TEST(Params, GainErrorsNameControllerAndGain) {
   g = qc::default_gains("bs");
   g.set("max_thrust_N", 1.0);
   g.set("min_thrust_N", 2.0);
-  EXPECT_EQ(message_of([&] { g.validate(); }), "bs.max_thrust_N = 1: must be > min_thrust_N");
+  EXPECT_EQ(message_of([&] { g.validate(); }), "bs.max_thrust_N = 1: must be > min_thrust_N (2)");
 }
 
 TEST(Registry, PaperVariants) {

@@ -240,6 +240,17 @@ TEST_F(MatrixParser, BadFilesNameFileLineAndKey) {
   EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {c1p_per_s: -1}}]\n")
                 .find("m.yaml:3:55: key 'controllers[0].gains.c1p_per_s': value '-1'"),
             std::string::npos);
+  // Gains are validated once all are set (map order carries no meaning); a rule across two gains is
+  // reported at the gain it belongs to when the file sets it, else at the gains map, with both values.
+  EXPECT_NO_THROW((void)parse(head + "controllers: [{name: x, base: dob, gains: {min_thrust_N: 25, max_thrust_N: 30}}]\n"));
+  EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {max_thrust_N: 20, min_thrust_N: 25}}]\n")
+                .find("m.yaml:3:58: key 'controllers[0].gains.max_thrust_N': value '20': "
+                      "dob.max_thrust_N = 20: must be > min_thrust_N (25)"),
+            std::string::npos);
+  EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {min_thrust_N: 25}}]\n")
+                .find("m.yaml:3:43: key 'controllers[0].gains': value '{min_thrust_N: 25}': "
+                      "dob.max_thrust_N = 22: must be > min_thrust_N (25)"),
+            std::string::npos);
   // Repeated seeds or sweep values would give two cells one id.
   EXPECT_NE(message(head + "controllers: [dob]\nseeds: [1, 1]\n").find("key 'seeds[1]'"), std::string::npos);
   EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [0.1, 0.1]}]\n")

@@ -69,7 +69,7 @@ void Px4PositionGains::validate() const {
   require_in_range(kOwner, "tilt_max_rad", tilt_max_rad, 0.01, 1.5);
   require_in_range(kOwner, "thrust_min", thrust_min, 0.01, 1.0);  // > 0: the thrust keeps a direction
   require_in_range(kOwner, "thrust_max", thrust_max, 0.0, 1.0);
-  if (!(thrust_max > thrust_min)) fail_parameter(kOwner, "thrust_max", thrust_max, "must be > thrust_min");
+  require_greater(kOwner, "thrust_max", thrust_max, "thrust_min", thrust_min);
   require_positive(kOwner, "vel_deriv_cutoff_hz", vel_deriv_cutoff_hz);
 }
 

@@ -131,17 +131,17 @@ ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const st
       const double value = ctx.number(it->second, map.path(gain));
       v.gains.emplace_back(gain, value);
       resolved.set(gain, value);
-      try {
-        resolved.validate();
-      } catch (const core::InvalidParameter& e) {
-        ctx.fail(it->second, map.path(gain), e.what());
-      }
     }
   }
+  // Validated once every gain is set (map order carries no meaning), at the gain the rule names
+  // when the file sets it, else at the gains map.
   try {
     resolved.validate();
   } catch (const core::InvalidParameter& e) {
-    ctx.fail(node, key, e.what());
+    if (!gains) ctx.fail(node, key, e.what());
+    const YAML::Node& map = *gains;
+    if (const YAML::Node at = map[e.field()]; at.IsDefined()) ctx.fail(at, key + ".gains." + e.field(), e.what());
+    ctx.fail(map, key + ".gains", e.what());
   }
   return v;
 }

@@ -55,6 +55,8 @@ inline void require_in_range(std::string_view owner, std::string_view field, dou
   require_finite(owner, field, value);
   if (!(value >= lo && value <= hi)) fail_parameter(owner, field, value, Range::closed(lo, hi).rule());
 }
+/// A rule across two fields, stated with both values: "owner.field = value: must be > other (bound)".
+void require_greater(std::string_view owner, std::string_view field, double value, std::string_view other, double bound);
 /// Throws unless value is finite and inside doc.range (the rule of fields.hpp).
 inline void require_field(std::string_view owner, std::string_view field, double value, const FieldDoc& doc) {
   require_finite(owner, field, value);
