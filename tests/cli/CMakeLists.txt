@@ -19,6 +19,17 @@ quadfault_cli_test(matrix_gates_hold 0 "gate no-divergence +holds" matrix run ${
 # Bad input: exit 2 with file:line:column and key, nothing written.
 quadfault_cli_test(matrix_bad_file 2 "bad_gate.yaml:4:[0-9]+: key 'gates\\[0\\].metric'" matrix run
                    ${data}/matrix/bad_gate.yaml --out ${out}/matrix_bad_file-never --catalog ${data}/matrix)
+# Gates that are clearly wrong are bad input (exit 2 at the key), not a gate that fails or proves nothing.
+foreach(case IN ITEMS "unknown-scenario|7:76: key 'gates\\[0\\]\\.scenarios\\[0\\]': value 'climb-paylod': scenario 'climb-paylod' is not in the matrix"
+                      "empty-interval|7:58: key 'gates\\[0\\]\\.min': value '5': is above max \\(1\\)"
+                      "compare-itself|7:71: key 'gates\\[0\\]\\.worse': value 'dob': is also better"
+                      "foreign-key|7:[0-9]+: key 'gates\\[0\\]\\.metric': value 'sse_abs_pct': does not apply to a no_divergence gate")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 gate)
+  list(GET parts 1 expected)
+  quadfault_cli_test(gate_${gate} 2 "gates/${gate}\\.yaml:${expected}" matrix run ${data}/matrix/gates/${gate}.yaml
+                     --out ${out}/gate_${gate}-never)
+endforeach()
 quadfault_cli_test(scenario_bad_file 2 "unknown_top_key.yaml:9:1: key 'colour'" fly
                    ${data}/scenarios/malformed/unknown_top_key.yaml -o ${out}/scenario_bad_file-never)
 quadfault_cli_test(bad_shard 2 "--shard '3/2'" matrix run ${data}/matrix/small.yaml --out ${out}/bad_shard-never

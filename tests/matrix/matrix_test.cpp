@@ -251,6 +251,34 @@ TEST_F(MatrixParser, BadFilesNameFileLineAndKey) {
                 .find("m.yaml:3:43: key 'controllers[0].gains': value '{min_thrust_N: 25}': "
                       "dob.max_thrust_N = 22: must be > min_thrust_N (25)"),
             std::string::npos);
+  // A gate's scope names only what the matrix has; min <= max; compare needs two controllers; keys
+  // the gate's kind does not read are refused, at their value.
+  const std::string gate = head + "controllers: [dob, bs]\ngates:\n  - ";
+  EXPECT_NE(message(gate + "{name: g, kind: no_crash, scenarios: [climb-payload, nope]}\n")
+                .find("m.yaml:5:58: key 'gates[0].scenarios[1]': value 'nope': scenario 'nope' is not in the matrix"),
+            std::string::npos);
+  EXPECT_NE(message(gate + "{name: g, kind: no_crash, controllers: [bs, nope]}\n")
+                .find("m.yaml:5:49: key 'gates[0].controllers[1]': value 'nope': controller 'nope' is not in the matrix"),
+            std::string::npos);
+  EXPECT_NE(message(gate + "{name: g, kind: threshold, metric: rmse_m, min: 2, max: 1.5}\n")
+                .find("m.yaml:5:53: key 'gates[0].min': value '2': is above max (1.5)"),
+            std::string::npos);
+  EXPECT_NO_THROW((void)parse(gate + "{name: g, kind: threshold, metric: rmse_m, min: 1.5, max: 1.5}\n"));
+  EXPECT_NE(message(gate + "{name: g, kind: compare, metric: rmse_m, better: bs, worse: bs}\n")
+                .find("m.yaml:5:65: key 'gates[0].worse': value 'bs': is also better"),
+            std::string::npos);
+  EXPECT_NE(message(gate + "{name: g, kind: no_crash, better: dob}\n")
+                .find("m.yaml:5:39: key 'gates[0].better': value 'dob': does not apply to a no_crash gate (its keys: name, kind, "
+                      "controllers, scenarios, paper_only, nominal_only)"),
+            std::string::npos);
+  EXPECT_NE(message(gate + "{name: g, kind: no_divergence, max: 1}\n").find("key 'gates[0].max': value '1': does not apply"),
+            std::string::npos);
+  EXPECT_NE(message(gate + "{name: g, kind: compare, metric: rmse_m, better: dob, worse: bs, controllers: [dob]}\n")
+                .find("key 'gates[0].controllers': value '[dob]': does not apply to a compare gate"),
+            std::string::npos);
+  EXPECT_NE(message(gate + "{name: g, kind: threshold, metric: rmse_m, max: 1, worse: bs}\n")
+                .find("key 'gates[0].worse': value 'bs': does not apply to a threshold gate"),
+            std::string::npos);
   // Repeated seeds or sweep values would give two cells one id.
   EXPECT_NE(message(head + "controllers: [dob]\nseeds: [1, 1]\n").find("key 'seeds[1]'"), std::string::npos);
   EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [0.1, 0.1]}]\n")

@@ -241,24 +241,55 @@ bool is_tracking_gate_metric(const std::string& metric) {
   return metric.rfind(prefix, 0) == 0 && reports::tracking_column(std::string_view(metric).substr(prefix.size()));
 }
 
+/// The keys a gate of each kind reads (index: GateKind); a compare gate's controllers are its
+/// better and worse (gates.cpp).
+const std::vector<std::string>& gate_kind_keys(GateKind kind) {
+  static const std::vector<std::string> kKeys[] = {
+      {"name", "kind", "metric", "max", "min", "controllers", "scenarios", "paper_only", "nominal_only"},
+      {"name", "kind", "metric", "better", "worse", "scenarios", "paper_only", "nominal_only"},
+      {"name", "kind", "controllers", "scenarios", "paper_only", "nominal_only"},
+      {"name", "kind", "controllers", "scenarios", "paper_only", "nominal_only"}};
+  return kKeys[static_cast<int>(kind)];
+}
+
+/// The names of a gate's scope list `key`, each one `known` to the matrix (error at the entry).
+template <class Known>
+std::vector<std::string> scope_names(Context& ctx, MapReader& map, std::string_view key, std::string_view noun, Known known) {
+  std::vector<std::string> out = names(ctx, map, key);
+  const YAML::Node list = sequence(ctx, map, key, Need::optional);
+  for (std::size_t j = 0; j < out.size(); ++j)
+    if (!known(out[j]))
+      ctx.fail(list[j], fmt::format("{}[{}]", map.path(key), j), fmt::format("{} '{}' is not in the matrix", noun, out[j]));
+  return out;
+}
+
 void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
   static constexpr std::string_view kKinds[] = {"threshold", "compare", "no_divergence", "no_crash"};
+  static const std::vector<std::string> kGateKeys = {"name", "kind", "metric", "max", "min", "better", "worse",
+                                                     "controllers", "scenarios", "paper_only", "nominal_only"};
   const YAML::Node list = sequence(ctx, top, "gates", Need::optional);
   std::set<std::string> seen;
   auto known_controller = [&](const std::string& n) {
     return std::any_of(spec.controllers.begin(), spec.controllers.end(), [&](const auto& c) { return c.name == n; });
   };
+  auto known_scenario = [&](const std::string& n) {
+    return std::any_of(spec.scenarios.begin(), spec.scenarios.end(), [&](const auto& s) { return s.name == n; });
+  };
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string key = fmt::format("gates[{}]", i);
     MapReader map(ctx, list[i], key);
-    map.check_keys({"name", "kind", "metric", "max", "min", "better", "worse", "controllers", "scenarios",
-                    "paper_only", "nominal_only"});
+    map.check_keys(kGateKeys);
     Gate g;
     map.text("name", g.name, Need::required);
     if (!seen.insert(g.name).second) ctx.fail(list[i], key + ".name", "gate name used twice");
     int kind = 0;
     map.choice("kind", kind, kKinds, Need::required);
     g.kind = static_cast<GateKind>(kind);
+    const std::vector<std::string>& applies = gate_kind_keys(g.kind);
+    for (const std::string& k : kGateKeys)
+      if (const auto n = map.get(k, Need::optional); n && std::find(applies.begin(), applies.end(), k) == applies.end())
+        ctx.fail(*n, map.path(k), fmt::format("does not apply to a {} gate (its keys: {})", kKinds[kind],
+                                              faults::yaml::joined(applies)));
     if (g.kind == GateKind::threshold || g.kind == GateKind::compare) {
       map.text("metric", g.metric, Need::required);
       try {
@@ -272,16 +303,20 @@ void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
     map.optional_number("max", g.max);
     map.optional_number("min", g.min);
     if (g.kind == GateKind::threshold && !g.max && !g.min) ctx.fail(list[i], key, "a threshold gate needs max or min");
+    if (g.min && g.max && *g.min > *g.max)
+      ctx.fail(*map.get("min", Need::required), key + ".min",
+               fmt::format("is above max ({}): no value is within [min, max]", faults::number_text(*g.max)));
     if (g.kind == GateKind::compare) {
       map.text("better", g.better, Need::required);
       map.text("worse", g.worse, Need::required);
       for (const auto* name : {&g.better, &g.worse})
         if (!known_controller(*name)) ctx.fail(list[i], key, "controller '" + *name + "' is not in the matrix");
+      if (g.better == g.worse)
+        ctx.fail(*map.get("worse", Need::required), key + ".worse",
+                 "is also better: the gate would compare a controller with itself");
     }
-    g.scope.controllers = names(ctx, map, "controllers");
-    for (const auto& c : g.scope.controllers)
-      if (!known_controller(c)) ctx.fail(list[i], key + ".controllers", "controller '" + c + "' is not in the matrix");
-    g.scope.scenarios = names(ctx, map, "scenarios");
+    g.scope.controllers = scope_names(ctx, map, "controllers", "controller", known_controller);
+    g.scope.scenarios = scope_names(ctx, map, "scenarios", "scenario", known_scenario);
     map.flag("paper_only", g.scope.paper_only, Need::optional);
     map.flag("nominal_only", g.scope.nominal_only, Need::optional);
     spec.gates.push_back(std::move(g));
