@@ -2,11 +2,26 @@
 
 namespace quadfault::core {
 
+std::string escaped(std::string_view text) {
+  std::string out;
+  out.reserve(text.size());
+  constexpr char kHex[] = "0123456789abcdef";
+  for (char c : text) {
+    if (!is_control_character(c)) {
+      out += c;
+      continue;
+    }
+    const auto u = static_cast<unsigned char>(c);
+    out += {'\\', 'x', kHex[u >> 4], kHex[u & 0xFu]};
+  }
+  return out;
+}
+
 std::string shown(std::string_view text, std::size_t limit) {
-  if (text.size() <= limit) return std::string(text);
+  if (text.size() <= limit) return escaped(text);
   std::size_t cut = limit;
   while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0u) == 0x80u) --cut;  // whole UTF-8 characters
-  return std::string(text.substr(0, cut)) + "... (" + std::to_string(text.size()) + " bytes in all)";
+  return escaped(text.substr(0, cut)) + "... (" + std::to_string(text.size()) + " bytes in all)";
 }
 
 }  // namespace quadfault::core

@@ -30,6 +30,10 @@ foreach(case IN ITEMS "unknown-scenario|7:76: key 'gates\\[0\\]\\.scenarios\\[0\
   quadfault_cli_test(gate_${gate} 2 "gates/${gate}\\.yaml:${expected}" matrix run ${data}/matrix/gates/${gate}.yaml
                      --out ${out}/gate_${gate}-never)
 endforeach()
+# A name with a control character is refused at parse time, the value shown escaped.
+quadfault_cli_test(matrix_name_control_character 2
+                   "control-name\\.yaml:2:7: key 'name': value 'x\\\\x01': contains a control character" matrix run
+                   ${data}/matrix/control-name.yaml --out ${out}/matrix_name_control_character-never)
 quadfault_cli_test(scenario_bad_file 2 "unknown_top_key.yaml:9:1: key 'colour'" fly
                    ${data}/scenarios/malformed/unknown_top_key.yaml -o ${out}/scenario_bad_file-never)
 quadfault_cli_test(bad_shard 2 "--shard '3/2'" matrix run ${data}/matrix/small.yaml --out ${out}/bad_shard-never

@@ -13,6 +13,7 @@
 #include "quadfault/faults/scenario_parameters.hpp"
 #include "quadfault/matrix/aggregate.hpp"
 #include "quadfault/matrix/cell_runner.hpp"
+#include "quadfault/matrix/detail/junit.hpp"
 #include "quadfault/matrix/matrix_parser.hpp"
 #include "quadfault/matrix/merge.hpp"
 #include "quadfault/matrix/runner.hpp"
@@ -279,6 +280,15 @@ TEST_F(MatrixParser, BadFilesNameFileLineAndKey) {
   EXPECT_NE(message(gate + "{name: g, kind: threshold, metric: rmse_m, max: 1, worse: bs}\n")
                 .find("key 'gates[0].worse': value 'bs': does not apply to a threshold gate"),
             std::string::npos);
+  // Names that reach junit.xml and the terminal hold no control character; values are shown escaped.
+  EXPECT_NE(message(head + "controllers: [dob]\ngates: [{name: \"g\\e[31m\", kind: no_divergence}]\n")
+                .find("m.yaml:4:16: key 'gates[0].name': value 'g\\x1b[31m': contains a control character"),
+            std::string::npos);
+  EXPECT_NE(message("name: \"t\\x7f\"\nscenarios: [climb-payload]\ncontrollers: [dob]\n")
+                .find("m.yaml:1:7: key 'name': value 't\\x7f': contains a control character"),
+            std::string::npos);
+  EXPECT_NE(message(head + "controllers: [{name: \"d\\tx\", base: dob}]\n").find("key 'controllers[0].name': value 'd\\x09x'"),
+            std::string::npos);
   // Repeated seeds or sweep values would give two cells one id.
   EXPECT_NE(message(head + "controllers: [dob]\nseeds: [1, 1]\n").find("key 'seeds[1]'"), std::string::npos);
   EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [0.1, 0.1]}]\n")
@@ -352,4 +362,17 @@ TEST_F(MatrixRun, ResumeRemovesTheTemporaryFilesOfEveryOutput) {
   EXPECT_EQ(snapshot(done), before);
   EXPECT_TRUE(qm::is_temporary_file_name("gates.md.tmp-4242-17"));
   EXPECT_FALSE(qm::is_temporary_file_name("notes.tmp-draft.md"));
+}
+
+// junit.xml cannot hold a control character other than tab, LF and CR (XML 1.0): a cell message
+// with one (a plugin's exception text) is written escaped, the other text as it was.
+TEST(Junit, ControlCharactersAreEscaped) {
+  qm::CellResult r;
+  r.id = "s~c";
+  r.scenario = "s";
+  r.outcome = "error";
+  r.message = std::string("boom\x01\x1b[31m & <\n\tdone");
+  const std::string xml = qm::junit_xml("m", {}, {r});
+  EXPECT_NE(xml.find("boom\\x01\\x1b[31m &amp; &lt;\n\tdone</failure>"), std::string::npos) << xml;
+  EXPECT_EQ(std::count_if(xml.begin(), xml.end(), [](char c) { return c != '\n' && c != '\t' && quadfault::core::is_control_character(c); }), 0);
 }

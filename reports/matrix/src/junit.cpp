@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "quadfault/core/detail/shown_text.hpp"
+
 namespace quadfault::matrix {
 
 namespace {
@@ -18,7 +20,9 @@ std::string xml_escape(const std::string& text) {
       case '>': out += "&gt;"; break;
       case '"': out += "&quot;"; break;
       case '\'': out += "&apos;"; break;
-      default: out += c;
+      // XML 1.0 has no other control character, not even as a reference: shown as \xNN.
+      case '\t': case '\n': case '\r': out += c; break;
+      default: out += core::is_control_character(c) ? core::escaped(std::string_view(&c, 1)) : std::string(1, c);
     }
   }
   return out;

@@ -15,6 +15,7 @@
 
 #include <fmt/format.h>
 
+#include "quadfault/core/detail/shown_text.hpp"
 #include "quadfault/core/validation.hpp"
 #include "quadfault/faults/catalog.hpp"
 #include "quadfault/faults/detail/input_file.hpp"
@@ -48,6 +49,13 @@ std::string digest_of(const std::vector<std::string>& texts) {
     h = (h ^ 0xffu) * 1099511628211ull;
   }
   return fmt::format("{:016x}", h);
+}
+
+/// A name that reaches junit.xml and the terminal (the matrix's, a gate's): no control character.
+void require_no_control_character(Context& ctx, MapReader& map, std::string_view key, const std::string& text) {
+  if (std::any_of(text.begin(), text.end(), core::is_control_character))
+    ctx.fail(*map.get(key, Need::required), map.path(key),
+             "contains a control character (C0 or DEL); names are written to junit.xml and the terminal");
 }
 
 YAML::Node sequence(Context& ctx, MapReader& map, std::string_view key, Need need) {
@@ -281,6 +289,7 @@ void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
     map.check_keys(kGateKeys);
     Gate g;
     map.text("name", g.name, Need::required);
+    require_no_control_character(ctx, map, "name", g.name);
     if (!seen.insert(g.name).second) ctx.fail(list[i], key + ".name", "gate name used twice");
     int kind = 0;
     map.choice("kind", kind, kKinds, Need::required);
@@ -351,6 +360,7 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
     top.check_keys({"name", "description", "catalog", "scenarios", "controllers", "sweeps", "seeds", "store_traces",
                     "plant", "paired", "gates", "plugins"});
     top.text("name", spec.name, Need::required);
+    require_no_control_character(ctx, top, "name", spec.name);
     std::string description, catalog_text;
     top.text("description", description, Need::optional);
     top.text("catalog", catalog_text, Need::optional);

@@ -1,6 +1,6 @@
 #pragma once
 // How an error message echoes text read from a file or a command line: a 50 MB value must not
-// flood stderr. One rule for every reader (scenario and matrix files, trace CSV, the CLI).
+// flood stderr, nor a control character act on the terminal. One rule for every reader (scenario and matrix files, trace CSV, the CLI).
 // Internal (detail/): the readers' error types use it.
 #include <cstddef>
 #include <string>
@@ -11,7 +11,15 @@ namespace quadfault::core {
 /// The longest key or value a message echoes, in bytes.
 inline constexpr std::size_t kMaxShownBytes = 200;
 
-/// text, or its first limit bytes (whole UTF-8 characters) and its length when it is longer.
+/// A C0 control character or DEL: it would act on a terminal and is not allowed in XML 1.0 (but tab, LF, CR).
+[[nodiscard]] constexpr bool is_control_character(char c) noexcept {
+  return static_cast<unsigned char>(c) < 0x20 || c == '\x7f';
+}
+/// text with every control character written as \xNN ("\x1b", "\x7f").
+[[nodiscard]] std::string escaped(std::string_view text);
+
+/// text, or its first limit bytes (whole UTF-8 characters) and its length when it is longer, with
+/// its control characters escaped().
 [[nodiscard]] std::string shown(std::string_view text, std::size_t limit = kMaxShownBytes);
 
 }  // namespace quadfault::core
