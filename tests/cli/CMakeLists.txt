@@ -34,6 +34,10 @@ endforeach()
 quadfault_cli_test(matrix_name_control_character 2
                    "control-name\\.yaml:2:7: key 'name': value 'x\\\\x01': contains a control character" matrix run
                    ${data}/matrix/control-name.yaml --out ${out}/matrix_name_control_character-never)
+# A matrix of more cells than matrix::kMaxCells is refused with its factors, before any cell is made.
+quadfault_cli_test(matrix_too_many_cells 2
+                   "too-many-cells\\.yaml: key 'cells': value '120000': 10000 scenario points \\(scenarios x their sweep values\\) x 6 seeds x 2 controllers = 120000 cells, more than the limit of 100000"
+                   matrix cells ${data}/matrix/too-many-cells.yaml)
 quadfault_cli_test(scenario_bad_file 2 "unknown_top_key.yaml:9:1: key 'colour'" fly
                    ${data}/scenarios/malformed/unknown_top_key.yaml -o ${out}/scenario_bad_file-never)
 quadfault_cli_test(bad_shard 2 "--shard '3/2'" matrix run ${data}/matrix/small.yaml --out ${out}/bad_shard-never

@@ -13,6 +13,7 @@
 #include "quadfault/faults/scenario_parameters.hpp"
 #include "quadfault/matrix/aggregate.hpp"
 #include "quadfault/matrix/cell_runner.hpp"
+#include "quadfault/matrix/cells.hpp"
 #include "quadfault/matrix/detail/junit.hpp"
 #include "quadfault/matrix/matrix_parser.hpp"
 #include "quadfault/matrix/merge.hpp"
@@ -288,6 +289,17 @@ TEST_F(MatrixParser, BadFilesNameFileLineAndKey) {
                 .find("m.yaml:1:7: key 'name': value 't\\x7f': contains a control character"),
             std::string::npos);
   EXPECT_NE(message(head + "controllers: [{name: \"d\\tx\", base: dob}]\n").find("key 'controllers[0].name': value 'd\\x09x'"),
+            std::string::npos);
+  // The cell count is capped (matrix::kMaxCells) and counted from its factors, without making the cells.
+  const std::string sweep = "sweeps: [{parameter: \"faults[0].mass_kg\", range: {from: 0.001, to: 5, step: 0.001}}]\n";
+  const std::string two = "controllers: [dob, bs]\n";
+  qm::MatrixSpec counted = parse(head + two + "sweeps: [{parameter: \"faults[0].mass_kg\", values: [0.1, 0.2]}]\n");
+  counted.sweeps[0].values.resize(5000);
+  counted.seeds.resize(10);
+  EXPECT_EQ(qm::count_cells(counted).cells, qm::kMaxCells);
+  EXPECT_NE(message(head + two + sweep + "seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]\n")
+                .find("m.yaml: key 'cells': value '110000': 5000 scenario points (scenarios x their sweep values) x 11 seeds "
+                      "x 2 controllers = 110000 cells, more than the limit of 100000"),
             std::string::npos);
   // Repeated seeds or sweep values would give two cells one id.
   EXPECT_NE(message(head + "controllers: [dob]\nseeds: [1, 1]\n").find("key 'seeds[1]'"), std::string::npos);

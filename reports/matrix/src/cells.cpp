@@ -22,6 +22,14 @@ bool applies(const Sweep& sweep, const faults::Scenario& scenario) {
   return std::find(names.begin(), names.end(), sweep.parameter) != names.end();
 }
 
+/// How many points points_of gives.
+std::size_t point_count(const MatrixSpec& spec, const faults::Scenario& scenario) {
+  std::size_t n = 0;
+  for (const Sweep& sweep : spec.sweeps)
+    if (applies(sweep, scenario)) n += sweep.values.size();
+  return n == 0 ? 1 : n;
+}
+
 /// The nominal point when no sweep applies, else every value of every applying sweep.
 std::vector<Point> points_of(const MatrixSpec& spec, const faults::Scenario& scenario) {
   std::vector<Point> points;
@@ -41,6 +49,20 @@ std::string file_safe(const std::string& text) {
     if (!(std::isalnum(u) || c == '.' || c == '_' || c == '=' || c == '-' || c == '~')) c = '_';
   }
   return out;
+}
+
+CellCount count_cells(const MatrixSpec& spec) {
+  CellCount count;
+  bool overflow = false;
+  for (const faults::Scenario& scenario : spec.scenarios)
+    overflow |= __builtin_add_overflow(count.points, point_count(spec, scenario), &count.points);
+  count.seeds = spec.seeds.empty() ? 1 : spec.seeds.size();
+  count.controllers = spec.controllers.size();
+  std::size_t cells = 0;
+  overflow |= __builtin_mul_overflow(count.points, count.seeds, &cells);
+  overflow |= __builtin_mul_overflow(cells, count.controllers, &cells);
+  if (!overflow) count.cells = cells;
+  return count;
 }
 
 std::vector<Cell> expand(const MatrixSpec& spec) {

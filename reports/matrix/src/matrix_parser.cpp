@@ -10,6 +10,7 @@
 #include <charconv>
 #include <system_error>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
@@ -394,6 +395,14 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
   std::sort(plugin_digests.begin(), plugin_digests.end());
   texts.insert(texts.end(), plugin_digests.begin(), plugin_digests.end());
   spec.digest = digest_of(texts);
+  // The cell count before any cell is made: a matrix over the cap is refused, not run out of memory.
+  if (const CellCount n = count_cells(spec); !n.cells || *n.cells > kMaxCells) {
+    const std::string cells = n.cells ? std::to_string(*n.cells) : "more than " + std::to_string(std::numeric_limits<std::size_t>::max());
+    throw faults::ScenarioError(file.string(), std::nullopt, "cells", cells,
+                                fmt::format("{} scenario points (scenarios x their sweep values) x {} seeds x {} controllers "
+                                            "= {} cells, more than the limit of {}; split the matrix or sweep fewer values",
+                                            n.points, n.seeds, n.controllers, cells, kMaxCells));
+  }
   // Two sweeps over one parameter with a common value would give two cells one id (one file); an id
   // must also fit a file name (NAME_MAX 255 bytes) with its longest suffix.
   std::set<std::string> ids;

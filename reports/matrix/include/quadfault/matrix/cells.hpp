@@ -27,6 +27,20 @@ struct Cell {
   const ControllerVariant* variant = nullptr;
 };
 
+/// The most cells a matrix may have: 100x the largest CI matrix (failures.yaml, 1008 cells), and
+/// about 230 MB for the cell list at the ~2.3 KB a listed cell takes, so a matrix at the cap still
+/// runs on a CI machine; a larger one ran out of memory (std::bad_alloc) before flying a cell.
+inline constexpr std::size_t kMaxCells = 100000;
+
+/// The factors of a matrix's cell count, computed without making the cells.
+struct CellCount {
+  std::size_t points = 0;       ///< scenario points: each scenario's sweep values, or its nominal point
+  std::size_t seeds = 0;        ///< the matrix's seeds, or 1 (each scenario's own)
+  std::size_t controllers = 0;
+  std::optional<std::size_t> cells;  ///< points x seeds x controllers; none when it overflows std::size_t
+};
+[[nodiscard]] CellCount count_cells(const MatrixSpec& spec);
+
 /// Cells in a deterministic order: scenarios (file order) x points (nominal, or each sweep that
 /// applies, each value in file order) x seeds x controllers. Throws faults::ScenarioError when a
 /// sweep names a parameter a scenario lacks or a value the scenario rejects.
