@@ -1,6 +1,13 @@
 #include "quadfault/matrix/cell_result.hpp"
 
+#include <optional>
 #include <stdexcept>
+#include <string_view>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "quadfault/core/detail/shown_text.hpp"
 
 #include "quadfault/reports/metric_columns.hpp"
 
@@ -24,6 +31,25 @@ reports::MetricStatus status_from(const std::string& text) {
   throw std::runtime_error("metric status '" + text + "' is unknown");
 }
 
+constexpr plant::FlightOutcome kFlightOutcomes[] = {plant::FlightOutcome::completed, plant::FlightOutcome::diverged,
+                                                    plant::FlightOutcome::controller_failed, plant::FlightOutcome::crashed};
+
+std::optional<plant::FlightOutcome> named_flight_outcome(const std::string& outcome) noexcept {
+  for (plant::FlightOutcome o : kFlightOutcomes)
+    if (plant::to_string(o) == outcome) return o;
+  return std::nullopt;
+}
+
+/// Every outcome run_cell writes: a flight's, or kErrorOutcome; throws naming the field otherwise.
+void require_runner_outcome(const std::string& outcome) {
+  if (named_flight_outcome(outcome) || outcome == kErrorOutcome) return;
+  std::vector<std::string_view> known;
+  for (plant::FlightOutcome o : kFlightOutcomes) known.push_back(plant::to_string(o));
+  known.push_back(kErrorOutcome);
+  throw std::runtime_error(fmt::format("key 'outcome': value '{}': not an outcome the runner writes ({})",
+                                       core::shown(outcome), fmt::join(known, ", ")));
+}
+
 reports::Metric metric_from(const nlohmann::json& j) {
   const auto status = status_from(j.at("status").get<std::string>());
   if (status == reports::MetricStatus::ok) return reports::Metric::of(j.at("value").get<double>());
@@ -33,10 +59,7 @@ reports::Metric metric_from(const nlohmann::json& j) {
 }  // namespace
 
 plant::FlightOutcome flight_outcome(const std::string& outcome) noexcept {
-  using O = plant::FlightOutcome;
-  for (O o : {O::completed, O::diverged, O::controller_failed, O::crashed})
-    if (plant::to_string(o) == outcome) return o;
-  return O::controller_failed;
+  return named_flight_outcome(outcome).value_or(plant::FlightOutcome::controller_failed);
 }
 
 CellResult identity_of(const Cell& cell, const std::string& digest) {
@@ -95,6 +118,7 @@ CellResult cell_result_from_json(const nlohmann::json& j) {
     r.seed = j.at("seed").get<std::uint64_t>();
     r.has_paper = j.at("has_paper").get<bool>();
     r.outcome = j.at("outcome").get<std::string>();
+    require_runner_outcome(r.outcome);
     r.message = j.at("message").get<std::string>();
     r.metrics.outcome = flight_outcome(r.outcome);
     r.metrics.message = r.message;

@@ -14,7 +14,7 @@ namespace {
 
 /// A cell that threw: outcome "error", every metric flight_aborted.
 void fail(CellResult& result, const std::string& message) {
-  result.outcome = "error";
+  result.outcome = kErrorOutcome;
   result.message = message;
   result.metrics = reports::FlightMetrics{};
   result.metrics.outcome = plant::FlightOutcome::controller_failed;

@@ -54,14 +54,6 @@ std::vector<const Cell*> select_shard(const std::vector<Cell>& cells, const std:
   return out;
 }
 
-std::optional<nlohmann::json> current_cell_json(const MatrixSpec& spec, const fs::path& out_dir, const std::string& id) {
-  std::ifstream in(cell_json_path(out_dir, id));
-  if (!in) return std::nullopt;
-  auto doc = nlohmann::json::parse(in, nullptr, false);
-  if (doc.is_discarded() || !doc.is_object() || doc.value("digest", "") != spec.digest) return std::nullopt;
-  return doc;
-}
-
 namespace {
 
 /// How to get past a corrupt cell: its files go, the next run flies it again.
@@ -70,7 +62,27 @@ std::string fly_again_hint(const fs::path& out_dir, const std::string& id) {
                      cell_json_path(out_dir, id).string(), cell_trace_path(out_dir, id).string());
 }
 
+/// Whether file is there; throws CorruptCellFile when it is something the runner does not write (a
+/// directory, a FIFO that would block the read, a device).
+bool cell_file_exists(const fs::path& file, const fs::path& out_dir, const std::string& id) {
+  std::error_code ec;
+  const fs::file_status status = fs::status(file, ec);
+  if (!fs::exists(status)) return false;
+  if (!fs::is_regular_file(status))
+    throw CorruptCellFile(fmt::format("{}: is not a regular file{}", file.string(), fly_again_hint(out_dir, id)));
+  return true;
+}
+
 }  // namespace
+
+std::optional<nlohmann::json> current_cell_json(const MatrixSpec& spec, const fs::path& out_dir, const std::string& id) {
+  if (!cell_file_exists(cell_json_path(out_dir, id), out_dir, id)) return std::nullopt;
+  std::ifstream in(cell_json_path(out_dir, id));
+  if (!in) return std::nullopt;
+  auto doc = nlohmann::json::parse(in, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object() || doc.value("digest", "") != spec.digest) return std::nullopt;
+  return doc;
+}
 
 std::optional<CellResult> read_finished_cell(const MatrixSpec& spec, const fs::path& out_dir, const std::string& id) {
   const std::optional<nlohmann::json> doc = current_cell_json(spec, out_dir, id);
@@ -91,8 +103,9 @@ std::optional<CellResult> read_finished_cell(const MatrixSpec& spec, const fs::p
 
 plant::FlightResult read_cell_trace(const fs::path& out_dir, const CellResult& result) {
   const fs::path file = cell_trace_path(out_dir, result.id);
+  const bool exists = cell_file_exists(file, out_dir, result.id);
   std::ifstream in(file, std::ios::binary);
-  if (!in) throw CorruptCellFile(fmt::format("{}: missing or unreadable{}", file.string(), fly_again_hint(out_dir, result.id)));
+  if (!exists || !in) throw CorruptCellFile(fmt::format("{}: missing or unreadable{}", file.string(), fly_again_hint(out_dir, result.id)));
   plant::FlightResult flight;
   try {
     flight = plant::read_trace_csv(in, file.string());
@@ -140,7 +153,7 @@ namespace {
 /// missing trace: the cell flies again); a finished cell's files must then read (CorruptCellFile).
 bool finished(const MatrixSpec& spec, const fs::path& out_dir, const Cell& cell) {
   if (!current_cell_json(spec, out_dir, cell.id)) return false;
-  if (spec.store_traces && !fs::exists(cell_trace_path(out_dir, cell.id))) return false;
+  if (spec.store_traces && !cell_file_exists(cell_trace_path(out_dir, cell.id), out_dir, cell.id)) return false;
   return read_finished_cell(spec, out_dir, cell.id).has_value();
 }
 

@@ -3,6 +3,7 @@
 // of these files, so a resumed, sharded or merged run writes the same bytes as a single one.
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -27,6 +28,9 @@ struct CellResult {
   std::string digest;              ///< MatrixSpec::digest of the run that wrote it
 };
 
+/// The outcome of a cell that threw before or while flying.
+inline constexpr std::string_view kErrorOutcome = "error";
+
 /// The flight outcome a stored outcome string names; "error" (the cell threw) counts as
 /// controller_failed.
 [[nodiscard]] plant::FlightOutcome flight_outcome(const std::string& outcome) noexcept;
@@ -36,7 +40,8 @@ struct CellResult {
 
 /// Exact round trip: numbers are written with the shortest text that reads back the same double.
 [[nodiscard]] nlohmann::ordered_json to_json(const CellResult& result);
-/// Throws std::runtime_error naming the field on a malformed document.
+/// Throws std::runtime_error naming the field on a malformed document (also an outcome the runner
+/// does not write).
 [[nodiscard]] CellResult cell_result_from_json(const nlohmann::json& doc);
 
 }  // namespace quadfault::matrix
