@@ -32,6 +32,25 @@ quadfault_cli_test(matrix_gates_hold 0 "gate no-divergence +holds" matrix run ${
 # Bad input: exit 2 with file:line:column and key, nothing written.
 quadfault_cli_test(matrix_bad_file 2 "bad_gate.yaml:4:[0-9]+: key 'gates\\[0\\].metric'" matrix run
                    ${data}/matrix/bad_gate.yaml --out ${out}/matrix_bad_file-never --catalog ${data}/matrix)
+# Gates that are clearly wrong are bad input (exit 2 at the key), not a gate that fails or proves nothing.
+foreach(case IN ITEMS "unknown-scenario|7:76: key 'gates\\[0\\]\\.scenarios\\[0\\]': value 'climb-paylod': scenario 'climb-paylod' is not in the matrix"
+                      "empty-interval|7:58: key 'gates\\[0\\]\\.min': value '5': is above max \\(1\\)"
+                      "compare-itself|7:71: key 'gates\\[0\\]\\.worse': value 'dob': is also better"
+                      "foreign-key|7:[0-9]+: key 'gates\\[0\\]\\.metric': value 'sse_abs_pct': does not apply to a no_divergence gate")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 gate)
+  list(GET parts 1 expected)
+  quadfault_cli_test(gate_${gate} 2 "gates/${gate}\\.yaml:${expected}" matrix run ${data}/matrix/gates/${gate}.yaml
+                     --out ${out}/gate_${gate}-never)
+endforeach()
+# A name with a control character is refused at parse time, the value shown escaped.
+quadfault_cli_test(matrix_name_control_character 2
+                   "control-name\\.yaml:2:7: key 'name': value 'x\\\\x01': contains a control character" matrix run
+                   ${data}/matrix/control-name.yaml --out ${out}/matrix_name_control_character-never)
+# A matrix of more cells than matrix::kMaxCells is refused with its factors, before any cell is made.
+quadfault_cli_test(matrix_too_many_cells 2
+                   "too-many-cells\\.yaml: key 'cells': value '120000': 10000 scenario points \\(scenarios x their sweep values\\) x 6 seeds x 2 controllers = 120000 cells, more than the limit of 100000"
+                   matrix cells ${data}/matrix/too-many-cells.yaml)
 quadfault_cli_test(scenario_bad_file 2 "unknown_top_key.yaml:9:1: key 'colour'" fly
                    ${data}/scenarios/malformed/unknown_top_key.yaml -o ${out}/scenario_bad_file-never)
 quadfault_cli_test(bad_shard 2 "--shard '3/2'" matrix run ${data}/matrix/small.yaml --out ${out}/bad_shard-never
@@ -68,6 +87,12 @@ quadfault_cli_test(list_gains 0 "c1i_per_s2\t0\\.5\t1/s\\^2\tc1i of eq 15" list 
 quadfault_cli_test(list_faults 0 "payload_step\ta point mass[^\n]*\t\\{type: payload_step, onset_s: 3" list faults)
 quadfault_cli_test(list_gains_unknown 2 "unknown controller 'pd' \\(known: [^)]*dob" list gains pd)
 quadfault_cli_test(gain_out_of_range 2 "dob\\.c1p_per_s = -1: must be > 0" fly -g c1p_per_s=-1 -o ${out}/gain_out_of_range-never)
+# Gains are validated once all are set: a valid pair is accepted in either order (min first was once
+# refused against max's default), and a broken rule across two gains names both values.
+quadfault_cli_test(gain_pair_any_order 0 "dob: completed" fly --plant reference -g min_thrust_N=25 -g max_thrust_N=30
+                   -o ${out}/gain_pair_any_order.csv)
+quadfault_cli_test(gain_pair_broken 2 "--gain min_thrust_N=25: dob\\.max_thrust_N = 22: must be > min_thrust_N \\(25\\)"
+                   fly --plant reference -g min_thrust_N=25 -o ${out}/gain_pair_broken-never)
 
 # Issue 11: bad input and dangerous output paths are exit 2 with a located message, before anything
 # is written; values are never reinterpreted.

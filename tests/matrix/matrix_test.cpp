@@ -13,6 +13,8 @@
 #include "quadfault/faults/scenario_parameters.hpp"
 #include "quadfault/matrix/aggregate.hpp"
 #include "quadfault/matrix/cell_runner.hpp"
+#include "quadfault/matrix/cells.hpp"
+#include "quadfault/matrix/detail/junit.hpp"
 #include "quadfault/matrix/matrix_parser.hpp"
 #include "quadfault/matrix/merge.hpp"
 #include "quadfault/matrix/runner.hpp"
@@ -247,6 +249,65 @@ TEST_F(MatrixParser, BadFilesNameFileLineAndKey) {
   EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {c1p_per_s: -1}}]\n")
                 .find("m.yaml:3:55: key 'controllers[0].gains.c1p_per_s': value '-1'"),
             std::string::npos);
+  // Gains are validated once all are set (map order carries no meaning); a rule across two gains is
+  // reported at the gain it belongs to when the file sets it, else at the gains map, with both values.
+  EXPECT_NO_THROW((void)parse(head + "controllers: [{name: x, base: dob, gains: {min_thrust_N: 25, max_thrust_N: 30}}]\n"));
+  EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {max_thrust_N: 20, min_thrust_N: 25}}]\n")
+                .find("m.yaml:3:58: key 'controllers[0].gains.max_thrust_N': value '20': "
+                      "dob.max_thrust_N = 20: must be > min_thrust_N (25)"),
+            std::string::npos);
+  EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {min_thrust_N: 25}}]\n")
+                .find("m.yaml:3:43: key 'controllers[0].gains': value '{min_thrust_N: 25}': "
+                      "dob.max_thrust_N = 22: must be > min_thrust_N (25)"),
+            std::string::npos);
+  // A gate's scope names only what the matrix has; min <= max; compare needs two controllers; keys
+  // the gate's kind does not read are refused, at their value.
+  const std::string gate = head + "controllers: [dob, bs]\ngates:\n  - ";
+  EXPECT_NE(message(gate + "{name: g, kind: no_crash, scenarios: [climb-payload, nope]}\n")
+                .find("m.yaml:5:58: key 'gates[0].scenarios[1]': value 'nope': scenario 'nope' is not in the matrix"),
+            std::string::npos);
+  EXPECT_NE(message(gate + "{name: g, kind: no_crash, controllers: [bs, nope]}\n")
+                .find("m.yaml:5:49: key 'gates[0].controllers[1]': value 'nope': controller 'nope' is not in the matrix"),
+            std::string::npos);
+  EXPECT_NE(message(gate + "{name: g, kind: threshold, metric: rmse_m, min: 2, max: 1.5}\n")
+                .find("m.yaml:5:53: key 'gates[0].min': value '2': is above max (1.5)"),
+            std::string::npos);
+  EXPECT_NO_THROW((void)parse(gate + "{name: g, kind: threshold, metric: rmse_m, min: 1.5, max: 1.5}\n"));
+  EXPECT_NE(message(gate + "{name: g, kind: compare, metric: rmse_m, better: bs, worse: bs}\n")
+                .find("m.yaml:5:65: key 'gates[0].worse': value 'bs': is also better"),
+            std::string::npos);
+  EXPECT_NE(message(gate + "{name: g, kind: no_crash, better: dob}\n")
+                .find("m.yaml:5:39: key 'gates[0].better': value 'dob': does not apply to a no_crash gate (its keys: name, kind, "
+                      "controllers, scenarios, paper_only, nominal_only)"),
+            std::string::npos);
+  EXPECT_NE(message(gate + "{name: g, kind: no_divergence, max: 1}\n").find("key 'gates[0].max': value '1': does not apply"),
+            std::string::npos);
+  EXPECT_NE(message(gate + "{name: g, kind: compare, metric: rmse_m, better: dob, worse: bs, controllers: [dob]}\n")
+                .find("key 'gates[0].controllers': value '[dob]': does not apply to a compare gate"),
+            std::string::npos);
+  EXPECT_NE(message(gate + "{name: g, kind: threshold, metric: rmse_m, max: 1, worse: bs}\n")
+                .find("key 'gates[0].worse': value 'bs': does not apply to a threshold gate"),
+            std::string::npos);
+  // Names that reach junit.xml and the terminal hold no control character; values are shown escaped.
+  EXPECT_NE(message(head + "controllers: [dob]\ngates: [{name: \"g\\e[31m\", kind: no_divergence}]\n")
+                .find("m.yaml:4:16: key 'gates[0].name': value 'g\\x1b[31m': contains a control character"),
+            std::string::npos);
+  EXPECT_NE(message("name: \"t\\x7f\"\nscenarios: [climb-payload]\ncontrollers: [dob]\n")
+                .find("m.yaml:1:7: key 'name': value 't\\x7f': contains a control character"),
+            std::string::npos);
+  EXPECT_NE(message(head + "controllers: [{name: \"d\\tx\", base: dob}]\n").find("key 'controllers[0].name': value 'd\\x09x'"),
+            std::string::npos);
+  // The cell count is capped (matrix::kMaxCells) and counted from its factors, without making the cells.
+  const std::string sweep = "sweeps: [{parameter: \"faults[0].mass_kg\", range: {from: 0.001, to: 5, step: 0.001}}]\n";
+  const std::string two = "controllers: [dob, bs]\n";
+  qm::MatrixSpec counted = parse(head + two + "sweeps: [{parameter: \"faults[0].mass_kg\", values: [0.1, 0.2]}]\n");
+  counted.sweeps[0].values.resize(5000);
+  counted.seeds.resize(10);
+  EXPECT_EQ(qm::count_cells(counted).cells, qm::kMaxCells);
+  EXPECT_NE(message(head + two + sweep + "seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]\n")
+                .find("m.yaml: key 'cells': value '110000': 5000 scenario points (scenarios x their sweep values) x 11 seeds "
+                      "x 2 controllers = 110000 cells, more than the limit of 100000"),
+            std::string::npos);
   // Repeated seeds or sweep values would give two cells one id.
   EXPECT_NE(message(head + "controllers: [dob]\nseeds: [1, 1]\n").find("key 'seeds[1]'"), std::string::npos);
   EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [0.1, 0.1]}]\n")
@@ -320,4 +381,17 @@ TEST_F(MatrixRun, ResumeRemovesTheTemporaryFilesOfEveryOutput) {
   EXPECT_EQ(snapshot(done), before);
   EXPECT_TRUE(qm::is_temporary_file_name("gates.md.tmp-4242-17"));
   EXPECT_FALSE(qm::is_temporary_file_name("notes.tmp-draft.md"));
+}
+
+// junit.xml cannot hold a control character other than tab, LF and CR (XML 1.0): a cell message
+// with one (a plugin's exception text) is written escaped, the other text as it was.
+TEST(Junit, ControlCharactersAreEscaped) {
+  qm::CellResult r;
+  r.id = "s~c";
+  r.scenario = "s";
+  r.outcome = "error";
+  r.message = std::string("boom\x01\x1b[31m & <\n\tdone");
+  const std::string xml = qm::junit_xml("m", {}, {r});
+  EXPECT_NE(xml.find("boom\\x01\\x1b[31m &amp; &lt;\n\tdone</failure>"), std::string::npos) << xml;
+  EXPECT_EQ(std::count_if(xml.begin(), xml.end(), [](char c) { return c != '\n' && c != '\t' && quadfault::core::is_control_character(c); }), 0);
 }

@@ -10,11 +10,13 @@
 #include <charconv>
 #include <system_error>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "quadfault/core/detail/shown_text.hpp"
 #include "quadfault/core/validation.hpp"
 #include "quadfault/faults/catalog.hpp"
 #include "quadfault/faults/detail/input_file.hpp"
@@ -48,6 +50,13 @@ std::string digest_of(const std::vector<std::string>& texts) {
     h = (h ^ 0xffu) * 1099511628211ull;
   }
   return fmt::format("{:016x}", h);
+}
+
+/// A name that reaches junit.xml and the terminal (the matrix's, a gate's): no control character.
+void require_no_control_character(Context& ctx, MapReader& map, std::string_view key, const std::string& text) {
+  if (std::any_of(text.begin(), text.end(), core::is_control_character))
+    ctx.fail(*map.get(key, Need::required), map.path(key),
+             "contains a control character (C0 or DEL); names are written to junit.xml and the terminal");
 }
 
 YAML::Node sequence(Context& ctx, MapReader& map, std::string_view key, Need need) {
@@ -131,17 +140,17 @@ ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const st
       const double value = ctx.number(it->second, map.path(gain));
       v.gains.emplace_back(gain, value);
       resolved.set(gain, value);
-      try {
-        resolved.validate();
-      } catch (const core::InvalidParameter& e) {
-        ctx.fail(it->second, map.path(gain), e.what());
-      }
     }
   }
+  // Validated once every gain is set (map order carries no meaning), at the gain the rule names
+  // when the file sets it, else at the gains map.
   try {
     resolved.validate();
   } catch (const core::InvalidParameter& e) {
-    ctx.fail(node, key, e.what());
+    if (!gains) ctx.fail(node, key, e.what());
+    const YAML::Node& map = *gains;
+    if (const YAML::Node at = map[e.field()]; at.IsDefined()) ctx.fail(at, key + ".gains." + e.field(), e.what());
+    ctx.fail(map, key + ".gains", e.what());
   }
   return v;
 }
@@ -241,24 +250,56 @@ bool is_tracking_gate_metric(const std::string& metric) {
   return metric.rfind(prefix, 0) == 0 && reports::tracking_column(std::string_view(metric).substr(prefix.size()));
 }
 
+/// The keys a gate of each kind reads (index: GateKind); a compare gate's controllers are its
+/// better and worse (gates.cpp).
+const std::vector<std::string>& gate_kind_keys(GateKind kind) {
+  static const std::vector<std::string> kKeys[] = {
+      {"name", "kind", "metric", "max", "min", "controllers", "scenarios", "paper_only", "nominal_only"},
+      {"name", "kind", "metric", "better", "worse", "scenarios", "paper_only", "nominal_only"},
+      {"name", "kind", "controllers", "scenarios", "paper_only", "nominal_only"},
+      {"name", "kind", "controllers", "scenarios", "paper_only", "nominal_only"}};
+  return kKeys[static_cast<int>(kind)];
+}
+
+/// The names of a gate's scope list `key`, each one `known` to the matrix (error at the entry).
+template <class Known>
+std::vector<std::string> scope_names(Context& ctx, MapReader& map, std::string_view key, std::string_view noun, Known known) {
+  std::vector<std::string> out = names(ctx, map, key);
+  const YAML::Node list = sequence(ctx, map, key, Need::optional);
+  for (std::size_t j = 0; j < out.size(); ++j)
+    if (!known(out[j]))
+      ctx.fail(list[j], fmt::format("{}[{}]", map.path(key), j), fmt::format("{} '{}' is not in the matrix", noun, out[j]));
+  return out;
+}
+
 void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
   static constexpr std::string_view kKinds[] = {"threshold", "compare", "no_divergence", "no_crash"};
+  static const std::vector<std::string> kGateKeys = {"name", "kind", "metric", "max", "min", "better", "worse",
+                                                     "controllers", "scenarios", "paper_only", "nominal_only"};
   const YAML::Node list = sequence(ctx, top, "gates", Need::optional);
   std::set<std::string> seen;
   auto known_controller = [&](const std::string& n) {
     return std::any_of(spec.controllers.begin(), spec.controllers.end(), [&](const auto& c) { return c.name == n; });
   };
+  auto known_scenario = [&](const std::string& n) {
+    return std::any_of(spec.scenarios.begin(), spec.scenarios.end(), [&](const auto& s) { return s.name == n; });
+  };
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string key = fmt::format("gates[{}]", i);
     MapReader map(ctx, list[i], key);
-    map.check_keys({"name", "kind", "metric", "max", "min", "better", "worse", "controllers", "scenarios",
-                    "paper_only", "nominal_only"});
+    map.check_keys(kGateKeys);
     Gate g;
     map.text("name", g.name, Need::required);
+    require_no_control_character(ctx, map, "name", g.name);
     if (!seen.insert(g.name).second) ctx.fail(list[i], key + ".name", "gate name used twice");
     int kind = 0;
     map.choice("kind", kind, kKinds, Need::required);
     g.kind = static_cast<GateKind>(kind);
+    const std::vector<std::string>& applies = gate_kind_keys(g.kind);
+    for (const std::string& k : kGateKeys)
+      if (const auto n = map.get(k, Need::optional); n && std::find(applies.begin(), applies.end(), k) == applies.end())
+        ctx.fail(*n, map.path(k), fmt::format("does not apply to a {} gate (its keys: {})", kKinds[kind],
+                                              faults::yaml::joined(applies)));
     if (g.kind == GateKind::threshold || g.kind == GateKind::compare) {
       map.text("metric", g.metric, Need::required);
       try {
@@ -272,16 +313,20 @@ void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
     map.optional_number("max", g.max);
     map.optional_number("min", g.min);
     if (g.kind == GateKind::threshold && !g.max && !g.min) ctx.fail(list[i], key, "a threshold gate needs max or min");
+    if (g.min && g.max && *g.min > *g.max)
+      ctx.fail(*map.get("min", Need::required), key + ".min",
+               fmt::format("is above max ({}): no value is within [min, max]", faults::number_text(*g.max)));
     if (g.kind == GateKind::compare) {
       map.text("better", g.better, Need::required);
       map.text("worse", g.worse, Need::required);
       for (const auto* name : {&g.better, &g.worse})
         if (!known_controller(*name)) ctx.fail(list[i], key, "controller '" + *name + "' is not in the matrix");
+      if (g.better == g.worse)
+        ctx.fail(*map.get("worse", Need::required), key + ".worse",
+                 "is also better: the gate would compare a controller with itself");
     }
-    g.scope.controllers = names(ctx, map, "controllers");
-    for (const auto& c : g.scope.controllers)
-      if (!known_controller(c)) ctx.fail(list[i], key + ".controllers", "controller '" + c + "' is not in the matrix");
-    g.scope.scenarios = names(ctx, map, "scenarios");
+    g.scope.controllers = scope_names(ctx, map, "controllers", "controller", known_controller);
+    g.scope.scenarios = scope_names(ctx, map, "scenarios", "scenario", known_scenario);
     map.flag("paper_only", g.scope.paper_only, Need::optional);
     map.flag("nominal_only", g.scope.nominal_only, Need::optional);
     spec.gates.push_back(std::move(g));
@@ -316,6 +361,7 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
     top.check_keys({"name", "description", "catalog", "scenarios", "controllers", "sweeps", "seeds", "store_traces",
                     "plant", "paired", "gates", "plugins"});
     top.text("name", spec.name, Need::required);
+    require_no_control_character(ctx, top, "name", spec.name);
     std::string description, catalog_text;
     top.text("description", description, Need::optional);
     top.text("catalog", catalog_text, Need::optional);
@@ -354,6 +400,14 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
   std::sort(plugin_digests.begin(), plugin_digests.end());
   texts.insert(texts.end(), plugin_digests.begin(), plugin_digests.end());
   spec.digest = digest_of(texts);
+  // The cell count before any cell is made: a matrix over the cap is refused, not run out of memory.
+  if (const CellCount n = count_cells(spec); !n.cells || *n.cells > kMaxCells) {
+    const std::string cells = n.cells ? std::to_string(*n.cells) : "more than " + std::to_string(std::numeric_limits<std::size_t>::max());
+    throw faults::ScenarioError(file.string(), std::nullopt, "cells", cells,
+                                fmt::format("{} scenario points (scenarios x their sweep values) x {} seeds x {} controllers "
+                                            "= {} cells, more than the limit of {}; split the matrix or sweep fewer values",
+                                            n.points, n.seeds, n.controllers, cells, kMaxCells));
+  }
   // Two sweeps over one parameter with a common value would give two cells one id (one file); an id
   // must also fit a file name (NAME_MAX 255 bytes) with its longest suffix.
   std::set<std::string> ids;
