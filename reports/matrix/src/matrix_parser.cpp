@@ -37,8 +37,8 @@ using faults::yaml::MapReader;
 
 namespace {
 
-constexpr std::size_t kMaxFileNameBytes = 255;            // NAME_MAX of Linux file systems
-constexpr std::string_view kLongestCellSuffix = ".trace.csv.tmp-4294967295-18446744073709551615";
+/// The longest suffix of a cell's files: its trace, while written under its temporary name.
+const std::string kLongestCellSuffix = ".trace.csv" + std::string(reports::kLongestTemporarySuffix);
 
 std::string read_text(const fs::path& path) { return faults::read_input_file(path); }
 
@@ -415,11 +415,11 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
   for (const Cell& cell : expand(spec)) {
     if (!ids.insert(cell.id).second)
       throw faults::ScenarioError(file.string(), sweeps_at, "sweeps", cell.id, "two sweeps give the same cell; drop the repeated value");
-    if (cell.id.size() + kLongestCellSuffix.size() > kMaxFileNameBytes)
+    if (cell.id.size() + kLongestCellSuffix.size() > reports::kMaxFileNameBytes)
       throw faults::ScenarioError(file.string(), sweeps_at ? sweeps_at : ctx.locate("controllers"), "cell", cell.id,
                                   fmt::format("the cell's file name '{}{}' is longer than the file-system limit of {} bytes; "
                                               "shorten the scenario, controller or parameter names",
-                                              cell.id, kLongestCellSuffix, kMaxFileNameBytes));
+                                              cell.id, kLongestCellSuffix, reports::kMaxFileNameBytes));
   }
   return spec;
 }

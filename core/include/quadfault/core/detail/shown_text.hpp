@@ -1,6 +1,7 @@
 #pragma once
 // How an error message echoes text read from a file or a command line: a 50 MB value must not
-// flood stderr, nor a control character act on the terminal. One rule for every reader (scenario and matrix files, trace CSV, the CLI).
+// flood stderr, nor a control character act on the terminal. One rule for every reader (scenario
+// and matrix files, trace CSV, the CLI).
 // Internal (detail/): the readers' error types use it.
 #include <cstddef>
 #include <string>
