@@ -58,28 +58,7 @@ foreach(case IN LISTS cases)
 endforeach()
 # The pristine trace again.
 file(WRITE ${trace} "${pristine}")
-# A cell file copied under another cell's name (a file the runner cannot have written): exit 2 at
-# its id, nothing written; it was once read as the other cell's result, a duplicate row.
-file(GLOB cell_files ${shard}/cells/*.json)
-list(GET cell_files 0 first_cell)
-list(GET cell_files 1 second_cell)
-file(READ ${second_cell} second_text)
-file(COPY_FILE ${first_cell} ${second_cell})
-get_filename_component(second_id ${second_cell} NAME_WLE)
-set(expected "${second_id}.json: key 'id': value '[^']+': the file of cell ${second_id} records another cell")
-quadfault(2 matrix run ${MATRIX} --catalog ${CATALOG} --out ${shard})
-if(NOT output MATCHES "error: [^\n]*${expected}" OR EXISTS ${shard}/results.md)
-  message(FATAL_ERROR "a cell file under another cell's name: `matrix run` says\n${output}\nexpected '${expected}', nothing written")
-endif()
-quadfault(2 matrix merge ${MATRIX} --catalog ${CATALOG} --out ${WORK}/merged ${shard})
-if(NOT output MATCHES "error: [^\n]*${expected}" OR EXISTS ${WORK}/merged)
-  message(FATAL_ERROR "a cell file under another cell's name: `matrix merge` says\n${output}\nexpected '${expected}', nothing written")
-endif()
-message(STATUS "a cell file under another cell's name: exit 2, ${output}")
-file(WRITE ${second_cell} "${second_text}")
-# A cell file with an outcome the runner does not write, a directory in place of a cell file and a
-# FIFO in place of a trace (whose read once blocked forever): exit 2 naming the file (and the field),
-# nothing written. The pristine files again after each.
+# Both `matrix run` and `matrix merge` on the shard: exit 2 with `expected` in the error, nothing written.
 function(expect_refused what expected)
   quadfault(2 matrix run ${MATRIX} --catalog ${CATALOG} --out ${shard})
   if(NOT output MATCHES "error: [^\n]*${expected}" OR EXISTS ${shard}/results.md)
@@ -91,6 +70,20 @@ function(expect_refused what expected)
   endif()
   message(STATUS "${what}: exit 2, ${output}")
 endfunction()
+# A cell file copied under another cell's name (a file the runner cannot have written): exit 2 at
+# its id, nothing written; it was once read as the other cell's result, a duplicate row.
+file(GLOB cell_files ${shard}/cells/*.json)
+list(GET cell_files 0 first_cell)
+list(GET cell_files 1 second_cell)
+file(READ ${second_cell} second_text)
+file(COPY_FILE ${first_cell} ${second_cell})
+get_filename_component(second_id ${second_cell} NAME_WLE)
+set(expected "${second_id}.json: key 'id': value '[^']+': the file of cell ${second_id} records another cell")
+expect_refused("a cell file under another cell's name" "${expected}")
+file(WRITE ${second_cell} "${second_text}")
+# A cell file with an outcome the runner does not write, a directory in place of a cell file and a
+# FIFO in place of a trace (whose read once blocked forever): exit 2 naming the file (and the field),
+# nothing written. The pristine files again after each.
 string(REPLACE "\"outcome\": \"completed\"" "\"outcome\": \"bogus\"" bogus_text "${second_text}")
 if(bogus_text STREQUAL second_text)
   message(FATAL_ERROR "${second_cell} has no \"outcome\": \"completed\" to replace")
