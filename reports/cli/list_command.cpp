@@ -57,6 +57,7 @@ Action add_list_command(CLI::App& app) {
   cmd->add_option("controller", *controller, "With gains: the controller (default: every registered one)")
       ->check(registered_controller());
   return [what, controller] {
+    if (*what != "gains" && !controller->empty()) throw UsageError("list " + *what + " takes no controller");
     if (*what == "controllers") {
       list_controllers();
     } else if (*what == "gains") {
@@ -65,10 +66,8 @@ Action add_list_command(CLI::App& app) {
       else
         for (const auto& name : core::controller_names()) list_gains(name);
     } else if (*what == "faults") {
-      if (!controller->empty()) throw UsageError("list faults takes no controller");
       list_faults();
     } else {
-      if (!controller->empty()) throw UsageError("list scenarios takes no controller");
       for (const auto& s : faults::load_catalog(default_catalog_dir())) std::cout << s.name << "\t" << s.description << "\n";
     }
     return kExitOk;

@@ -245,6 +245,14 @@ TEST_F(MatrixParser, BadFilesNameFileLineAndKey) {
   EXPECT_NE(message(head + "controllers: [dob]\ngates: [{name: g, kind: threshold, metric: nope, max: 1}]\n").find("gates[0].metric"),
             std::string::npos);
   EXPECT_NE(message("name: t\nscenarios: [nowhere]\ncontrollers: [dob]\n").find("m.yaml:2:"), std::string::npos);
+  // An empty seeds list (leave it out for the scenarios' own seeds) and empty names are refused.
+  EXPECT_NE(message(head + "controllers: [dob]\nseeds: []\n").find("m.yaml:4:8: key 'seeds': value '[]': an empty list"),
+            std::string::npos);
+  EXPECT_NE(message("name: \"\"\nscenarios: [climb-payload]\ncontrollers: [dob]\n").find("m.yaml:1:7: key 'name': value '': an empty name"),
+            std::string::npos);
+  EXPECT_NE(message(head + "controllers: [dob]\ngates: [{name: \"\", kind: no_divergence}]\n")
+                .find("key 'gates[0].name': value '': an empty name"),
+            std::string::npos);
   // A gain out of range is reported at the gain, with its value.
   EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {c1p_per_s: -1}}]\n")
                 .find("m.yaml:3:55: key 'controllers[0].gains.c1p_per_s': value '-1'"),

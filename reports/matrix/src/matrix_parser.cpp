@@ -52,8 +52,10 @@ std::string digest_of(const std::vector<std::string>& texts) {
   return fmt::format("{:016x}", h);
 }
 
-/// A name that reaches junit.xml and the terminal (the matrix's, a gate's): no control character.
-void require_no_control_character(Context& ctx, MapReader& map, std::string_view key, const std::string& text) {
+/// A name that reaches junit.xml and the terminal (the matrix's, a gate's): not empty, no control
+/// character.
+void require_printable_name(Context& ctx, MapReader& map, std::string_view key, const std::string& text) {
+  if (text.empty()) ctx.fail(*map.get(key, Need::required), map.path(key), "an empty name");
   if (std::any_of(text.begin(), text.end(), core::is_control_character))
     ctx.fail(*map.get(key, Need::required), map.path(key),
              "contains a control character (C0 or DEL); names are written to junit.xml and the terminal");
@@ -290,7 +292,7 @@ void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
     map.check_keys(kGateKeys);
     Gate g;
     map.text("name", g.name, Need::required);
-    require_no_control_character(ctx, map, "name", g.name);
+    require_printable_name(ctx, map, "name", g.name);
     if (!seen.insert(g.name).second) ctx.fail(list[i], key + ".name", "gate name used twice");
     int kind = 0;
     map.choice("kind", kind, kKinds, Need::required);
@@ -361,7 +363,7 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
     top.check_keys({"name", "description", "catalog", "scenarios", "controllers", "sweeps", "seeds", "store_traces",
                     "plant", "paired", "gates", "plugins"});
     top.text("name", spec.name, Need::required);
-    require_no_control_character(ctx, top, "name", spec.name);
+    require_printable_name(ctx, top, "name", spec.name);
     std::string description, catalog_text;
     top.text("description", description, Need::optional);
     top.text("catalog", catalog_text, Need::optional);
@@ -378,6 +380,8 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
     read_controllers(ctx, top, spec);
     read_sweeps(ctx, top, spec);
     const YAML::Node seeds = sequence(ctx, top, "seeds", Need::optional);
+    if (top.get("seeds", Need::optional) && seeds.size() == 0)
+      ctx.fail(seeds, "seeds", "an empty list; leave seeds out to fly each scenario with its own seed");
     for (std::size_t i = 0; i < seeds.size(); ++i) {
       const std::string key = fmt::format("seeds[{}]", i);
       spec.seeds.push_back(ctx.integer<std::uint64_t>(seeds[i], key));
