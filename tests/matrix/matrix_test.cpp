@@ -245,6 +245,13 @@ TEST_F(MatrixParser, BadFilesNameFileLineAndKey) {
   EXPECT_NE(message(head + "controllers: [dob]\ngates: [{name: g, kind: threshold, metric: nope, max: 1}]\n").find("gates[0].metric"),
             std::string::npos);
   EXPECT_NE(message("name: t\nscenarios: [nowhere]\ncontrollers: [dob]\n").find("m.yaml:2:"), std::string::npos);
+  // A swept value that breaks another key's rule names that key: climb-payload's payload is at 2 s.
+  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: duration_s, values: [1]}]\n")
+                .find("duration_s = 1 in scenario climb-payload: faults[0].onset_s = 2: is not before the end of the flight"),
+            std::string::npos);
+  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: nosuch, values: [1]}]\n")
+                .find("m.yaml:4:22: key 'sweeps[0].parameter': value 'nosuch': no scenario of the matrix has parameter nosuch"),
+            std::string::npos);
   // An empty seeds list (leave it out for the scenarios' own seeds) and empty names are refused.
   EXPECT_NE(message(head + "controllers: [dob]\nseeds: []\n").find("m.yaml:4:8: key 'seeds': value '[]': an empty list"),
             std::string::npos);

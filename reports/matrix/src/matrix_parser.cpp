@@ -234,14 +234,20 @@ void read_sweeps(Context& ctx, MapReader& top, MatrixSpec& spec) {
         try {
           faults::set_parameter(copy, sweep.parameter, v);
         } catch (const faults::ScenarioError& e) {
-          ctx.fail(list[i], key, fmt::format("{} = {} in scenario {}: {}", sweep.parameter, faults::number_text(v), s.name, e.reason()));
+          // The scenario's key whose rule the value breaks, when it is another one (a fault's onset_s
+          // beyond a swept duration_s).
+          const std::string broken =
+              e.key().empty() || e.key() == sweep.parameter ? "" : fmt::format("{} = {}: ", e.key(), core::shown(e.value()));
+          ctx.fail(list[i], key,
+                   fmt::format("{} = {} in scenario {}: {}{}", sweep.parameter, faults::number_text(v), s.name, broken, e.reason()));
         }
       }
     }
     for (const auto& name : sweep.scenarios)
       if (std::none_of(spec.scenarios.begin(), spec.scenarios.end(), [&](const auto& s) { return s.name == name; }))
         ctx.fail(list[i], key + ".scenarios", "scenario '" + name + "' is not in the matrix");
-    if (applies == 0) ctx.fail(list[i], key + ".parameter", "no scenario of the matrix has parameter " + sweep.parameter);
+    if (applies == 0)
+      ctx.fail(*map.get("parameter", Need::required), key + ".parameter", "no scenario of the matrix has parameter " + sweep.parameter);
     spec.sweeps.push_back(std::move(sweep));
   }
 }
