@@ -8,6 +8,7 @@ add_executable(quadfault
   matrix_flow.cpp
   output_paths.cpp
   paper_command.cpp
+  validators.cpp
 )
 target_compile_definitions(quadfault PRIVATE
   QUADFAULT_CATALOG_DIR="${PROJECT_SOURCE_DIR}/faults/catalog"

@@ -16,6 +16,8 @@ Action add_list_command(CLI::App& app);
 
 /// Checks at parse time (so that run-time registrations count) that a name is a registered controller.
 CLI::Validator registered_controller();
+/// Refuses an empty value (`--seed ""` would otherwise mean "not given").
+CLI::Validator non_empty();
 
 /// The scenario catalog and the paper matrix: P/share/quadfault/... beside an installed binary
 /// P/bin/quadfault, else the source tree's faults/catalog and reports/matrices/paper.yaml.

@@ -133,7 +133,7 @@ Action add_fly_command(CLI::App& app) {
       ->check(registered_controller())
       ->capture_default_str();
   cmd->add_option("-g,--gain", opt->gains, "Gain override KEY=VALUE (repeatable; quadfault list gains CONTROLLER)");
-  cmd->add_option("--seed", opt->seed, "Override the scenario's seed");
+  cmd->add_option("--seed", opt->seed, "Override the scenario's seed")->check(non_empty());
   cmd->add_option("--plant", opt->plant, "bullet (the simulation) or reference (independent RK4)")
       ->check(CLI::IsMember({"bullet", "reference"}))
       ->capture_default_str();

@@ -74,13 +74,4 @@ Action add_list_command(CLI::App& app) {
   };
 }
 
-CLI::Validator registered_controller() {
-  return CLI::Validator(
-      [](std::string& name) -> std::string {
-        if (core::is_registered(name)) return "";
-        return fmt::format("unknown controller '{}' (known: {})", name, fmt::join(core::controller_names(), ", "));
-      },
-      "CONTROLLER", "registered controller");
-}
-
 }  // namespace quadfault::cli

@@ -25,7 +25,8 @@ void add_common(CLI::App* cmd, MatrixOptions& opt) {
   cmd->add_option("matrix", opt.file, "Matrix YAML file")->required()->check(CLI::ExistingFile);
   cmd->add_option("-o,--out", opt.out, "Output folder")->capture_default_str();
   cmd->add_option("--catalog", opt.catalog,
-                  "Scenario catalog folder, instead of the file's `catalog:` (default: the file's, else the built-in faults/catalog)");
+                  "Scenario catalog folder, instead of the file's `catalog:` (default: the file's, else the built-in faults/catalog)")
+      ->check(non_empty());
   cmd->add_option("--plant", opt.plant, "bullet or reference (the fast RK4 plant): instead of the file's `plant:`")
       ->check(CLI::IsMember({"bullet", "reference"}));
 }

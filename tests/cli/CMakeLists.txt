@@ -106,6 +106,15 @@ quadfault_cli_test(fly_out_not_regular 2 "is not a regular file" UNCHANGED ${out
                    fly ${scenario} -o ${out}/a-directory)
 quadfault_cli_test(fly_out_directory_shaped 2 "names a directory" fly ${scenario} -o ${out}/fly_out_directory_shaped-never/)
 quadfault_cli_test(fly_out_empty 2 "--out: 1 required" fly ${scenario} --out=)
+# An empty value is refused, not taken as "not given" (through sh: a CMake list drops empty words).
+foreach(empty_case "seed;fly --seed ''" "catalog;matrix cells ${data}/matrix/holds.yaml --catalog ''")
+  list(GET empty_case 0 option)
+  list(GET empty_case 1 words)
+  add_test(NAME cli_${option}_empty
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;\"$1\" ${words} -o ${out}/${option}_empty-never;sh;$<TARGET_FILE:quadfault>"
+                   -DEXPECTED=2 "-DEXPECT_TEXT=--${option}: an empty value" -DEXPECT_NO_PATH=${out}/${option}_empty-never
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endforeach()
 quadfault_cli_test(fly_seed_negative 2 "--seed '-1': expected an integer" fly ${scenario} --seed=-1
                    -o ${out}/fly_seed_negative-never)
 quadfault_cli_test(fly_seed_too_large 2 "--seed '18446744073709551616'" fly ${scenario} --seed 18446744073709551616
