@@ -6,6 +6,7 @@ add_library(quadfault_matrix
   src/cell_result.cpp
   src/cell_runner.cpp
   src/cells.cpp
+  src/elf_check.cpp
   src/gates.cpp
   src/junit.cpp
   src/matrix_parser.cpp

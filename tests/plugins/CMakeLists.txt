@@ -13,13 +13,14 @@ function(quadfault_test_plugin name)
   add_dependencies(${name} quadfault_source_digest)
 endfunction()
 quadfault_test_plugin(pd_plugin ${example}/plugin.cpp ${example}/pd_controller.cpp)
-foreach(broken NO_ENTRY STAMP DUPLICATE FACTORY)
+foreach(broken NO_ENTRY STAMP DUPLICATE FACTORY GAIN_RULE)
   string(TOLOWER ${broken} lower)
   quadfault_test_plugin(broken_${lower} broken_plugin.cpp)
   target_compile_definitions(broken_${lower} PRIVATE BROKEN_${broken})
 endforeach()
-# The plugin cut after its first 4096 bytes, inside its first loadable segment (4776 bytes at 0 in
-# this build): mapped, it killed the process with SIGBUS before the loader checked the segments.
+# The plugin cut after its first 4096 bytes, inside a loadable segment (the first one, 4776 bytes
+# at 0, with GCC 12 and GNU ld): mapped, it killed the process with SIGBUS before the loader
+# checked the segments.
 add_custom_command(OUTPUT ${plugins}/truncated_pd_plugin.so DEPENDS pd_plugin
                    COMMAND sh -c "head -c 4096 \"$1\" > \"$2\"" sh $<TARGET_FILE:pd_plugin> ${plugins}/truncated_pd_plugin.so
                    VERBATIM)
@@ -50,7 +51,7 @@ plugin_cli_test(folder 2 "plugin .*/lib: not a regular file \\(a folder, device 
                 --out ${out}/folder-never)
 plugin_cli_test(not_shared_object 2 "plugin .*holds.yaml: not a shared library" --plugin ${data}/matrix/holds.yaml
                 ${holds} --out ${out}/not_shared_object-never)
-plugin_cli_test(truncated 2 "truncated_pd_plugin.so: truncated or damaged: its loadable segment 0 \\([0-9]+ bytes at byte 0\\) ends past the end of the 4096-byte file"
+plugin_cli_test(truncated 2 "truncated_pd_plugin.so: truncated or damaged: its loadable segment [0-9]+ \\([0-9]+ bytes at byte [0-9]+\\) ends past the end of the 4096-byte file"
                 --plugin ${plugins}/truncated_pd_plugin.so ${holds} --out ${out}/truncated-never)
 # A loaded plugin library is an input: -o on it is refused and the library unchanged.
 add_test(NAME plugin_out_is_the_library
@@ -60,6 +61,14 @@ add_test(NAME plugin_out_is_the_library
 # One path per --plugin: a second word after it is refused, not dropped unread.
 plugin_cli_test(two_words 2 "argument was not expected: .*nowhere.so" --plugin ${plugins}/pd_plugin.so ${plugins}/nowhere.so
                 ${holds} --out ${out}/two_words-never)
+# A plugin's gain rule that throws a plain std::invalid_argument (no field named) is bad input, on
+# the command line and in a matrix: exit 2 with the rule, not an internal error.
+plugin_cli_test(gain_rule_plain 2 "error: --gain k_per_s=3: k_per_s may be anything but 3"
+                --plugin ${plugins}/broken_gain_rule.so fly -c plain-rule -g k_per_s=3 -o ${out}/gain_rule_plain-never)
+file(WRITE ${plugins}/gain-rule.yaml "name: gain-rule\nplugins: [broken_gain_rule.so]\nscenarios: [climb-payload]\ncontrollers: [{name: r, base: plain-rule, gains: {k_per_s: 3}}]\n")
+plugin_cli_test(gain_rule_plain_matrix 2 "gain-rule.yaml:4:[0-9]+: key 'controllers\\[0\\].gains': value '{k_per_s: 3}': k_per_s may be anything but 3"
+                matrix cells ${plugins}/gain-rule.yaml --catalog ${data}/matrix)
+plugin_cli_test(list_faults_with_a_word 2 "list faults takes no controller" list faults xyz)
 plugin_cli_test(no_entry_point 2 "broken_no_entry.so: no entry point quadfault_plugin_entry_v1"
                 --plugin ${plugins}/broken_no_entry.so ${holds} --out ${out}/no_entry_point-never)
 plugin_cli_test(other_build 2 "broken_stamp.so: built against quadfault [0-9.]+ \\(sources 0000000000000000"

@@ -2,15 +2,12 @@
 #include "quadfault/matrix/plugin_loader.hpp"
 
 #include <dlfcn.h>
-#include <elf.h>
 
 #include <algorithm>
-#include <cstdint>
-#include <cstring>
-#include <fstream>
 #include <system_error>
 
 #include "quadfault/matrix/plugin.hpp"
+#include "quadfault/matrix/detail/elf_check.hpp"
 #include "quadfault/matrix/detail/sha256.hpp"
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/core/vehicle_params.hpp"
@@ -26,47 +23,6 @@ std::vector<LoadedPlugin>& loaded() {
 
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& what) {
   throw PluginError("plugin " + file.string() + ": " + what);
-}
-
-/// What makes the file no loadable 64-bit ELF object, empty if nothing: dlopen's message for a
-/// file without the ELF magic varies, and the loader maps a segment past the end of a truncated file,
-/// so that touching it kills the process with SIGBUS instead of failing (ELF-64 Object File Format,
-/// version 1.5: the header, e_phnum program headers at e_phoff, each PT_LOAD segment's p_filesz
-/// bytes at p_offset, e_shnum section headers at e_shoff; checked in this order).
-std::string elf_problem(const std::filesystem::path& file) {
-  std::error_code ec;
-  const std::uintmax_t size_B = std::filesystem::file_size(file, ec);
-  std::ifstream in(file, std::ios::binary);
-  Elf64_Ehdr header{};
-  in.read(reinterpret_cast<char*>(&header), sizeof header);
-  if (ec || !in || std::memcmp(header.e_ident, ELFMAG, SELFMAG) != 0) return "not a shared library (no ELF header)";
-  if (header.e_ident[EI_CLASS] != ELFCLASS64)
-    return "not a 64-bit ELF object (ELF class " + std::to_string(header.e_ident[EI_CLASS]) + ")";
-  if (header.e_phentsize != sizeof(Elf64_Phdr))
-    return "damaged: program headers of " + std::to_string(header.e_phentsize) + " bytes, not " +
-           std::to_string(sizeof(Elf64_Phdr));
-  // [offset, offset + length) lies within the file (written so that no sum can wrap).
-  const auto within = [&](std::uintmax_t offset_B, std::uintmax_t length_B) {
-    return offset_B <= size_B && length_B <= size_B - offset_B;
-  };
-  const auto truncated = [&](const std::string& part, std::uintmax_t offset_B, std::uintmax_t length_B) {
-    return "truncated or damaged: its " + part + " (" + std::to_string(length_B) + " bytes at byte " +
-           std::to_string(offset_B) + ") ends past the end of the " + std::to_string(size_B) + "-byte file";
-  };
-  const std::uintmax_t program_headers_B = std::uintmax_t{header.e_phnum} * sizeof(Elf64_Phdr);
-  if (!within(header.e_phoff, program_headers_B)) return truncated("program header table", header.e_phoff, program_headers_B);
-  in.seekg(static_cast<std::streamoff>(header.e_phoff));
-  for (unsigned i = 0; i < header.e_phnum; ++i) {
-    Elf64_Phdr segment{};
-    in.read(reinterpret_cast<char*>(&segment), sizeof segment);
-    if (!in) return truncated("program header table", header.e_phoff, program_headers_B);
-    if (segment.p_type == PT_LOAD && !within(segment.p_offset, segment.p_filesz))
-      return truncated("loadable segment " + std::to_string(i), segment.p_offset, segment.p_filesz);
-  }
-  const std::uintmax_t section_headers_B = std::uintmax_t{header.e_shnum} * header.e_shentsize;
-  if (header.e_shoff != 0 && !within(header.e_shoff, section_headers_B))
-    return truncated("section header table", header.e_shoff, section_headers_B);
-  return {};
 }
 
 const quadfault_plugin_v1& checked_stamp(const std::filesystem::path& file, void* handle) {
@@ -109,7 +65,7 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
   const std::filesystem::path canonical = std::filesystem::canonical(file, ec);
   for (const LoadedPlugin& p : loaded())
     if (p.file == canonical) return p;
-  if (const std::string problem = elf_problem(canonical); !problem.empty()) fail(file, problem);
+  if (const std::string problem = detail::elf_problem(canonical); !problem.empty()) fail(file, problem);
   // RTLD_NOW: a symbol that does not resolve is an error here, not a crash in flight.
   void* handle = dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (handle == nullptr) {

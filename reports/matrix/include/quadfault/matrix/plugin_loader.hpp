@@ -1,10 +1,10 @@
 #pragma once
 // Loading run-time plugins (quadfault/matrix/plugin.hpp says how to write one). Every failure is a
 // PluginError naming the file and what is wrong: no such file, not a regular file, not a shared
-// library, a truncated one (a segment past the file's end: loading it would crash), one whose
-// symbols do not resolve, no entry point, another quadfault's build stamp, a registration that
-// throws (a name already registered, for instance), a controller whose factory throws with its
-// default gains.
+// library of this build's kind, a truncated one (a loadable segment past the file's end: mapping it
+// would crash), one whose symbols do not resolve, no entry point, another quadfault's build stamp,
+// a registration that throws (a name already registered, for instance), a controller whose factory
+// throws with its default gains.
 // After a PluginError the registry may hold part of that plugin's controllers: stop (the CLI exits 2).
 #include <filesystem>
 #include <stdexcept>
