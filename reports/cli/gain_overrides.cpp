@@ -23,7 +23,7 @@ core::GainSet gains_with_overrides(const std::string& controller, const std::vec
       throw UsageError("--gain " + key + ": value '" + text + "' is not a finite number");
     try {
       gains.set(key, value);
-    } catch (const core::UnknownGain& e) {
+    } catch (const std::invalid_argument& e) {  // core::UnknownGain, or a value set() refuses
       throw UsageError("--gain " + item + ": " + e.what());
     }
     given[key] = item;
@@ -31,13 +31,16 @@ core::GainSet gains_with_overrides(const std::string& controller, const std::vec
   // Validated once every key is set: a rule across two gains does not depend on the order given.
   try {
     gains.validate();
-  } catch (const core::InvalidParameter& e) {
-    const auto it = given.find(e.field());
+  } catch (const std::invalid_argument& e) {
+    // The override of the field the rule names, else all of them (a plugin's gains may throw a
+    // plain invalid_argument, without a field).
+    const auto* invalid = dynamic_cast<const core::InvalidParameter*>(&e);
+    const auto it = invalid ? given.find(invalid->field()) : given.end();
     std::string named;
     if (it != given.end()) named = it->second;
     else
       for (const std::string& item : overrides) named += (named.empty() ? "" : " ") + item;
-    throw UsageError("--gain " + named + ": " + e.what());
+    throw UsageError(named.empty() ? std::string(e.what()) : "--gain " + named + ": " + e.what());
   }
   return gains;
 }

@@ -54,10 +54,12 @@ Action add_list_command(CLI::App& app) {
   cmd->add_option("what", *what, "controllers | gains | faults | scenarios")
       ->check(CLI::IsMember({"controllers", "gains", "faults", "scenarios"}))
       ->capture_default_str();
-  cmd->add_option("controller", *controller, "With gains: the controller (default: every registered one)")
-      ->check(registered_controller());
+  // Checked in the action, after `what`: a name after `list faults` takes no controller, known or not.
+  cmd->add_option("controller", *controller, "With gains: the controller (default: every registered one)");
   return [what, controller] {
     if (*what != "gains" && !controller->empty()) throw UsageError("list " + *what + " takes no controller");
+    if (std::string name = *controller; !name.empty())
+      if (const std::string unknown = registered_controller()(name); !unknown.empty()) throw UsageError(unknown);
     if (*what == "controllers") {
       list_controllers();
     } else if (*what == "gains") {

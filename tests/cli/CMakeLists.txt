@@ -68,8 +68,7 @@ set_tests_properties(cli_merge_missing_shard PROPERTIES FIXTURES_REQUIRED cli_sh
 # The fly command writes its trace: the built-in climb from 1 m to 2 m is 10 s of 1 kHz physics
 # sampled every 20 steps, so the header and 10 / 0.02 + 1 = 501 rows, the first at t = 0 on the
 # start (z = 1), the last at t = 10 with the reference at 2 m and z within its 2 % band (measured
-# 2.0145 m). Each test writes a file of its own, removed first, so an earlier run's file cannot pass.
-file(REMOVE ${out}/fly_writes_trace.csv)
+# 2.0145 m). expect_exit.cmake removes the file before the run, so an earlier run's cannot pass.
 quadfault_cli_test(fly_writes_trace 0 "dob: completed at t = 10.000 s; .*501 samples" FILE ${out}/fly_writes_trace.csv
                    FILE_LINES 502
                    FILE_TEXT "^t_s,ref_x_m,ref_y_m,ref_z_m,x_m,y_m,z_m,[^\n]*,cmd_thrust_N,mocap_age_s\n0,0,0,1,0,0,1,.*\n10,0,0,2,0,0,(1\\.9[6-9]|2\\.0[0-3]|2\\.04,|2,)[^\n]*\n$"

@@ -4,8 +4,9 @@
 #   EXPECT_NO_PATH      a path that must not exist (nothing written);
 #   EXPECT_UNCHANGED    a file, folder or symlink whose contents (a folder: its entries' names and
 #                       bytes; a symlink: its target) must be what they were before the run;
-#   EXPECT_FILE         a file that must exist, with EXPECT_FILE_LINES lines and, when given,
-#                       contents matching EXPECT_FILE_TEXT.
+#   EXPECT_FILE         a file the run must write (removed before it, so an earlier run's cannot
+#                       pass), with EXPECT_FILE_LINES lines and, when given, contents matching
+#                       EXPECT_FILE_TEXT.
 
 # The contents of a file, of every entry below a folder, or a symlink's target, as one SHA-256.
 function(contents_digest path result)
@@ -35,6 +36,9 @@ endfunction()
 
 if(DEFINED EXPECT_UNCHANGED)
   contents_digest("${EXPECT_UNCHANGED}" before)
+endif()
+if(DEFINED EXPECT_FILE)
+  file(REMOVE "${EXPECT_FILE}")
 endif()
 execute_process(COMMAND ${COMMAND} RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT code EQUAL EXPECTED)

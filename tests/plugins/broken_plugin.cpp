@@ -3,7 +3,10 @@
 //   BROKEN_STAMP       the entry point with another build's source digest
 //   BROKEN_DUPLICATE   registers a name the executable already has ("dob")
 //   BROKEN_FACTORY     registers a controller whose factory throws
+//   BROKEN_GAIN_RULE   registers a controller whose gains' own rule throws a plain invalid_argument
 #include <stdexcept>
+
+#include "quadfault/core/fields.hpp"
 
 #include "quadfault/matrix/plugin.hpp"
 
@@ -22,6 +25,17 @@ struct NoGains {
   template <class V>
   void visit(V&) {}
 };
+/// A rule across the gains (here on one) that throws std::invalid_argument, as a plugin may.
+struct RuleGains {
+  double k_per_s = 1.0;
+  template <class V>
+  void visit(V& v) {
+    v.number("k_per_s", k_per_s, quadfault::core::Need::optional, {"1/s", quadfault::core::Range::positive(), "a gain"});
+  }
+  void validate() const {
+    if (k_per_s == 3.0) throw std::invalid_argument("k_per_s may be anything but 3");
+  }
+};
 }  // namespace
 QUADFAULT_PLUGIN() {
 #if defined(BROKEN_DUPLICATE)
@@ -34,6 +48,12 @@ QUADFAULT_PLUGIN() {
                                        [](const NoGains&, const quadfault::core::VehicleParams&)
                                            -> quadfault::core::ControllerPair {
                                          throw std::runtime_error("no vehicle suits this controller");
+                                       });
+#elif defined(BROKEN_GAIN_RULE)
+  quadfault::core::register_controller({"plain-rule", "gains whose rule throws a plain invalid_argument", "none"},
+                                       RuleGains{}, [](const RuleGains&, const quadfault::core::VehicleParams& vehicle) {
+                                         // Its loops are dob's: only the gains' rule is under test.
+                                         return quadfault::core::make_controller("dob", quadfault::core::default_gains("dob"), vehicle);
                                        });
 #endif
 }

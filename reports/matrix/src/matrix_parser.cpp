@@ -145,13 +145,16 @@ ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const st
     }
   }
   // Validated once every gain is set (map order carries no meaning), at the gain the rule names
-  // when the file sets it, else at the gains map.
+  // when the file sets it, else at the gains map (a plugin's gains may throw a plain
+  // invalid_argument, naming no field).
   try {
     resolved.validate();
-  } catch (const core::InvalidParameter& e) {
+  } catch (const std::invalid_argument& e) {
     if (!gains) ctx.fail(node, key, e.what());
     const YAML::Node& map = *gains;
-    if (const YAML::Node at = map[e.field()]; at.IsDefined()) ctx.fail(at, key + ".gains." + e.field(), e.what());
+    if (const auto* invalid = dynamic_cast<const core::InvalidParameter*>(&e))
+      if (const YAML::Node at = map[invalid->field()]; at.IsDefined())
+        ctx.fail(at, key + ".gains." + invalid->field(), e.what());
     ctx.fail(map, key + ".gains", e.what());
   }
   return v;
@@ -280,10 +283,21 @@ std::vector<std::string> scope_names(Context& ctx, MapReader& map, std::string_v
   return out;
 }
 
+/// Every key a gate of some kind reads, in the order of gate_kind_keys.
+const std::vector<std::string>& gate_keys() {
+  static const std::vector<std::string> keys = [] {
+    std::vector<std::string> all;
+    for (const GateKind kind : {GateKind::threshold, GateKind::compare, GateKind::no_divergence, GateKind::no_crash})
+      for (const std::string& k : gate_kind_keys(kind))
+        if (std::find(all.begin(), all.end(), k) == all.end()) all.push_back(k);
+    return all;
+  }();
+  return keys;
+}
+
 void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
   static constexpr std::string_view kKinds[] = {"threshold", "compare", "no_divergence", "no_crash"};
-  static const std::vector<std::string> kGateKeys = {"name", "kind", "metric", "max", "min", "better", "worse",
-                                                     "controllers", "scenarios", "paper_only", "nominal_only"};
+  const std::vector<std::string>& all_keys = gate_keys();
   const YAML::Node list = sequence(ctx, top, "gates", Need::optional);
   std::set<std::string> seen;
   auto known_controller = [&](const std::string& n) {
@@ -295,7 +309,7 @@ void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
   for (std::size_t i = 0; i < list.size(); ++i) {
     const std::string key = fmt::format("gates[{}]", i);
     MapReader map(ctx, list[i], key);
-    map.check_keys(kGateKeys);
+    map.check_keys(all_keys);
     Gate g;
     map.text("name", g.name, Need::required);
     require_printable_name(ctx, map, "name", g.name);
@@ -304,7 +318,7 @@ void read_gates(Context& ctx, MapReader& top, MatrixSpec& spec) {
     map.choice("kind", kind, kKinds, Need::required);
     g.kind = static_cast<GateKind>(kind);
     const std::vector<std::string>& applies = gate_kind_keys(g.kind);
-    for (const std::string& k : kGateKeys)
+    for (const std::string& k : all_keys)
       if (const auto n = map.get(k, Need::optional); n && std::find(applies.begin(), applies.end(), k) == applies.end())
         ctx.fail(*n, map.path(k), fmt::format("does not apply to a {} gate (its keys: {})", kKinds[kind],
                                               faults::yaml::joined(applies)));
