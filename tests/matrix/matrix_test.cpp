@@ -96,6 +96,12 @@ class MatrixParser : public ::testing::Test {
     }
     return "no error";
   }
+  /// Whether parsing yaml fails with an error containing text (the error shown when not).
+  ::testing::AssertionResult says(const std::string& yaml, const std::string& text) {
+    const std::string error = message(yaml);
+    if (error.find(text) != std::string::npos) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << "the error is: " << error << "\nexpected it to contain: " << text;
+  }
   fs::path dir_;
 };
 
@@ -236,82 +242,61 @@ TEST_F(MatrixRun, AFailingCellIsReportedAndIsolated) {
 
 TEST_F(MatrixParser, BadFilesNameFileLineAndKey) {
   const std::string head = "name: t\nscenarios: [climb-payload]\n";
-  EXPECT_NE(message(head + "controllers: [dob]\nbogus: 1\n").find("m.yaml:4:1: key 'bogus'"), std::string::npos);
-  EXPECT_NE(message(head + "controllers: [no-such-law]\n").find("key 'controllers[0]'"), std::string::npos);
-  EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {c9: 1}}]\n").find("key 'controllers[0].gains.c9'"),
-            std::string::npos);
-  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [-1]}]\n").find("sweeps[0]"),
-            std::string::npos);
-  EXPECT_NE(message(head + "controllers: [dob]\ngates: [{name: g, kind: threshold, metric: nope, max: 1}]\n").find("gates[0].metric"),
-            std::string::npos);
-  EXPECT_NE(message("name: t\nscenarios: [nowhere]\ncontrollers: [dob]\n").find("m.yaml:2:"), std::string::npos);
+  EXPECT_TRUE(says(head + "controllers: [dob]\nbogus: 1\n", "m.yaml:4:1: key 'bogus'"));
+  EXPECT_TRUE(says(head + "controllers: [no-such-law]\n", "key 'controllers[0]'"));
+  EXPECT_TRUE(says(head + "controllers: [{name: x, base: dob, gains: {c9: 1}}]\n", "key 'controllers[0].gains.c9'"));
+  EXPECT_TRUE(says(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [-1]}]\n",
+                   "sweeps[0]"));
+  EXPECT_TRUE(says(head + "controllers: [dob]\ngates: [{name: g, kind: threshold, metric: nope, max: 1}]\n",
+                   "gates[0].metric"));
+  EXPECT_TRUE(says("name: t\nscenarios: [nowhere]\ncontrollers: [dob]\n", "m.yaml:2:"));
   // A swept value that breaks another key's rule names that key: climb-payload's payload is at 2 s.
-  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: duration_s, values: [1]}]\n")
-                .find("duration_s = 1 in scenario climb-payload: faults[0].onset_s = 2: is not before the end of the flight"),
-            std::string::npos);
-  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: nosuch, values: [1]}]\n")
-                .find("m.yaml:4:22: key 'sweeps[0].parameter': value 'nosuch': no scenario of the matrix has parameter nosuch"),
-            std::string::npos);
+  EXPECT_TRUE(says(head + "controllers: [dob]\nsweeps: [{parameter: duration_s, values: [1]}]\n",
+                   "duration_s = 1 in scenario climb-payload: faults[0].onset_s = 2: is not before the end of the flight"));
+  EXPECT_TRUE(says(head + "controllers: [dob]\nsweeps: [{parameter: nosuch, values: [1]}]\n",
+                   "m.yaml:4:22: key 'sweeps[0].parameter': value 'nosuch': no scenario of the matrix has parameter nosuch"));
   // An empty seeds list (leave it out for the scenarios' own seeds) and empty names are refused.
-  EXPECT_NE(message(head + "controllers: [dob]\nseeds: []\n").find("m.yaml:4:8: key 'seeds': value '[]': an empty list"),
-            std::string::npos);
-  EXPECT_NE(message("name: \"\"\nscenarios: [climb-payload]\ncontrollers: [dob]\n").find("m.yaml:1:7: key 'name': value '': an empty name"),
-            std::string::npos);
-  EXPECT_NE(message(head + "controllers: [dob]\ngates: [{name: \"\", kind: no_divergence}]\n")
-                .find("key 'gates[0].name': value '': an empty name"),
-            std::string::npos);
+  EXPECT_TRUE(says(head + "controllers: [dob]\nseeds: []\n", "m.yaml:4:8: key 'seeds': value '[]': an empty list"));
+  EXPECT_TRUE(says("name: \"\"\nscenarios: [climb-payload]\ncontrollers: [dob]\n",
+                   "m.yaml:1:7: key 'name': value '': an empty name"));
+  EXPECT_TRUE(says(head + "controllers: [dob]\ngates: [{name: \"\", kind: no_divergence}]\n",
+                   "key 'gates[0].name': value '': an empty name"));
   // A gain out of range is reported at the gain, with its value.
-  EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {c1p_per_s: -1}}]\n")
-                .find("m.yaml:3:55: key 'controllers[0].gains.c1p_per_s': value '-1'"),
-            std::string::npos);
+  EXPECT_TRUE(says(head + "controllers: [{name: x, base: dob, gains: {c1p_per_s: -1}}]\n",
+                   "m.yaml:3:55: key 'controllers[0].gains.c1p_per_s': value '-1'"));
   // Gains are validated once all are set (map order carries no meaning); a rule across two gains is
   // reported at the gain it belongs to when the file sets it, else at the gains map, with both values.
   EXPECT_NO_THROW((void)parse(head + "controllers: [{name: x, base: dob, gains: {min_thrust_N: 25, max_thrust_N: 30}}]\n"));
-  EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {max_thrust_N: 20, min_thrust_N: 25}}]\n")
-                .find("m.yaml:3:58: key 'controllers[0].gains.max_thrust_N': value '20': "
-                      "dob.max_thrust_N = 20: must be > min_thrust_N (25)"),
-            std::string::npos);
-  EXPECT_NE(message(head + "controllers: [{name: x, base: dob, gains: {min_thrust_N: 25}}]\n")
-                .find("m.yaml:3:43: key 'controllers[0].gains': value '{min_thrust_N: 25}': "
-                      "dob.max_thrust_N = 22: must be > min_thrust_N (25)"),
-            std::string::npos);
+  EXPECT_TRUE(says(head + "controllers: [{name: x, base: dob, gains: {max_thrust_N: 20, min_thrust_N: 25}}]\n", "m.yaml:3:58: key 'controllers[0].gains.max_thrust_N': value '20': "
+                      "dob.max_thrust_N = 20: must be > min_thrust_N (25)"));
+  EXPECT_TRUE(says(head + "controllers: [{name: x, base: dob, gains: {min_thrust_N: 25}}]\n", "m.yaml:3:43: key 'controllers[0].gains': value '{min_thrust_N: 25}': "
+                      "dob.max_thrust_N = 22: must be > min_thrust_N (25)"));
   // A gate's scope names only what the matrix has; min <= max; compare needs two controllers; keys
   // the gate's kind does not read are refused, at their value.
   const std::string gate = head + "controllers: [dob, bs]\ngates:\n  - ";
-  EXPECT_NE(message(gate + "{name: g, kind: no_crash, scenarios: [climb-payload, nope]}\n")
-                .find("m.yaml:5:58: key 'gates[0].scenarios[1]': value 'nope': scenario 'nope' is not in the matrix"),
-            std::string::npos);
-  EXPECT_NE(message(gate + "{name: g, kind: no_crash, controllers: [bs, nope]}\n")
-                .find("m.yaml:5:49: key 'gates[0].controllers[1]': value 'nope': controller 'nope' is not in the matrix"),
-            std::string::npos);
-  EXPECT_NE(message(gate + "{name: g, kind: threshold, metric: rmse_m, min: 2, max: 1.5}\n")
-                .find("m.yaml:5:53: key 'gates[0].min': value '2': is above max (1.5)"),
-            std::string::npos);
+  EXPECT_TRUE(says(gate + "{name: g, kind: no_crash, scenarios: [climb-payload, nope]}\n",
+                   "m.yaml:5:58: key 'gates[0].scenarios[1]': value 'nope': scenario 'nope' is not in the matrix"));
+  EXPECT_TRUE(says(gate + "{name: g, kind: no_crash, controllers: [bs, nope]}\n",
+                   "m.yaml:5:49: key 'gates[0].controllers[1]': value 'nope': controller 'nope' is not in the matrix"));
+  EXPECT_TRUE(says(gate + "{name: g, kind: threshold, metric: rmse_m, min: 2, max: 1.5}\n",
+                   "m.yaml:5:53: key 'gates[0].min': value '2': is above max (1.5)"));
   EXPECT_NO_THROW((void)parse(gate + "{name: g, kind: threshold, metric: rmse_m, min: 1.5, max: 1.5}\n"));
-  EXPECT_NE(message(gate + "{name: g, kind: compare, metric: rmse_m, better: bs, worse: bs}\n")
-                .find("m.yaml:5:65: key 'gates[0].worse': value 'bs': is also better"),
-            std::string::npos);
-  EXPECT_NE(message(gate + "{name: g, kind: no_crash, better: dob}\n")
-                .find("m.yaml:5:39: key 'gates[0].better': value 'dob': does not apply to a no_crash gate (its keys: name, kind, "
-                      "controllers, scenarios, paper_only, nominal_only)"),
-            std::string::npos);
-  EXPECT_NE(message(gate + "{name: g, kind: no_divergence, max: 1}\n").find("key 'gates[0].max': value '1': does not apply"),
-            std::string::npos);
-  EXPECT_NE(message(gate + "{name: g, kind: compare, metric: rmse_m, better: dob, worse: bs, controllers: [dob]}\n")
-                .find("key 'gates[0].controllers': value '[dob]': does not apply to a compare gate"),
-            std::string::npos);
-  EXPECT_NE(message(gate + "{name: g, kind: threshold, metric: rmse_m, max: 1, worse: bs}\n")
-                .find("key 'gates[0].worse': value 'bs': does not apply to a threshold gate"),
-            std::string::npos);
+  EXPECT_TRUE(says(gate + "{name: g, kind: compare, metric: rmse_m, better: bs, worse: bs}\n",
+                   "m.yaml:5:65: key 'gates[0].worse': value 'bs': is also better"));
+  EXPECT_TRUE(says(gate + "{name: g, kind: no_crash, better: dob}\n", "m.yaml:5:39: key 'gates[0].better': value 'dob': does not apply to a no_crash gate (its keys: name, kind, "
+                      "controllers, scenarios, paper_only, nominal_only)"));
+  EXPECT_TRUE(says(gate + "{name: g, kind: no_divergence, max: 1}\n", "key 'gates[0].max': value '1': does not apply"));
+  EXPECT_TRUE(says(gate + "{name: g, kind: compare, metric: rmse_m, better: dob, worse: bs, controllers: [dob]}\n",
+                   "key 'gates[0].controllers': value '[dob]': does not apply to a compare gate"));
+  EXPECT_TRUE(says(gate + "{name: g, kind: threshold, metric: rmse_m, max: 1, worse: bs}\n",
+                   "key 'gates[0].worse': value 'bs': does not apply to a threshold gate"));
   // Names that reach junit.xml and the terminal hold no control character; values are shown escaped.
-  EXPECT_NE(message(head + "controllers: [dob]\ngates: [{name: \"g\\e[31m\", kind: no_divergence}]\n")
-                .find("m.yaml:4:16: key 'gates[0].name': value 'g\\x1b[31m': contains a control character"),
-            std::string::npos);
-  EXPECT_NE(message("name: \"t\\x7f\"\nscenarios: [climb-payload]\ncontrollers: [dob]\n")
-                .find("m.yaml:1:7: key 'name': value 't\\x7f': contains a control character"),
-            std::string::npos);
-  EXPECT_NE(message(head + "controllers: [{name: \"d\\tx\", base: dob}]\n").find("key 'controllers[0].name': value 'd\\x09x'"),
-            std::string::npos);
+  EXPECT_TRUE(says(head + "controllers: [dob]\ngates: [{name: \"g\\e[31m\", kind: no_divergence}]\n",
+                   "m.yaml:4:16: key 'gates[0].name': value 'g\\x1b[31m': contains a control character"));
+  EXPECT_TRUE(says("name: \"t\\x7f\"\nscenarios: [climb-payload]\ncontrollers: [dob]\n",
+                   "m.yaml:1:7: key 'name': value 't\\x7f': contains a control character"));
+  EXPECT_TRUE(says(head + "controllers: [{name: \"d\\tx\", base: dob}]\n",
+                   "key 'controllers[0].name': value 'd\\x09x'"));
   // The cell count is capped (matrix::kMaxCells) and counted from its factors, without making the cells.
   const std::string sweep = "sweeps: [{parameter: \"faults[0].mass_kg\", range: {from: 0.001, to: 5, step: 0.001}}]\n";
   const std::string two = "controllers: [dob, bs]\n";
@@ -319,47 +304,35 @@ TEST_F(MatrixParser, BadFilesNameFileLineAndKey) {
   counted.sweeps[0].values.resize(5000);
   counted.seeds.resize(10);
   EXPECT_EQ(qm::count_cells(counted).cells, qm::kMaxCells);
-  EXPECT_NE(message(head + two + sweep + "seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]\n")
-                .find("m.yaml: key 'cells': value '110000': 5000 scenario points (scenarios x their sweep values) x 11 seeds "
-                      "x 2 controllers = 110000 cells, more than the limit of 100000"),
-            std::string::npos);
+  EXPECT_TRUE(says(head + two + sweep + "seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11]\n", "m.yaml: key 'cells': value '110000': 5000 scenario points (scenarios x their sweep values) x 11 seeds "
+                      "x 2 controllers = 110000 cells, more than the limit of 100000"));
   // Repeated seeds or sweep values would give two cells one id.
-  EXPECT_NE(message(head + "controllers: [dob]\nseeds: [1, 1]\n").find("key 'seeds[1]'"), std::string::npos);
-  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [0.1, 0.1]}]\n")
-                .find("key 'sweeps[0].values[1]'"),
-            std::string::npos);
-  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [0.1]},\n"
-                           "  {parameter: \"faults[0].mass_kg\", values: [0.1]}]\n")
-                .find("two sweeps give the same cell"),
-            std::string::npos);
+  EXPECT_TRUE(says(head + "controllers: [dob]\nseeds: [1, 1]\n", "key 'seeds[1]'"));
+  EXPECT_TRUE(says(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [0.1, 0.1]}]\n",
+                   "key 'sweeps[0].values[1]'"));
+  EXPECT_TRUE(says(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", values: [0.1]},\n"
+                           "  {parameter: \"faults[0].mass_kg\", values: [0.1]}]\n", "two sweeps give the same cell"));
 }
 
 TEST_F(MatrixParser, Issue11BadInputIsLocatedAndNothingIsReinterpreted) {
   const std::string head = "name: t\nscenarios: [climb-payload]\n";
   // A count of 1e600 values does not fit any integer: rejected with the count and the limit.
-  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", "
-                           "range: {from: 0.01, to: 1e300, step: 1e-300}}]\n")
-                .find("m.yaml:4:50: key 'sweeps[0].range'"),
-            std::string::npos);
-  EXPECT_NE(message(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", "
-                           "range: {from: 0.01, to: 1e300, step: 1e-300}}]\n")
-                .find("more than the limit of 10000"),
-            std::string::npos);
+  EXPECT_TRUE(says(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", "
+                           "range: {from: 0.01, to: 1e300, step: 1e-300}}]\n", "m.yaml:4:50: key 'sweeps[0].range'"));
+  EXPECT_TRUE(says(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", "
+                           "range: {from: 0.01, to: 1e300, step: 1e-300}}]\n", "more than the limit of 10000"));
   // Subnormal bounds are numbers like any other (they once threw from std::stod: exit 3).
   const qm::MatrixSpec subnormal = parse(head + "controllers: [dob]\nsweeps: [{parameter: \"faults[0].mass_kg\", "
                                                "range: {from: 5e-321, to: 1e-320, step: 5e-321}}]\n");
   ASSERT_EQ(subnormal.sweeps.at(0).values.size(), 2u);
   EXPECT_EQ(subnormal.sweeps[0].values[0], 5e-321);
   // Controller names follow the scenario names' rule: never empty, file-name safe, bounded.
-  EXPECT_NE(message(head + "controllers: [{name: '', base: dob}]\n").find("m.yaml:3:22: key 'controllers[0].name'"),
-            std::string::npos);
-  EXPECT_NE(message(head + "controllers: [{name: " + std::string(65, 'x') + ", base: dob}]\n").find("longer than 64"),
-            std::string::npos);
+  EXPECT_TRUE(says(head + "controllers: [{name: '', base: dob}]\n", "m.yaml:3:22: key 'controllers[0].name'"));
+  EXPECT_TRUE(says(head + "controllers: [{name: " + std::string(65, 'x') + ", base: dob}]\n", "longer than 64"));
   // A second YAML document is rejected at its line.
-  EXPECT_NE(message(head + "controllers: [dob]\n---\nname: other\n").find("m.yaml:5:1: "), std::string::npos);
+  EXPECT_TRUE(says(head + "controllers: [dob]\n---\nname: other\n", "m.yaml:5:1: "));
   // A missing catalog is reported at the matrix's catalog key.
-  EXPECT_NE(message("name: t\ncatalog: nowhere\nscenarios: all\ncontrollers: [dob]\n").find("m.yaml:2:10: key 'catalog'"),
-            std::string::npos);
+  EXPECT_TRUE(says("name: t\ncatalog: nowhere\nscenarios: all\ncontrollers: [dob]\n", "m.yaml:2:10: key 'catalog'"));
   // A value is echoed at most kMaxShownBytes long, however long it is.
   const std::string huge = message(head + "controllers: [dob]\nbogus: " + std::string(100000, 'v') + "\n");
   EXPECT_NE(huge.find("key 'bogus'"), std::string::npos);
