@@ -6,6 +6,7 @@
 #include "exit_codes.hpp"
 #include "matrix_flow.hpp"
 #include "output_paths.hpp"
+#include "quadfault/matrix/aggregate.hpp"
 #include "quadfault/matrix/matrix_parser.hpp"
 #include "quadfault/matrix/merge.hpp"
 #include "quadfault/matrix/progress.hpp"
@@ -77,6 +78,7 @@ int merge(const MatrixOptions& opt) {
     return merge_error(e);
   }
   const matrix::OutputLock lock = lock_output(opt.out, inputs);
+  matrix::check_outputs_writable(opt.out);
   matrix::remove_temporary_files(opt.out);
   try {
     matrix::merge_shards(spec, cells, dirs, opt.out);

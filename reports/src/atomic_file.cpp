@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -33,6 +34,21 @@ int write_and_sync(int fd, std::string_view contents) {
     left -= static_cast<std::size_t>(written);
   }
   return ::fsync(fd) == 0 ? 0 : errno;
+}
+
+/// Why commit_file could not rename a file over `path` (absolute), which exists: rename(2) cannot
+/// replace a folder, nor, in a sticky folder (/tmp), another user's file unless this process owns
+/// the folder or is root (CAP_FOWNER). nullopt when nothing is there or it can be replaced.
+std::optional<std::string> why_irreplaceable(const std::filesystem::path& path) {
+  struct stat target {};
+  if (::lstat(path.c_str(), &target) != 0) return std::nullopt;
+  if (S_ISDIR(target.st_mode)) return fmt::format("'{}' is a folder, where a file is to be written", path.string());
+  struct stat dir {};
+  if (::stat(path.parent_path().c_str(), &dir) != 0 || (dir.st_mode & S_ISVTX) == 0) return std::nullopt;
+  const uid_t me = ::geteuid();
+  if (me == 0 || target.st_uid == me || dir.st_uid == me) return std::nullopt;
+  return fmt::format("cannot replace '{}': it belongs to another user (uid {}) and its folder '{}' is sticky",
+                     path.string(), target.st_uid, path.parent_path().string());
 }
 
 }  // namespace
@@ -74,8 +90,10 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 std::optional<std::string> why_unwritable(const std::filesystem::path& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
-  fs::path dir = fs::absolute(path, ec).parent_path();
+  const fs::path absolute = fs::absolute(path, ec);
   if (ec) return fmt::format("'{}': {}", path.string(), ec.message());
+  if (const auto reason = why_irreplaceable(absolute)) return reason;
+  fs::path dir = absolute.parent_path();
   // status() takes a path through a missing folder or through a file for not found (ENOENT, ENOTDIR).
   fs::file_status status = fs::status(dir, ec);
   while (!fs::exists(status) && dir.has_relative_path()) {

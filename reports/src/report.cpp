@@ -13,13 +13,22 @@
 namespace quadfault::reports {
 namespace {
 
+// The report's fixed names, relative to its folder (the pages and plots are named by the scenarios).
+constexpr std::string_view kSummaryMd = "summary.md", kSummaryCsv = "summary.csv", kClaimsCsv = "claims.csv",
+                           kReportJson = "report.json", kIndexMd = "index.md";
+constexpr std::string_view kFixedFiles[] = {kSummaryMd, kSummaryCsv, kClaimsCsv, kReportJson, kIndexMd};
+constexpr std::string_view kScenariosDir = "scenarios", kPlotsDir = "plots";
+
+std::string in_folder(std::string_view folder, const std::string& name) { return std::string(folder) + "/" + name; }
+std::string page_name(const std::string& scenario_id) { return in_folder(kScenariosDir, scenario_id + ".md"); }
+
 /// Writes files relative to one directory and remembers their names.
 class ReportWriter {
  public:
   explicit ReportWriter(std::filesystem::path dir) : dir_(std::move(dir)) {}
-  void write(const std::string& name, std::string_view contents) {
+  void write(std::string_view name, std::string_view contents) {
     write_file_atomically(dir_ / name, contents);
-    files_.push_back(name);
+    files_.emplace_back(name);
   }
   void record(const std::string& name) { files_.push_back(name); }
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
@@ -46,15 +55,15 @@ struct PlottedScenario {
 PlottedScenario plot_scenario(const ScenarioReportInput& scenario, const std::string& gnuplot,
                               const std::filesystem::path& plot_dir) {
   PlottedScenario out;
-  out.files.page = "scenarios/" + scenario.id + ".md";
+  out.files.page = page_name(scenario.id);
   const ScenarioPlots plots = write_scenario_plots(scenario, plot_dir, gnuplot);
-  out.written.push_back("plots/" + scenario.id + ".dat");
+  out.written.push_back(in_folder(kPlotsDir, scenario.id + ".dat"));
   for (const std::string& stem : {scenario.id + "_response", scenario.id + "_observer"}) {
-    if (std::filesystem::exists(plot_dir / (stem + ".gp"))) out.written.push_back("plots/" + stem + ".gp");
+    if (std::filesystem::exists(plot_dir / (stem + ".gp"))) out.written.push_back(in_folder(kPlotsDir, stem + ".gp"));
   }
   for (const std::string& image : plots.images) {
-    out.files.images.push_back("plots/" + image);
-    out.written.push_back("plots/" + image);
+    out.files.images.push_back(in_folder(kPlotsDir, image));
+    out.written.push_back(in_folder(kPlotsDir, image));
   }
   out.files.notes = plots.notes;
   out.failed = plots.gnuplot_failed;
@@ -81,14 +90,14 @@ ReportResult write_report(const std::vector<ScenarioReportInput>& scenarios, con
   std::vector<PlottedScenario> plotted(scenarios.size());
   if (!unavailable) {
     parallel_for(scenarios.size(), options.threads, [&](std::size_t i) {
-      plotted[i] = plot_scenario(scenarios[i], options.gnuplot_executable, writer.dir() / "plots");
+      plotted[i] = plot_scenario(scenarios[i], options.gnuplot_executable, writer.dir() / kPlotsDir);
     });
   }
   std::vector<ScenarioFiles> files;
   bool plot_failed = false;
   for (std::size_t i = 0; i < scenarios.size(); ++i) {
     if (unavailable) {
-      files.push_back({.page = "scenarios/" + scenarios[i].id + ".md", .images = {}, .notes = {"no plots: " + *unavailable}});
+      files.push_back({.page = page_name(scenarios[i].id), .images = {}, .notes = {"no plots: " + *unavailable}});
       continue;
     }
     for (const std::string& name : plotted[i].written) writer.record(name);
@@ -105,14 +114,22 @@ ReportResult write_report(const std::vector<ScenarioReportInput>& scenarios, con
   result.summary_markdown = to_markdown(summary_markdown_table(result.scenarios));
   for (std::size_t i = 0; i < scenarios.size(); ++i)
     writer.write(files[i].page, detail::scenario_page(result.scenarios[i], files[i]));
-  writer.write("summary.md", result.summary_markdown);
-  writer.write("summary.csv", to_csv(summary_csv_table(result.scenarios)));
-  writer.write("claims.csv", to_csv(claims_csv_table(result.scenarios)));
-  writer.write("report.json",
+  writer.write(kSummaryMd, result.summary_markdown);
+  writer.write(kSummaryCsv, to_csv(summary_csv_table(result.scenarios)));
+  writer.write(kClaimsCsv, to_csv(claims_csv_table(result.scenarios)));
+  writer.write(kReportJson,
                report_json(options.title, result.scenarios, files, result.plots_drawn, result.plot_note).dump(2) + "\n");
-  writer.write("index.md", detail::index_page({options.title, result.scenarios, result.plot_note}));
+  writer.write(kIndexMd, detail::index_page({options.title, result.scenarios, result.plot_note}));
   result.files = writer.sorted_files();
   return result;
+}
+
+std::optional<std::string> why_report_unwritable(const std::filesystem::path& dir) {
+  for (const std::string_view name : kFixedFiles)
+    if (auto reason = why_unwritable(dir / name)) return reason;
+  for (const std::string_view folder : {kScenariosDir, kPlotsDir})
+    if (auto reason = why_unwritable(dir / folder / "page.md")) return reason;
+  return std::nullopt;
 }
 
 }  // namespace quadfault::reports

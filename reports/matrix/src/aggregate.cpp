@@ -11,6 +11,7 @@
 #include "quadfault/matrix/detail/junit.hpp"
 #include "quadfault/matrix/detail/ranking.hpp"
 #include "quadfault/matrix/detail/robustness.hpp"
+#include "quadfault/matrix/output_lock.hpp"
 #include "quadfault/matrix/runner.hpp"
 #include "quadfault/reports/atomic_file.hpp"
 #include "quadfault/reports/detail/gnuplot.hpp"
@@ -22,6 +23,32 @@
 namespace quadfault::matrix {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// The fixed names under OUT (the robustness curves' files are named by their sweeps); every one is
+// checked before flying (check_outputs_writable).
+constexpr std::string_view kResultsCsv = "results.csv", kResultsMd = "results.md", kResultsJson = "results.json",
+                           kSummaryMd = "summary.md", kSummaryCsv = "summary.csv", kClaimsMd = "claims.md",
+                           kClaimsCsv = "claims.csv", kGatesMd = "gates.md", kJunitXml = "junit.xml",
+                           kRankingMd = "ranking.md", kRankingCsv = "ranking.csv", kIndexMd = "index.md";
+constexpr std::string_view kFixedFiles[] = {kResultsCsv, kResultsMd, kResultsJson, kSummaryMd, kSummaryCsv, kClaimsMd,
+                                            kClaimsCsv,  kGatesMd,   kJunitXml,    kRankingMd, kRankingCsv, kIndexMd};
+constexpr std::string_view kRobustnessDir = "robustness", kBreakingPointsMd = "breaking_points.md",
+                           kBreakingPointsCsv = "breaking_points.csv", kReportDir = "report";
+
+}  // namespace
+
+void check_outputs_writable(const fs::path& out_dir) {
+  std::optional<std::string> reason;
+  for (const std::string_view name : kFixedFiles)
+    if (!reason) reason = reports::why_unwritable(out_dir / name);
+  for (const std::string_view name : {kBreakingPointsMd, kBreakingPointsCsv})
+    if (!reason) reason = reports::why_unwritable(out_dir / kRobustnessDir / name);
+  if (!reason) reason = reports::why_report_unwritable(out_dir / kReportDir);
+  if (!reason) reason = why_tracking_unwritable(out_dir);
+  if (reason) throw OutputUnusable(fmt::format("the output folder '{}': {}", out_dir.string(), *reason));
+}
 
 std::vector<CellResult> read_cell_results(const MatrixSpec& spec, const std::vector<Cell>& cells,
                                           const fs::path& out_dir) {
@@ -169,7 +196,7 @@ std::string paper_report(const MatrixSpec& spec, const std::vector<CellResult>& 
   }
   if (inputs.empty()) return "";
   reports::ReportOptions options;
-  options.output_dir = out_dir / "report";
+  options.output_dir = out_dir / kReportDir;
   options.title = "quadfault matrix " + spec.name + ": comparison against the paper";
   options.threads = threads;
   const reports::ReportResult report = reports::write_report(inputs, options);
@@ -215,15 +242,15 @@ std::pair<std::string, std::string> curve_plot(const MatrixSpec& spec, const Rob
 std::string write_curve(const MatrixSpec& spec, const RobustnessCurve& curve, const std::vector<CellResult>& results,
                         const fs::path& out_dir, const std::optional<std::string>& no_gnuplot) {
   const std::string stem = file_safe(curve.scenario + "~" + curve.parameter);
-  reports::write_file_atomically(out_dir / "robustness" / (stem + ".csv"), reports::to_csv(curve.table));
-  reports::write_file_atomically(out_dir / "robustness" / (stem + ".md"),
+  reports::write_file_atomically(out_dir / kRobustnessDir / (stem + ".csv"), reports::to_csv(curve.table));
+  reports::write_file_atomically(out_dir / kRobustnessDir / (stem + ".md"),
                                  fmt::format("# {}: {} sweep\n\n", curve.scenario, curve.parameter) +
                                      reports::to_markdown(curve.table));
   if (no_gnuplot) return " (no plot: " + *no_gnuplot + ")";
   const auto [data, body] = curve_plot(spec, curve, results, stem + ".dat");
-  reports::write_file_atomically(out_dir / "robustness" / (stem + ".dat"), data);
+  reports::write_file_atomically(out_dir / kRobustnessDir / (stem + ".dat"), data);
   std::vector<std::string> images;
-  const auto failure = reports::draw_svg_png(out_dir / "robustness", stem, body, "gnuplot", images);
+  const auto failure = reports::draw_svg_png(out_dir / kRobustnessDir, stem, body, "gnuplot", images);
   return failure ? " (no plot: " + *failure + ")" : fmt::format(" ([plot](robustness/{}.svg))", stem);
 }
 
@@ -250,8 +277,8 @@ std::string robustness_outputs(const MatrixSpec& spec, const std::vector<CellRes
   }
   if (!breaking.rows.empty()) {
     const std::string md = reports::to_markdown(breaking);
-    reports::write_file_atomically(out_dir / "robustness" / "breaking_points.md", "# Breaking points\n\n" + md);
-    reports::write_file_atomically(out_dir / "robustness" / "breaking_points.csv", reports::to_csv(breaking));
+    reports::write_file_atomically(out_dir / kRobustnessDir / kBreakingPointsMd, "# Breaking points\n\n" + md);
+    reports::write_file_atomically(out_dir / kRobustnessDir / kBreakingPointsCsv, reports::to_csv(breaking));
     index = "- [Breaking points](robustness/breaking_points.md)\n" + index;
   }
   return index;
@@ -262,30 +289,30 @@ std::string robustness_outputs(const MatrixSpec& spec, const std::vector<CellRes
 AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& cells,
                                const std::vector<CellResult>& results, const fs::path& out_dir, int threads) {
   AggregateSummary summary;
-  reports::write_file_atomically(out_dir / "results.csv", reports::to_csv(results_csv(results)));
-  reports::write_file_atomically(out_dir / "results.md", "# " + spec.name + ": every cell\n\n" +
+  reports::write_file_atomically(out_dir / kResultsCsv, reports::to_csv(results_csv(results)));
+  reports::write_file_atomically(out_dir / kResultsMd, "# " + spec.name + ": every cell\n\n" +
                                                              reports::to_markdown(results_markdown(results)));
-  reports::write_file_atomically(out_dir / "results.json", results_json(spec, results));
+  reports::write_file_atomically(out_dir / kResultsJson, results_json(spec, results));
 
   const auto comparisons = paper_comparisons(spec, results);
   summary.summary_markdown = reports::to_markdown(reports::summary_markdown_table(comparisons));
-  reports::write_file_atomically(out_dir / "summary.md", "# " + spec.name + ": summary against the paper\n\n" +
+  reports::write_file_atomically(out_dir / kSummaryMd, "# " + spec.name + ": summary against the paper\n\n" +
                                                              summary.summary_markdown);
-  reports::write_file_atomically(out_dir / "summary.csv", reports::to_csv(reports::summary_csv_table(comparisons)));
-  reports::write_file_atomically(out_dir / "claims.md", "# " + spec.name + ": the paper's claims\n\n" +
+  reports::write_file_atomically(out_dir / kSummaryCsv, reports::to_csv(reports::summary_csv_table(comparisons)));
+  reports::write_file_atomically(out_dir / kClaimsMd, "# " + spec.name + ": the paper's claims\n\n" +
                                                             reports::to_markdown(reports::claims_markdown_table(comparisons)));
-  reports::write_file_atomically(out_dir / "claims.csv", reports::to_csv(reports::claims_csv_table(comparisons)));
+  reports::write_file_atomically(out_dir / kClaimsCsv, reports::to_csv(reports::claims_csv_table(comparisons)));
 
   summary.gates = evaluate_gates(spec, results);
   for (const auto& g : summary.gates) summary.all_gates_hold = summary.all_gates_hold && g.holds;
-  reports::write_file_atomically(out_dir / "gates.md", "# " + spec.name + ": gates\n\n" + gates_markdown(summary.gates));
-  reports::write_file_atomically(out_dir / "junit.xml", junit_xml(spec.name, summary.gates, results));
+  reports::write_file_atomically(out_dir / kGatesMd, "# " + spec.name + ": gates\n\n" + gates_markdown(summary.gates));
+  reports::write_file_atomically(out_dir / kJunitXml, junit_xml(spec.name, summary.gates, results));
   const std::string robustness_index = robustness_outputs(spec, results, out_dir, threads);
   const std::string report_index = paper_report(spec, results, out_dir, threads);
   const std::vector<Ranking> rankings = rank_controllers(cells, results);
-  reports::write_file_atomically(out_dir / "ranking.md", "# " + spec.name + ": controllers ranked per metric and fault family\n\n" +
+  reports::write_file_atomically(out_dir / kRankingMd, "# " + spec.name + ": controllers ranked per metric and fault family\n\n" +
                                                              ranking_markdown(rankings));
-  reports::write_file_atomically(out_dir / "ranking.csv", reports::to_csv(ranking_csv(rankings)));
+  reports::write_file_atomically(out_dir / kRankingCsv, reports::to_csv(ranking_csv(rankings)));
   const std::string tracking_index = write_tracking_outputs(spec, results, out_dir, threads);
 
   std::string index = fmt::format("# Fault matrix {}\n\n{} cells ({} scenarios, {} controllers). Gates: {}.\n\n",
@@ -297,7 +324,7 @@ AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& 
            report_index;
   if (!robustness_index.empty()) index += "\n## Robustness curves\n\n" + robustness_index;
   if (!tracking_index.empty()) index += "\n## Tracking\n\n" + tracking_index;
-  reports::write_file_atomically(out_dir / "index.md", index);
+  reports::write_file_atomically(out_dir / kIndexMd, index);
   return summary;
 }
 

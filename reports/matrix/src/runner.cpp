@@ -206,6 +206,9 @@ RunCounts run_cells(const MatrixSpec& spec, const std::vector<Cell>& cells, cons
   // do not depend on the order in which cells are flown).
   std::stable_sort(pending.begin(), pending.end(),
                    [](const Cell* a, const Cell* b) { return a->flown.duration_s > b->flown.duration_s; });
+  if (options.shard)
+    if (const auto reason = reports::why_unwritable(options.out_dir / shard_manifest_name(*options.shard)))
+      throw OutputUnusable(fmt::format("the shard's manifest: {}", *reason));
   create_cells_dir(options.out_dir);
   remove_temporary_files(options.out_dir);
   Progress progress(pending.size(), options.progress_bar);

@@ -23,6 +23,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The fixed names under OUT (the path plots are named by their study points).
+constexpr std::string_view kTrackingDir = "tracking", kCellsCsv = "cells.csv", kCellsMd = "cells.md",
+                           kSeedsCsv = "seeds.csv", kSeedsMd = "seeds.md";
+
 /// The study point of a cell: its variant id without the seed.
 std::string point_of(const CellResult& r) {
   std::string point = r.scenario;
@@ -122,7 +126,7 @@ std::optional<double> onset_of(const MatrixSpec& spec, const std::string& scenar
 /// path, altitude, |d| against time. Returns its index line.
 std::string path_plot(const MatrixSpec& spec, const std::string& variant, const std::vector<const CellResult*>& runs,
                       const fs::path& out_dir) {
-  const fs::path dir = out_dir / "tracking";
+  const fs::path dir = out_dir / kTrackingDir;
   const std::string stem = file_safe(variant);
   std::string data, xy, z, err;
   int block = 0;
@@ -209,19 +213,25 @@ SeedAggregate aggregate_seeds(std::vector<double> values) {
 std::string write_tracking_outputs(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir,
                                    int threads) {
   if (std::none_of(results.begin(), results.end(), [](const CellResult& r) { return r.tracking.has_value(); })) return "";
-  const fs::path dir = out_dir / "tracking";
-  reports::write_file_atomically(dir / "cells.csv", reports::to_csv(cells_table(results, false)));
-  reports::write_file_atomically(dir / "cells.md", "# " + spec.name + ": tracking metrics of every cell\n\n" +
+  const fs::path dir = out_dir / kTrackingDir;
+  reports::write_file_atomically(dir / kCellsCsv, reports::to_csv(cells_table(results, false)));
+  reports::write_file_atomically(dir / kCellsMd, "# " + spec.name + ": tracking metrics of every cell\n\n" +
                                                        reports::to_markdown(cells_table(results, true)));
-  reports::write_file_atomically(dir / "seeds.csv", reports::to_csv(seeds_table(spec, results, false)));
+  reports::write_file_atomically(dir / kSeedsCsv, reports::to_csv(seeds_table(spec, results, false)));
   reports::write_file_atomically(
-      dir / "seeds.md", "# " + spec.name + ": across seeds\n\nRMSE 3D and fault-induced RMSE (m) of completed flights: "
+      dir / kSeedsMd, "# " + spec.name + ": across seeds\n\nRMSE 3D and fault-induced RMSE (m) of completed flights: "
                         "mean, population standard deviation, worst, CVaR 0.5 (mean of the worst half, rounded up); "
                         "failure rate: share of the seeds that diverged or left the safety tube.\n\n" +
                             reports::to_markdown(seeds_table(spec, results, true)));
   return "- [Tracking metrics of every cell](tracking/cells.md) ([CSV](tracking/cells.csv))\n"
          "- [Tracking across seeds](tracking/seeds.md) ([CSV](tracking/seeds.csv))\n" +
          path_plots(spec, results, out_dir, threads);
+}
+
+std::optional<std::string> why_tracking_unwritable(const fs::path& out_dir) {
+  for (const std::string_view name : {kCellsCsv, kCellsMd, kSeedsCsv, kSeedsMd})
+    if (auto reason = reports::why_unwritable(out_dir / kTrackingDir / name)) return reason;
+  return std::nullopt;
 }
 
 }  // namespace quadfault::matrix

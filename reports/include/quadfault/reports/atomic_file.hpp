@@ -22,8 +22,9 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 [[nodiscard]] std::filesystem::path temporary_path_for(const std::filesystem::path& path);
 
 /// Why write_file_atomically(path, ...) could not create its file, found before anything is written:
-/// the nearest existing folder on the way to `path` is not a folder, or this process cannot create a
-/// file in it (tried with a temporary file, removed at once). nullopt when it can.
+/// a folder stands at `path`, or another user's file that a sticky folder keeps this process from
+/// replacing; the nearest existing folder on the way to `path` is not a folder, or this process
+/// cannot create a file in it (tried with a temporary file, removed at once). nullopt when it can.
 [[nodiscard]] std::optional<std::string> why_unwritable(const std::filesystem::path& path);
 
 /// NAME_MAX of Linux file systems: the longest file name, in bytes.

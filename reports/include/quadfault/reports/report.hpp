@@ -11,6 +11,7 @@
 // Every file is written atomically; the bytes depend only on the input (fixed formatting, input
 // order). Files of earlier runs that this run does not write are left alone.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,5 +42,10 @@ struct ReportResult {
 /// are written and index.md says why there are no plots. File system errors throw
 /// std::runtime_error naming the path.
 ReportResult write_report(const std::vector<ScenarioReportInput>& scenarios, const ReportOptions& options);
+
+/// Why write_report could not write into `dir`, found before anything is written (a folder where
+/// one of its fixed files goes, a file where scenarios/ or plots/ goes, a folder this process
+/// cannot write; reports::why_unwritable for each). nullopt when it can.
+[[nodiscard]] std::optional<std::string> why_report_unwritable(const std::filesystem::path& dir);
 
 }  // namespace quadfault::reports

@@ -53,8 +53,9 @@ class CorruptCellFile : public std::runtime_error {
 /// Runs the selected cells; writes OUT/cells/<id>.json (and <id>.trace.csv when the matrix stores
 /// traces) and, for a shard, OUT/shard-K-of-N.json listing its cell ids. Every finished cell it
 /// would skip is read first (read_finished_cell), so a corrupt one stops the run before anything is
-/// flown or written. Throws CorruptCellFile for such a cell, std::runtime_error if an output cannot
-/// be written (cells that fail to fly do not throw).
+/// flown or written. Throws CorruptCellFile for such a cell, OutputUnusable when the cells folder
+/// or a shard's manifest could not be written (found before flying), std::runtime_error if an
+/// output cannot be written all the same (cells that fail to fly do not throw).
 RunCounts run_cells(const MatrixSpec& spec, const std::vector<Cell>& cells, const RunOptions& options);
 
 /// Directory of the cell files, and the files of one cell.

@@ -10,6 +10,7 @@
 //                           fault onset (first seed of each study point; needs stored traces).
 // Internal (detail/): the matrix's outputs (aggregate.cpp).
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,5 +35,9 @@ struct SeedAggregate {
 /// returns the index lines (empty when no cell has tracking metrics).
 [[nodiscard]] std::string write_tracking_outputs(const MatrixSpec& spec, const std::vector<CellResult>& results,
                                                  const std::filesystem::path& out_dir, int threads);
+
+/// Why write_tracking_outputs could not write its fixed files under out_dir (reports::why_unwritable
+/// for each), found before anything is flown; nullopt when it can.
+[[nodiscard]] std::optional<std::string> why_tracking_unwritable(const std::filesystem::path& out_dir);
 
 }  // namespace quadfault::matrix
