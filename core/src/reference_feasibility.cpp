@@ -29,6 +29,11 @@ ReferenceDemand reference_demand(const ReferenceTrajectory& ref, double from_s, 
       d.min_thrust_acc_z_mps2 = thrust_acc.z();
       d.min_thrust_acc_z_at_s = t_s;
     }
+    const double distance_m = r.pos_W_m.stableNorm();  // no overflow of the squares for a far reference
+    if (distance_m > d.peak_distance_m) {
+      d.peak_distance_m = distance_m;
+      d.peak_distance_at_s = t_s;
+    }
   }
   return d;
 }

@@ -39,8 +39,10 @@ void MetricSpec::validate(double duration_s) const {
   if (step_m.has_value() == step_mps.has_value())
     throw InvalidParameter("step_m", step_m ? number_text(*step_m) : "",
                            "give exactly one of step_m (judge position) and step_mps (judge velocity)");
-  if (step_m) require_positive("step_m", *step_m);
-  if (step_mps) require_positive("step_mps", *step_mps);
+  // 1 mm (1 mm/s): a smaller step is below what motion capture resolves, and the errors in % of it
+  // overflow; 1000 m (100 m/s): the distance (speed) beyond which a flight counts as diverged.
+  if (step_m) require_in_range("step_m", *step_m, 1e-3, 1e3);
+  if (step_mps) require_in_range("step_mps", *step_mps, 1e-3, 1e2);
   validate_time("window_from_s", window_from_s, duration_s);
   validate_time("window_to_s", window_to_s, duration_s);
   validate_window_order({}, window_from_s, window_to_s);

@@ -35,14 +35,14 @@ void validate_reference(const ReferenceSpec& reference, double duration_s) {
   struct Check {
     double duration_s;
     void operator()(const StepReferenceSpec& r) const {
-      require_finite("start_W_m", r.start_W_m);
-      require_finite("target_W_m", r.target_W_m);
+      require_within_reach("start_W_m", r.start_W_m);
+      require_within_reach("target_W_m", r.target_W_m);
       validate_time("time_s", r.time_s, duration_s);
       require_finite("yaw_rad", r.yaw_rad);
     }
     void operator()(const RampReferenceSpec& r) const {
-      require_finite("start_W_m", r.start_W_m);
-      require_finite("target_W_m", r.target_W_m);
+      require_within_reach("start_W_m", r.start_W_m);
+      require_within_reach("target_W_m", r.target_W_m);
       if (!((r.target_W_m - r.start_W_m).norm() > 0.0))
         throw InvalidParameter("target_W_m", vector_text(r.target_W_m), "must differ from start_W_m");
       validate_time("start_s", r.start_s, duration_s);
@@ -50,13 +50,13 @@ void validate_reference(const ReferenceSpec& reference, double duration_s) {
       require_finite("yaw_rad", r.yaw_rad);
     }
     void operator()(const VelocityReferenceSpec& r) const {
-      require_finite("start_W_m", r.start_W_m);
+      require_within_reach("start_W_m", r.start_W_m);
       require_norm_at_most("velocity_W_mps", r.velocity_W_mps, 20.0);
       validate_time("start_s", r.start_s, duration_s);
       require_finite("yaw_rad", r.yaw_rad);
     }
     void operator()(const HoldReferenceSpec& r) const {
-      require_finite("position_W_m", r.position_W_m);
+      require_within_reach("position_W_m", r.position_W_m);
       require_finite("yaw_rad", r.yaw_rad);
     }
     // Local classes take no member templates: one line per trajectory type.
@@ -92,6 +92,7 @@ std::string scenario_key_of(std::string_view message) {
   if (owner == "InitialState") return "initial." + std::string(field);
   if (owner == "CrashLimits") return "crash." + std::string(field);
   if (owner == "SensorParams") return "sensors." + std::string(field);
+  if (owner == "FlightModel" && field == "duration_s") return "duration_s";
   return "";
 }
 

@@ -35,14 +35,26 @@ void one_positive(std::string_view a_key, const std::optional<double>& a, std::s
   if (b) require_positive(b_key, *b);
 }
 
-/// The demand of ref over the flight against the default limits; throws at speed_key.
-void check_demand(const core::ReferenceTrajectory& ref, double duration_s, std::string_view speed_key,
-                  double speed_value) {
+/// A field and its value as an error names them.
+struct Named {
+  std::string_view key;
+  std::string value;
+};
+
+/// The demand of ref over the flight against the default limits, thrown at its speed field, and its
+/// distance from the origin against reference_reach_m(), thrown at its size field.
+void check_demand(const core::ReferenceTrajectory& ref, double duration_s, const Named& speed, const Named& size) {
   const core::VehicleParams vehicle;
   const core::InputLimits limits;
-  const std::string why = core::infeasibility(core::reference_demand(ref, 0.0, duration_s, vehicle), vehicle, limits);
-  if (!why.empty())
-    throw InvalidParameter(std::string(speed_key), number_text(speed_value), "the trajectory " + why);
+  const core::ReferenceDemand demand = core::reference_demand(ref, 0.0, duration_s, vehicle);
+  const std::string why = core::infeasibility(demand, vehicle, limits);
+  if (!why.empty()) throw InvalidParameter(std::string(speed.key), speed.value, "the trajectory " + why);
+  if (!(demand.peak_distance_m <= reference_reach_m()))
+    throw InvalidParameter(std::string(size.key), size.value,
+                           fmt::format("the trajectory reaches {:.6g} m from the origin at t = {:.6g} s, beyond the {} m "
+                                       "within which a flight must stay (beyond it a flight counts as diverged)",
+                                       demand.peak_distance_m, demand.peak_distance_at_s,
+                                       number_text(reference_reach_m())));
 }
 
 double circle_speed_mps(const CircleReferenceSpec& r) {
@@ -104,26 +116,29 @@ Ptr make_trajectory(const MinSnapReferenceSpec& r) {
 }
 
 void validate_trajectory(const CircleReferenceSpec& r, double duration_s) {
-  require_finite("centre_W_m", r.centre_W_m);
+  require_within_reach("centre_W_m", r.centre_W_m);
   require_positive("radius_m", r.radius_m);
   one_positive("speed_mps", r.speed_mps, "period_s", r.period_s);
   require_finite("phase_rad", r.phase_rad);
   r.validate_start(duration_s);
-  check_demand(*make_trajectory(r), duration_s, r.speed_mps ? "speed_mps" : "period_s",
-               r.speed_mps ? *r.speed_mps : *r.period_s);
+  check_demand(*make_trajectory(r), duration_s,
+               {r.speed_mps ? "speed_mps" : "period_s", number_text(r.speed_mps ? *r.speed_mps : *r.period_s)},
+               {"radius_m", number_text(r.radius_m)});
 }
 
 void validate_trajectory(const Figure8ReferenceSpec& r, double duration_s) {
-  require_finite("centre_W_m", r.centre_W_m);
+  require_within_reach("centre_W_m", r.centre_W_m);
   require_positive("amplitude_m", r.amplitude_m);
   one_positive("peak_speed_mps", r.peak_speed_mps, "period_s", r.period_s);
   r.validate_start(duration_s);
-  check_demand(*make_trajectory(r), duration_s, r.peak_speed_mps ? "peak_speed_mps" : "period_s",
-               r.peak_speed_mps ? *r.peak_speed_mps : *r.period_s);
+  check_demand(*make_trajectory(r), duration_s,
+               {r.peak_speed_mps ? "peak_speed_mps" : "period_s",
+                number_text(r.peak_speed_mps ? *r.peak_speed_mps : *r.period_s)},
+               {"amplitude_m", number_text(r.amplitude_m)});
 }
 
 void validate_trajectory(const LissajousReferenceSpec& r, double duration_s) {
-  require_finite("centre_W_m", r.centre_W_m);
+  require_within_reach("centre_W_m", r.centre_W_m);
   require_finite("amplitude_m", r.amplitude_m);
   for (int i = 0; i < 3; ++i)
     if (r.amplitude_m[i] < 0.0)
@@ -134,23 +149,39 @@ void validate_trajectory(const LissajousReferenceSpec& r, double duration_s) {
   require_finite("phase_rad", r.phase_rad);
   require_positive("period_s", r.period_s);
   r.validate_start(duration_s);
-  check_demand(*make_trajectory(r), duration_s, "period_s", r.period_s);
+  check_demand(*make_trajectory(r), duration_s, {"period_s", number_text(r.period_s)},
+               {"amplitude_m", vector_text(r.amplitude_m)});
 }
 
 void validate_trajectory(const MinSnapReferenceSpec& r, double duration_s) {
-  if (r.waypoints_W_m.size() < 2)
+  // The coefficients come from one dense solve of 8 (N - 1) equations, whose cost grows with the
+  // cube of N: reading and checking 100 waypoints takes 0.26 s (`matrix cells`), 400 took 30 s.
+  constexpr std::size_t kMaxWaypoints = 100;
+  if (r.waypoints_W_m.size() < 2 || r.waypoints_W_m.size() > kMaxWaypoints)
     throw InvalidParameter("waypoints_W_m", std::to_string(r.waypoints_W_m.size()) + " waypoint(s)",
-                       "needs at least 2 distinct waypoints");
+                           fmt::format("needs 2 to {} distinct waypoints", kMaxWaypoints));
   for (std::size_t k = 0; k < r.waypoints_W_m.size(); ++k) {
-    require_finite(fmt::format("waypoints_W_m[{}]", k), r.waypoints_W_m[k]);
+    require_within_reach(fmt::format("waypoints_W_m[{}]", k), r.waypoints_W_m[k]);
     if (k > 0 && r.waypoints_W_m[k] == r.waypoints_W_m[k - 1])
       throw InvalidParameter(fmt::format("waypoints_W_m[{}]", k), vector_text(r.waypoints_W_m[k]),
                          "repeats the waypoint before it (a segment of zero length)");
   }
   require_positive("average_speed_mps", r.average_speed_mps);
+  // The demand is sampled every 1 ms (check_demand): a segment must last 10 samples for the check
+  // to see its peak (a 1 m segment at 1000 m/s lasts 1 ms and passed between two samples).
+  constexpr double kShortestSegment_s = 0.01;
+  for (std::size_t k = 1; k < r.waypoints_W_m.size(); ++k) {
+    const double segment_s = (r.waypoints_W_m[k] - r.waypoints_W_m[k - 1]).norm() / r.average_speed_mps;
+    if (!(segment_s >= kShortestSegment_s))
+      throw InvalidParameter("average_speed_mps", number_text(r.average_speed_mps),
+                             fmt::format("the segment to waypoints_W_m[{}] would last {:.3g} s, under the {} s the "
+                                         "feasibility check (sampled every 1 ms) can judge",
+                                         k, segment_s, number_text(kShortestSegment_s)));
+  }
   validate_start_time(r.start_s, duration_s);
   require_finite("yaw_rad", r.yaw_rad);
-  check_demand(*make_trajectory(r), duration_s, "average_speed_mps", r.average_speed_mps);
+  check_demand(*make_trajectory(r), duration_s, {"average_speed_mps", number_text(r.average_speed_mps)},
+               {"waypoints_W_m", fmt::format("{} waypoints", r.waypoints_W_m.size())});
 }
 
 }  // namespace quadfault::faults

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "quadfault/faults/fields.hpp"
+#include "quadfault/plant/flight.hpp"
 
 namespace quadfault::faults {
 
@@ -19,6 +20,16 @@ void require_norm_at_most(std::string_view key, const core::Vec3& v, double max_
   if (v.norm() > max_norm)
     throw InvalidParameter(std::string(key), vector_text(v),
                        fmt::format("magnitude must be <= {}", number_text(max_norm)));
+}
+
+double reference_reach_m() noexcept { return plant::DivergenceLimits{}.max_distance_m; }
+
+void require_within_reach(std::string_view key, const core::Vec3& position_W_m) {
+  require_finite(key, position_W_m);
+  if (position_W_m.norm() > reference_reach_m())
+    throw InvalidParameter(std::string(key), vector_text(position_W_m),
+                           fmt::format("must be within {} m of the origin (beyond it a flight counts as diverged)",
+                                       number_text(reference_reach_m())));
 }
 
 }  // namespace quadfault::faults

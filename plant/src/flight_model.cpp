@@ -1,7 +1,10 @@
+#include <fmt/format.h>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "quadfault/core/fields.hpp"
 #include "quadfault/core/validation.hpp"
 #include "quadfault/plant/flight.hpp"
 #include "quadfault/plant/detail/motion_capture.hpp"
@@ -67,6 +70,14 @@ void FlightModel::validate() const {
   core::require_positive("FlightModel", "duration_s", duration_s);
   if (trace_decimation < 1)
     core::fail_parameter("FlightModel", "trace_decimation", trace_decimation, "must be >= 1");
+  // The trace is held in memory and written whole: a bound on its samples bounds both.
+  const double samples = std::floor(duration_s * rates.physics_hz / trace_decimation) + 1.0;
+  if (samples > static_cast<double>(kMaxTraceSamples))
+    core::fail_parameter("FlightModel", "duration_s", duration_s,
+                         fmt::format("records {:.0f} trace samples (physics_hz {} / a sample every {} steps), more than "
+                                     "the {} a trace may hold ({} MB); record fewer (fly --decimation) or fly shorter",
+                                     samples, core::number_text(rates.physics_hz), trace_decimation, kMaxTraceSamples,
+                                     kMaxTraceSamples * sizeof(TraceSample) / 1000000));
   if (!reference) throw core::InvalidParameter("FlightModel.reference: null, a flight needs a reference");
   for (const auto& make : vehicle_faults)
     if (!make) throw core::InvalidParameter("FlightModel.vehicle_faults: contains an empty factory");

@@ -85,6 +85,8 @@ struct FlightModel {
   InitialState initial;
   double duration_s = 10.0;
   std::uint64_t seed = 1;
+  /// At most this many trace samples per flight (validate()), held in memory and written whole.
+  static constexpr long kMaxTraceSamples = 1'000'000;
   /// Record one sample every N physics steps. 20: 50 Hz at the default physics_hz, the rate of the
   /// ground-station loop (every command the position controller sends is in the trace), and a
   /// 20 s flight's trace is 1001 samples of 232 B (227 KiB).

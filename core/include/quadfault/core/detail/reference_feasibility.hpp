@@ -19,6 +19,8 @@ struct ReferenceDemand {
   double peak_thrust_at_s = 0.0;
   double min_thrust_acc_z_mps2 = 0.0;  ///< smallest a_T,z (<= 0: the vehicle would have to push down)
   double min_thrust_acc_z_at_s = 0.0;
+  double peak_distance_m = 0.0;    ///< largest |y_r|, the distance from the origin
+  double peak_distance_at_s = 0.0;
 };
 
 /// The demand of ref over [from_s, to_s], sampled every step_s (both ends included).

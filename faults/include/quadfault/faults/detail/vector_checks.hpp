@@ -15,4 +15,10 @@ void require_finite(std::string_view key, const core::Vec3& v);
 /// Throws unless finite with Euclidean norm <= max_norm.
 void require_norm_at_most(std::string_view key, const core::Vec3& v, double max_norm);
 
+/// How far from the origin a reference may lead, in m: a flight beyond it counts as diverged
+/// (plant::DivergenceLimits::max_distance_m), so no flight could follow the reference there.
+[[nodiscard]] double reference_reach_m() noexcept;
+/// Throws unless the position is finite and within reference_reach_m() of the origin.
+void require_within_reach(std::string_view key, const core::Vec3& position_W_m);
+
 }  // namespace quadfault::faults
