@@ -75,7 +75,8 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
     if (ec) fail("cannot create the directory of", path, ec.value());
   }
   const std::filesystem::path temporary = temporary_path_for(path);
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  // O_NOFOLLOW: a symlink planted under the temporary's name is not followed to its target.
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0) fail("cannot create", temporary, errno);
   const int write_error = write_and_sync(fd, contents);
   const int close_error = ::close(fd) == 0 ? 0 : errno;

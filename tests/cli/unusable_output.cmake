@@ -71,3 +71,22 @@ expect_collision(${WORK}/manifest-folder shard-1-of-2.json "is a folder, where a
 file(MAKE_DIRECTORY ${WORK}/merged-index/index.md)
 quadfault(2 matrix merge ${MATRIX} --catalog ${CATALOG} --out ${WORK}/merged-index ${WORK}/shard)
 expect_collision(${WORK}/merged-index index.md "is a folder, where a file is to be written")
+
+# The lock is not taken through a symlink (it created the link's target, outside --out) nor on a
+# FIFO (which "locked" nothing): exit 2 naming the lock file, the target never created.
+file(MAKE_DIRECTORY ${WORK}/lock-link)
+file(CREATE_LINK ${WORK}/lock-target ${WORK}/lock-link/.quadfault.lock SYMBOLIC)
+quadfault(2 matrix run ${MATRIX} --catalog ${CATALOG} --out ${WORK}/lock-link)
+if(NOT output MATCHES "cannot create '${WORK}/lock-link/.quadfault.lock': Too many levels of symbolic links" OR
+   EXISTS ${WORK}/lock-target)
+  message(FATAL_ERROR "unexpected message, or the link's target was created:\n${output}")
+endif()
+file(MAKE_DIRECTORY ${WORK}/lock-fifo)
+execute_process(COMMAND mkfifo ${WORK}/lock-fifo/.quadfault.lock RESULT_VARIABLE mkfifo_code)
+if(NOT mkfifo_code EQUAL 0)
+  message(FATAL_ERROR "mkfifo failed: ${mkfifo_code}")
+endif()
+quadfault(2 matrix run ${MATRIX} --catalog ${CATALOG} --out ${WORK}/lock-fifo)
+if(NOT output MATCHES "'${WORK}/lock-fifo/.quadfault.lock' is not a regular file; remove it")
+  message(FATAL_ERROR "unexpected message:\n${output}")
+endif()

@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include "quadfault/faults/scenario_error.hpp"
@@ -261,6 +263,20 @@ TEST_F(MatrixParser, BadFilesNameFileLineAndKey) {
                    "m.yaml:1:7: key 'name': value '': an empty name"));
   EXPECT_TRUE(says(head + "controllers: [dob]\ngates: [{name: \"\", kind: no_divergence}]\n",
                    "key 'gates[0].name': value '': an empty name"));
+  // A variant does not pass for another registered law, nor for its base's defaults under its
+  // base's name; the same name and base without gains is the base itself.
+  EXPECT_TRUE(says(head + "controllers: [dob, {name: pid, base: dob, gains: {c2_per_s: 4}}]\n",
+                   "m.yaml:3:27: key 'controllers[1].name': value 'pid': 'pid' is a registered controller; a "
+                   "variant of 'dob' needs a name of its own"));
+  EXPECT_TRUE(says(head + "controllers: [{name: dob, gains: {c2_per_s: 4}}]\n",
+                   "key 'controllers[0].name': value 'dob': 'dob' is a registered controller; a variant with its own "
+                   "gains needs a name of its own"));
+  EXPECT_NO_THROW((void)parse(head + "controllers: [{name: dob, base: dob}]\n"));
+  // A scope or a sweep's scenarios left empty is refused (left out, it means every one).
+  EXPECT_TRUE(says(head + "controllers: [dob]\ngates: [{name: g, kind: no_divergence, controllers: []}]\n",
+                   "key 'gates[0].controllers': value '[]': an empty list; leave controllers out to mean every one"));
+  EXPECT_TRUE(says(head + "controllers: [dob]\nsweeps: [{parameter: duration_s, values: [20], scenarios: []}]\n",
+                   "key 'sweeps[0].scenarios': value '[]': an empty list; leave scenarios out to mean every one"));
   // A gain out of range is reported at the gain, with its value.
   EXPECT_TRUE(says(head + "controllers: [{name: x, base: dob, gains: {c1p_per_s: -1}}]\n",
                    "m.yaml:3:55: key 'controllers[0].gains.c1p_per_s': value '-1'"));
@@ -358,17 +374,50 @@ TEST_F(MatrixRun, MergeChecksEveryCellsDigestBeforeWritingAnything) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+namespace {
+/// The pid of a process that has ended (forked, exited, reaped): a killed run's pid.
+pid_t ended_pid() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
+}
+}  // namespace
+
 TEST_F(MatrixRun, ResumeRemovesTheTemporaryFilesOfEveryOutput) {
-  // What kill -9 in the output phase leaves: temporary files beside tables and plots.
+  // What kill -9 in the output phase leaves: temporary files beside tables and plots, named by the
+  // killed run's pid.
   const fs::path done = run("done", 1);
   const auto before = snapshot(done);
-  for (const fs::path& leftover : {done / "results.md.tmp-123-0", done / "robustness" / "x.svg.tmp-9-4",
-                                  done / "cells" / "a.json.tmp-1-2"})
+  const std::string dead = std::to_string(ended_pid());
+  for (const fs::path& leftover : {done / ("results.md.tmp-" + dead + "-0"), done / "robustness" / ("x.svg.tmp-" + dead + "-4"),
+                                  done / "cells" / ("a.json.tmp-" + dead + "-2")})
     std::ofstream(leftover) << "partial";
   qm::remove_temporary_files(done);
   EXPECT_EQ(snapshot(done), before);
   EXPECT_TRUE(qm::is_temporary_file_name("gates.md.tmp-4242-17"));
   EXPECT_FALSE(qm::is_temporary_file_name("notes.tmp-draft.md"));
+}
+
+// A run into A must not take the files of a run into A/sub (it did: that run then failed to rename
+// its temporary, exit 3), nor those of another process that still runs (a `fly -o A/x.csv`; here
+// the test's parent, ctest). A file under this process's own pid is an earlier process's: it goes.
+TEST_F(MatrixRun, ResumeLeavesTheTemporaryFilesOfLiveWritersAndNestedRuns) {
+  const fs::path done = run("outer", 1);
+  const std::string dead = std::to_string(ended_pid()), live = std::to_string(::getppid());
+  fs::create_directories(done / "sub" / "cells");
+  std::ofstream(done / "sub" / ".quadfault.lock");
+  const fs::path nested = done / "sub" / "cells" / ("a.json.tmp-" + dead + "-1");
+  const fs::path writing = done / ("trace.csv.tmp-" + live + "-3");
+  const fs::path stale = done / ("trace.csv.tmp-" + dead + "-3");
+  const fs::path own_pid = done / ("trace.csv.tmp-" + std::to_string(::getpid()) + "-0");
+  for (const fs::path& file : {nested, writing, stale, own_pid}) std::ofstream(file) << "partial";
+  qm::remove_temporary_files(done);
+  EXPECT_TRUE(fs::exists(nested));
+  EXPECT_TRUE(fs::exists(writing));
+  EXPECT_FALSE(fs::exists(stale));
+  EXPECT_FALSE(fs::exists(own_pid));
 }
 
 // junit.xml cannot hold a control character other than tab, LF and CR (XML 1.0): a cell message
@@ -399,4 +448,17 @@ TEST(ParseShard, TakesTwoWholeCountsAndNothingElse) {
     EXPECT_EQ(quadfault::testing::thrown_message<std::invalid_argument>([&] { (void)qm::parse_shard(text); }),
               "--shard '" + text + "': need 1 <= K <= N")
         << text;
+}
+
+// JSON holds no infinity: nlohmann writes an infinite metric as null, which the cell reader then
+// refused as a corrupt file on every run, --no-resume too. The writer says what it is instead.
+TEST(CellFile, AnOkMetricThatIsNotFiniteIsRefusedAsABug) {
+  qm::CellResult r;
+  r.id = "climb~dob";
+  r.outcome = "completed";
+  r.metrics.sse_abs_pct = quadfault::reports::Metric::of(std::numeric_limits<double>::infinity());
+  EXPECT_EQ(quadfault::testing::thrown_message<std::logic_error>([&] { (void)qm::to_json(r); }),
+            "metric 'sse_abs_pct' is inf with status ok; a measured metric must be finite");
+  r.metrics.sse_abs_pct = quadfault::reports::Metric::of(2.5);
+  EXPECT_EQ(qm::to_json(r)["metrics"]["sse_abs_pct"]["value"], 2.5);
 }

@@ -1,5 +1,6 @@
 #include "quadfault/matrix/cell_result.hpp"
 
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string_view>
@@ -17,7 +18,13 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json metric_exact(const reports::Metric& m) {
+/// A metric as the cell file holds it. JSON has no infinity or NaN (nlohmann writes null, which
+/// the reader refuses): an ok metric that is not finite is a bug of the metrics or of the checks on
+/// their inputs (a step of at least 1 mm, a reference within reach), and is said so, not written.
+Json metric_exact(std::string_view key, const reports::Metric& m) {
+  if (m.ok() && !std::isfinite(*m.value()))
+    throw std::logic_error(fmt::format("metric '{}' is {} with status ok; a measured metric must be finite", key,
+                                       *m.value()));
   Json j;
   j["status"] = std::string(reports::to_string(m.status()));
   j["value"] = m.value() ? Json(*m.value()) : Json(nullptr);
@@ -92,12 +99,12 @@ nlohmann::ordered_json to_json(const CellResult& r) {
   j["sample_count"] = r.metrics.sample_count;
   Json metrics = Json::object();
   for (const auto& column : reports::kMetricColumns)
-    metrics[std::string(column.key)] = metric_exact(r.metrics.*column.member);
+    metrics[std::string(column.key)] = metric_exact(column.key, r.metrics.*column.member);
   j["metrics"] = std::move(metrics);
   if (r.tracking) {
     Json tracking = Json::object();
     for (const auto& column : reports::kTrackingColumns)
-      tracking[std::string(column.key)] = metric_exact((*r.tracking).*column.member);
+      tracking[std::string(column.key)] = metric_exact(column.key, (*r.tracking).*column.member);
     tracking["failed"] = r.tracking->failed;
     tracking["failure"] = r.tracking->failure;
     j["tracking"] = std::move(tracking);

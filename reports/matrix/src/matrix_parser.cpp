@@ -69,9 +69,13 @@ YAML::Node sequence(Context& ctx, MapReader& map, std::string_view key, Need nee
   return *node;
 }
 
+/// A list of names that narrows what something applies to (a sweep's scenarios, a gate's scope):
+/// left out, it applies to every one; an empty list is more likely a slip than "every one".
 std::vector<std::string> names(Context& ctx, MapReader& map, std::string_view key) {
   std::vector<std::string> out;
   const YAML::Node list = sequence(ctx, map, key, Need::optional);
+  if (map.get(key, Need::optional) && list.size() == 0)
+    ctx.fail(list, map.path(key), fmt::format("an empty list; leave {} out to mean every one", key));
   for (std::size_t i = 0; i < list.size(); ++i)
     out.push_back(ctx.scalar(list[i], fmt::format("{}[{}]", map.path(key), i), "a name"));
   return out;
@@ -133,6 +137,13 @@ ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const st
     ctx.fail(node.IsMap() ? node["name"] : node, node.IsMap() ? key + ".name" : key, *problem);
   if (std::find(registered.begin(), registered.end(), v.base) == registered.end())
     ctx.fail(node, key, fmt::format("unknown controller '{}' (known: {})", v.base, fmt::join(registered, ", ")));
+  // The rows, rankings and gates name a cell's controller: a variant must not pass for another law
+  // or for its base's defaults.
+  const bool is_registered = std::find(registered.begin(), registered.end(), v.name) != registered.end();
+  if (is_registered && (v.base != v.name || gains))
+    ctx.fail(node["name"], key + ".name",
+             fmt::format("'{}' is a registered controller; a variant {} needs a name of its own", v.name,
+                         v.base != v.name ? "of '" + v.base + "'" : "with its own gains"));
   core::GainSet& resolved = v.resolved.emplace(core::default_gains(v.base));
   if (gains) {
     MapReader map(ctx, *gains, key + ".gains");

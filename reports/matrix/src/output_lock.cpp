@@ -1,6 +1,7 @@
 #include "quadfault/matrix/output_lock.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -15,9 +16,17 @@ OutputLock::OutputLock(const std::filesystem::path& out_dir) {
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);
   if (ec) throw OutputUnusable(fmt::format("cannot create the output folder '{}': {}", out_dir.string(), ec.message()));
-  const std::filesystem::path file = out_dir / ".quadfault.lock";
-  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  const std::filesystem::path file = out_dir / kOutputLockName;
+  // Not through a symlink (it would create or lock a file outside the folder), and a regular file
+  // only (a FIFO or /dev/null "locks" nothing): O_NONBLOCK keeps a FIFO from blocking the open.
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW | O_NONBLOCK, 0644);
   if (fd_ < 0) throw OutputUnusable(fmt::format("cannot create '{}': {}", file.string(), std::strerror(errno)));
+  struct stat status {};
+  if (::fstat(fd_, &status) != 0 || !S_ISREG(status.st_mode)) {
+    ::close(fd_);
+    fd_ = -1;
+    throw OutputUnusable(fmt::format("'{}' is not a regular file; remove it", file.string()));
+  }
   struct flock lock {};
   lock.l_type = F_WRLCK;
   lock.l_whence = SEEK_SET;

@@ -1,6 +1,10 @@
 #include "quadfault/matrix/runner.hpp"
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cerrno>
 #include <charconv>
 #include <exception>
 #include <fstream>
@@ -138,24 +142,50 @@ plant::FlightResult read_cell_trace(const fs::path& out_dir, const CellResult& r
   return flight;
 }
 
-bool is_temporary_file_name(std::string_view name) {
-  // "<file>.tmp-<pid>-<n>" (reports::temporary_path_for): two runs of digits after ".tmp-".
+namespace {
+
+/// The pid of a temporary file's name ("<file>.tmp-<pid>-<n>", reports::temporary_path_for: two runs
+/// of digits after ".tmp-"): nullopt for another name, 0 for digits beyond any pid.
+std::optional<pid_t> temporary_file_pid(std::string_view name) {
   const auto at = name.rfind(".tmp-");
-  if (at == std::string_view::npos) return false;
+  if (at == std::string_view::npos) return std::nullopt;
   const std::string_view tail = name.substr(at + 5);
   const auto dash = tail.find('-');
   const auto digits = [](std::string_view t) {
     return !t.empty() && std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
   };
-  return dash != std::string_view::npos && digits(tail.substr(0, dash)) && digits(tail.substr(dash + 1));
+  if (dash == std::string_view::npos || !digits(tail.substr(0, dash)) || !digits(tail.substr(dash + 1)))
+    return std::nullopt;
+  pid_t pid = 0;
+  const auto [end, ec] = std::from_chars(tail.data(), tail.data() + dash, pid);
+  return ec == std::errc() ? pid : 0;
 }
+
+/// Whether another process with this pid runs (one of another user counts: kill says EPERM). Not
+/// this one: before this run writes, a file under its own pid is an earlier process's.
+bool other_process_runs(pid_t pid) {
+  return pid > 0 && pid != ::getpid() && (::kill(pid, 0) == 0 || errno == EPERM);
+}
+
+}  // namespace
+
+bool is_temporary_file_name(std::string_view name) { return temporary_file_pid(name).has_value(); }
 
 void remove_temporary_files(const fs::path& out_dir) {
   std::error_code ec;
   std::vector<fs::path> found;
-  for (auto it = fs::recursive_directory_iterator(out_dir, ec); !ec && it != fs::recursive_directory_iterator();
-       it.increment(ec))
-    if (is_temporary_file_name(it->path().filename().string()) && !it->is_directory()) found.push_back(it->path());
+  constexpr auto options = fs::directory_options::skip_permission_denied;  // folders it does not write
+  for (auto it = fs::recursive_directory_iterator(out_dir, options, ec); !ec && it != fs::recursive_directory_iterator();
+       it.increment(ec)) {
+    std::error_code type_ec;
+    if (it->is_directory(type_ec)) {
+      // Another run's output folder (nested in this one) has its own lock and its own temporaries.
+      if (fs::exists(it->path() / kOutputLockName, type_ec)) it.disable_recursion_pending();
+      continue;
+    }
+    const std::optional<pid_t> pid = temporary_file_pid(it->path().filename().string());
+    if (pid && !other_process_runs(*pid)) found.push_back(it->path());  // a live writer's file is its own
+  }
   if (ec) throw std::runtime_error("cannot list " + out_dir.string() + ": " + ec.message());
   for (const auto& file : found) fs::remove(file);
 }

@@ -4,8 +4,12 @@
 // ends, even by SIGKILL) from before it cleans or writes anything until it exits.
 #include <filesystem>
 #include <stdexcept>
+#include <string_view>
 
 namespace quadfault::matrix {
+
+/// The lock file's name in an output folder.
+inline constexpr std::string_view kOutputLockName = ".quadfault.lock";
 
 /// Another process holds the folder: the message names the folder and the holder's pid.
 class OutputBusy : public std::runtime_error {

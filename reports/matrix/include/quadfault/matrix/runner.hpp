@@ -79,7 +79,9 @@ void create_cells_dir(const std::filesystem::path& out_dir);
 /// Whether name is a temporary file of reports::temporary_path_for ("<file>.tmp-<pid>-<n>").
 [[nodiscard]] bool is_temporary_file_name(std::string_view name);
 /// Removes every temporary file under out_dir that an interrupted run left behind (cell files,
-/// tables, plots); run only while holding the folder's OutputLock.
+/// tables, plots); run only while holding the folder's OutputLock. Leaves alone the files of a
+/// process that still runs (the pid in the name), the sub-folders that hold a lock of their own
+/// (another run's output folder) and the sub-folders it may not read.
 void remove_temporary_files(const std::filesystem::path& out_dir);
 /// The shard manifest's file name: "shard-K-of-N.json".
 [[nodiscard]] std::string shard_manifest_name(const Shard& shard);
