@@ -33,17 +33,26 @@ void FanWindParams::validate(double duration_s) const {
   if (!(fit_end_m > fan_x_m))
     throw InvalidParameter("fit_end_m", number_text(fit_end_m),
                        fmt::format("must be downstream of the fan (axial coordinate {})", number_text(fan_x_m)));
-  // The speed must not be negative anywhere on [fan_x, fit_end]: check the ends and the vertex.
+  // The speed on [fan_x, fit_end] (its extremes are at the ends and the vertex) must not be
+  // negative anywhere, nor above the strongest wind a fault may blow.
   double lowest_mps = std::min(quadratic(*this, fan_x_m), quadratic(*this, fit_end_m));
+  double highest_mps = std::max(quadratic(*this, fan_x_m), quadratic(*this, fit_end_m));
   if (c2_per_ms != 0.0) {
     const double vertex_m = -c1_per_s / (2.0 * c2_per_ms);
-    if (vertex_m > fan_x_m && vertex_m < fit_end_m)
+    if (vertex_m > fan_x_m && vertex_m < fit_end_m) {
       lowest_mps = std::min(lowest_mps, quadratic(*this, vertex_m));
+      highest_mps = std::max(highest_mps, quadratic(*this, vertex_m));
+    }
   }
   if (lowest_mps < 0.0)
     throw InvalidParameter("c0_mps", number_text(c0_mps),
                        fmt::format("the eq 40 profile goes negative ({} m/s) between the fan and fit_end_m",
                                    number_text(lowest_mps)));
+  if (!(highest_mps <= kMaxWindSpeed_mps))
+    throw InvalidParameter("c0_mps", number_text(c0_mps),
+                           fmt::format("the eq 40 profile reaches {:.6g} m/s between the fan and fit_end_m, above the "
+                                       "{} m/s a wind fault may blow",
+                                       highest_mps, number_text(kMaxWindSpeed_mps)));
   require_documented_fields(*this);
 }
 

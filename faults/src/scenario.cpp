@@ -153,7 +153,7 @@ void validate(const Scenario& s) {
   if (!(s.duration_s > 0.0 && s.duration_s <= 600.0))
     throw InvalidParameter("duration_s", number_text(s.duration_s), "must be in (0, 600] s");
   within("initial.", [&] {
-    require_finite("position_W_m", s.initial.position_W_m);
+    require_within_reach("position_W_m", s.initial.position_W_m);
     require_finite("yaw_rad", s.initial.yaw_rad);
     // Below its half height the body box starts inside the ground (z = 0), where the two plants
     // resolve the overlap differently; on_ground: true places it on the ground instead.

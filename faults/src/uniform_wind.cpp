@@ -13,7 +13,7 @@ namespace quadfault::faults {
 
 void UniformWindParams::validate(double duration_s) const {
   schedule.validate(duration_s);
-  require_norm_at_most("wind_W_mps", wind_W_mps, 30.0);
+  require_norm_at_most("wind_W_mps", wind_W_mps, kMaxWindSpeed_mps);
   require_documented_fields(*this);
   if (turbulence) {
     try {

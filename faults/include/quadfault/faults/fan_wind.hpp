@@ -47,7 +47,7 @@ struct FanWindParams {
     schedule.visit(v);
     v.vector("position_W_m", position_W_m, Need::optional, {"m", Range::any(), "fan centre, world frame"});
     v.vector("direction_W", direction_W, Need::optional, {"-", Range::any(), "jet direction, world frame (normalised on use; not zero)"});
-    v.number("c0_mps", c0_mps, Need::optional, {"m/s", Range::any(), "eq 40 constant term (the profile must stay >= 0 up to fit_end_m)"});
+    v.number("c0_mps", c0_mps, Need::optional, {"m/s", Range::any(), "eq 40 constant term (the profile must stay in [0, 30] m/s up to fit_end_m)"});
     v.number("c1_per_s", c1_per_s, Need::optional, {"1/s", Range::any(), "eq 40 linear coefficient, m/s per m of the axial coordinate"});
     v.number("c2_per_ms", c2_per_ms, Need::optional, {"1/(m s)", Range::any(), "eq 40 quadratic coefficient, m/s per m^2 of the axial coordinate"});
     v.number("fit_end_m", fit_end_m, Need::optional, {"m", Range::any(), "axial coordinate (world position along direction_W, from the world origin) where the fit stops; downstream of the fan"});

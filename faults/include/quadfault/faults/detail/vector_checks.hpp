@@ -15,6 +15,9 @@ void require_finite(std::string_view key, const core::Vec3& v);
 /// Throws unless finite with Euclidean norm <= max_norm.
 void require_norm_at_most(std::string_view key, const core::Vec3& v, double max_norm);
 
+/// The strongest steady wind a fault may blow, in m/s (a gale; uniform_wind's mean, fan_wind's jet).
+inline constexpr double kMaxWindSpeed_mps = 30.0;
+
 /// How far from the origin a reference may lead, in m: a flight beyond it counts as diverged
 /// (plant::DivergenceLimits::max_distance_m), so no flight could follow the reference there.
 [[nodiscard]] double reference_reach_m() noexcept;
