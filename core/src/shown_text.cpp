@@ -2,12 +2,12 @@
 
 namespace quadfault::core {
 
-std::string escaped(std::string_view text) {
+std::string escaped(std::string_view text, bool every_non_ascii) {
   std::string out;
   out.reserve(text.size());
   constexpr char kHex[] = "0123456789abcdef";
   for (char c : text) {
-    if (!is_control_character(c)) {
+    if (!is_control_character(c) && !(every_non_ascii && static_cast<unsigned char>(c) >= 0x80)) {
       out += c;
       continue;
     }

@@ -152,6 +152,18 @@ TEST(ScenarioParser, ErrorNamesFileLineColumnKeyValueAndReason) {
   }
 }
 
+// A value that is not UTF-8 is shown by its bytes: "caf\xe9" is Latin-1 (it was shown as '').
+TEST(ScenarioParser, AValueThatIsNotUtf8IsShownByItsBytes) {
+  std::string text = kFull;
+  text.replace(text.find("every section"), 13, "caf\xe9");
+  try {
+    (void)parse_scenario_text(text, "latin1.yaml");
+    FAIL() << "no error";
+  } catch (const ScenarioError& e) {
+    EXPECT_STREQ(e.what(), "latin1.yaml:2:14: key 'description': value 'caf\\xe9': not valid UTF-8");
+  }
+}
+
 TEST(ScenarioParser, SensorsSectionSetsTheTelemetryLagOfTheFlight) {
   // Absent, the flight keeps the plant's 5 ms; given, the value reaches the flight model; out of
   // [0, 1] s it is an error at its line (the appended last line) and column (after the 43

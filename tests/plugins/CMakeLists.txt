@@ -47,6 +47,11 @@ plugin_cli_test(matrix_file 0 "gate no-divergence +holds" matrix run ${plugins}/
                 --catalog ${data}/matrix --out ${out}/pd-matrix --no-resume)
 plugin_cli_test(missing_file 2 "plugin .*/nowhere.so: no such file" --plugin ${plugins}/nowhere.so ${holds}
                 --out ${out}/missing_file-never)
+# A symlink loop is named as one (it was "no such file").
+file(MAKE_DIRECTORY ${out}/plugin-loop)
+file(CREATE_LINK loop.so ${out}/plugin-loop/loop.so SYMBOLIC)
+plugin_cli_test(symlink_loop 2 "plugin .*/loop.so: Too many levels of symbolic links" --plugin ${out}/plugin-loop/loop.so
+                ${holds} --out ${out}/symlink_loop-never)
 plugin_cli_test(folder 2 "plugin .*/lib: not a regular file \\(a folder, device or FIFO\\)" --plugin ${plugins} ${holds}
                 --out ${out}/folder-never)
 plugin_cli_test(not_shared_object 2 "plugin .*holds.yaml: not a shared library" --plugin ${data}/matrix/holds.yaml

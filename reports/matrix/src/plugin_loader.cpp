@@ -60,6 +60,8 @@ void probe_factories(const std::filesystem::path& file, const std::vector<std::s
 LoadedPlugin load_plugin(const std::filesystem::path& file) {
   std::error_code ec;
   const std::filesystem::file_status status = std::filesystem::status(file, ec);
+  // status() reports a symlink loop or a path through a file as an error, not as "not found".
+  if (ec && ec != std::errc::no_such_file_or_directory) fail(file, ec.message());
   if (!std::filesystem::exists(status)) fail(file, "no such file");
   if (!std::filesystem::is_regular_file(status)) fail(file, "not a regular file (a folder, device or FIFO)");
   const std::filesystem::path canonical = std::filesystem::canonical(file, ec);

@@ -16,8 +16,9 @@ inline constexpr std::size_t kMaxShownBytes = 200;
 [[nodiscard]] constexpr bool is_control_character(char c) noexcept {
   return static_cast<unsigned char>(c) < 0x20 || c == '\x7f';
 }
-/// text with every control character written as \xNN ("\x1b", "\x7f").
-[[nodiscard]] std::string escaped(std::string_view text);
+/// text with every control character written as \xNN ("\x1b", "\x7f"); with every_non_ascii,
+/// every byte >= 0x80 too (text that is not valid UTF-8 cannot be shown as characters).
+[[nodiscard]] std::string escaped(std::string_view text, bool every_non_ascii = false);
 
 /// text, or its first limit bytes (whole UTF-8 characters) and its length when it is longer, with
 /// its control characters escaped().

@@ -66,7 +66,7 @@ class Context {
 
   [[nodiscard]] std::string scalar(const YAML::Node& node, const std::string& key, std::string_view what) const {
     if (!node.IsScalar()) fail(node, key, fmt::format("expected {}, got {}", what, kind_of(node)));
-    if (!is_utf8(node.Scalar())) fail(node.Mark(), key, "", "not valid UTF-8");
+    if (!is_utf8(node.Scalar())) fail(node.Mark(), key, core::escaped(node.Scalar(), true), "not valid UTF-8");
     return node.Scalar();
   }
   /// A plain (unquoted) scalar, for numbers and flags: "1.5" in quotes is a string, not a number.
