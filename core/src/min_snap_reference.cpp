@@ -4,6 +4,7 @@
 
 #include <Eigen/LU>
 
+#include "quadfault/core/fields.hpp"
 #include "quadfault/core/validation.hpp"
 
 namespace quadfault::core {
@@ -11,6 +12,8 @@ namespace quadfault::core {
 namespace {
 
 constexpr int kCoeffs = 8;
+/// How far a solved segment's end may be from its waypoint (a good solve: about 1e-12 m).
+constexpr double kWaypointTolerance_m = 1e-6;
 
 /// d^n/ds^n of s^j at s: j!/(j-n)! s^(j-n) (0 for j < n).
 double power_derivative(int j, int n, double s) {
@@ -82,6 +85,18 @@ MinSnapReference::MinSnapReference(const MinSnapParams& p) : yaw_rad_(p.yaw_rad)
   const Eigen::MatrixXd c = A.fullPivLu().solve(b);
   segments_.resize(static_cast<std::size_t>(N));
   for (int k = 0; k < N; ++k) segments_[static_cast<std::size_t>(k)] = c.middleRows(col(k, 0), kCoeffs);
+  // Each segment must start and end at its waypoints (s = 0: the first coefficient row; s = 1: their
+  // sum). The continuity rows carry (T_k / T_k+1)^d up to d = 6: segments of very different
+  // durations make the system lose rank, and the LU solve then returns zeros without an error.
+  for (int k = 0; k < N; ++k) {
+    const auto uk = static_cast<std::size_t>(k);
+    const double miss_m = std::max((segments_[uk].row(0).transpose() - p.waypoints_W_m[uk]).norm(),
+                                   (segments_[uk].colwise().sum().transpose() - p.waypoints_W_m[uk + 1]).norm());
+    if (!(miss_m <= kWaypointTolerance_m))
+      fail_parameter("MinSnapParams", "waypoints_W_m", static_cast<double>(k + 1),
+                     "the solve misses the segment to this waypoint by " + number_text(miss_m) +
+                         " m: segments of very different durations (this one lasts " + number_text(T[uk]) + " s)");
+  }
 }
 
 Reference MinSnapReference::at(double t_s) const noexcept {

@@ -30,7 +30,7 @@ ReferenceDemand reference_demand(const ReferenceTrajectory& ref, double from_s, 
       d.min_thrust_acc_z_at_s = t_s;
     }
     const double distance_m = r.pos_W_m.stableNorm();  // no overflow of the squares for a far reference
-    if (distance_m > d.peak_distance_m) {
+    if (std::isnan(distance_m) || distance_m > d.peak_distance_m) {  // a NaN is kept: no later sample beats it
       d.peak_distance_m = distance_m;
       d.peak_distance_at_s = t_s;
     }

@@ -54,6 +54,13 @@ void validate_reference(const ReferenceSpec& reference, double duration_s) {
       require_norm_at_most("velocity_W_mps", r.velocity_W_mps, 20.0);
       validate_time("start_s", r.start_s, duration_s);
       require_finite("yaw_rad", r.yaw_rad);
+      // Where it leads by the end of the flight (start + v (duration - start_s)) stays within reach.
+      const core::Vec3 end_W_m = r.start_W_m + r.velocity_W_mps * (duration_s - r.start_s);
+      if (!(end_W_m.norm() <= reference_reach_m()))
+        throw InvalidParameter("velocity_W_mps", vector_text(r.velocity_W_mps),
+                               fmt::format("leads to {} by the end of the flight, beyond {} m of the origin (where a "
+                                           "flight counts as diverged)",
+                                           vector_text(end_W_m), number_text(reference_reach_m())));
     }
     void operator()(const HoldReferenceSpec& r) const {
       require_within_reach("position_W_m", r.position_W_m);
@@ -102,6 +109,8 @@ std::string scenario_key_of(std::string_view message) {
 void validate_flight_setup(const Scenario& s) {
   try {
     make_flight_model(s).validate();
+  } catch (const InvalidParameter& e) {
+    throw InvalidParameter(scenario_key_of(e.what()), e.value(), e.what());
   } catch (const std::invalid_argument& e) {
     throw InvalidParameter(scenario_key_of(e.what()), "", e.what());
   }

@@ -51,10 +51,30 @@ void check_demand(const core::ReferenceTrajectory& ref, double duration_s, const
   if (!why.empty()) throw InvalidParameter(std::string(speed.key), speed.value, "the trajectory " + why);
   if (!(demand.peak_distance_m <= reference_reach_m()))
     throw InvalidParameter(std::string(size.key), size.value,
-                           fmt::format("the trajectory reaches {:.6g} m from the origin at t = {:.6g} s, beyond the {} m "
+                           fmt::format("the trajectory reaches {} m from the origin at t = {:.6g} s, beyond the {} m "
                                        "within which a flight must stay (beyond it a flight counts as diverged)",
-                                       demand.peak_distance_m, demand.peak_distance_at_s,
+                                       number_text(demand.peak_distance_m), demand.peak_distance_at_s,
                                        number_text(reference_reach_m())));
+}
+
+/// The trajectory as a flight builds it; a rule of the built trajectory that its parameters break
+/// (a derived speed that overflows, a solve that misses a waypoint) is reported at `at`.
+template <class Spec>
+Ptr built(const Spec& r, const Named& at) {
+  try {
+    return make_trajectory(r);
+  } catch (const core::InvalidParameter& e) {
+    throw InvalidParameter(std::string(at.key), at.value, fmt::format("the trajectory cannot be built: {}", e.what()));
+  }
+}
+
+/// A size beyond twice the reach puts every point of the trajectory out of reach, wherever its centre.
+void require_size_within_reach(std::string_view key, double size_m) {
+  require_positive(key, size_m);
+  if (!(size_m <= 2.0 * reference_reach_m()))
+    throw InvalidParameter(std::string(key), number_text(size_m),
+                           fmt::format("must be at most {} m: a larger trajectory cannot come within {} m of the origin",
+                                       number_text(2.0 * reference_reach_m()), number_text(reference_reach_m())));
 }
 
 double circle_speed_mps(const CircleReferenceSpec& r) {
@@ -117,24 +137,22 @@ Ptr make_trajectory(const MinSnapReferenceSpec& r) {
 
 void validate_trajectory(const CircleReferenceSpec& r, double duration_s) {
   require_within_reach("centre_W_m", r.centre_W_m);
-  require_positive("radius_m", r.radius_m);
+  require_size_within_reach("radius_m", r.radius_m);
   one_positive("speed_mps", r.speed_mps, "period_s", r.period_s);
   require_finite("phase_rad", r.phase_rad);
   r.validate_start(duration_s);
-  check_demand(*make_trajectory(r), duration_s,
-               {r.speed_mps ? "speed_mps" : "period_s", number_text(r.speed_mps ? *r.speed_mps : *r.period_s)},
-               {"radius_m", number_text(r.radius_m)});
+  const Named speed{r.speed_mps ? "speed_mps" : "period_s", number_text(r.speed_mps ? *r.speed_mps : *r.period_s)};
+  check_demand(*built(r, speed), duration_s, speed, {"radius_m", number_text(r.radius_m)});
 }
 
 void validate_trajectory(const Figure8ReferenceSpec& r, double duration_s) {
   require_within_reach("centre_W_m", r.centre_W_m);
-  require_positive("amplitude_m", r.amplitude_m);
+  require_size_within_reach("amplitude_m", r.amplitude_m);
   one_positive("peak_speed_mps", r.peak_speed_mps, "period_s", r.period_s);
   r.validate_start(duration_s);
-  check_demand(*make_trajectory(r), duration_s,
-               {r.peak_speed_mps ? "peak_speed_mps" : "period_s",
-                number_text(r.peak_speed_mps ? *r.peak_speed_mps : *r.period_s)},
-               {"amplitude_m", number_text(r.amplitude_m)});
+  const Named speed{r.peak_speed_mps ? "peak_speed_mps" : "period_s",
+                    number_text(r.peak_speed_mps ? *r.peak_speed_mps : *r.period_s)};
+  check_demand(*built(r, speed), duration_s, speed, {"amplitude_m", number_text(r.amplitude_m)});
 }
 
 void validate_trajectory(const LissajousReferenceSpec& r, double duration_s) {
@@ -145,18 +163,21 @@ void validate_trajectory(const LissajousReferenceSpec& r, double duration_s) {
       throw InvalidParameter(fmt::format("amplitude_m[{}]", i), number_text(r.amplitude_m[i]), "must be >= 0");
   if (!(r.amplitude_m.maxCoeff() > 0.0))
     throw InvalidParameter("amplitude_m", vector_text(r.amplitude_m), "needs one axis > 0");
+  for (int i = 0; i < 3; ++i)
+    if (r.amplitude_m[i] > 0.0) require_size_within_reach(fmt::format("amplitude_m[{}]", i), r.amplitude_m[i]);
   require_finite("harmonic", r.harmonic);
   require_finite("phase_rad", r.phase_rad);
   require_positive("period_s", r.period_s);
   r.validate_start(duration_s);
-  check_demand(*make_trajectory(r), duration_s, {"period_s", number_text(r.period_s)},
-               {"amplitude_m", vector_text(r.amplitude_m)});
+  const Named period{"period_s", number_text(r.period_s)};
+  check_demand(*built(r, period), duration_s, period, {"amplitude_m", vector_text(r.amplitude_m)});
 }
 
 void validate_trajectory(const MinSnapReferenceSpec& r, double duration_s) {
   // The coefficients come from one dense solve of 8 (N - 1) equations, whose cost grows with the
-  // cube of N: reading and checking 100 waypoints takes 0.26 s (`matrix cells`), 400 took 30 s.
-  constexpr std::size_t kMaxWaypoints = 100;
+  // cube of N: 100 waypoints took 0.26 s to read and check, and over 20 s under the sanitizers
+  // (the fuzz target's limit); 400 took 30 s. 32 take under 1/30 of 100's.
+  constexpr std::size_t kMaxWaypoints = 32;
   if (r.waypoints_W_m.size() < 2 || r.waypoints_W_m.size() > kMaxWaypoints)
     throw InvalidParameter("waypoints_W_m", std::to_string(r.waypoints_W_m.size()) + " waypoint(s)",
                            fmt::format("needs 2 to {} distinct waypoints", kMaxWaypoints));
@@ -167,21 +188,24 @@ void validate_trajectory(const MinSnapReferenceSpec& r, double duration_s) {
                          "repeats the waypoint before it (a segment of zero length)");
   }
   require_positive("average_speed_mps", r.average_speed_mps);
+  validate_start_time(r.start_s, duration_s);
+  require_finite("yaw_rad", r.yaw_rad);
+  const Named waypoints{"waypoints_W_m", fmt::format("{} waypoints", r.waypoints_W_m.size())};
+  const Named speed{"average_speed_mps", number_text(r.average_speed_mps)};
+  const Ptr ref = built(r, waypoints);
   // The demand is sampled every 1 ms (check_demand): a segment must last 10 samples for the check
   // to see its peak (a 1 m segment at 1000 m/s lasts 1 ms and passed between two samples).
   constexpr double kShortestSegment_s = 0.01;
+  const auto& snap = static_cast<const core::MinSnapReference&>(*ref);
   for (std::size_t k = 1; k < r.waypoints_W_m.size(); ++k) {
-    const double segment_s = (r.waypoints_W_m[k] - r.waypoints_W_m[k - 1]).norm() / r.average_speed_mps;
+    const double segment_s = snap.waypoint_time_s(k) - snap.waypoint_time_s(k - 1);
     if (!(segment_s >= kShortestSegment_s))
-      throw InvalidParameter("average_speed_mps", number_text(r.average_speed_mps),
+      throw InvalidParameter(std::string(speed.key), speed.value,
                              fmt::format("the segment to waypoints_W_m[{}] would last {:.3g} s, under the {} s the "
                                          "feasibility check (sampled every 1 ms) can judge",
                                          k, segment_s, number_text(kShortestSegment_s)));
   }
-  validate_start_time(r.start_s, duration_s);
-  require_finite("yaw_rad", r.yaw_rad);
-  check_demand(*make_trajectory(r), duration_s, {"average_speed_mps", number_text(r.average_speed_mps)},
-               {"waypoints_W_m", fmt::format("{} waypoints", r.waypoints_W_m.size())});
+  check_demand(*ref, duration_s, speed, waypoints);
 }
 
 }  // namespace quadfault::faults

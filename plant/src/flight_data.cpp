@@ -72,7 +72,7 @@ FlightData::FlightData(const FlightModel& model, const core::AttitudeCommand& in
       telemetry(model.sensors.rotor_telemetry_time_constant_s, 1.0 / model.rates.physics_hz,
                 initial_rotor_speed_rpm) {
   link.reset(initial_command);
-  result.trace.reserve(static_cast<std::size_t>(TickPlan(model).total_steps / model.trace_decimation + 1));
+  result.trace.reserve(static_cast<std::size_t>(TickPlan(model).trace_samples()));
 }
 
 }  // namespace quadfault::plant::detail

@@ -37,6 +37,8 @@ struct TickPlan {
   double position_dt_s;    ///< 1 / position_hz
   double attitude_dt_s;    ///< 1 / attitude_hz
   explicit TickPlan(const FlightModel& model) noexcept;
+  /// Samples the trace records: steps 0, trace_every, ... up to total_steps.
+  [[nodiscard]] long trace_samples() const noexcept { return total_steps / trace_every + 1; }
 };
 
 struct FlightData {

@@ -7,6 +7,7 @@
 #include "quadfault/core/fields.hpp"
 #include "quadfault/core/validation.hpp"
 #include "quadfault/plant/flight.hpp"
+#include "flight_data.hpp"
 #include "quadfault/plant/detail/motion_capture.hpp"
 
 namespace quadfault::plant {
@@ -70,14 +71,20 @@ void FlightModel::validate() const {
   core::require_positive("FlightModel", "duration_s", duration_s);
   if (trace_decimation < 1)
     core::fail_parameter("FlightModel", "trace_decimation", trace_decimation, "must be >= 1");
-  // The trace is held in memory and written whole: a bound on its samples bounds both.
-  const double samples = std::floor(duration_s * rates.physics_hz / trace_decimation) + 1.0;
-  if (samples > static_cast<double>(kMaxTraceSamples))
+  // Counted as the flight counts them (TickPlan), once the product is known to fit a long.
+  const double steps = duration_s * rates.physics_hz;
+  if (!(steps <= 1e15) || std::lround(steps) > kMaxPhysicsSteps)
     core::fail_parameter("FlightModel", "duration_s", duration_s,
-                         fmt::format("records {:.0f} trace samples (physics_hz {} / a sample every {} steps), more than "
-                                     "the {} a trace may hold ({} MB); record fewer (fly --decimation) or fly shorter",
-                                     samples, core::number_text(rates.physics_hz), trace_decimation, kMaxTraceSamples,
-                                     kMaxTraceSamples * sizeof(TraceSample) / 1000000));
+                         fmt::format("is {:.0f} physics steps at physics_hz {}, more than the {} a flight may take", steps,
+                                     core::number_text(rates.physics_hz), kMaxPhysicsSteps));
+  const detail::TickPlan plan(*this);
+  if (plan.trace_samples() > kMaxTraceSamples)
+    core::fail_parameter("FlightModel", "trace_decimation", trace_decimation,
+                         fmt::format("records {} trace samples over {} physics steps, more than the {} a trace may hold "
+                                     "({} MB); record a sample every {} steps or more",
+                                     plan.trace_samples(), plan.total_steps, kMaxTraceSamples,
+                                     kMaxTraceSamples * static_cast<long>(sizeof(TraceSample)) / 1000000,
+                                     (plan.total_steps + kMaxTraceSamples - 2) / (kMaxTraceSamples - 1)));
   if (!reference) throw core::InvalidParameter("FlightModel.reference: null, a flight needs a reference");
   for (const auto& make : vehicle_faults)
     if (!make) throw core::InvalidParameter("FlightModel.vehicle_faults: contains an empty factory");

@@ -113,6 +113,10 @@ std::optional<std::string> why_unwritable(const std::filesystem::path& path) {
   return std::nullopt;
 }
 
+std::optional<std::string> why_folder_unusable(const std::filesystem::path& dir) {
+  return why_unwritable(dir / ".quadfault-probe");  // a name no writer uses
+}
+
 std::optional<std::string> read_file(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return std::nullopt;

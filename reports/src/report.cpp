@@ -128,7 +128,7 @@ std::optional<std::string> why_report_unwritable(const std::filesystem::path& di
   for (const std::string_view name : kFixedFiles)
     if (auto reason = why_unwritable(dir / name)) return reason;
   for (const std::string_view folder : {kScenariosDir, kPlotsDir})
-    if (auto reason = why_unwritable(dir / folder / "page.md")) return reason;
+    if (auto reason = why_folder_unusable(dir / folder)) return reason;
   return std::nullopt;
 }
 

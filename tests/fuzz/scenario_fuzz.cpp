@@ -50,8 +50,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     const auto names = core::controller_names();
-    for (const std::string& name : names)
-      (void)core::make_controller(name, core::default_gains(name), faults::make_flight_model(scenario).vehicle);
+    const core::VehicleParams vehicle = faults::make_flight_model(scenario).vehicle;  // one reference built, not six
+    for (const std::string& name : names) (void)core::make_controller(name, core::default_gains(name), vehicle);
     // One controller flies per input, chosen by the input so that the corpus covers all of them.
     const std::string& flown = names[size % names.size()];
     fly_and_judge(scenario, plant::PlantKind::bullet, flown);

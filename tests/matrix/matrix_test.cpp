@@ -272,6 +272,7 @@ TEST_F(MatrixParser, BadFilesNameFileLineAndKey) {
                    "key 'controllers[0].name': value 'dob': 'dob' is a registered controller; a variant with its own "
                    "gains needs a name of its own"));
   EXPECT_NO_THROW((void)parse(head + "controllers: [{name: dob, base: dob}]\n"));
+  EXPECT_NO_THROW((void)parse(head + "controllers: [{name: dob, gains: {}}]\n"));
   // A scope or a sweep's scenarios left empty is refused (left out, it means every one).
   EXPECT_TRUE(says(head + "controllers: [dob]\ngates: [{name: g, kind: no_divergence, controllers: []}]\n",
                    "key 'gates[0].controllers': value '[]': an empty list; leave controllers out to mean every one"));

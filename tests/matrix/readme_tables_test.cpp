@@ -111,9 +111,25 @@ std::map<Key, std::map<std::string, std::string>> claims_of(const MatrixSpec& sp
   return claims;
 }
 
+const std::regex kDecimal(R"([0-9]+\.[0-9]+)");  // leftmost, longest: "10.50" is one number, not "0.50"
+
+/// The measured numbers of a claim's reason as it prints them: every decimal but the thresholds,
+/// the band's ("2.00 % band") and the claim's time (claim_within_s, "<= 3.00 s").
+std::set<std::string> measured_numbers(const std::map<std::string, std::string>& claim) {
+  const std::string& reason = claim.at("reason");
+  const std::string& within = claim.at("claim_within_s");
+  std::set<std::string> out;
+  for (auto it = std::sregex_iterator(reason.begin(), reason.end(), kDecimal); it != std::sregex_iterator(); ++it) {
+    const bool band = reason.compare(static_cast<std::size_t>(it->position() + it->length()), 7, " % band") == 0;
+    const bool time = !within.empty() && it->str() == two_decimals(std::stod(within));
+    if (!band && !time) out.insert(it->str());
+  }
+  return out;
+}
+
 /// A paper column and its "reproduced" column against the claim: the paper's words, the verdict
 /// (claims.csv's verdict with a space for the underscore), and every number in the verdict's
-/// brackets found in the claim's reason (as the reason prints it). No claim: "-" and nothing.
+/// brackets one the claim measured (measured_numbers). No claim: "-" and nothing.
 void expect_claim(const std::string& paper, const std::string& verdict,
                   const std::map<std::string, std::string>* claim, const std::string& where) {
   if (claim == nullptr) {
@@ -125,10 +141,10 @@ void expect_claim(const std::string& paper, const std::string& verdict,
   std::string word = claim->at("verdict");
   std::replace(word.begin(), word.end(), '_', ' ');
   EXPECT_TRUE(verdict == word || verdict.starts_with(word + " (")) << where << ": '" << verdict << "', claims.csv: " << word;
-  const std::regex number(R"([0-9]+\.[0-9]+)");
-  for (auto it = std::sregex_iterator(verdict.begin(), verdict.end(), number); it != std::sregex_iterator(); ++it)
-    EXPECT_NE(claim->at("reason").find(it->str()), std::string::npos)
-        << where << ": " << it->str() << " is not in the reason '" << claim->at("reason") << "'";
+  const std::set<std::string> measured = measured_numbers(*claim);
+  for (auto it = std::sregex_iterator(verdict.begin(), verdict.end(), kDecimal); it != std::sregex_iterator(); ++it)
+    EXPECT_EQ(measured.count(it->str()), 1u)
+        << where << ": " << it->str() << " is not a measured number of the reason '" << claim->at("reason") << "'";
 }
 
 // The paper table: per study of reports/matrices/paper.yaml, the SSE of dob, bs and bs-hi

@@ -7,6 +7,7 @@
 
 #include "fake_controllers.hpp"
 #include "flight_helpers.hpp"
+#include "thrown.hpp"
 #include "quadfault/plant/plant_state.hpp"
 #include "quadfault/plant/rotor_model.hpp"
 #include "quadfault/plant/trace_csv.hpp"
@@ -257,6 +258,24 @@ TEST(FlightLoop, InvalidConfigIsASetupErrorNamingTheField) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("attitude_hz"), std::string::npos) << e.what();
   }
+}
+
+// A flight takes at most kMaxPhysicsSteps steps, and its trace at most kMaxTraceSamples samples
+// (steps 0, D, 2D, ... up to the last: floor(steps / D) + 1), counted as the flight counts them.
+TEST(FlightLoop, StepsAndTraceSamplesAreBounded) {
+  FlightModel config = step_flight(core::Vec3::Zero(), 200.0);
+  config.rates.physics_hz = 1e5;  // 2e7 steps, the most a flight may take
+  config.trace_decimation = FlightModel::kDefaultTraceDecimation;
+  EXPECT_NO_THROW(config.validate());  // 2e7 / 20 + 1 = 1,000,001 samples: the cap exactly
+  config.trace_decimation = 19;        // 1,052,632 samples
+  EXPECT_EQ(quadfault::testing::thrown_message<core::InvalidParameter>([&] { config.validate(); }),
+            "FlightModel.trace_decimation = 19: records 1052632 trace samples over 20000000 physics steps, more than "
+            "the 1000001 a trace may hold (224 MB); record a sample every 20 steps or more");
+  config.trace_decimation = 20;
+  config.duration_s = 200.00001;  // 20,000,001 steps
+  EXPECT_EQ(quadfault::testing::thrown_message<core::InvalidParameter>([&] { config.validate(); }),
+            "FlightModel.duration_s = 200.00001: is 20000001 physics steps at physics_hz 1e+05, more than the 20000000 "
+            "a flight may take");
 }
 
 }  // namespace

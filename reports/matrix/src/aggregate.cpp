@@ -1,6 +1,7 @@
 #include "quadfault/matrix/detail/tracking_outputs.hpp"
 #include "quadfault/matrix/aggregate.hpp"
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
@@ -11,6 +12,7 @@
 #include "quadfault/matrix/detail/junit.hpp"
 #include "quadfault/matrix/detail/ranking.hpp"
 #include "quadfault/matrix/detail/robustness.hpp"
+#include "quadfault/matrix/flight_judge.hpp"
 #include "quadfault/matrix/output_lock.hpp"
 #include "quadfault/matrix/runner.hpp"
 #include "quadfault/reports/atomic_file.hpp"
@@ -39,14 +41,20 @@ constexpr std::string_view kRobustnessDir = "robustness", kBreakingPointsMd = "b
 
 }  // namespace
 
-void check_outputs_writable(const fs::path& out_dir) {
+void check_outputs_writable(const MatrixSpec& spec, const fs::path& out_dir) {
+  // The folders only when the matrix can write them: robustness/ for sweeps, report/ for paper
+  // studies with traces, tracking/ for studies judged by tracking or a paired matrix.
+  const auto any_scenario = [&](auto&& has) { return std::any_of(spec.scenarios.begin(), spec.scenarios.end(), has); };
+  const bool robustness = !spec.sweeps.empty();
+  const bool report = spec.store_traces && any_scenario([](const faults::Scenario& s) { return s.paper.has_value(); });
+  const bool tracking = spec.paired || any_scenario(judged_by_tracking);
   std::optional<std::string> reason;
   for (const std::string_view name : kFixedFiles)
     if (!reason) reason = reports::why_unwritable(out_dir / name);
   for (const std::string_view name : {kBreakingPointsMd, kBreakingPointsCsv})
-    if (!reason) reason = reports::why_unwritable(out_dir / kRobustnessDir / name);
-  if (!reason) reason = reports::why_report_unwritable(out_dir / kReportDir);
-  if (!reason) reason = why_tracking_unwritable(out_dir);
+    if (!reason && robustness) reason = reports::why_unwritable(out_dir / kRobustnessDir / name);
+  if (!reason && report) reason = reports::why_report_unwritable(out_dir / kReportDir);
+  if (!reason && tracking) reason = why_tracking_unwritable(out_dir);
   if (reason) throw OutputUnusable(fmt::format("the output folder '{}': {}", out_dir.string(), *reason));
 }
 

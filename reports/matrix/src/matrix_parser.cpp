@@ -140,7 +140,7 @@ ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const st
   // The rows, rankings and gates name a cell's controller: a variant must not pass for another law
   // or for its base's defaults.
   const bool is_registered = std::find(registered.begin(), registered.end(), v.name) != registered.end();
-  if (is_registered && (v.base != v.name || gains))
+  if (is_registered && (v.base != v.name || (gains && gains->size() > 0)))
     ctx.fail(node["name"], key + ".name",
              fmt::format("'{}' is a registered controller; a variant {} needs a name of its own", v.name,
                          v.base != v.name ? "of '" + v.base + "'" : "with its own gains"));

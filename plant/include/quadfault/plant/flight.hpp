@@ -85,12 +85,16 @@ struct FlightModel {
   InitialState initial;
   double duration_s = 10.0;
   std::uint64_t seed = 1;
-  /// At most this many trace samples per flight (validate()), held in memory and written whole.
-  static constexpr long kMaxTraceSamples = 1'000'000;
+  /// At most this many physics steps per flight (validate()): 200 s at physics_hz 1e5, 600 s at 33 kHz.
+  static constexpr long kMaxPhysicsSteps = 20'000'000;
+  static constexpr int kDefaultTraceDecimation = 20;
+  /// At most this many trace samples per flight (validate()): the trace is held in memory and
+  /// written whole. The longest flight at the default decimation fits.
+  static constexpr long kMaxTraceSamples = kMaxPhysicsSteps / kDefaultTraceDecimation + 1;
   /// Record one sample every N physics steps. 20: 50 Hz at the default physics_hz, the rate of the
   /// ground-station loop (every command the position controller sends is in the trace), and a
-  /// 20 s flight's trace is 1001 samples of 232 B (227 KiB).
-  int trace_decimation = 20;
+  /// 20 s flight's trace is 1001 samples of 224 B (219 KiB).
+  int trace_decimation = kDefaultTraceDecimation;
   bool ground_enabled = true;             ///< the ground at z = 0 (both plants; see PlantConfig)
   PlantKind plant = PlantKind::bullet;    ///< which plant flies (the reference: the fast sweep plant)
   DivergenceLimits divergence;

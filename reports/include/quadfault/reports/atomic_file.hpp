@@ -26,6 +26,9 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 /// replacing; the nearest existing folder on the way to `path` is not a folder, or this process
 /// cannot create a file in it (tried with a temporary file, removed at once). nullopt when it can.
 [[nodiscard]] std::optional<std::string> why_unwritable(const std::filesystem::path& path);
+/// Why a file could not be written into the folder `dir` (created if missing): a file stands
+/// there, or why_unwritable of a file in it. nullopt when one can.
+[[nodiscard]] std::optional<std::string> why_folder_unusable(const std::filesystem::path& dir);
 
 /// NAME_MAX of Linux file systems: the longest file name, in bytes.
 inline constexpr std::size_t kMaxFileNameBytes = 255;

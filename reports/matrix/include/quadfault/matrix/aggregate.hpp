@@ -21,10 +21,11 @@ struct AggregateSummary {
 };
 
 /// Throws OutputUnusable (output_lock.hpp) naming the path and why, when write_outputs could not
-/// write one of its fixed files under out_dir: a folder where the file goes, a file where one of its
-/// folders goes, a folder this process cannot write in, another user's file in a sticky folder.
-/// Checked before anything is flown, so that such a folder is bad input (exit 2), not a late failure.
-void check_outputs_writable(const std::filesystem::path& out_dir);
+/// write one of the fixed files it writes for this matrix under out_dir: a folder where the file
+/// goes, a file where one of its folders goes, a folder this process cannot write in, another
+/// user's file in a sticky folder. Checked before anything is flown, so that such a folder is bad
+/// input (exit 2), not a late failure.
+void check_outputs_writable(const MatrixSpec& spec, const std::filesystem::path& out_dir);
 
 /// Writes OUT/results.{csv,json,md}, OUT/summary.md, OUT/claims.md, OUT/gates.md, OUT/junit.xml,
 /// OUT/robustness/*, OUT/index.md (and per-scenario plots when traces are stored). The plots are

@@ -1,5 +1,5 @@
 # expect: 4:13 duration_s
-# why: 600 s at physics_hz 1e5 records 3,000,001 trace samples, above the 1,000,000 a trace may hold
+# why: 600 s at physics_hz 1e5 is 6e7 physics steps, above the 2e7 a flight may take (its trace held 3 GB)
 name: bad
 duration_s: 600
 seed: 1
