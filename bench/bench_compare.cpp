@@ -41,7 +41,12 @@ using quadfault::bench::median;
 struct Run {
   std::map<std::string, std::vector<double>> times;
   std::vector<std::string> order;
+  std::vector<fs::path> files;  ///< the JSON files read
 };
+
+/// Longer than any benchmark name (Google Benchmark's are tens of bytes): a longer one is not a run's,
+/// and std::regex_search recurses once per character (30,000 overflowed the stack).
+constexpr std::size_t kMaxNameBytes = 1000;
 
 double unit_ns(const std::string& unit) {
   if (unit == "ns") return 1.0;
@@ -65,6 +70,10 @@ const nlohmann::json& field(const nlohmann::json& b, const char* key, bool (nloh
 /// naming the file, the entry and the field (nlohmann's message says which and, for a syntax error,
 /// the line and column).
 void read_file(const fs::path& file, Run& run) {
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::status(file, ec)))  // a FIFO would block the read, a folder fail it
+    throw std::runtime_error(file.string() + ": is not a regular file");
+  run.files.push_back(file);
   std::ifstream in(file);
   nlohmann::json doc;
   try {
@@ -85,6 +94,9 @@ void read_file(const fs::path& file, Run& run) {
                            field(b, "error_occurred", &nlohmann::json::is_boolean, "true or false").get<bool>();
       if (run_type != "iteration" || errored) continue;  // aggregates and failed runs are not repetitions
       const std::string name = field(b, "run_name", &nlohmann::json::is_string, "a string").get<std::string>();
+      if (name.size() > kMaxNameBytes)
+        throw std::runtime_error(fmt::format("field 'run_name' is {} bytes long, longer than a benchmark name (at most {})",
+                                             name.size(), kMaxNameBytes));
       // The matrix benchmarks' work runs on worker threads: their wall time is the cost.
       const char* time_key = name.find("workers:") != std::string::npos ? "real_time" : "cpu_time";
       const double time = field(b, time_key, &nlohmann::json::is_number, "a number").get<double>();
@@ -92,6 +104,8 @@ void read_file(const fs::path& file, Run& run) {
         throw std::runtime_error(std::string("field '") + time_key + "' is not a positive time: " + b[time_key].dump());
       const double t =
           time * unit_ns(b.contains("time_unit") ? field(b, "time_unit", &nlohmann::json::is_string, "a string").get<std::string>() : "ns");
+      if (!std::isfinite(t))
+        throw std::runtime_error(std::string("field '") + time_key + "' overflows in nanoseconds: " + b[time_key].dump());
       auto [it, fresh] = run.times.try_emplace(name);
       if (fresh) run.order.push_back(name);
       it->second.push_back(t);
@@ -167,6 +181,14 @@ std::string compare(const Run& old_run, const Run& new_run, const std::string& b
     md += fmt::format("| {} | {:.4g} ns | {:.4g} ns | {:+.1f} % | {} vs {} | {:.4f} | {} | {} |\n", name, ma, mb,
                       100.0 * change, a.size(), b.size(), p, verdict, against);
   }
+  if (compared == 0) throw std::runtime_error("no benchmark is in both runs: nothing to compare");
+  std::vector<std::string> only_old, only_new;
+  for (const std::string& name : old_run.order)
+    if (!new_run.times.contains(name)) only_old.push_back(name);
+  for (const std::string& name : new_run.order)
+    if (!old_run.times.contains(name)) only_new.push_back(name);
+  if (!only_old.empty()) md += fmt::format("\nOnly in the baseline (not compared): {}.\n", fmt::join(only_old, ", "));
+  if (!only_new.empty()) md += fmt::format("\nOnly in the current run (not compared): {}.\n", fmt::join(only_new, ", "));
   md += fmt::format("\n{} of {} benchmarks moved beyond the noise.", moved, compared);
   if (!references.empty()) md += fmt::format(" The machine's own speed moved by {:+.1f} %: see the last column.", 100.0 * reference);
   return md + "\n";
@@ -184,12 +206,13 @@ int main(int argc, char** argv) {
   app.add_option("--reference", reference_pattern,
                  "Benchmarks of code outside quadfault (ECMAScript regex on the name): their change is the machine's")
       ->capture_default_str();
-  app.add_option("--out", out_path, "Also write the Markdown table here");
+  const CLI::Option* out_option = app.add_option("--out", out_path, "Also write the Markdown table here");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e) == 0 ? 0 : 2;  // --help is 0; a bad argument is bad input: 2
   }
+  const bool out_path_given = out_option->count() > 0;
   if (!(alpha > 0.0 && alpha < 1.0)) {
     std::cerr << "bench_compare: --alpha " << alpha << " must be in (0, 1)\n";
     return 2;
@@ -201,7 +224,15 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    const std::string md = compare(read_run(baseline_dir), read_run(current_dir), baseline_dir, alpha, reference_pattern);
+    const Run old_run = read_run(baseline_dir), new_run = read_run(current_dir);
+    if (out_path_given && out_path.empty()) throw std::runtime_error("--out: empty path");
+    for (const Run* run : {&old_run, &new_run})
+      for (const fs::path& input : run->files) {
+        std::error_code ec;
+        if (!out_path.empty() && fs::equivalent(out_path, input, ec))
+          throw std::runtime_error("--out " + out_path + ": is the input " + input.string() + "; refusing to overwrite an input");
+      }
+    const std::string md = compare(old_run, new_run, baseline_dir, alpha, reference_pattern);
     if (!out_path.empty()) {
       // Written beside and renamed into place: a failed write leaves no file.
       const fs::path partial = out_path + ".partial";

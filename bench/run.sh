@@ -30,11 +30,14 @@ if (($# >= 1)) && [[ "$1" == "--compare" ]]; then
 fi
 out_dir="$report_dir/bench"
 repetitions=${QUADFAULT_BENCH_REPETITIONS:-10}
-mkdir -p "$out_dir"
-if [[ -n "$baseline" && "$(cd "$out_dir" && pwd)" == "$baseline"* ]]; then
+# The run writes out_dir/*_bench.json: a baseline read from the same folder would be overwritten
+# (a sibling such as REPORT2 is another folder). Checked before anything is created.
+out_abs=$(realpath -m "$out_dir")
+if [[ -n "$baseline" && ("$out_abs" == "$baseline" || "$out_abs" == "$baseline/bench") ]]; then
   echo "bench: --compare $baseline is this run's own output folder; copy it elsewhere first" >&2
   exit 2
 fi
+mkdir -p "$out_dir"
 
 json_files=()
 for bench in controller_bench plant_bench matrix_bench; do

@@ -15,6 +15,16 @@ set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 mode=${1:-run}
 shift || true
+# A bad mode or --compare folder is refused before anything is installed or built.
+case "$mode" in
+  run | test | build | sanitize) ;;
+  bench)
+    if [[ "${1:-}" == "--compare" && ! -d "${2:-}" ]]; then
+      echo "setup: bench --compare needs an earlier output folder (REPORT_DIR or REPORT_DIR/bench)" >&2
+      exit 2
+    fi ;;
+  *) echo "usage: scripts/setup.sh run|test|bench|build|sanitize" >&2; exit 2 ;;
+esac
 build_dir=${QUADFAULT_BUILD_DIR:-$root/build}
 jobs=$(nproc)
 
@@ -71,5 +81,4 @@ case "$mode" in
   run) exec "$cli" paper --out "${QUADFAULT_REPORT_DIR:-$root/report}" "$@" ;;
   test) exec ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" "$@" ;;
   bench) exec "$root/bench/run.sh" "$build_dir" "${QUADFAULT_REPORT_DIR:-$root/report}" "$@" ;;
-  *) echo "usage: scripts/setup.sh run|test|bench|build|sanitize" >&2; exit 2 ;;
 esac

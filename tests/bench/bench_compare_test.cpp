@@ -3,6 +3,7 @@
 // (exit 2, the file, entry and field named, no output written).
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -91,7 +92,9 @@ TEST_F(BenchCompare, TableOfTwoRuns) {
       "\n5 of 8 benchmarks moved beyond the noise. The machine's own speed moved by +10.0 %: see the last column.\n",
   };
   for (const std::string& row : rows) EXPECT_NE(r.output.find(row), std::string::npos) << row << "in:\n" << r.output;
-  EXPECT_EQ(r.output.find("BM_OnlyInBaseline"), std::string::npos);
+  // Not compared, but said: a benchmark renamed or removed does not just drop out.
+  EXPECT_NE(r.output.find("\nOnly in the baseline (not compared): BM_OnlyInBaseline.\n"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("| BM_OnlyInBaseline"), std::string::npos);
   EXPECT_EQ(r.output.find("BM_Moved_median"), std::string::npos);
   EXPECT_EQ(quadfault::reports::testing::read(out), r.output);
 }
@@ -160,6 +163,67 @@ TEST_F(BenchCompare, ZeroTimesAndBadFieldTypesAreBadInput) {
     EXPECT_EQ(r.exit_code, 2) << json << "\n" << r.output;
     EXPECT_NE(r.output.find(message), std::string::npos) << message << " in:\n" << r.output;
   }
+}
+
+// Runs that cannot be compared, or read, are bad input: no benchmark in both (it said "0 of 0
+// moved", exit 0), a time that overflows in ns (it was "inf ns ... faster"), a name far longer than
+// a benchmark's (30,000 bytes overflowed std::regex's stack: SIGSEGV), a FIFO named like a run (it
+// blocked the read), and an --out that is one of the inputs (it replaced the baseline, exit 0).
+TEST_F(BenchCompare, RunsThatCannotBeComparedOrReadAreBadInput) {
+  const auto bad = [&](const std::string& json, const std::string& message) {
+    fs::create_directories(dir_ / "bad");
+    std::ofstream(dir_ / "bad" / "plant_bench.json") << json;
+    const Result r = run_compare("--baseline " + quoted(dir_ / "bad") + " --current " + quoted(kData / "current"));
+    EXPECT_EQ(r.exit_code, 2) << json.substr(0, 80) << "\n" << r.output;
+    EXPECT_NE(r.output.find(message), std::string::npos) << message << " in:\n" << r.output;
+  };
+  bad(R"({"benchmarks": [{"run_name": "BM_Nowhere", "cpu_time": 1.0}]})", "no benchmark is in both runs");
+  bad(R"({"benchmarks": []})", "no benchmark is in both runs");
+  bad(R"({"benchmarks": [{"run_name": "BM_A", "cpu_time": 1e308, "time_unit": "s"}]})",
+      "benchmarks[0]: field 'cpu_time' overflows in nanoseconds: 1e+308");
+  bad(R"({"benchmarks": [{"run_name": "BM_Std)" + std::string(30000, 'x') + R"(", "cpu_time": 1.0}]})",
+      "benchmarks[0]: field 'run_name' is 30006 bytes long, longer than a benchmark name (at most 1000)");
+  fs::remove(dir_ / "bad" / "plant_bench.json");
+  ASSERT_EQ(::mkfifo((dir_ / "bad" / "plant_bench.json").c_str(), 0644), 0);
+  const Result fifo = run_compare("--baseline " + quoted(dir_ / "bad") + " --current " + quoted(kData / "current"));
+  EXPECT_EQ(fifo.exit_code, 2) << fifo.output;
+  EXPECT_NE(fifo.output.find((dir_ / "bad" / "plant_bench.json").string() + ": is not a regular file"), std::string::npos)
+      << fifo.output;
+
+  fs::copy(kData / "baseline", dir_ / "baseline", fs::copy_options::recursive);
+  const fs::path input = *fs::directory_iterator(dir_ / "baseline");
+  const std::string before = quadfault::reports::testing::read(input);
+  const Result self = run_compare("--baseline " + quoted(dir_ / "baseline") + " --current " + quoted(kData / "current") +
+                                  " --out " + quoted(input));
+  EXPECT_EQ(self.exit_code, 2) << self.output;
+  EXPECT_NE(self.output.find("refusing to overwrite an input"), std::string::npos) << self.output;
+  EXPECT_EQ(quadfault::reports::testing::read(input), before);
+  const Result empty = run_compare(kRuns + " --out ''");
+  EXPECT_EQ(empty.exit_code, 2) << empty.output;
+  EXPECT_NE(empty.output.find("--out: empty path"), std::string::npos) << empty.output;
+}
+
+// bench/run.sh refuses a baseline that is this run's own output folder, before it creates anything,
+// and takes a sibling whose name only starts the same (REPORT2 against REPORT: it refused it).
+TEST_F(BenchCompare, RunShRefusesItsOwnOutputFolderButNotASibling) {
+  const std::string run_sh = quoted(fs::path(QUADFAULT_SOURCE_DIR) / "bench" / "run.sh");
+  fs::create_directories(dir_ / "r" / "bench");
+  const auto run_sh_with = [&](const fs::path& report) {
+    Result r;
+    FILE* pipe = popen(("bash " + run_sh + " " + quoted(dir_ / "no-build") + " " + quoted(report) + " --compare " +
+                        quoted(dir_ / "r") + " 2>&1").c_str(), "r");
+    std::array<char, 4096> buffer{};
+    std::size_t n = 0;
+    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
+    const int status = pclose(pipe);
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return r;
+  };
+  const Result own = run_sh_with(dir_ / "r");
+  EXPECT_EQ(own.exit_code, 2) << own.output;
+  EXPECT_NE(own.output.find("is this run's own output folder"), std::string::npos) << own.output;
+  const Result sibling = run_sh_with(dir_ / "r2");  // gets past the check, then finds no build
+  EXPECT_EQ(sibling.output.find("own output folder"), std::string::npos) << sibling.output;
 }
 
 TEST_F(BenchCompare, AlphaOutsideZeroToOneIsBadInput) {

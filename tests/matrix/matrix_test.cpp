@@ -1,5 +1,6 @@
 // The fault matrix runner (issue 6): expansion and ids, determinism across thread counts, resume,
 // shards and merge, gates and exit-code inputs, isolation of a failing cell.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +9,7 @@
 #include <map>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -373,6 +375,58 @@ TEST_F(MatrixRun, MergeChecksEveryCellsDigestBeforeWritingAnything) {
     EXPECT_NE(std::string(e.what()).find(id), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(out));
+}
+
+// A shard manifest that is a folder (it read as exit 3, "basic_filebuf::underflow") or a FIFO (the
+// read blocked for ever) is refused by name.
+TEST_F(MatrixRun, AManifestThatIsNotARegularFileIsRefused) {
+  const fs::path s1 = run("fifo-s1", 1, qm::Shard{1, 2});
+  const fs::path s2 = run("fifo-s2", 1, qm::Shard{2, 2});
+  const fs::path manifest = s2 / qm::shard_manifest_name(qm::Shard{2, 2});
+  fs::remove(manifest);
+  fs::create_directory(manifest);
+  const std::string expected = manifest.string() + ": is not a regular file";
+  EXPECT_EQ(quadfault::testing::thrown_message<qm::MergeError>(
+                [&] { qm::merge_shards(spec_, cells_, {s1, s2}, root_ / "fifo-merged"); }),
+            expected);
+  fs::remove(manifest);
+  ASSERT_EQ(::mkfifo(manifest.c_str(), 0644), 0);
+  EXPECT_EQ(quadfault::testing::thrown_message<qm::MergeError>(
+                [&] { qm::merge_shards(spec_, cells_, {s1, s2}, root_ / "fifo-merged"); }),
+            expected);
+  EXPECT_FALSE(fs::exists(root_ / "fifo-merged"));
+}
+
+// A cell file whose identity was edited (its digest and id kept) is read as what it is: a corrupt
+// file, exit 2 naming the field, before resume flies or merge copies anything. It once reached the
+// outputs: an unknown scenario threw map::at (exit 3), has_paper on a study without a paper section
+// read an empty optional, a forged controller made a row of its own (exit 0).
+TEST_F(MatrixRun, AnEditedCellIdentityIsACorruptCellFile) {
+  const fs::path s1 = run("edited-s1", 1, qm::Shard{1, 2});
+  const fs::path s2 = run("edited-s2", 1, qm::Shard{2, 2});
+  const qm::Cell& cell = *qm::select_shard(cells_, qm::Shard{2, 2}).front();
+  std::ifstream in(qm::cell_json_path(s2, cell.id));
+  const nlohmann::json pristine = nlohmann::json::parse(in);
+  const std::pair<const char*, nlohmann::json> edits[] = {
+      {"scenario", "nosuch"}, {"controller", "nosuch"}, {"has_paper", !cell.has_paper}, {"seed", cell.seed + 1}};
+  for (const auto& [key, value] : edits) {
+    nlohmann::json edited = pristine;
+    edited[key] = value;
+    std::ofstream(qm::cell_json_path(s2, cell.id)) << edited.dump(2) << "\n";
+    const std::string expected = fmt::format("{}: key '{}': value '{}'", qm::cell_json_path(s2, cell.id).string(), key,
+                                             value.is_string() ? value.get<std::string>() : value.dump());
+    qm::RunOptions resume;
+    resume.out_dir = s2;
+    resume.shard = qm::Shard{2, 2};
+    const std::string resumed =
+        quadfault::testing::thrown_message<qm::CorruptCellFile>([&] { (void)qm::run_cells(spec_, cells_, resume); });
+    EXPECT_TRUE(resumed.starts_with(expected)) << resumed;
+    const fs::path out = root_ / "edited-merged";
+    const std::string merged =
+        quadfault::testing::thrown_message<qm::MergeError>([&] { qm::merge_shards(spec_, cells_, {s1, s2}, out); });
+    EXPECT_TRUE(merged.starts_with(expected)) << merged;
+    EXPECT_FALSE(fs::exists(out)) << key;
+  }
 }
 
 namespace {

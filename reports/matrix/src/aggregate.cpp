@@ -64,7 +64,7 @@ std::vector<CellResult> read_cell_results(const MatrixSpec& spec, const std::vec
   std::vector<std::string> missing;
   for (const Cell& cell : cells) {
     // Every cell file and stored trace is read here, before write_outputs writes anything.
-    if (auto result = read_finished_cell(spec, out_dir, cell.id)) results.push_back(std::move(*result));
+    if (auto result = read_finished_cell(spec, out_dir, cell)) results.push_back(std::move(*result));
     else missing.push_back(cell.id);
   }
   // An internal error (exit 3), not bad input: run_cells has just flown or read every cell (a

@@ -19,7 +19,16 @@ namespace fs = std::filesystem;
 
 namespace {
 
+/// A manifest the runner wrote: a regular file (a FIFO would block the read, a folder fail it as exit
+/// 3) of at most kMaxManifestBytes (the ids of the largest matrix, kMaxCells ids of at most 255
+/// bytes each, quoted and indented, take about 27 MB).
 std::string read_shard_file(const fs::path& path) {
+  constexpr std::uintmax_t kMaxManifestBytes = 64u << 20;
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::status(path, ec))) throw MergeError(path.string() + ": is not a regular file");
+  if (const std::uintmax_t bytes = fs::file_size(path, ec); !ec && bytes > kMaxManifestBytes)
+    throw MergeError(fmt::format("{}: {} bytes, more than a manifest of the largest matrix (at most {})", path.string(),
+                                 bytes, kMaxManifestBytes));
   auto text = reports::read_file(path);
   if (!text) throw MergeError("cannot read " + path.string());
   return std::move(*text);
@@ -96,7 +105,7 @@ std::vector<fs::path> check_shards(const MatrixSpec& spec, const std::vector<Cel
     }
     std::optional<CellResult> finished;
     try {
-      finished = read_finished_cell(spec, it->second, c.id);  // the cell file and its trace read
+      finished = read_finished_cell(spec, it->second, c);  // the cell file and its trace read
     } catch (const CorruptCellFile& e) {
       throw MergeError(e.what());
     }

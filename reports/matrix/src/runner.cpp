@@ -15,6 +15,8 @@
 
 #include <fmt/format.h>
 
+#include "quadfault/core/detail/shown_text.hpp"
+#include "quadfault/faults/fields.hpp"
 #include "quadfault/matrix/cell_runner.hpp"
 #include "quadfault/matrix/output_lock.hpp"
 #include "quadfault/matrix/progress.hpp"
@@ -101,7 +103,32 @@ std::optional<nlohmann::json> current_cell_json(const MatrixSpec& spec, const fs
   return doc;
 }
 
-std::optional<CellResult> read_finished_cell(const MatrixSpec& spec, const fs::path& out_dir, const std::string& id) {
+namespace {
+
+/// The first identity field (id excepted) in which a cell file's result differs from its cell's, as
+/// "key 'K': value 'V': the matrix's cell has 'W'"; empty when they agree. An edited field would be
+/// read as another cell's (a scenario the matrix lacks, a paper study that has no paper section).
+std::string identity_mismatch(const CellResult& stored, const CellResult& expected) {
+  const auto number = [](double v) { return faults::number_text(v); };
+  const std::pair<const char*, std::pair<std::string, std::string>> fields[] = {
+      {"variant_id", {stored.variant_id, expected.variant_id}},
+      {"scenario", {stored.scenario, expected.scenario}},
+      {"controller", {stored.controller, expected.controller}},
+      {"parameter", {stored.parameter.value_or("null"), expected.parameter.value_or("null")}},
+      {"value", {number(stored.value), number(expected.value)}},
+      {"seed", {std::to_string(stored.seed), std::to_string(expected.seed)}},
+      {"has_paper", {stored.has_paper ? "true" : "false", expected.has_paper ? "true" : "false"}}};
+  for (const auto& [key, values] : fields)
+    if (values.first != values.second)
+      return fmt::format("key '{}': value '{}': the matrix's cell has '{}'", key, core::shown(values.first),
+                         core::shown(values.second));
+  return "";
+}
+
+}  // namespace
+
+std::optional<CellResult> read_finished_cell(const MatrixSpec& spec, const fs::path& out_dir, const Cell& cell) {
+  const std::string& id = cell.id;
   const std::optional<nlohmann::json> doc = current_cell_json(spec, out_dir, id);
   if (!doc) return std::nullopt;
   CellResult result;
@@ -114,6 +141,8 @@ std::optional<CellResult> read_finished_cell(const MatrixSpec& spec, const fs::p
   if (result.id != id)
     throw CorruptCellFile(fmt::format("{}: key 'id': value '{}': the file of cell {} records another cell{}",
                                       cell_json_path(out_dir, id).string(), result.id, id, fly_again_hint(out_dir, id)));
+  if (const std::string mismatch = identity_mismatch(result, identity_of(cell, spec.digest)); !mismatch.empty())
+    throw CorruptCellFile(fmt::format("{}: {}{}", cell_json_path(out_dir, id).string(), mismatch, fly_again_hint(out_dir, id)));
   if (spec.store_traces) (void)read_cell_trace(out_dir, result);
   return result;
 }
@@ -197,7 +226,7 @@ namespace {
 bool finished(const MatrixSpec& spec, const fs::path& out_dir, const Cell& cell) {
   if (!current_cell_json(spec, out_dir, cell.id)) return false;
   if (spec.store_traces && !cell_file_exists(cell_trace_path(out_dir, cell.id), out_dir, cell.id)) return false;
-  return read_finished_cell(spec, out_dir, cell.id).has_value();
+  return read_finished_cell(spec, out_dir, cell).has_value();
 }
 
 void write_cell(const MatrixSpec& spec, const fs::path& out_dir, const CellRun& run) {

@@ -69,9 +69,11 @@ void create_cells_dir(const std::filesystem::path& out_dir);
 [[nodiscard]] std::optional<nlohmann::json> current_cell_json(const MatrixSpec& spec, const std::filesystem::path& out_dir,
                                                               const std::string& id);
 /// The result in the cell's current file (nullopt when there is none: see current_cell_json), with
-/// its stored trace checked when the matrix stores traces (read_cell_trace). Throws CorruptCellFile.
+/// its stored trace checked when the matrix stores traces (read_cell_trace). Throws CorruptCellFile,
+/// also when the file's identity (scenario, controller, variant, sweep point, seed, has_paper)
+/// is not the cell's.
 [[nodiscard]] std::optional<CellResult> read_finished_cell(const MatrixSpec& spec, const std::filesystem::path& out_dir,
-                                                           const std::string& id);
+                                                           const Cell& cell);
 /// The stored trace of the cell whose result is `result`. Throws CorruptCellFile when the file is
 /// missing, is not a trace (plant::TraceCsvError's located message) or holds other samples than the
 /// cell file records (its sample count and last sample time: a file cut after a whole row).
