@@ -113,8 +113,10 @@ int fly(const FlyOptions& opt) {
   std::cout << fmt::format("{}: {} at t = {:.3f} s{}", opt.controller, plant::to_string(result.outcome),
                            result.end_time_s, result.message.empty() ? "" : " (" + result.message + ")");
   if (!result.trace.empty()) {
-    const core::Vec3& last = result.trace.back().pos_W_m;
-    std::cout << fmt::format("; final position ({:.4f}, {:.4f}, {:.4f}) m", last.x(), last.y(), last.z());
+    // The trace records every --decimation steps: its last sample may come before the flight's end.
+    const plant::TraceSample& last = result.trace.back();
+    const std::string when = last.t_s == result.end_time_s ? "final position" : fmt::format("position at the last sample (t = {:.3f} s)", last.t_s);
+    std::cout << fmt::format("; {} ({:.4f}, {:.4f}, {:.4f}) m", when, last.pos_W_m.x(), last.pos_W_m.y(), last.pos_W_m.z());
   }
   std::cout << fmt::format("; {} samples -> {}", result.trace.size(), opt.out);
   if (scenario) std::cout << metrics_summary(*scenario, result, fault_free ? &*fault_free : nullptr);

@@ -177,6 +177,10 @@ set_tests_properties(cli_kill_resume_and_concurrent_runs PROPERTIES TIMEOUT 600 
 add_test(NAME cli_corrupt_cell_trace
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:quadfault> -DMATRIX=${data}/matrix/holds.yaml
                  -DCATALOG=${data}/matrix -DWORK=${out}/corrupt-trace -P ${CMAKE_CURRENT_SOURCE_DIR}/corrupt_trace.cmake)
+# A decimation past the flight's end records only t = 0: the line says which sample it shows (it
+# called the t = 0 position "final").
+quadfault_cli_test(fly_last_sample 0 "completed at t = 4.000 s; position at the last sample \\(t = 0.000 s\\)"
+                   fly --plant reference ${data}/matrix/climb-payload.yaml --decimation 4001 -o ${out}/last-sample.csv)
 # Outputs that cannot be created are bad input, found before anything is flown: exit 2 naming the
 # folder (/proc takes no new file, even from root).
 quadfault_cli_test(fly_out_unwritable 2 "-o '/proc/quadfault-never/x\\.csv': cannot create a file in '/proc'"

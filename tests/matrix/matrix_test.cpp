@@ -397,6 +397,31 @@ TEST_F(MatrixRun, AManifestThatIsNotARegularFileIsRefused) {
   EXPECT_FALSE(fs::exists(root_ / "fifo-merged"));
 }
 
+// A manifest's own content is named as such: its shard key (it was called --shard), a shard that is
+// not the one its file name says, a cell listed twice in one manifest (it said "in two shards: m1 and m1").
+TEST_F(MatrixRun, AManifestsContentIsNamedInItsErrors) {
+  const fs::path s1 = run("manifest-s1", 1, qm::Shard{1, 2});
+  const fs::path s2 = run("manifest-s2", 1, qm::Shard{2, 2});
+  const fs::path file = s2 / qm::shard_manifest_name(qm::Shard{2, 2});
+  std::ifstream in(file);
+  const nlohmann::json pristine = nlohmann::json::parse(in);
+  const auto merged_with = [&](const nlohmann::json& manifest) {
+    std::ofstream(file) << manifest.dump(2) << "\n";
+    return quadfault::testing::thrown_message<qm::MergeError>(
+        [&] { qm::merge_shards(spec_, cells_, {s1, s2}, root_ / "manifest-merged"); });
+  };
+  nlohmann::json edited = pristine;
+  edited["shard"] = "3/2";
+  EXPECT_EQ(merged_with(edited), file.string() + ": key 'shard': value '3/2': need 1 <= K <= N");
+  edited["shard"] = "1/2";
+  EXPECT_EQ(merged_with(edited), file.string() + ": key 'shard': value '1/2': the file's name is that of another shard");
+  edited = pristine;
+  edited["cells"].push_back(edited["cells"][0]);
+  EXPECT_EQ(merged_with(edited), "cell " + edited["cells"][0].get<std::string>() + " is listed twice in the manifest of " +
+                                     s2.string());
+  EXPECT_FALSE(fs::exists(root_ / "manifest-merged"));
+}
+
 // A cell file whose identity was edited (its digest and id kept) is read as what it is: a corrupt
 // file, exit 2 naming the field, before resume flies or merge copies anything. It once reached the
 // outputs: an unknown scenario threw map::at (exit 3), has_paper on a study without a paper section
@@ -426,6 +451,38 @@ TEST_F(MatrixRun, AnEditedCellIdentityIsACorruptCellFile) {
         quadfault::testing::thrown_message<qm::MergeError>([&] { qm::merge_shards(spec_, cells_, {s1, s2}, out); });
     EXPECT_TRUE(merged.starts_with(expected)) << merged;
     EXPECT_FALSE(fs::exists(out)) << key;
+  }
+}
+
+// Every field of a cell file is read as what the runner writes, or named with its value: a sample
+// count beyond any trace (1e300 was cast to int: undefined behaviour), a negative seed (it wrapped
+// to 2^64 - 1), a text where a number goes (the message named no key).
+TEST_F(MatrixRun, ACellFileFieldOutsideWhatTheRunnerWritesIsNamed) {
+  const fs::path done = run("fields", 1, qm::Shard{1, 1});
+  const qm::Cell& cell = cells_.front();
+  std::ifstream in(qm::cell_json_path(done, cell.id));
+  const nlohmann::json pristine = nlohmann::json::parse(in);
+  const std::pair<nlohmann::json::json_pointer, nlohmann::json> edits[] = {
+      {nlohmann::json::json_pointer("/sample_count"), 1e300},
+      {nlohmann::json::json_pointer("/sample_count"), -5},
+      {nlohmann::json::json_pointer("/seed"), -1},
+      {nlohmann::json::json_pointer("/end_time_s"), "soon"},
+      {nlohmann::json::json_pointer("/metrics/rmse_m/value"), "big"}};
+  const std::string messages[] = {"key 'sample_count': value '1e+300': must be a whole number in [0, 1000001]",
+                                  "key 'sample_count': value '-5': must be a whole number in [0, 1000001]",
+                                  "key 'seed': value '-1': must be a whole number in [0, 2^64)",
+                                  "key 'end_time_s': value '\"soon\"': must be a finite time >= 0",
+                                  "key 'value': value '\"big\"': must be a finite number"};
+  for (std::size_t i = 0; i < std::size(edits); ++i) {
+    nlohmann::json edited = pristine;
+    edited[edits[i].first] = edits[i].second;
+    std::ofstream(qm::cell_json_path(done, cell.id)) << edited.dump(2) << "\n";
+    qm::RunOptions resume;
+    resume.out_dir = done;
+    resume.shard = qm::Shard{1, 1};
+    const std::string message =
+        quadfault::testing::thrown_message<qm::CorruptCellFile>([&] { (void)qm::run_cells(spec_, cells_, resume); });
+    EXPECT_NE(message.find(messages[i]), std::string::npos) << message;
   }
 }
 

@@ -57,9 +57,30 @@ void require_runner_outcome(const std::string& outcome) {
                                        core::shown(outcome), fmt::join(known, ", ")));
 }
 
+/// j[key] as a T, once `valid` has accepted the JSON value (before any conversion: a float beyond
+/// int's range must not be cast); else an error naming the key, its value and what it must be.
+template <class T, class Valid>
+T field(const nlohmann::json& j, std::string_view key, std::string_view must_be, Valid valid) {
+  const auto it = j.find(key);
+  if (it == j.end()) throw std::runtime_error(fmt::format("key '{}' is missing", key));
+  if (!valid(*it))
+    throw std::runtime_error(fmt::format("key '{}': value '{}': must be {}", key, core::shown(it->dump()), must_be));
+  return it->get<T>();
+}
+std::string text_field(const nlohmann::json& j, std::string_view key) {
+  return field<std::string>(j, key, "a string", [](const nlohmann::json& v) { return v.is_string(); });
+}
+bool flag_field(const nlohmann::json& j, std::string_view key) {
+  return field<bool>(j, key, "true or false", [](const nlohmann::json& v) { return v.is_boolean(); });
+}
+double finite_field(const nlohmann::json& j, std::string_view key) {
+  return field<double>(j, key, "a finite number",
+                       [](const nlohmann::json& v) { return v.is_number() && std::isfinite(v.get<double>()); });
+}
+
 reports::Metric metric_from(const nlohmann::json& j) {
-  const auto status = status_from(j.at("status").get<std::string>());
-  if (status == reports::MetricStatus::ok) return reports::Metric::of(j.at("value").get<double>());
+  const auto status = status_from(text_field(j, "status"));
+  if (status == reports::MetricStatus::ok) return reports::Metric::of(finite_field(j, "value"));
   return reports::Metric::missing(status);
 }
 
@@ -116,21 +137,30 @@ nlohmann::ordered_json to_json(const CellResult& r) {
 CellResult cell_result_from_json(const nlohmann::json& j) {
   try {
     CellResult r;
-    r.id = j.at("id").get<std::string>();
-    r.variant_id = j.at("variant_id").get<std::string>();
-    r.scenario = j.at("scenario").get<std::string>();
-    r.controller = j.at("controller").get<std::string>();
-    if (!j.at("parameter").is_null()) r.parameter = j.at("parameter").get<std::string>();
-    r.value = j.at("value").get<double>();
-    r.seed = j.at("seed").get<std::uint64_t>();
-    r.has_paper = j.at("has_paper").get<bool>();
-    r.outcome = j.at("outcome").get<std::string>();
+    r.id = text_field(j, "id");
+    r.variant_id = text_field(j, "variant_id");
+    r.scenario = text_field(j, "scenario");
+    r.controller = text_field(j, "controller");
+    if (!j.at("parameter").is_null()) r.parameter = text_field(j, "parameter");
+    r.value = finite_field(j, "value");
+    r.seed = field<std::uint64_t>(j, "seed", "a whole number in [0, 2^64)",
+                                  [](const nlohmann::json& v) { return v.is_number_unsigned(); });
+    r.has_paper = flag_field(j, "has_paper");
+    r.outcome = text_field(j, "outcome");
     require_runner_outcome(r.outcome);
-    r.message = j.at("message").get<std::string>();
+    r.message = text_field(j, "message");
     r.metrics.outcome = flight_outcome(r.outcome);
     r.metrics.message = r.message;
-    r.metrics.end_time_s = j.at("end_time_s").get<double>();
-    r.metrics.sample_count = j.at("sample_count").get<int>();
+    r.metrics.end_time_s = field<double>(j, "end_time_s", "a finite time >= 0", [](const nlohmann::json& v) {
+      return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() >= 0.0;
+    });
+    // A flight's trace holds at most FlightModel::kMaxTraceSamples samples.
+    r.metrics.sample_count =
+        field<int>(j, "sample_count", fmt::format("a whole number in [0, {}]", plant::FlightModel::kMaxTraceSamples),
+                   [](const nlohmann::json& v) {
+                     return v.is_number_integer() && v.get<std::int64_t>() >= 0 &&
+                            v.get<std::int64_t>() <= plant::FlightModel::kMaxTraceSamples;
+                   });
     for (const auto& column : reports::kMetricColumns)
       r.metrics.*column.member = metric_from(j.at("metrics").at(std::string(column.key)));
     if (j.contains("tracking")) {
@@ -138,11 +168,11 @@ CellResult cell_result_from_json(const nlohmann::json& j) {
       reports::TrackingMetrics tracking;
       for (const auto& column : reports::kTrackingColumns)
         tracking.*column.member = metric_from(t.at(std::string(column.key)));
-      tracking.failed = t.at("failed").get<bool>();
-      tracking.failure = t.at("failure").get<std::string>();
+      tracking.failed = flag_field(t, "failed");
+      tracking.failure = text_field(t, "failure");
       r.tracking = std::move(tracking);
     }
-    r.digest = j.at("digest").get<std::string>();
+    r.digest = text_field(j, "digest");
     return r;
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(std::string("malformed cell file: ") + e.what());

@@ -58,11 +58,17 @@ Manifest read_manifest(const MatrixSpec& spec, const fs::path& dir) {
     throw MergeError(found[0].string() + ": not a shard manifest (needs string digest and shard, a list of cell ids)");
   if (doc["digest"].get<std::string>() != spec.digest)
     throw MergeError(found[0].string() + ": written for another version of the matrix (digest differs)");
+  Shard shard;
   try {
-    return Manifest{dir, parse_shard(doc["shard"].get<std::string>()), doc["cells"].get<std::vector<std::string>>()};
+    shard = parse_shard(doc["shard"].get<std::string>(), "key 'shard': value");
   } catch (const std::invalid_argument& e) {
     throw MergeError(found[0].string() + ": " + e.what());
   }
+  // The runner names the file by the shard it records: a renamed or copied manifest says another.
+  if (found[0].filename() != shard_manifest_name(shard))
+    throw MergeError(fmt::format("{}: key 'shard': value '{}': the file's name is that of another shard",
+                                 found[0].string(), doc["shard"].get<std::string>()));
+  return Manifest{dir, shard, doc["cells"].get<std::vector<std::string>>()};
 }
 
 }  // namespace
@@ -89,7 +95,9 @@ std::vector<fs::path> check_shards(const MatrixSpec& spec, const std::vector<Cel
   for (const Manifest& m : manifests)
     for (const auto& id : m.cells)
       if (const auto [it, fresh] = holder.emplace(id, m.dir); !fresh)
-        throw MergeError(fmt::format("cell {} is in two shards: {} and {}", id, it->second.string(), m.dir.string()));
+        throw MergeError(it->second == m.dir
+                             ? fmt::format("cell {} is listed twice in the manifest of {}", id, m.dir.string())
+                             : fmt::format("cell {} is in two shards: {} and {}", id, it->second.string(), m.dir.string()));
   // Every check before the first copy: a failed merge writes nothing.
   std::set<std::string> expected;
   std::vector<fs::path> copies;

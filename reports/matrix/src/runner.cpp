@@ -37,14 +37,14 @@ bool whole_count(std::string_view digits, int& out) {
 }
 }  // namespace
 
-Shard parse_shard(const std::string& text) {
+Shard parse_shard(const std::string& text, std::string_view source) {
   const auto slash = text.find('/');
   Shard shard;
   if (slash == std::string::npos || !whole_count(std::string_view(text).substr(0, slash), shard.index) ||
       !whole_count(std::string_view(text).substr(slash + 1), shard.count))
-    throw std::invalid_argument("--shard '" + text + "': expected K/N, e.g. 2/4");
+    throw std::invalid_argument(fmt::format("{} '{}': expected K/N, e.g. 2/4", source, core::shown(text)));
   if (shard.count < 1 || shard.index < 1 || shard.index > shard.count)
-    throw std::invalid_argument("--shard '" + text + "': need 1 <= K <= N");
+    throw std::invalid_argument(fmt::format("{} '{}': need 1 <= K <= N", source, core::shown(text)));
   return shard;
 }
 

@@ -22,8 +22,9 @@ struct Shard {
   int index = 1;
   int count = 1;
 };
-/// Parses "K/N"; throws std::invalid_argument naming the text.
-[[nodiscard]] Shard parse_shard(const std::string& text);
+/// Parses "K/N"; throws std::invalid_argument naming where the text came from and the text
+/// ("--shard '0/4': need 1 <= K <= N").
+[[nodiscard]] Shard parse_shard(const std::string& text, std::string_view source = "--shard");
 
 struct RunOptions {
   std::filesystem::path out_dir;
