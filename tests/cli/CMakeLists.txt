@@ -20,7 +20,7 @@ function(quadfault_cli_test name expected text)
   endif()
   add_test(NAME cli_${name}
            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:quadfault>;${arg_UNPARSED_ARGUMENTS}" -DEXPECTED=${expected}
-                   -DEXPECT_TEXT=${text} ${checks} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+                   "-DEXPECT_TEXT=${text}" ${checks} -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 endfunction()
 
 # The small matrix has a gate no controller can hold: exit 1, and the gate is named.

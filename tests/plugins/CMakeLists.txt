@@ -35,7 +35,7 @@ file(WRITE ${plugins}/missing-plugin.yaml "name: missing\nplugins: [nowhere.so]\
 function(plugin_cli_test name expected text)
   add_test(NAME plugin_${name}
            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:quadfault>;${ARGN}" -DEXPECTED=${expected}
-                   -DEXPECT_TEXT=${text} -DEXPECT_NO_PATH=${out}/${name}-never
+                   "-DEXPECT_TEXT=${text}" -DEXPECT_NO_PATH=${out}/${name}-never
                    -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
 endfunction()
 set(holds matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix --no-resume)
