@@ -35,8 +35,8 @@ struct Result {
   std::string output;  ///< stdout and stderr
 };
 
-Result run_compare(const std::string& args) {
-  const std::string command = quoted(QUADFAULT_BENCH_COMPARE) + " " + args + " 2>&1";
+/// Runs a shell command: its exit code and its standard output (with 2>&1 in it, stderr too).
+Result run_command(const std::string& command) {
   Result r;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return r;
@@ -47,6 +47,8 @@ Result run_compare(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+Result run_compare(const std::string& args) { return run_command(quoted(QUADFAULT_BENCH_COMPARE) + " " + args + " 2>&1"); }
 
 /// Each test's own fresh folder (mkdtemp), removed afterwards.
 class BenchCompare : public ::testing::Test {
@@ -209,15 +211,8 @@ TEST_F(BenchCompare, RunShRefusesItsOwnOutputFolderButNotASibling) {
   const std::string run_sh = quoted(fs::path(QUADFAULT_SOURCE_DIR) / "bench" / "run.sh");
   fs::create_directories(dir_ / "r" / "bench");
   const auto run_sh_with = [&](const fs::path& report) {
-    Result r;
-    FILE* pipe = popen(("bash " + run_sh + " " + quoted(dir_ / "no-build") + " " + quoted(report) + " --compare " +
-                        quoted(dir_ / "r") + " 2>&1").c_str(), "r");
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-    const int status = pclose(pipe);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return r;
+    return run_command("bash " + run_sh + " " + quoted(dir_ / "no-build") + " " + quoted(report) + " --compare " +
+                       quoted(dir_ / "r") + " 2>&1");
   };
   const Result own = run_sh_with(dir_ / "r");
   EXPECT_EQ(own.exit_code, 2) << own.output;
