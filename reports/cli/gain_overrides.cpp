@@ -17,6 +17,9 @@ core::GainSet gains_with_overrides(const std::string& controller, const std::vec
     if (eq == std::string::npos)
       throw UsageError("--gain '" + item + "': expected KEY=VALUE");
     const std::string key = item.substr(0, eq), text = item.substr(eq + 1);
+    // A second value for one gain is a slip (the last one silently won), as a duplicate key in a file.
+    if (const auto it = given.find(key); it != given.end())
+      throw UsageError("--gain " + item + ": " + key + " is already given (--gain " + it->second + ")");
     double value = 0.0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
     if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))

@@ -97,6 +97,9 @@ quadfault_cli_test(list_fault_section 0
                    "\nturbulence\toptional section\t-\t-\tDryden turbulence[^\n]*\nturbulence\.intensity_mps\tnumber \\(required in turbulence\\)\t-\tm/s\t"
                    list faults uniform_wind)
 quadfault_cli_test(list_gains_unknown 2 "unknown controller 'pd' \\(known: [^)]*dob" list gains pd)
+# A gain given twice is refused (the last value silently won), as a duplicate key in a file is.
+quadfault_cli_test(gain_given_twice 2 "--gain c2_per_s=6: c2_per_s is already given \\(--gain c2_per_s=4\\)"
+                   fly -g c2_per_s=4 -g c2_per_s=6 -o ${out}/gain_given_twice-never)
 quadfault_cli_test(gain_out_of_range 2 "dob\\.c1p_per_s = -1: must be > 0" fly -g c1p_per_s=-1 -o ${out}/gain_out_of_range-never)
 # Gains are validated once all are set: a valid pair is accepted in either order (min first was once
 # refused against max's default), and a broken rule across two gains names both values.

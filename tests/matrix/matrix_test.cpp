@@ -419,6 +419,11 @@ TEST_F(MatrixRun, AManifestsContentIsNamedInItsErrors) {
   edited["cells"].push_back(edited["cells"][0]);
   EXPECT_EQ(merged_with(edited), "cell " + edited["cells"][0].get<std::string>() + " is listed twice in the manifest of " +
                                      s2.string());
+  // A shard folder that is not there, or not a folder (it said "found 0" manifests).
+  for (const fs::path& shard : {root_ / "no-such-shard", file})
+    EXPECT_EQ(quadfault::testing::thrown_message<qm::MergeError>(
+                  [&] { qm::merge_shards(spec_, cells_, {s1, shard}, root_ / "manifest-merged"); }),
+              shard.string() + (shard == file ? ": is not a folder" : ": does not exist") + ", expected a shard's output folder");
   EXPECT_FALSE(fs::exists(root_ / "manifest-merged"));
 }
 
@@ -560,6 +565,10 @@ TEST(ParseShard, TakesTwoWholeCountsAndNothingElse) {
     EXPECT_EQ(quadfault::testing::thrown_message<std::invalid_argument>([&] { (void)qm::parse_shard(text); }),
               "--shard '" + text + "': need 1 <= K <= N")
         << text;
+  // 2147483647 shards of a 4-cell matrix were accepted: shards no merge could complete.
+  EXPECT_NO_THROW((void)qm::parse_shard("1/100000"));
+  EXPECT_EQ(quadfault::testing::thrown_message<std::invalid_argument>([&] { (void)qm::parse_shard("1/100001"); }),
+            "--shard '1/100001': need N <= 100000, the most cells a matrix may have");
 }
 
 // JSON holds no infinity: nlohmann writes an infinite metric as null, which the cell reader then

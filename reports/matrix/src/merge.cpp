@@ -43,10 +43,15 @@ struct Manifest {
 /// The one manifest in a shard folder.
 Manifest read_manifest(const MatrixSpec& spec, const fs::path& dir) {
   std::vector<fs::path> found;
-  if (fs::is_directory(dir))
-    for (const auto& entry : fs::directory_iterator(dir))
-      if (entry.path().filename().string().starts_with("shard-") && entry.path().extension() == ".json")
-        found.push_back(entry.path());
+  std::error_code ec;
+  const fs::file_status status = fs::status(dir, ec);
+  if (!fs::is_directory(status))
+    throw MergeError(fmt::format("{}: {}, expected a shard's output folder", dir.string(),
+                                 fs::exists(status) ? "is not a folder" : "does not exist"));
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.path().filename().string().starts_with("shard-") && entry.path().extension() == ".json")
+      found.push_back(entry.path());
+  if (ec) throw MergeError(fmt::format("{}: cannot list it: {}", dir.string(), ec.message()));
   if (found.size() != 1)
     throw MergeError(fmt::format("{}: expected one shard-K-of-N.json, found {}", dir.string(), found.size()));
   const auto doc = nlohmann::json::parse(read_shard_file(found[0]), nullptr, false);

@@ -45,6 +45,10 @@ Shard parse_shard(const std::string& text, std::string_view source) {
     throw std::invalid_argument(fmt::format("{} '{}': expected K/N, e.g. 2/4", source, core::shown(text)));
   if (shard.count < 1 || shard.index < 1 || shard.index > shard.count)
     throw std::invalid_argument(fmt::format("{} '{}': need 1 <= K <= N", source, core::shown(text)));
+  // More shards than a matrix may have cells leaves shards that no merge can ever complete.
+  if (static_cast<std::size_t>(shard.count) > kMaxCells)
+    throw std::invalid_argument(fmt::format("{} '{}': need N <= {}, the most cells a matrix may have", source,
+                                            core::shown(text), kMaxCells));
   return shard;
 }
 
