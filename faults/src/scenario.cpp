@@ -116,7 +116,10 @@ void validate_flight_setup(const Scenario& s) {
   }
 }
 
-void validate_paper(const PaperFigures& paper) {
+/// The largest steady-state error a paper's figure can state, % of the step: ten times the step.
+constexpr double kMaxPaperSse_pct = 1000.0;
+
+void validate_paper(const PaperFigures& paper, double duration_s) {
   const std::vector<std::string> known = core::controller_names();
   for (const auto& [controller, result] : paper.results) {
     if (std::find(known.begin(), known.end(), controller) == known.end()) {
@@ -125,9 +128,13 @@ void validate_paper(const PaperFigures& paper) {
       throw InvalidParameter(fmt::format("results.{}", controller), controller,
                          fmt::format("is not a registered controller ({})", names));
     }
-    if (result.sse_pct) require_non_negative(fmt::format("results.{}.sse_pct", controller), *result.sse_pct);
+    if (result.sse_pct) require_in_range(fmt::format("results.{}.sse_pct", controller), *result.sse_pct, 0.0, kMaxPaperSse_pct);
     if (result.within_s) {
       require_positive(fmt::format("results.{}.within_s", controller), *result.within_s);
+      // The time after an event of the flight: no longer than the flight.
+      if (*result.within_s > duration_s)
+        throw InvalidParameter(fmt::format("results.{}.within_s", controller), number_text(*result.within_s),
+                               fmt::format("is longer than the flight (duration_s = {})", number_text(duration_s)));
       if (result.inside_band != true)
         throw InvalidParameter(fmt::format("results.{}.within_s", controller), number_text(*result.within_s),
                                "a time to reach the band needs inside_band: true");
@@ -187,7 +194,7 @@ void validate(const Scenario& s) {
   }
   if (!is_trajectory(s.reference)) within("metric.", [&] { s.metric.validate(s.duration_s); });
   if (s.tracking) within("tracking.", [&] { s.tracking->validate(s.duration_s); });
-  if (s.paper) within("paper.", [&] { validate_paper(*s.paper); });
+  if (s.paper) within("paper.", [&] { validate_paper(*s.paper, s.duration_s); });
   validate_flight_setup(s);
 }
 

@@ -8,6 +8,7 @@ std::string_view to_string(FlightOutcome outcome) noexcept {
     case FlightOutcome::diverged: return "diverged";
     case FlightOutcome::controller_failed: return "controller_failed";
     case FlightOutcome::crashed: return "crashed";
+    case FlightOutcome::error: return "error";
   }
   return "unknown";
 }

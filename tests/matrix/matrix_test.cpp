@@ -199,6 +199,27 @@ TEST_F(MatrixRun, MergeRejectsMissingAndDuplicatedShards) {
   EXPECT_THROW(qm::merge_shards(spec_, cells_, {shards[0], doctored}, root_ / "m4"), qm::MergeError);
 }
 
+// A cell that threw is an "error" in every output: the summary tables (summary.md, summary.csv and
+// the table printed at the end) said controller_failed, which reads as a controller that rejected
+// its input, while results.csv said error.
+TEST_F(MatrixRun, ACellThatThrewIsAnErrorInTheSummaryTables) {
+  const auto broken = std::find_if(cells_.begin(), cells_.end(), [](const qm::Cell& c) { return c.has_paper; });
+  ASSERT_NE(broken, cells_.end());
+  broken->flown.duration_s = -1.0;  // the flight's set-up throws
+  const fs::path out = run("error", 1);
+  const std::vector<qm::CellResult> results = qm::read_cell_results(spec_, cells_, out);
+  ASSERT_EQ(results[static_cast<std::size_t>(broken - cells_.begin())].outcome, "error");
+  const auto summary = qm::write_outputs(spec_, cells_, results, out);
+  const std::string row_start = "| " + broken->variant_id + " | " + broken->controller + " | ";
+  EXPECT_NE(summary.summary_markdown.find(row_start + "error |"), std::string::npos) << summary.summary_markdown;
+  EXPECT_EQ(summary.summary_markdown.find("controller_failed"), std::string::npos) << summary.summary_markdown;
+  std::ifstream csv(out / "summary.csv");
+  std::stringstream text;
+  text << csv.rdbuf();
+  EXPECT_NE(text.str().find("\n" + broken->variant_id + "," + broken->controller + ",error,"), std::string::npos) << text.str();
+  EXPECT_EQ(text.str().find("controller_failed"), std::string::npos) << text.str();
+}
+
 TEST_F(MatrixRun, GatesHoldOrFailWithTheOffendingCells) {
   const fs::path out = run("gates", 2);
   const auto summary = qm::write_outputs(spec_, cells_, qm::read_cell_results(spec_, cells_, out), out);

@@ -39,7 +39,8 @@ reports::MetricStatus status_from(const std::string& text) {
 }
 
 constexpr plant::FlightOutcome kFlightOutcomes[] = {plant::FlightOutcome::completed, plant::FlightOutcome::diverged,
-                                                    plant::FlightOutcome::controller_failed, plant::FlightOutcome::crashed};
+                                                    plant::FlightOutcome::controller_failed, plant::FlightOutcome::crashed,
+                                                    plant::FlightOutcome::error};
 
 std::optional<plant::FlightOutcome> named_flight_outcome(const std::string& outcome) noexcept {
   for (plant::FlightOutcome o : kFlightOutcomes)
@@ -47,12 +48,11 @@ std::optional<plant::FlightOutcome> named_flight_outcome(const std::string& outc
   return std::nullopt;
 }
 
-/// Every outcome run_cell writes: a flight's, or kErrorOutcome; throws naming the field otherwise.
+/// Every outcome run_cell writes; throws naming the field otherwise.
 void require_runner_outcome(const std::string& outcome) {
-  if (named_flight_outcome(outcome) || outcome == kErrorOutcome) return;
+  if (named_flight_outcome(outcome)) return;
   std::vector<std::string_view> known;
   for (plant::FlightOutcome o : kFlightOutcomes) known.push_back(plant::to_string(o));
-  known.push_back(kErrorOutcome);
   throw std::runtime_error(fmt::format("key 'outcome': value '{}': not an outcome the runner writes ({})",
                                        core::shown(outcome), fmt::join(known, ", ")));
 }
@@ -87,7 +87,7 @@ reports::Metric metric_from(const nlohmann::json& j) {
 }  // namespace
 
 plant::FlightOutcome flight_outcome(const std::string& outcome) noexcept {
-  return named_flight_outcome(outcome).value_or(plant::FlightOutcome::controller_failed);
+  return named_flight_outcome(outcome).value_or(plant::FlightOutcome::error);
 }
 
 CellResult identity_of(const Cell& cell, const std::string& digest) {

@@ -14,10 +14,10 @@ namespace {
 
 /// A cell that threw: outcome "error", every metric flight_aborted.
 void fail(CellResult& result, const std::string& message) {
-  result.outcome = kErrorOutcome;
+  result.outcome = std::string(plant::to_string(plant::FlightOutcome::error));
   result.message = message;
   result.metrics = reports::FlightMetrics{};
-  result.metrics.outcome = plant::FlightOutcome::controller_failed;
+  result.metrics.outcome = plant::FlightOutcome::error;
   result.metrics.message = message;
   for (const auto& column : reports::kMetricColumns)
     result.metrics.*column.member = reports::Metric::missing(reports::MetricStatus::flight_aborted);

@@ -176,7 +176,7 @@ std::string path_plots(const MatrixSpec& spec, const std::vector<CellResult>& re
   std::vector<std::string> order;
   std::map<std::string, std::uint64_t> first_seed;
   for (const CellResult& r : results) {
-    if (!r.tracking || r.outcome == kErrorOutcome) continue;
+    if (!r.tracking || r.metrics.outcome == plant::FlightOutcome::error) continue;
     const auto [it, fresh] = first_seed.try_emplace(point_of(r), r.seed);
     if (r.seed != it->second) continue;
     if (!by_variant.count(r.variant_id)) order.push_back(r.variant_id);

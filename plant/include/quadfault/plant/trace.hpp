@@ -46,6 +46,7 @@ enum class FlightOutcome {
   diverged,           ///< the state became non-finite or absurd; the trace ends there
   controller_failed,  ///< a controller step reported failure
   crashed,            ///< hit the ground faster than CrashLimits::impact_speed_mps (or upside down); the trace ends there
+  error,              ///< never set by a flight: a runner's cell that threw while being set up, flown or judged
 };
 
 [[nodiscard]] std::string_view to_string(FlightOutcome outcome) noexcept;

@@ -19,8 +19,8 @@ struct CellResult {
   double value = 0.0;
   std::uint64_t seed = 1;
   bool has_paper = false;
-  /// "completed", "diverged", "controller_failed" (plant::FlightOutcome) or "error" (the cell threw
-  /// before or while flying: message says what).
+  /// plant::to_string of a FlightOutcome: "completed", "diverged", "controller_failed", "crashed", or
+  /// "error" (the cell threw before, while or after flying: message says what).
   std::string outcome;
   std::string message;
   reports::FlightMetrics metrics;  ///< every metric flight_aborted unless the flight completed
@@ -28,11 +28,8 @@ struct CellResult {
   std::string digest;              ///< MatrixSpec::digest of the run that wrote it
 };
 
-/// The outcome of a cell that threw before or while flying.
-inline constexpr std::string_view kErrorOutcome = "error";
-
-/// The flight outcome a stored outcome string names; "error" (the cell threw) counts as
-/// controller_failed.
+/// The flight outcome a stored outcome string names (FlightOutcome::error for a text the runner does
+/// not write: cell_result_from_json refuses those).
 [[nodiscard]] plant::FlightOutcome flight_outcome(const std::string& outcome) noexcept;
 
 /// The result's identity fields from the cell (outcome and metrics left empty).
