@@ -3,20 +3,39 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 
 #include "quadfault/faults/scenario_parser.hpp"
 
 namespace quadfault::faults {
 
+namespace {
+
+/// ".yml", ".YAML", ...: a YAML file the catalog would otherwise skip without a word.
+bool other_yaml_extension(const std::filesystem::path& file) {
+  std::string extension = file.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
+  return (extension == ".yaml" || extension == ".yml") && file.extension() != ".yaml";
+}
+
+}  // namespace
+
 std::vector<std::filesystem::path> list_catalog(const std::filesystem::path& directory) {
   std::error_code ec;
   if (!std::filesystem::is_directory(directory, ec))
-    throw ScenarioError(directory.string(), std::nullopt, "", "", "catalog directory does not exist");
+    throw ScenarioError(directory.string(), std::nullopt, "", "", std::filesystem::exists(directory, ec)
+                                                                       ? "the catalog is not a directory"
+                                                                       : "catalog directory does not exist");
   std::vector<std::filesystem::path> files;
   std::filesystem::directory_iterator it(directory, ec);
   for (; !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
-    if (it->path().extension() != ".yaml") continue;
+    const std::filesystem::path& file = it->path();
+    if (file.filename().string().starts_with(".")) continue;  // hidden, as the shell's *.yaml leaves it
+    if (other_yaml_extension(file))
+      throw ScenarioError(file.string(), std::nullopt, "", "",
+                          "a YAML file the catalog would not read: its scenario files end in .yaml; rename it or move it out");
+    if (file.extension() != ".yaml") continue;
     // A *.yaml entry that is not a readable regular file (a symlink loop, a dangling link, a
     // directory) is a bad catalog, named, not skipped.
     std::error_code entry_ec;

@@ -79,9 +79,13 @@ Action add_list_command(CLI::App& app) {
       ->check(CLI::IsMember({"controllers", "gains", "faults", "scenarios"}))
       ->capture_default_str();
   // Checked in the action, after `what`: with gains a controller, with faults a fault type.
-  cmd->add_option("name", *name,
-                  "With gains: the controller (default: every registered one); with faults: a fault type, whose fields are listed");
-  return [what, name] {
+  const CLI::Option* name_given =
+      cmd->add_option("name", *name,
+                      "With gains: the controller (default: every registered one); with faults: a fault type, whose fields are listed");
+  return [what, name, name_given] {
+    // An empty name is refused, not read as "none given" (which lists everything).
+    if (name_given->count() > 0 && name->empty())
+      throw UsageError(fmt::format("list {} '': an empty name; leave it out to list every one", *what));
     if (*what == "faults" && !name->empty()) {
       if (!list_fault_fields(*name))
         throw UsageError(fmt::format("unknown fault type '{}' (known: {})", core::shown(*name),

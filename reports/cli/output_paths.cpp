@@ -25,10 +25,20 @@ void require_not_an_input(const std::string& option, const fs::path& out, std::v
   }
 }
 
+/// An empty path, or "-", which many tools read as standard output: these outputs are written
+/// atomically, under a temporary name beside them, so they are always named files or folders.
+void require_a_name(const std::string& option, const std::string& path) {
+  if (path.empty()) throw UsageError(option + ": empty path");
+  if (path == "-")
+    throw UsageError(fmt::format("{} '-': standard output is not an output here (it is written under a temporary name "
+                                 "first, then renamed); name a path, ./- for a file called '-'",
+                                 option));
+}
+
 }  // namespace
 
 void check_output_file(const std::string& option, const std::string& path, const std::vector<fs::path>& inputs) {
-  if (path.empty()) throw UsageError(option + ": empty path");
+  require_a_name(option, path);
   const fs::path out(path);
   if (!out.has_filename() || out.filename() == "." || out.filename() == "..")
     throw UsageError(fmt::format("{} '{}': names a directory, expected a file path", option, path));
@@ -53,7 +63,7 @@ void check_output_file(const std::string& option, const std::string& path, const
 }
 
 void check_output_dir(const std::string& option, const std::string& path, const std::vector<fs::path>& inputs) {
-  if (path.empty()) throw UsageError(option + ": empty path");
+  require_a_name(option, path);
   const fs::path out(path);
   std::error_code ec;
   const fs::file_status status = fs::status(out, ec);

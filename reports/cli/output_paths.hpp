@@ -8,12 +8,12 @@
 
 namespace quadfault::cli {
 
-/// A file output (`fly -o`): non-empty, not directory-shaped ("dir/", "."), not an existing
+/// A file output (`fly -o`): non-empty, not "-" (standard output), not directory-shaped ("dir/", "."), not an existing
 /// directory, device, FIFO or symlink, not the same file as any of inputs, and creatable
 /// (reports::why_unwritable).
 void check_output_file(const std::string& option, const std::string& path,
                        const std::vector<std::filesystem::path>& inputs);
-/// A folder output (`--out`): non-empty, a directory when it exists, and not one of inputs.
+/// A folder output (`--out`): non-empty, not "-", a directory when it exists, and not one of inputs.
 void check_output_dir(const std::string& option, const std::string& path,
                       const std::vector<std::filesystem::path>& inputs);
 

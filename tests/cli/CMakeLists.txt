@@ -119,6 +119,10 @@ quadfault_cli_test(fly_out_not_regular 2 "is not a regular file" UNCHANGED ${out
                    fly ${scenario} -o ${out}/a-directory)
 quadfault_cli_test(fly_out_directory_shaped 2 "names a directory" fly ${scenario} -o ${out}/fly_out_directory_shaped-never/)
 quadfault_cli_test(fly_out_empty 2 "--out: 1 required" fly ${scenario} --out=)
+# "-" is not standard output here: the outputs are written under a temporary name, then renamed.
+quadfault_cli_test(fly_out_dash 2 "-o '-': standard output is not an output here" fly ${scenario} -o -)
+quadfault_cli_test(matrix_out_dash 2 "--out '-': standard output is not an output here" matrix run
+                   ${data}/matrix/holds.yaml --catalog ${data}/matrix --out -)
 # An empty value is refused, not taken as "not given" (through sh: a CMake list drops empty words).
 foreach(empty_case "seed;fly --seed ''" "catalog;matrix cells ${data}/matrix/holds.yaml --catalog ''")
   list(GET empty_case 0 option)
@@ -126,6 +130,13 @@ foreach(empty_case "seed;fly --seed ''" "catalog;matrix cells ${data}/matrix/hol
   add_test(NAME cli_${option}_empty
            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;\"$1\" ${words} -o ${out}/${option}_empty-never;sh;$<TARGET_FILE:quadfault>"
                    -DEXPECTED=2 "-DEXPECT_TEXT=--${option}: an empty value" -DEXPECT_NO_PATH=${out}/${option}_empty-never
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+endforeach()
+# list gains '' and list faults '' listed everything, as if no name were given.
+foreach(what gains faults)
+  add_test(NAME cli_list_${what}_empty_name
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;\"$1\" list ${what} '';sh;$<TARGET_FILE:quadfault>"
+                   -DEXPECTED=2 "-DEXPECT_TEXT=list ${what} '': an empty name; leave it out to list every one"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 endforeach()
 quadfault_cli_test(fly_seed_negative 2 "--seed '-1': expected an integer" fly ${scenario} --seed=-1

@@ -354,6 +354,33 @@ TEST_F(MatrixParser, BadFilesNameFileLineAndKey) {
                            "  {parameter: \"faults[0].mass_kg\", values: [0.1]}]\n", "two sweeps give the same cell"));
 }
 
+// Scenario paths and catalogs that are not what they seem are named as what they are (hunt2 16 of s11).
+TEST_F(MatrixParser, ScenarioFilesAndCatalogsAreNamedAsWhatTheyAre) {
+  const std::string climb = (kData / "climb-payload.yaml").string();
+  // One name in two files: both files are named (it said only "named twice").
+  fs::copy_file(kData / "climb-payload.yaml", dir_ / "copy.yaml");
+  EXPECT_TRUE(says("name: t\nscenarios: [climb-payload, copy.yaml]\ncontrollers: [dob]\n",
+                   "m.yaml:2:28: key 'scenarios': value 'copy.yaml': scenario 'climb-payload' named twice: by " + climb +
+                       " and " + (dir_ / "copy.yaml").string()));
+  // A .yaml path that is a folder, at its entry (it said "key '': cannot read the file").
+  fs::create_directory(dir_ / "dir.yaml");
+  EXPECT_TRUE(says("name: t\nscenarios: [dir.yaml]\ncontrollers: [dob]\n",
+                   "m.yaml:2:13: key 'scenarios[0]': value 'dir.yaml': " + (dir_ / "dir.yaml").string() +
+                       " is a folder, not a scenario file"));
+  // A catalog that is a file exists: it is not a directory (it said "does not exist").
+  EXPECT_TRUE(says("name: t\ncatalog: copy.yaml\nscenarios: all\ncontrollers: [dob]\n", "the catalog is not a directory"));
+  // A catalog's .yml file is refused, not skipped; a hidden .*.yaml file is skipped, as *.yaml leaves it.
+  fs::create_directory(dir_ / "cat");
+  fs::copy_file(kData / "climb-payload.yaml", dir_ / "cat" / "climb-payload.yaml");
+  std::ofstream(dir_ / "cat" / ".editor-backup.yaml") << "not: [a scenario";
+  const qm::MatrixSpec hidden = parse("name: t\ncatalog: cat\nscenarios: all\ncontrollers: [dob]\n");
+  ASSERT_EQ(hidden.scenarios.size(), 1u);
+  EXPECT_EQ(hidden.scenarios[0].name, "climb-payload");
+  fs::copy_file(kData / "hover-jitter.yaml", dir_ / "cat" / "hover.yml");
+  EXPECT_TRUE(says("name: t\ncatalog: cat\nscenarios: all\ncontrollers: [dob]\n",
+                   "hover.yml: a YAML file the catalog would not read: its scenario files end in .yaml"));
+}
+
 TEST_F(MatrixParser, Issue11BadInputIsLocatedAndNothingIsReinterpreted) {
   const std::string head = "name: t\nscenarios: [climb-payload]\n";
   // A count of 1e600 values does not fit any integer: rejected with the count and the limit.

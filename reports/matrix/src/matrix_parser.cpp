@@ -11,6 +11,7 @@
 #include <system_error>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -106,16 +107,18 @@ void read_scenarios(Context& ctx, MapReader& top, const fs::path& base_dir, cons
       const fs::path file = entry.ends_with(".yaml") ? base_dir / entry : catalog / (entry + ".yaml");
       std::error_code ec;
       if (!fs::exists(file, ec)) ctx.fail(list[i], key, "no scenario file " + file.string());
+      if (fs::is_directory(file, ec)) ctx.fail(list[i], key, file.string() + " is a folder, not a scenario file");
       files.emplace_back(file, list[i]);
     }
   }
   if (files.empty()) ctx.fail(*node, "scenarios", "the matrix names no scenario");
-  std::set<std::string> seen;
+  std::map<std::string, fs::path> file_of;
   for (const auto& [file, at] : files) {
     spec.scenarios.push_back(faults::parse_scenario_file(file));
     texts.push_back(read_text(file));
-    if (!seen.insert(spec.scenarios.back().name).second)
-      ctx.fail(at, "scenarios", "scenario '" + spec.scenarios.back().name + "' named twice");
+    const std::string& name = spec.scenarios.back().name;
+    if (const auto [it, fresh] = file_of.emplace(name, file); !fresh)
+      ctx.fail(at, "scenarios", fmt::format("scenario '{}' named twice: by {} and {}", name, it->second.string(), file.string()));
   }
 }
 
