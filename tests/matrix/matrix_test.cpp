@@ -463,6 +463,19 @@ TEST_F(MatrixRun, AManifestsContentIsNamedInItsErrors) {
   EXPECT_EQ(merged_with(edited), file.string() + ": key 'shard': value '3/2': need 1 <= K <= N");
   edited["shard"] = "1/2";
   EXPECT_EQ(merged_with(edited), file.string() + ": key 'shard': value '1/2': the file's name is that of another shard");
+  // The manifest records the matrix and the plant, so a shard of another one says which (both
+  // are in the digest, which said only "digest differs").
+  EXPECT_EQ(pristine["matrix"], spec_.name);
+  EXPECT_EQ(pristine["plant"], "bullet");
+  edited = pristine;
+  edited["plant"] = "reference";
+  EXPECT_EQ(merged_with(edited), file.string() + ": key 'plant': value 'reference': flown on another plant than this "
+                                                 "merge's bullet (merge with the shards' --plant)");
+  edited = pristine;
+  edited["matrix"] = "other";
+  EXPECT_EQ(merged_with(edited), file.string() + ": key 'matrix': value 'other': written for another matrix (this one is 'small')");
+  edited.erase("plant");
+  EXPECT_EQ(merged_with(edited), file.string() + ": not a shard manifest (needs strings matrix, plant, digest and shard, a list of cell ids)");
   edited = pristine;
   edited["cells"].push_back(edited["cells"][0]);
   EXPECT_EQ(merged_with(edited), "cell " + edited["cells"][0].get<std::string>() + " is listed twice in the manifest of " +

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "quadfault/core/detail/shown_text.hpp"
 #include "quadfault/matrix/runner.hpp"
 #include "quadfault/reports/atomic_file.hpp"
 
@@ -58,9 +59,19 @@ Manifest read_manifest(const MatrixSpec& spec, const fs::path& dir) {
   const auto is_text_list = [](const nlohmann::json& list) {
     return list.is_array() && std::all_of(list.begin(), list.end(), [](const auto& x) { return x.is_string(); });
   };
-  if (doc.is_discarded() || !doc.is_object() || !doc.contains("digest") || !doc["digest"].is_string() ||
-      !doc.contains("shard") || !doc["shard"].is_string() || !doc.contains("cells") || !is_text_list(doc["cells"]))
-    throw MergeError(found[0].string() + ": not a shard manifest (needs string digest and shard, a list of cell ids)");
+  const auto is_text = [&doc](const char* key) { return doc.contains(key) && doc[key].is_string(); };
+  if (doc.is_discarded() || !doc.is_object() || !is_text("matrix") || !is_text("plant") || !is_text("digest") ||
+      !is_text("shard") || !doc.contains("cells") || !is_text_list(doc["cells"]))
+    throw MergeError(found[0].string() +
+                     ": not a shard manifest (needs strings matrix, plant, digest and shard, a list of cell ids)");
+  // The name and the plant are in the digest too; checked first, they say what differs.
+  if (const std::string matrix = doc["matrix"].get<std::string>(); matrix != spec.name)
+    throw MergeError(fmt::format("{}: key 'matrix': value '{}': written for another matrix (this one is '{}')",
+                                 found[0].string(), core::shown(matrix), spec.name));
+  if (const std::string plant = doc["plant"].get<std::string>(); plant != plant::to_string(spec.plant))
+    throw MergeError(fmt::format("{}: key 'plant': value '{}': flown on another plant than this merge's {} (merge with "
+                                 "the shards' --plant)",
+                                 found[0].string(), core::shown(plant), plant::to_string(spec.plant)));
   if (doc["digest"].get<std::string>() != spec.digest)
     throw MergeError(found[0].string() + ": written for another version of the matrix (digest differs)");
   Shard shard;

@@ -246,6 +246,7 @@ void write_manifest(const MatrixSpec& spec, const fs::path& out_dir, const Shard
                     const std::vector<const Cell*>& selected) {
   nlohmann::ordered_json doc;
   doc["matrix"] = spec.name;
+  doc["plant"] = plant::to_string(spec.plant);
   doc["digest"] = spec.digest;
   doc["shard"] = std::to_string(shard.index) + "/" + std::to_string(shard.count);
   auto ids = nlohmann::ordered_json::array();
