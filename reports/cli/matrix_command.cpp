@@ -78,6 +78,7 @@ int merge(const MatrixOptions& opt) {
     return merge_error(e);
   }
   const matrix::OutputLock lock = lock_output(opt.out, inputs);
+  matrix::check_no_other_matrix(spec, opt.out);
   matrix::check_outputs_writable(spec, opt.out);
   matrix::remove_temporary_files(opt.out);
   try {

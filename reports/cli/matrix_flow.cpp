@@ -53,6 +53,7 @@ int run_matrix(const MatrixRunRequest& request) {
   const matrix::MatrixSpec spec = load_matrix(request.matrix_file, request.catalog, request.plant);
   const std::vector<matrix::Cell> cells = matrix::expand(spec);
   const matrix::OutputLock lock = lock_output(request.options.out_dir, {request.matrix_file, spec.catalog_dir});
+  matrix::check_no_other_matrix(spec, request.options.out_dir);
   if (!request.options.shard) matrix::check_outputs_writable(spec, request.options.out_dir);
   const matrix::RunCounts counts = matrix::run_cells(spec, cells, request.options);
   std::cerr << fmt::format("matrix {}: {} cells, {} flown, {} already done\n", spec.name, counts.total, counts.flown,

@@ -21,6 +21,7 @@
 #include "quadfault/matrix/detail/junit.hpp"
 #include "quadfault/matrix/matrix_parser.hpp"
 #include "quadfault/matrix/merge.hpp"
+#include "quadfault/matrix/output_lock.hpp"
 #include "quadfault/matrix/runner.hpp"
 #include "thrown.hpp"
 
@@ -218,6 +219,54 @@ TEST_F(MatrixRun, ACellThatThrewIsAnErrorInTheSummaryTables) {
   text << csv.rdbuf();
   EXPECT_NE(text.str().find("\n" + broken->variant_id + "," + broken->controller + ",error,"), std::string::npos) << text.str();
   EXPECT_EQ(text.str().find("controller_failed"), std::string::npos) << text.str();
+}
+
+// A folder holding another matrix's outputs is refused before anything is flown: a run or merge
+// into it left that matrix's report/, traces and cells beside this one's (hunt2 10 of s11).
+TEST_F(MatrixRun, AFolderWithAnotherMatrixsOutputsIsRefused) {
+  const fs::path out = run("other", 1);
+  EXPECT_NO_THROW(qm::check_no_other_matrix(spec_, out));
+  const qm::MatrixSpec holds = qm::parse_matrix_file(kData / "holds.yaml", kData);
+  ASSERT_NE(holds.name, spec_.name);
+  EXPECT_EQ(quadfault::testing::thrown_message<qm::OutputUnusable>([&] { qm::check_no_other_matrix(holds, out); }),
+            "the output folder '" + out.string() + "' holds the outputs of another matrix, 'small' (" +
+                (out / "results.json").string() + "); this run would leave them beside those of '" + holds.name +
+                "': use another folder, or remove it");
+  // A shard's folder names its matrix in its manifest.
+  const fs::path shard = run("other-shard", 1, qm::Shard{1, 2});
+  EXPECT_NO_THROW(qm::check_no_other_matrix(spec_, shard));
+  EXPECT_NE(quadfault::testing::thrown_message<qm::OutputUnusable>([&] { qm::check_no_other_matrix(holds, shard); })
+                .find("holds the outputs of another matrix, 'small' (" + (shard / "shard-1-of-2.json").string() + ")"),
+            std::string::npos);
+  // A folder that does not exist yet, or holds none of ours, is fine.
+  EXPECT_NO_THROW(qm::check_no_other_matrix(holds, root_ / "not-yet"));
+}
+
+// What an earlier version of the matrix wrote and this one does not is removed, so the folder
+// holds what its index says: the report/ and the traces of a matrix that stopped storing traces,
+// the robustness/ of one that dropped its sweeps.
+TEST_F(MatrixRun, OutputsTheMatrixNoLongerWritesAreRemoved) {
+  const fs::path out = run("stale", 1);
+  ASSERT_TRUE(fs::exists(out / "report" / "index.md"));
+  ASSERT_TRUE(fs::exists(out / "robustness"));
+  ASSERT_TRUE(fs::exists(qm::cell_trace_path(out, cells_[0].id)));
+  qm::MatrixSpec no_traces = spec_;
+  no_traces.store_traces = false;
+  (void)qm::write_outputs(no_traces, cells_, qm::read_cell_results(no_traces, cells_, out), out);
+  EXPECT_FALSE(fs::exists(out / "report"));
+  for (const qm::Cell& cell : cells_) EXPECT_FALSE(fs::exists(qm::cell_trace_path(out, cell.id))) << cell.id;
+  EXPECT_TRUE(fs::exists(out / "robustness" / "breaking_points.md"));
+  qm::MatrixSpec no_sweeps = no_traces;
+  no_sweeps.sweeps.clear();
+  const std::vector<qm::Cell> unswept = qm::expand(no_sweeps);
+  qm::RunOptions options;
+  options.out_dir = out;
+  options.threads = 1;
+  (void)qm::run_cells(no_sweeps, unswept, options);
+  (void)qm::write_outputs(no_sweeps, unswept, qm::read_cell_results(no_sweeps, unswept, out), out);
+  EXPECT_FALSE(fs::exists(out / "robustness"));
+  EXPECT_TRUE(fs::exists(out / "index.md"));
+  EXPECT_TRUE(fs::exists(out / "results.json"));
 }
 
 TEST_F(MatrixRun, GatesHoldOrFailWithTheOffendingCells) {

@@ -7,6 +7,9 @@
 
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
+#include "quadfault/core/detail/shown_text.hpp"
 #include "quadfault/faults/fields.hpp"
 #include "quadfault/matrix/cell_runner.hpp"
 #include "quadfault/matrix/detail/junit.hpp"
@@ -39,23 +42,56 @@ constexpr std::string_view kFixedFiles[] = {kResultsCsv, kResultsMd, kResultsJso
 constexpr std::string_view kRobustnessDir = "robustness", kBreakingPointsMd = "breaking_points.md",
                            kBreakingPointsCsv = "breaking_points.csv", kReportDir = "report";
 
+/// The folders the matrix writes: robustness/ for sweeps, report/ for paper studies with traces,
+/// tracking/ for studies judged by tracking or a paired matrix.
+struct OutputFolders {
+  bool robustness = false, report = false, tracking = false;
+};
+OutputFolders output_folders(const MatrixSpec& spec) {
+  const auto any_scenario = [&](auto&& has) { return std::any_of(spec.scenarios.begin(), spec.scenarios.end(), has); };
+  return {.robustness = !spec.sweeps.empty(),
+          .report = spec.store_traces && any_scenario([](const faults::Scenario& s) { return s.paper.has_value(); }),
+          .tracking = spec.paired || any_scenario(judged_by_tracking)};
+}
+
+/// The matrix a file of ours names at its "matrix" key (results.json, a shard manifest); nullopt
+/// for anything else (no such file, not a regular file, not one of ours).
+std::optional<std::string> matrix_named_in(const fs::path& file) {
+  constexpr std::uintmax_t kMaxReadBytes = 256u << 20;
+  std::error_code ec;
+  if (!fs::is_regular_file(fs::status(file, ec)) || fs::file_size(file, ec) > kMaxReadBytes || ec) return std::nullopt;
+  const auto text = reports::read_file(file);
+  if (!text) return std::nullopt;
+  const auto doc = nlohmann::json::parse(*text, nullptr, false);
+  if (doc.is_discarded() || !doc.is_object() || !doc.contains("matrix") || !doc["matrix"].is_string()) return std::nullopt;
+  return doc["matrix"].get<std::string>();
+}
+
 }  // namespace
 
 void check_outputs_writable(const MatrixSpec& spec, const fs::path& out_dir) {
-  // The folders only when the matrix can write them: robustness/ for sweeps, report/ for paper
-  // studies with traces, tracking/ for studies judged by tracking or a paired matrix.
-  const auto any_scenario = [&](auto&& has) { return std::any_of(spec.scenarios.begin(), spec.scenarios.end(), has); };
-  const bool robustness = !spec.sweeps.empty();
-  const bool report = spec.store_traces && any_scenario([](const faults::Scenario& s) { return s.paper.has_value(); });
-  const bool tracking = spec.paired || any_scenario(judged_by_tracking);
+  const OutputFolders folders = output_folders(spec);
   std::optional<std::string> reason;
   for (const std::string_view name : kFixedFiles)
     if (!reason) reason = reports::why_unwritable(out_dir / name);
   for (const std::string_view name : {kBreakingPointsMd, kBreakingPointsCsv})
-    if (!reason && robustness) reason = reports::why_unwritable(out_dir / kRobustnessDir / name);
-  if (!reason && report) reason = reports::why_report_unwritable(out_dir / kReportDir);
-  if (!reason && tracking) reason = why_tracking_unwritable(out_dir);
+    if (!reason && folders.robustness) reason = reports::why_unwritable(out_dir / kRobustnessDir / name);
+  if (!reason && folders.report) reason = reports::why_report_unwritable(out_dir / kReportDir);
+  if (!reason && folders.tracking) reason = why_tracking_unwritable(out_dir);
   if (reason) throw OutputUnusable(fmt::format("the output folder '{}': {}", out_dir.string(), *reason));
+}
+
+void check_no_other_matrix(const MatrixSpec& spec, const fs::path& out_dir) {
+  std::vector<fs::path> ours{out_dir / kResultsJson};
+  std::error_code ec;
+  for (fs::directory_iterator it(out_dir, ec); !ec && it != fs::directory_iterator(); it.increment(ec))
+    if (const std::string name = it->path().filename().string(); name.starts_with("shard-") && name.ends_with(".json"))
+      ours.push_back(it->path());
+  for (const fs::path& file : ours)
+    if (const auto other = matrix_named_in(file); other && *other != spec.name)
+      throw OutputUnusable(fmt::format("the output folder '{}' holds the outputs of another matrix, '{}' ({}); this run "
+                                       "would leave them beside those of '{}': use another folder, or remove it",
+                                       out_dir.string(), core::shown(*other), file.string(), spec.name));
 }
 
 std::vector<CellResult> read_cell_results(const MatrixSpec& spec, const std::vector<Cell>& cells,
@@ -292,6 +328,19 @@ std::string robustness_outputs(const MatrixSpec& spec, const std::vector<CellRes
   return index;
 }
 
+/// What an earlier run of another version of the matrix wrote and this one does not (so the index
+/// does not link it): the robustness/, report/ and tracking/ folders, and the cells' traces when the
+/// matrix no longer stores them.
+void remove_outputs_not_written(const MatrixSpec& spec, const std::vector<Cell>& cells, const fs::path& out_dir) {
+  const OutputFolders folders = output_folders(spec);
+  std::error_code ec;
+  if (!folders.robustness) fs::remove_all(out_dir / kRobustnessDir, ec);
+  if (!folders.report) fs::remove_all(out_dir / kReportDir, ec);
+  if (!folders.tracking) remove_tracking_outputs(out_dir);
+  if (!spec.store_traces)
+    for (const Cell& cell : cells) fs::remove(cell_trace_path(out_dir, cell.id), ec);
+}
+
 }  // namespace
 
 AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& cells,
@@ -333,6 +382,7 @@ AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& 
   if (!robustness_index.empty()) index += "\n## Robustness curves\n\n" + robustness_index;
   if (!tracking_index.empty()) index += "\n## Tracking\n\n" + tracking_index;
   reports::write_file_atomically(out_dir / kIndexMd, index);
+  remove_outputs_not_written(spec, cells, out_dir);
   return summary;
 }
 

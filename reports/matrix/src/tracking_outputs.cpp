@@ -234,4 +234,9 @@ std::optional<std::string> why_tracking_unwritable(const fs::path& out_dir) {
   return std::nullopt;
 }
 
+void remove_tracking_outputs(const fs::path& out_dir) {
+  std::error_code ec;
+  fs::remove_all(out_dir / kTrackingDir, ec);
+}
+
 }  // namespace quadfault::matrix

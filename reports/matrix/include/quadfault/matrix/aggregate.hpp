@@ -27,9 +27,16 @@ struct AggregateSummary {
 /// input (exit 2), not a late failure.
 void check_outputs_writable(const MatrixSpec& spec, const std::filesystem::path& out_dir);
 
+/// Throws OutputUnusable when out_dir holds another matrix's outputs (its results.json or a shard
+/// manifest names another matrix): this run would leave that matrix's report, traces and cells
+/// beside its own. Checked before anything is flown (run, shard or merge).
+void check_no_other_matrix(const MatrixSpec& spec, const std::filesystem::path& out_dir);
+
 /// Writes OUT/results.{csv,json,md}, OUT/summary.md, OUT/claims.md, OUT/gates.md, OUT/junit.xml,
 /// OUT/robustness/*, OUT/index.md (and per-scenario plots when traces are stored). The plots are
-/// drawn on up to `threads` threads (0: the machine's cores); the bytes do not depend on it.
+/// drawn on up to `threads` threads (0: the machine's cores); the bytes do not depend on it. Then
+/// removes what an earlier version of the matrix wrote there and this one does not: the
+/// robustness/, report/ or tracking/ folder, the cells' traces when it stores none.
 AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& cells,
                                const std::vector<CellResult>& results, const std::filesystem::path& out_dir,
                                int threads = 0);
