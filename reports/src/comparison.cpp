@@ -12,7 +12,8 @@ const RunComparison* ScenarioComparison::find_run(const std::string& controller)
 ScenarioComparison compare(const ScenarioReportInput& scenario) {
   validate(scenario);
   ScenarioComparison out{.id = scenario.id, .title = scenario.title, .spec = scenario.spec, .runs = {}, .claims = {}};
-  for (const ControllerRun& run : scenario.runs) out.runs.push_back({run.controller, compute_metrics(run.flight, scenario.spec)});
+  for (const ControllerRun& run : scenario.runs)
+    out.runs.push_back({run.controller, run.judged ? *run.judged : compute_metrics(run.flight, scenario.spec)});
   for (const PaperClaim& claim : scenario.claims) {
     const RunComparison* run = out.find_run(claim.controller);
     const RunComparison* rival = claim.less_vibration_than.empty() ? nullptr : out.find_run(claim.less_vibration_than);

@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "quadfault/faults/rotor_off.hpp"
 #include "quadfault/faults/scenario_error.hpp"
 #include "quadfault/faults/scenario_parameters.hpp"
 #include "quadfault/matrix/aggregate.hpp"
@@ -267,6 +268,46 @@ TEST_F(MatrixRun, OutputsTheMatrixNoLongerWritesAreRemoved) {
   EXPECT_FALSE(fs::exists(out / "robustness"));
   EXPECT_TRUE(fs::exists(out / "index.md"));
   EXPECT_TRUE(fs::exists(out / "results.json"));
+}
+
+// The comparison report says what the cells say: it took every metric anew from the stored trace,
+// which does not hold the impact, so a crashed paper cell had impact_speed_mps and
+// time_to_impact_s in results.csv and flight_aborted in report/ (found by recomputing every metric
+// from the traces, s12/metric-check.md D1).
+TEST_F(MatrixRun, TheReportGivesTheCellsMetricsAlsoOfACrash) {
+  quadfault::faults::RotorOffParams rotor_off;
+  rotor_off.schedule.onset_s = 1.0;
+  rotor_off.rotor_index = 0;
+  rotor_off.at_once = true;
+  for (qm::Cell& cell : cells_)
+    if (cell.has_paper) cell.flown.faults.emplace_back(rotor_off);
+  const fs::path out = run("crash-report", 1);
+  std::ifstream report_in(out / "report" / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(report_in);
+  int crashed = 0, runs = 0;
+  for (const qm::Cell& cell : cells_) {
+    if (!cell.has_paper) continue;
+    std::ifstream cell_in(qm::cell_json_path(out, cell.id));
+    const nlohmann::json stored = nlohmann::json::parse(cell_in);
+    crashed += stored["outcome"] == "crashed";
+    for (const auto& scenario : report["scenarios"]) {
+      if (scenario["id"] != cell.variant_id) continue;
+      for (const auto& r : scenario["runs"]) {
+        if (r["controller"] != cell.controller) continue;
+        ++runs;
+        EXPECT_EQ(r["outcome"], stored["outcome"]) << cell.id;
+        for (const auto& [key, metric] : stored["metrics"].items()) {
+          EXPECT_EQ(r["metrics"][key]["status"], metric["status"]) << cell.id << " " << key;
+          // report.json rounds to 6 decimals, the cell file keeps every digit.
+          if (metric["status"] == "ok") {
+            EXPECT_NEAR(r["metrics"][key]["value"].get<double>(), metric["value"].get<double>(), 5e-7) << cell.id << " " << key;
+          }
+        }
+      }
+    }
+  }
+  EXPECT_EQ(runs, std::count_if(cells_.begin(), cells_.end(), [](const qm::Cell& c) { return c.has_paper; }));
+  EXPECT_GT(crashed, 0);
 }
 
 TEST_F(MatrixRun, GatesHoldOrFailWithTheOffendingCells) {

@@ -81,9 +81,9 @@ std::vector<ScenarioReportInput> small_catalog() {
                                          claim("bs", "SSE 10 %, c1i = 0.05", 10.0, false), claim("bs-hi", "15 % overshoot", std::nullopt, true)},
                               .runs = {}};
   payload.runs.push_back({"dob", sampled_flight(10.0, 0.01, 2, [&](double t) { return response(t) + dip(t, false); },
-                                                step_reference(1.0, 0.0, 1.0), estimate, disturbance)});
+                                                step_reference(1.0, 0.0, 1.0), estimate, disturbance), {}});
   payload.runs.push_back({"bs", sampled_flight(10.0, 0.01, 2, [&](double t) { return response(t) + dip(t, true); },
-                                               step_reference(1.0, 0.0, 1.0), {}, disturbance)});
+                                               step_reference(1.0, 0.0, 1.0), {}, disturbance), {}});
 
   const auto wind_response = second_order_step(1.0, 0.0, 2.0, 0.8, 4.0);
   ScenarioReportInput wind{.id = "wind-diverged",
@@ -91,11 +91,11 @@ std::vector<ScenarioReportInput> small_catalog() {
                            .spec = spec_of(0, 0.0, 2.0, 3.0),
                            .claims = {claim("dob", "SSE 2 %", 2.0, true), claim("bs", "does not reach 2 %", std::nullopt, false)},
                            .runs = {}};
-  wind.runs.push_back({"dob", sampled_flight(8.0, 0.01, 0, wind_response, step_reference(1.0, 0.0, 2.0))});
+  wind.runs.push_back({"dob", sampled_flight(8.0, 0.01, 0, wind_response, step_reference(1.0, 0.0, 2.0)), {}});
   plant::FlightResult diverged = sampled_flight(2.5, 0.01, 0, wind_response, step_reference(1.0, 0.0, 2.0));
   diverged.outcome = plant::FlightOutcome::diverged;
   diverged.message = "attitude beyond 90 deg | \"tumbling\" at t = 2.5 s";
-  wind.runs.push_back({"bs", diverged});
+  wind.runs.push_back({"bs", diverged, {}});
   return {payload, wind};
 }
 

@@ -32,7 +32,7 @@ std::vector<ScenarioReportInput> catalog() {
       .spec = velocity_spec(),
       .claims = {PaperClaim{"dob", "reaches the desired speed within 1 s", std::nullopt, true, 1.0, ""},
                  PaperClaim{"bs", "SSE 8 %", 8.0, false, std::nullopt, ""}},
-      .runs = {{"dob", dob_flight()}, {"bs", bs_flight()}}};
+      .runs = {{"dob", dob_flight(), {}}, {"bs", bs_flight(), {}}}};
   MetricSpec position_spec;
   position_spec.axis = 0;
   position_spec.step_time_s = kStepTime_s;
@@ -45,7 +45,7 @@ std::vector<ScenarioReportInput> catalog() {
                                .claims = {},
                                .runs = {{"dob", testing::sampled_flight(4.0, 0.01, 0,
                                                                         testing::exponential_approach(kStepTime_s, 0.0, 1.0, 0.2),
-                                                                        testing::step_reference(kStepTime_s, 0.0, 1.0))}}};
+                                                                        testing::step_reference(kStepTime_s, 0.0, 1.0)), {}}}};
   return {speed, position};
 }
 

@@ -236,7 +236,7 @@ std::string paper_report(const MatrixSpec& spec, const std::vector<CellResult>& 
       const faults::Scenario& s = *by_name.at(r.scenario);
       inputs.push_back({r.variant_id, s.paper->figure + ": " + s.description, faults::resolve_metric(s), claims_of(s), {}});
     }
-    inputs[it->second].runs.push_back({r.controller, read_cell_trace(out_dir, r)});
+    inputs[it->second].runs.push_back({r.controller, read_cell_trace(out_dir, r), r.metrics});
   }
   if (inputs.empty()) return "";
   reports::ReportOptions options;
@@ -334,8 +334,8 @@ std::string robustness_outputs(const MatrixSpec& spec, const std::vector<CellRes
 void remove_outputs_not_written(const MatrixSpec& spec, const std::vector<Cell>& cells, const fs::path& out_dir) {
   const OutputFolders folders = output_folders(spec);
   std::error_code ec;
-  if (!folders.robustness) fs::remove_all(out_dir / kRobustnessDir, ec);
-  if (!folders.report) fs::remove_all(out_dir / kReportDir, ec);
+  if (!folders.robustness) reports::remove_output_folder(out_dir / kRobustnessDir, kBreakingPointsMd);
+  if (!folders.report) reports::remove_report(out_dir / kReportDir);
   if (!folders.tracking) remove_tracking_outputs(out_dir);
   if (!spec.store_traces)
     for (const Cell& cell : cells) fs::remove(cell_trace_path(out_dir, cell.id), ec);

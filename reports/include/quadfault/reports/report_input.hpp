@@ -1,11 +1,13 @@
 #pragma once
 // The input of a comparison report: scenarios, each flown by several controllers, with the paper's
 // claims. The caller builds these (the CLI adapts faults::Scenario and plant::fly results).
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "quadfault/plant/trace.hpp"
 #include "quadfault/reports/claims.hpp"
+#include "quadfault/reports/metrics.hpp"
 #include "quadfault/faults/metric_spec.hpp"
 
 namespace quadfault::reports {
@@ -14,6 +16,9 @@ namespace quadfault::reports {
 struct ControllerRun {
   std::string controller;     ///< registered name ("dob", "bs", "bs-hi"); unique within a scenario
   plant::FlightResult flight;
+  /// The metrics its runner judged the flight by (a matrix cell's: results.csv's numbers, so the
+  /// report says the same); compute_metrics(flight, spec) when absent.
+  std::optional<FlightMetrics> judged;
 };
 
 struct ScenarioReportInput {

@@ -36,7 +36,8 @@ void check_no_other_matrix(const MatrixSpec& spec, const std::filesystem::path& 
 /// OUT/robustness/*, OUT/index.md (and per-scenario plots when traces are stored). The plots are
 /// drawn on up to `threads` threads (0: the machine's cores); the bytes do not depend on it. Then
 /// removes what an earlier version of the matrix wrote there and this one does not: the
-/// robustness/, report/ or tracking/ folder, the cells' traces when it stores none.
+/// robustness/, report/ or tracking/ folder (when it holds its writer's files, not a file or folder
+/// of the user's by that name), the cells' traces when it stores none.
 AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& cells,
                                const std::vector<CellResult>& results, const std::filesystem::path& out_dir,
                                int threads = 0);
