@@ -12,6 +12,7 @@
 #include <iterator>
 #include <vector>
 
+#include "quadfault/core/detail/shown_text.hpp"
 #include "quadfault/reports/atomic_file.hpp"
 
 extern char** environ;
@@ -80,7 +81,9 @@ std::optional<std::string> run_gnuplot(const std::string& executable, const std:
 std::string gnuplot_string(std::string_view text) {
   std::string out = "'";
   for (const char c : text) {
-    out += c;
+    // A newline would end the string and start a command of its own (system("...") runs a shell):
+    // every control character becomes a space.
+    out += core::is_control_character(c) ? ' ' : c;
     if (c == '\'') out += '\'';
   }
   return out + "'";

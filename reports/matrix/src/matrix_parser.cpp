@@ -53,13 +53,10 @@ std::string digest_of(const std::vector<std::string>& texts) {
   return fmt::format("{:016x}", h);
 }
 
-/// A name that reaches junit.xml and the terminal (the matrix's, a gate's): not empty, no control
-/// character.
+/// A name that reaches junit.xml and the terminal (the matrix's, a gate's): not empty (MapReader::text
+/// has refused a control character).
 void require_printable_name(Context& ctx, MapReader& map, std::string_view key, const std::string& text) {
   if (text.empty()) ctx.fail(*map.get(key, Need::required), map.path(key), "an empty name");
-  if (std::any_of(text.begin(), text.end(), core::is_control_character))
-    ctx.fail(*map.get(key, Need::required), map.path(key),
-             "contains a control character (C0 or DEL); names are written to junit.xml and the terminal");
 }
 
 YAML::Node sequence(Context& ctx, MapReader& map, std::string_view key, Need need) {

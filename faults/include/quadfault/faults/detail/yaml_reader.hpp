@@ -232,8 +232,14 @@ class MapReader {
   void optional_flag(std::string_view key, std::optional<bool>& out) {
     if (const auto n = get(key, Need::optional)) out = ctx_.boolean(*n, path(key));
   }
+  /// One line of text: a control character (a newline, a tab, ESC) is refused, as every text here
+  /// becomes a title, a table cell or a plot script's string.
   void text(std::string_view key, std::string& out, Need need) {
-    if (const auto n = get(key, need)) out = ctx_.scalar(*n, path(key), "text");
+    const auto n = get(key, need);
+    if (!n) return;
+    out = ctx_.scalar(*n, path(key), "text");
+    if (std::any_of(out.begin(), out.end(), core::is_control_character))
+      ctx_.fail(n->Mark(), path(key), core::shown(out), "contains a control character (a newline, tab or escape): text here is one line");
   }
   void choice(std::string_view key, int& index, std::span<const std::string_view> names, Need need,
               const FieldDoc& = {}) {

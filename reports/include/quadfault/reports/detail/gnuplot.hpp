@@ -20,7 +20,8 @@ namespace quadfault::reports {
 [[nodiscard]] std::optional<std::string> run_gnuplot(const std::string& executable, const std::filesystem::path& directory,
                                                      const std::string& script_name);
 
-/// A gnuplot single-quoted string ('' stands for ').
+/// A gnuplot single-quoted string ('' stands for '; a control character becomes a space: a newline
+/// would end the string and run the rest of the text as gnuplot commands, system() among them).
 [[nodiscard]] std::string gnuplot_string(std::string_view text);
 
 /// Runs one plot `body` (gnuplot commands, data files relative to dir) to <stem>.svg and <stem>.png
