@@ -187,6 +187,12 @@ class FlightLoop {
     if (!attitude_.step(meas, data_.link.current(), ticks_.attitude_dt_s, data_.rotor_cmd))
       return fail(FlightOutcome::controller_failed, t_s,
                   fmt::format("attitude controller '{}' failed at t = {:.6g} s", attitude_.name(), t_s));
+    // A NaN speed is no command at all (an infinite one saturates like any other): the plants
+    // would read it differently (Bullet's state goes non-finite, the reference plant's rotor stops).
+    if (data_.rotor_cmd.speed_rpm.hasNaN())
+      return fail(FlightOutcome::controller_failed, t_s,
+                  fmt::format("attitude controller '{}' returned a rotor speed that is not a number at t = {:.6g} s",
+                              attitude_.name(), t_s));
     return true;
   }
 
@@ -309,6 +315,12 @@ FlightResult fly_on(const FlightModel& model, const Start& start, core::Position
   Plant plant(start.plant, start.state);
   FlightData data(model, start.command, plant.state().rotor_speed_rpm);
   FlightLoop<Plant>(model, plant, data, position, attitude).run();
+  if (const std::size_t dropped = data.link.dropped(); dropped > 0) {
+    // Not a fault's loss: the buffer was full (a link fault that delays more than it says).
+    std::string& message = data.result.message;
+    message += fmt::format("{}{} packets dropped: more in flight than the link's buffer of {}", message.empty() ? "" : "; ",
+                           dropped, data.link.capacity());
+  }
   return std::move(data.result);
 }
 

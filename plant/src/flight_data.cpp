@@ -7,20 +7,22 @@
 namespace quadfault::plant::detail {
 namespace {
 
-/// Packets the link can hold in flight: 1.28 s of delay at 50 Hz, 30 times the nominal 0.04 s and
-/// 10 times the largest delay of the catalog and matrices (0.1 s); a packet beyond it is dropped.
-constexpr std::size_t kLinkCapacity = 64;
+/// The most packets a link buffer holds, whatever the delays: 2^20 packets (~100 MiB). Packets
+/// beyond it are dropped and counted in the flight's message (CommandLink::dropped).
+constexpr std::size_t kMaxLinkPackets = std::size_t{1} << 20;
 
-/// kLinkCapacity, or fewer where fewer can be in flight: without a link fault every packet has the
-/// delay link_delay_s, and fixed_delay_capacity() is at least the packets then held at once (a ring
-/// of 4 for the 3 held at the nominal 0.04 s; the ring of 64 is 9 KiB of each flight's heap). So a
-/// ring below 64 never fills, and one of 64 is the ring of before: every flight drops the packets it
-/// dropped before. A link fault's extra delay has no bound the plant knows (a plugin's may be
-/// anything): kLinkCapacity.
-std::size_t link_capacity(const FlightModel& model) noexcept {
-  if (!model.link_faults.empty()) return kLinkCapacity;
+/// A buffer no packet waits for: every packet is sent at most link_delay_s plus the sum of the link
+/// faults' max_extra_delay_s before it arrives, so fixed_delay_capacity() of that bound holds all
+/// in flight at once (4 for the nominal 0.04 s at 50 Hz); never more than the flight sends, nor
+/// kMaxLinkPackets. A buffer that never fills delivers what any larger one does.
+std::size_t link_capacity(const FlightModel& model, const std::vector<std::unique_ptr<LinkPerturbation>>& faults) noexcept {
   const LoopRates& rates = model.rates;  // a packet per position step, delivered at each attitude step
-  return std::min(kLinkCapacity, fixed_delay_capacity(rates.link_delay_s, 1.0 / rates.position_hz, 1.0 / rates.attitude_hz));
+  double longest_delay_s = rates.link_delay_s;
+  for (const auto& fault : faults) longest_delay_s += fault->max_extra_delay_s();
+  const double sends = std::floor(model.duration_s * rates.position_hz) + 2.0;
+  const std::size_t most_sent = sends < static_cast<double>(kMaxLinkPackets) ? static_cast<std::size_t>(sends) : kMaxLinkPackets;
+  return std::min({fixed_delay_capacity(longest_delay_s, 1.0 / rates.position_hz, 1.0 / rates.attitude_hz), most_sent,
+                   kMaxLinkPackets});
 }
 
 std::uint64_t splitmix64(std::uint64_t& state) noexcept {
@@ -66,7 +68,7 @@ FlightData::FlightData(const FlightModel& model, const core::AttitudeCommand& in
       sensor_perturbations(instances(model.sensor_faults)),
       mocap(1.0 / model.rates.mocap_hz, model.sensors.velocity_window_samples,
             model.sensors.mocap_pos_noise_std_m, model.sensors.mocap_att_noise_std_rad),
-      link(link_capacity(model)),
+      link(link_capacity(model, link_perturbations)),
       ground_command(initial_command),
       rotor_cmd{initial_rotor_speed_rpm},
       telemetry(model.sensors.rotor_telemetry_time_constant_s, 1.0 / model.rates.physics_hz,

@@ -20,13 +20,15 @@ using testing::fly_with;
 using testing::RecordingAttitudeController;
 using testing::step_flight;
 
+/// An extra delay of s, stated as at most stated_max_s (a fault that states less than it does).
 class ConstantExtraDelay final : public LinkPerturbation {
  public:
-  explicit ConstantExtraDelay(double s) : s_(s) {}
+  explicit ConstantExtraDelay(double s, double stated_max_s) : s_(s), stated_max_s_(stated_max_s) {}
   double extra_delay_s(double, std::mt19937_64&) noexcept override { return s_; }
+  double max_extra_delay_s() const noexcept override { return stated_max_s_; }
 
  private:
-  double s_;
+  double s_, stated_max_s_;
 };
 
 class LoseEveryThird final : public LinkPerturbation {
@@ -83,7 +85,7 @@ double expected_tag(int call, double delay_s) {
 TEST(FlightLoop, LinkDelaysCommandsByExactlyTheConfiguredTime) {
   for (double extra_s : {0.0, 0.013}) {
     FlightModel config = hover_config(1.0);
-    if (extra_s > 0.0) config.link_faults.push_back([extra_s] { return std::make_unique<ConstantExtraDelay>(extra_s); });
+    if (extra_s > 0.0) config.link_faults.push_back([extra_s] { return std::make_unique<ConstantExtraDelay>(extra_s, extra_s); });
     ClockPositionController position(config.vehicle.mass_kg * config.vehicle.gravity_mps2);
     RecordingAttitudeController attitude(trim_rpm(config));
     const FlightResult r = fly(config, position, attitude);
@@ -97,6 +99,40 @@ TEST(FlightLoop, LinkDelaysCommandsByExactlyTheConfiguredTime) {
   }
 }
 
+// A pure delay delivers every packet, however many are in flight: 1 s at 500 Hz is 500 packets,
+// where a ring of 64 packets dropped 87 % of them without a word (s12 hunt3 2). The vehicle holds,
+// at attitude call n (t = n 2 ms), the newest packet sent at or before t - 1 s, tagged send + 1.
+TEST(FlightLoop, ALongDelayDeliversEveryPacket) {
+  FlightModel config = hover_config(2.0);
+  config.rates.link_delay_s = 1.0;
+  config.rates.position_hz = 500.0;
+  ClockPositionController position(config.vehicle.mass_kg * config.vehicle.gravity_mps2);
+  RecordingAttitudeController attitude(trim_rpm(config));
+  const FlightResult r = fly(config, position, attitude);
+  ASSERT_EQ(r.outcome, FlightOutcome::completed) << r.message;
+  EXPECT_EQ(r.message, "");
+  ASSERT_EQ(attitude.calls(), 1001);
+  for (int n = 0; n < attitude.calls(); ++n) {
+    const double t_s = n * 0.002;
+    const double expected = t_s + 1e-9 < 1.0 ? 0.0 : std::floor((t_s - 1.0 + 1e-9) / 0.002) * 0.002 + 1.0;
+    ASSERT_NEAR(attitude.tag(n), expected, 1e-9) << "call " << n;
+  }
+}
+
+// A link fault that delays more than its max_extra_delay_s can fill the buffer: the packets dropped
+// for room are counted in the flight's message, never silent. Stated 0 s, it delays 0.5 s: the
+// buffer holds the 4 packets of the nominal 0.04 s at 50 Hz, and about 0.5 s / 20 ms = 25 are in
+// flight at once, so most packets are dropped.
+TEST(FlightLoop, PacketsDroppedForRoomAreNamedInTheMessage) {
+  FlightModel config = hover_config(1.0);
+  config.link_faults.push_back([] { return std::make_unique<ConstantExtraDelay>(0.5, 0.0); });
+  ClockPositionController position(config.vehicle.mass_kg * config.vehicle.gravity_mps2);
+  RecordingAttitudeController attitude(trim_rpm(config));
+  const FlightResult r = fly(config, position, attitude);
+  EXPECT_EQ(r.outcome, FlightOutcome::completed);
+  EXPECT_NE(r.message.find("packets dropped: more in flight than the link's buffer of 4"), std::string::npos) << r.message;
+}
+
 TEST(FlightLoop, LostPacketsLeaveTheOlderCommand) {
   FlightModel config = hover_config(0.2);
   config.link_faults.push_back([] { return std::make_unique<LoseEveryThird>(); });
@@ -107,6 +143,42 @@ TEST(FlightLoop, LostPacketsLeaveTheOlderCommand) {
   // 0.066) the vehicle still holds the packet sent at 0.00, not the one sent at 0.02.
   EXPECT_NEAR(attitude.tag(33), 1.00, 1e-12);
   EXPECT_NEAR(attitude.tag(40), 1.04, 1e-12);  // t = 0.08: the packet sent at 0.04 arrived
+}
+
+/// Reports success with a NaN speed on rotor 1 from t = 0.1 s on.
+class NanRotorAttitude final : public core::AttitudeController {
+ public:
+  explicit NanRotorAttitude(const core::Vec4& speed_rpm) : speed_rpm_(speed_rpm) {}
+  std::string_view name() const noexcept override { return "nan-rotor"; }
+  void reset() noexcept override { t_s_ = 0.0; }
+  bool step(const core::AttitudeMeasurement&, const core::AttitudeCommand&, double dt_s,
+            core::RotorSpeedCommand& out) noexcept override {
+    out.speed_rpm = speed_rpm_;
+    if (t_s_ >= 0.1 - 1e-9) out.speed_rpm[1] = std::numeric_limits<double>::quiet_NaN();
+    t_s_ += dt_s;
+    return true;
+  }
+
+ private:
+  core::Vec4 speed_rpm_;
+  double t_s_ = 0.0;
+};
+
+// A controller that "succeeds" with a NaN rotor speed has failed, in both plants alike: Bullet
+// ended such a flight diverged, the reference plant read the NaN as a stopped rotor and the flight
+// crashed (s12 hunt3 3).
+TEST(FlightLoop, ANanRotorSpeedIsTheControllersFailureInBothPlants) {
+  for (const PlantKind kind : {PlantKind::bullet, PlantKind::reference}) {
+    FlightModel config = hover_config(1.0);
+    config.plant = kind;
+    ClockPositionController position(config.vehicle.mass_kg * config.vehicle.gravity_mps2);
+    NanRotorAttitude attitude(trim_rpm(config));
+    const FlightResult r = fly(config, position, attitude);
+    EXPECT_EQ(r.outcome, FlightOutcome::controller_failed) << to_string(kind) << ": " << r.message;
+    EXPECT_NEAR(r.end_time_s, 0.1, 1e-9) << to_string(kind);
+    EXPECT_EQ(r.message, "attitude controller 'nan-rotor' returned a rotor speed that is not a number at t = 0.1 s")
+        << to_string(kind);
+  }
 }
 
 TEST(FlightLoop, ControllerFailureEndsTheFlightWithAReason) {
@@ -139,12 +211,8 @@ TEST(FlightLoop, RunawayIsADivergenceAndAFlipEndsInACrash) {
   const FlightResult flip = fly(config, position, one_rotor);
   EXPECT_EQ(flip.outcome, FlightOutcome::crashed);
   EXPECT_NE(flip.message.find("after a flip"), std::string::npos) << flip.message;
-
-  const double nan = std::numeric_limits<double>::quiet_NaN();
-  RecordingAttitudeController broken(core::Vec4(nan, nan, nan, nan));
-  const FlightResult bad = fly(config, position, broken);
-  EXPECT_EQ(bad.outcome, FlightOutcome::diverged);
-  EXPECT_NE(bad.message.find("non-finite"), std::string::npos) << bad.message;
+  // (NaN rotor speeds, once a divergence here, are the controller's failure:
+  // ANanRotorSpeedIsTheControllersFailureInBothPlants.)
 }
 
 FlightModel noisy_gusty(std::uint64_t seed) {

@@ -40,6 +40,7 @@ class DelayJitter final : public plant::LinkPerturbation {
  public:
   explicit DelayJitter(const DelayJitterParams& params);
   double extra_delay_s(double send_time_s, std::mt19937_64& rng) noexcept override;
+  [[nodiscard]] double max_extra_delay_s() const noexcept override { return params_.max_extra_s; }
   bool lost(double send_time_s, std::mt19937_64& rng) noexcept override;
 
  private:

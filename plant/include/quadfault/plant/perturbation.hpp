@@ -78,6 +78,10 @@ class LinkPerturbation {
   virtual ~LinkPerturbation() = default;
   /// Extra transport delay (s, >= 0) for the packet sent at send_time_s, added to the nominal delay.
   virtual double extra_delay_s(double send_time_s, std::mt19937_64& rng) noexcept = 0;
+  /// The largest extra_delay_s returns (s): the link's buffer is sized from it, so that no packet
+  /// waits for room. One that returns more may fill the buffer; a packet sent then is dropped, and
+  /// the flight's message counts them.
+  [[nodiscard]] virtual double max_extra_delay_s() const noexcept { return 0.0; }
   /// Whether the packet sent at send_time_s is lost.
   virtual bool lost(double /*send_time_s*/, std::mt19937_64& /*rng*/) noexcept { return false; }
   /// Changes the packet sent at send_time_s on its way (a corrupted field); most links leave it.

@@ -41,7 +41,9 @@ class CommandLink {
   /// The command the vehicle last received (or the initial one).
   [[nodiscard]] const core::AttitudeCommand& current() const noexcept { return current_; }
   [[nodiscard]] std::size_t in_flight() const noexcept { return count_; }
+  /// Packets send() dropped for want of room.
   [[nodiscard]] std::size_t dropped() const noexcept { return dropped_; }
+  [[nodiscard]] std::size_t capacity() const noexcept { return ring_.size(); }
 
  private:
   struct Packet {
