@@ -101,7 +101,13 @@ int fly(const FlyOptions& opt) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(fmt::format("{}: {}", opt.scenario_file.empty() ? "the built-in flight" : opt.scenario_file, e.what()));
     }
-    auto controller = core::make_controller(opt.controller, gains_with_overrides(opt.controller, opt.gains), config.vehicle);
+    core::ControllerPair controller;
+    try {
+      controller = core::make_controller(opt.controller, gains_with_overrides(opt.controller, opt.gains), config.vehicle);
+    } catch (const std::invalid_argument& e) {
+      // A factory may refuse gains its rule let through (controller_registry.hpp): bad input.
+      throw UsageError(fmt::format("controller '{}' refuses these gains: {}", opt.controller, e.what()));
+    }
     return plant::fly(config, *controller.position, *controller.attitude);
   };
   const plant::FlightResult result = fly_one(scenario);

@@ -72,5 +72,9 @@ int main(int argc, char** argv) {
                            dynamic_cast<const quadfault::matrix::OutputUnusable*>(&e);
     std::cerr << (bad_input ? "error: " : "internal error: ") << e.what() << "\n";
     return bad_input ? kExitBadInput : kExitInternalError;
+  } catch (...) {
+    // A plugin's code may throw anything (an int): an internal error, never an abort.
+    std::cerr << "internal error: an exception that is not a std::exception (from a plugin?)\n";
+    return kExitInternalError;
   }
 }

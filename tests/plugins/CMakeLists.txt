@@ -73,6 +73,13 @@ plugin_cli_test(gain_rule_plain 2 "error: --gain k_per_s=3: k_per_s may be anyth
 file(WRITE ${plugins}/gain-rule.yaml "name: gain-rule\nplugins: [broken_gain_rule.so]\nscenarios: [climb-payload]\ncontrollers: [{name: r, base: plain-rule, gains: {k_per_s: 3}}]\n")
 plugin_cli_test(gain_rule_plain_matrix 2 "gain-rule.yaml:4:[0-9]+: key 'controllers\\[0\\].gains': value '{k_per_s: 3}': k_per_s may be anything but 3"
                 matrix cells ${plugins}/gain-rule.yaml --catalog ${data}/matrix)
+# A factory that refuses gains its rule let through is bad input (exit 2) before anything flies:
+# fly said "internal error" (exit 3), a matrix flew an error cell and exited 0.
+plugin_cli_test(factory_refuses_gains 2 "error: controller 'picky-factory' refuses these gains: no law for k_per_s = 5"
+                --plugin ${plugins}/broken_gain_rule.so fly -c picky-factory -g k_per_s=5 -o ${out}/factory_refuses_gains-never)
+file(WRITE ${plugins}/picky.yaml "name: picky\nplugins: [broken_gain_rule.so]\nscenarios: [climb-payload]\ncontrollers: [{name: p, base: picky-factory, gains: {k_per_s: 5}}]\n")
+plugin_cli_test(factory_refuses_gains_matrix 2 "picky.yaml:4:[0-9]+: key 'controllers\\[0\\].gains': value '{k_per_s: 5}': controller 'picky-factory' refuses these gains: no law for k_per_s = 5"
+                matrix run ${plugins}/picky.yaml --catalog ${data}/matrix --out ${out}/factory_refuses_gains_matrix-never)
 plugin_cli_test(list_faults_unknown_type 2 "unknown fault type 'xyz' \\(known: payload_step, " list faults xyz)
 plugin_cli_test(no_entry_point 2 "broken_no_entry.so: no entry point quadfault_plugin_entry_v1"
                 --plugin ${plugins}/broken_no_entry.so ${holds} --out ${out}/no_entry_point-never)

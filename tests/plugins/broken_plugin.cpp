@@ -3,7 +3,8 @@
 //   BROKEN_STAMP       the entry point with another build's source digest
 //   BROKEN_DUPLICATE   registers a name the executable already has ("dob")
 //   BROKEN_FACTORY     registers a controller whose factory throws
-//   BROKEN_GAIN_RULE   registers a controller whose gains' own rule throws a plain invalid_argument
+//   BROKEN_GAIN_RULE   registers a controller whose gains' own rule throws a plain invalid_argument, and one
+//                      whose factory refuses a gain value the rule lets through
 #include <stdexcept>
 
 #include "quadfault/core/fields.hpp"
@@ -53,6 +54,12 @@ QUADFAULT_PLUGIN() {
   quadfault::core::register_controller({"plain-rule", "gains whose rule throws a plain invalid_argument", "none"},
                                        RuleGains{}, [](const RuleGains&, const quadfault::core::VehicleParams& vehicle) {
                                          // Its loops are dob's: only the gains' rule is under test.
+                                         return quadfault::core::make_controller("dob", quadfault::core::default_gains("dob"), vehicle);
+                                       });
+  // A factory that refuses gains its rule lets through (k_per_s = 5), as the registry allows.
+  quadfault::core::register_controller({"picky-factory", "a factory that refuses k_per_s = 5", "none"}, RuleGains{},
+                                       [](const RuleGains& g, const quadfault::core::VehicleParams& vehicle) {
+                                         if (g.k_per_s == 5.0) throw std::invalid_argument("no law for k_per_s = 5");
                                          return quadfault::core::make_controller("dob", quadfault::core::default_gains("dob"), vehicle);
                                        });
 #endif

@@ -168,6 +168,14 @@ ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const st
         ctx.fail(at, key + ".gains." + invalid->field(), e.what());
     ctx.fail(map, key + ".gains", e.what());
   }
+  // A factory may refuse gains its rule let through (std::invalid_argument, controller_registry.hpp):
+  // built once here, as the plugin loader builds the defaults, that is bad input, not an error cell.
+  try {
+    (void)core::make_controller(v.base, resolved, core::VehicleParams{});
+  } catch (const std::exception& e) {
+    ctx.fail(gains ? *gains : node, gains ? key + ".gains" : key,
+             fmt::format("controller '{}' refuses these gains: {}", v.base, e.what()));
+  }
   return v;
 }
 
