@@ -65,9 +65,8 @@ std::optional<std::string> run_and_clean(std::vector<std::string> argv, const st
 
 }  // namespace
 
-std::optional<std::string> gnuplot_unavailable_reason(const std::string& executable) {
-  std::optional<std::string> reason =
-      run_and_clean({executable, "-e", "set terminal pngcairo; set terminal svg"}, std::filesystem::temp_directory_path());
+std::optional<std::string> gnuplot_unavailable_reason(const std::string& executable, const std::filesystem::path& directory) {
+  std::optional<std::string> reason = run_and_clean({executable, "-e", "set terminal pngcairo; set terminal svg"}, directory);
   if (!reason) return std::nullopt;
   return fmt::format("{} (gnuplot with the svg and pngcairo terminals is needed; Debian: apt-get install gnuplot-nox)",
                      *reason);

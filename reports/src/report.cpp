@@ -78,13 +78,14 @@ ReportResult write_report(const std::vector<ScenarioReportInput>& scenarios, con
   for (const ScenarioReportInput& s : scenarios) result.scenarios.push_back(compare(s));
   result.claims = tally(result.scenarios);
 
+  ReportWriter writer(options.output_dir);
+  std::filesystem::create_directories(writer.dir());  // the gnuplot probe runs in it
   std::optional<std::string> unavailable;
   if (!options.plots) {
     unavailable = "plots were switched off for this report";
   } else {
-    unavailable = gnuplot_unavailable_reason(options.gnuplot_executable);
+    unavailable = gnuplot_unavailable_reason(options.gnuplot_executable, writer.dir());
   }
-  ReportWriter writer(options.output_dir);
   // Each scenario's plots are its own files (one gnuplot process per plot), drawn on the worker
   // pool; the file list is gathered in scenario order afterwards.
   std::vector<PlottedScenario> plotted(scenarios.size());

@@ -27,6 +27,11 @@ endfunction()
 quadfault_cli_test(matrix_gate_fails 1 "gate impossible +FAILS" matrix run ${data}/matrix/small.yaml
                    --out ${out}/small --catalog ${data}/matrix --no-resume)
 # A matrix without its impossible gate holds: exit 0.
+# The gnuplot probe runs in the output folder: a TMPDIR that is no folder gave exit 3 after every
+# cell had flown, with half the outputs written. Exit 1 (a gate fails) comes after every output.
+add_test(NAME cli_matrix_bad_tmpdir
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${CMAKE_COMMAND};-E;env;TMPDIR=${out}/no-such-tmpdir;$<TARGET_FILE:quadfault>;matrix;run;${data}/matrix/small.yaml;--no-resume;--out;${out}/bad-tmpdir"
+                 -DEXPECTED=1 "-DEXPECT_TEXT=gate impossible +FAILS" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 quadfault_cli_test(matrix_gates_hold 0 "gate no-divergence +holds" matrix run ${data}/matrix/holds.yaml
                    --out ${out}/holds --catalog ${data}/matrix --no-resume)
 # Bad input: exit 2 with file:line:column and key, nothing written.

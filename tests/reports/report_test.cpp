@@ -129,7 +129,7 @@ TEST_F(ReportTest, WritesTheExpectedFilesRowsAndVerdicts) {
   const ReportResult result = write(dir);
   // gnuplot is one of the packages scripts/setup.sh installs; without it the plots below would go
   // unchecked (WithoutGnuplotTheTablesComeWithANote covers a machine without it).
-  const auto missing = gnuplot_unavailable_reason("gnuplot");
+  const auto missing = gnuplot_unavailable_reason("gnuplot", std::filesystem::temp_directory_path());
   ASSERT_FALSE(missing.has_value()) << "gnuplot is missing: run scripts/setup.sh (" << missing.value_or("") << ")";
   std::vector<std::string> expected{"claims.csv", "index.md", "report.json", "scenarios/payload-step.md",
                                     "scenarios/wind-diverged.md", "summary.csv", "summary.md"};

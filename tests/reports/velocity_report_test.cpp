@@ -94,7 +94,7 @@ TEST_F(VelocityReportTest, TablesAndJsonSayMetresPerSecond) {
 
 TEST_F(VelocityReportTest, ResponsePlotShowsVelocityWithTheBand) {
   // gnuplot is one of the packages scripts/setup.sh installs (without it there is no plot to check).
-  const auto missing = gnuplot_unavailable_reason("gnuplot");
+  const auto missing = gnuplot_unavailable_reason("gnuplot", std::filesystem::temp_directory_path());
   ASSERT_FALSE(missing.has_value()) << "gnuplot is missing: run scripts/setup.sh (" << missing.value_or("") << ")";
   const std::string data = read(dir_ / "plots/fig8-speed.dat");
   EXPECT_TRUE(contains(data, "# one block per controller: t_s vel_mps ref_vel_mps dist_est_mps2 dist_true_mps2")) << data.substr(0, 300);

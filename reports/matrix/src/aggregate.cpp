@@ -301,7 +301,7 @@ std::string write_curve(const MatrixSpec& spec, const RobustnessCurve& curve, co
 std::string robustness_outputs(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir,
                                int threads) {
   std::string index;
-  const std::optional<std::string> no_gnuplot = reports::gnuplot_unavailable_reason("gnuplot");
+  const std::optional<std::string> no_gnuplot = reports::gnuplot_unavailable_reason("gnuplot", out_dir);
   reports::Table breaking;
   breaking.header = {"Scenario", "Parameter", "Controller", "Breaking point", "Why"};
   // Each curve writes files of its own (one gnuplot process per plot), on the worker pool.

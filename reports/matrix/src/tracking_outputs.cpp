@@ -171,7 +171,7 @@ std::string path_plot(const MatrixSpec& spec, const std::string& variant, const 
 std::string path_plots(const MatrixSpec& spec, const std::vector<CellResult>& results, const fs::path& out_dir,
                        int threads) {
   if (!spec.store_traces) return "- Path plots: none (the matrix sets store_traces: false)\n";
-  if (const auto why = reports::gnuplot_unavailable_reason("gnuplot")) return "- Path plots: none (" + *why + ")\n";
+  if (const auto why = reports::gnuplot_unavailable_reason("gnuplot", out_dir)) return "- Path plots: none (" + *why + ")\n";
   std::map<std::string, std::vector<const CellResult*>> by_variant;
   std::vector<std::string> order;
   std::map<std::string, std::uint64_t> first_seed;

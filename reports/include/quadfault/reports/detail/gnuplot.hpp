@@ -11,8 +11,11 @@ namespace quadfault::reports {
 
 /// Why `executable` cannot draw our plots, or nullopt when it can: runs
 /// `executable -e "set terminal pngcairo; set terminal svg"` and reports a missing program, a
-/// failed start or a non-zero exit (e.g. a gnuplot built without cairo).
-[[nodiscard]] std::optional<std::string> gnuplot_unavailable_reason(const std::string& executable);
+/// failed start or a non-zero exit (e.g. a gnuplot built without cairo). It runs in `directory`, an
+/// existing folder the caller writes into (its stderr goes to a temporary file there, removed), so
+/// that no other folder (TMPDIR) must be usable.
+[[nodiscard]] std::optional<std::string> gnuplot_unavailable_reason(const std::string& executable,
+                                                                    const std::filesystem::path& directory);
 
 /// Runs `executable script_name` with `directory` as the working directory (so scripts name their
 /// files relative to it), stdout discarded. Returns nullopt on exit status 0, otherwise a message
