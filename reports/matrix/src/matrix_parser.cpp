@@ -436,10 +436,17 @@ MatrixSpec parse_matrix_file(const fs::path& file, const fs::path& default_catal
   } catch (const YAML::Exception& e) {
     throw faults::ScenarioError(file.string(), faults::yaml::position_of(e.mark), "", "", fmt::format("YAML: {}", e.msg));
   }
-  // Every plugin in the process (--plugin and plugins:), by content: cells flown by another build of
-  // a plugin are never reused. Sorted, so the order of loading does not matter.
+  // Every plugin whose controller the matrix flies (--plugin or plugins:), by content: cells flown by
+  // another build of it are never reused. A plugin loaded but not flown is not in it (it made every
+  // cell fly again and kept shards run with other --plugin options from merging). Sorted, so the
+  // order of loading does not matter.
   std::vector<std::string> plugin_digests;
-  for (const LoadedPlugin& p : loaded_plugins()) plugin_digests.push_back("plugin sha256 " + p.sha256);
+  for (const LoadedPlugin& p : loaded_plugins()) {
+    const bool flown = std::any_of(spec.controllers.begin(), spec.controllers.end(), [&p](const ControllerVariant& v) {
+      return std::find(p.controllers.begin(), p.controllers.end(), v.base) != p.controllers.end();
+    });
+    if (flown) plugin_digests.push_back("plugin sha256 " + p.sha256);
+  }
   std::sort(plugin_digests.begin(), plugin_digests.end());
   texts.insert(texts.end(), plugin_digests.begin(), plugin_digests.end());
   spec.digest = digest_of(texts);
