@@ -23,6 +23,7 @@
 #include <utility>
 
 #include "flight_data.hpp"
+#include "quadfault/core/detail/shown_text.hpp"
 #include "quadfault/core/nominal_model.hpp"
 #include "quadfault/plant/attitude_kinematics.hpp"
 #include "quadfault/plant/bullet_plant.hpp"
@@ -160,7 +161,7 @@ class FlightLoop {
     if (!position_.step(data_.mocap.measurement(), model_.reference->at(t_s), ticks_.position_dt_s,
                         data_.ground_command))
       return fail(FlightOutcome::controller_failed, t_s,
-                  fmt::format("position controller '{}' failed at t = {:.6g} s", position_.name(), t_s));
+                  fmt::format("position controller '{}' failed at t = {:.6g} s", core::shown(position_.name()), t_s));
     double delay_s = model_.rates.link_delay_s;
     bool lost = false;
     core::AttitudeCommand packet = data_.ground_command;
@@ -186,13 +187,13 @@ class FlightLoop {
     meas.euler_rate_radps = euler_rates_from_body_rates(meas.euler_rad, meas.gyro_B_radps);
     if (!attitude_.step(meas, data_.link.current(), ticks_.attitude_dt_s, data_.rotor_cmd))
       return fail(FlightOutcome::controller_failed, t_s,
-                  fmt::format("attitude controller '{}' failed at t = {:.6g} s", attitude_.name(), t_s));
+                  fmt::format("attitude controller '{}' failed at t = {:.6g} s", core::shown(attitude_.name()), t_s));
     // A NaN speed is no command at all (an infinite one saturates like any other): the plants
     // would read it differently (Bullet's state goes non-finite, the reference plant's rotor stops).
     if (data_.rotor_cmd.speed_rpm.hasNaN())
       return fail(FlightOutcome::controller_failed, t_s,
                   fmt::format("attitude controller '{}' returned a rotor speed that is not a number at t = {:.6g} s",
-                              attitude_.name(), t_s));
+                              core::shown(attitude_.name()), t_s));
     return true;
   }
 

@@ -3,6 +3,8 @@
 //   BROKEN_STAMP       the entry point with another build's source digest
 //   BROKEN_DUPLICATE   registers a name the executable already has ("dob")
 //   BROKEN_FACTORY     registers a controller whose factory throws
+//   BROKEN_NAME        registers a controller named "Bad Name" (not a matrix's name)
+//   BROKEN_GAIN_NAME   registers a controller with a gain named "k=1" (-g cannot set it)
 //   BROKEN_GAIN_RULE   registers a controller whose gains' own rule throws a plain invalid_argument, and one
 //                      whose factory refuses a gain value the rule lets through
 #include <stdexcept>
@@ -37,6 +39,14 @@ struct RuleGains {
     if (k_per_s == 3.0) throw std::invalid_argument("k_per_s may be anything but 3");
   }
 };
+/// A gain whose name -g NAME=VALUE cannot spell.
+struct OddGainName {
+  double k = 1.0;
+  template <class V>
+  void visit(V& v) {
+    v.number("k=1", k, quadfault::core::Need::optional, {"-", quadfault::core::Range::positive(), "a gain"});
+  }
+};
 }  // namespace
 QUADFAULT_PLUGIN() {
 #if defined(BROKEN_DUPLICATE)
@@ -49,6 +59,16 @@ QUADFAULT_PLUGIN() {
                                        [](const NoGains&, const quadfault::core::VehicleParams&)
                                            -> quadfault::core::ControllerPair {
                                          throw std::runtime_error("no vehicle suits this controller");
+                                       });
+#elif defined(BROKEN_NAME)
+  quadfault::core::register_controller({"Bad Name", "a name no matrix can use", "none"}, NoGains{},
+                                       [](const NoGains&, const quadfault::core::VehicleParams& vehicle) {
+                                         return quadfault::core::make_controller("dob", quadfault::core::default_gains("dob"), vehicle);
+                                       });
+#elif defined(BROKEN_GAIN_NAME)
+  quadfault::core::register_controller({"odd-gain", "a gain -g cannot set", "none"}, OddGainName{},
+                                       [](const OddGainName&, const quadfault::core::VehicleParams& vehicle) {
+                                         return quadfault::core::make_controller("dob", quadfault::core::default_gains("dob"), vehicle);
                                        });
 #elif defined(BROKEN_GAIN_RULE)
   quadfault::core::register_controller({"plain-rule", "gains whose rule throws a plain invalid_argument", "none"},
