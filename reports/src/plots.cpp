@@ -40,12 +40,13 @@ bool has_estimate(const ControllerRun& run, int axis) {
                      [axis](const plant::TraceSample& t) { return t.dist_est_W_mps2[static_cast<Eigen::Index>(axis)] != 0.0; });
 }
 
-/// Half-height of the zoom panel (the spec's unit): five band widths, or more so that every run's
-/// final window fits.
+/// Half-height of the zoom panel (the spec's unit): five band widths, or more so that every completed
+/// run's final window fits. An aborted run has no final window of the study's (its "last second" is
+/// the fall before a crash), so it does not size the zoom.
 double zoom_half_height(const ScenarioReportInput& s) {
   double half = 5.0 * s.spec.band();
   for (const ControllerRun& run : s.runs) {
-    if (run.flight.trace.empty()) continue;
+    if (run.flight.trace.empty() || run.flight.outcome != plant::FlightOutcome::completed) continue;
     const double window_start_s = s.spec.window_start(run.flight.trace.back().t_s);
     const double window_end_s = s.spec.window_end(run.flight.trace.back().t_s);
     for (const plant::TraceSample& t : run.flight.trace) {

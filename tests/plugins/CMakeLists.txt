@@ -13,7 +13,7 @@ function(quadfault_test_plugin name)
   add_dependencies(${name} quadfault_source_digest)
 endfunction()
 quadfault_test_plugin(pd_plugin ${example}/plugin.cpp ${example}/pd_controller.cpp)
-foreach(broken NO_ENTRY STAMP DUPLICATE FACTORY GAIN_RULE NAME GAIN_NAME)
+foreach(broken NO_ENTRY STAMP DUPLICATE FACTORY GAIN_RULE NAME GAIN_NAME STEP_THROWS)
   string(TOLOWER ${broken} lower)
   quadfault_test_plugin(broken_${lower} broken_plugin.cpp)
   target_compile_definitions(broken_${lower} PRIVATE BROKEN_${broken})
@@ -98,6 +98,14 @@ plugin_cli_test(bad_gain_name 2 "broken_gain_name.so: controller 'odd-gain': gai
 plugin_cli_test(matrix_missing 2 "missing-plugin.yaml:2:[0-9]+: key 'plugins\\[0\\]'.*no such file" matrix run
                 ${plugins}/missing-plugin.yaml --catalog ${data}/matrix --out ${out}/matrix_missing-never)
 
+# An exception through a plugin's noexcept step ends the run (std::terminate): stderr names the cell
+# it was flying (it named none, and every resume died at the same cell). Through sh, which reports
+# the abort as exit status 134.
+file(WRITE ${plugins}/step-throws.yaml "name: step-throws\nplugins: [broken_step_throws.so]\nscenarios: [climb-payload]\ncontrollers: [step-throws]\n")
+add_test(NAME plugin_step_throws_names_the_cell
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;\"$1\" matrix run \"$2\" --catalog \"$3\" --out \"$4\" -j1 --no-resume 2>&1 || echo \"exit status $?\";sh;$<TARGET_FILE:quadfault>;${plugins}/step-throws.yaml;${data}/matrix;${out}/step-throws"
+                 -DEXPECTED=0 "-DEXPECT_TEXT=quadfault: ended while flying cell climb-payload~step-throws .*the attitude step threw.*exit status 134"
+                 -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
 # Resume: the same plugin reuses every cell, a changed plugin file flies them all again.
 add_test(NAME plugin_resume_digest
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:quadfault> -DPLUGIN=$<TARGET_FILE:pd_plugin>

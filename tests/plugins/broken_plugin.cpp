@@ -3,10 +3,12 @@
 //   BROKEN_STAMP       the entry point with another build's source digest
 //   BROKEN_DUPLICATE   registers a name the executable already has ("dob")
 //   BROKEN_FACTORY     registers a controller whose factory throws
+//   BROKEN_STEP_THROWS registers dob's loops with an attitude step that throws through its noexcept
 //   BROKEN_NAME        registers a controller named "Bad Name" (not a matrix's name)
 //   BROKEN_GAIN_NAME   registers a controller with a gain named "k=1" (-g cannot set it)
 //   BROKEN_GAIN_RULE   registers a controller whose gains' own rule throws a plain invalid_argument, and one
 //                      whose factory refuses a gain value the rule lets through
+#include <memory>
 #include <stdexcept>
 
 #include "quadfault/core/fields.hpp"
@@ -39,6 +41,21 @@ struct RuleGains {
     if (k_per_s == 3.0) throw std::invalid_argument("k_per_s may be anything but 3");
   }
 };
+#if defined(BROKEN_STEP_THROWS)
+/// Throws; called from a noexcept step, it ends the process (std::terminate), as a plugin's bug would.
+void (*const throw_from_step)() = [] { throw std::runtime_error("the attitude step threw"); };
+
+class ThrowingAttitude final : public quadfault::core::AttitudeController {
+ public:
+  std::string_view name() const noexcept override { return "throwing"; }
+  void reset() noexcept override {}
+  bool step(const quadfault::core::AttitudeMeasurement&, const quadfault::core::AttitudeCommand&, double,
+            quadfault::core::RotorSpeedCommand&) noexcept override {
+    throw_from_step();
+    return false;
+  }
+};
+#endif
 /// A gain whose name -g NAME=VALUE cannot spell.
 struct OddGainName {
   double k = 1.0;
@@ -59,6 +76,13 @@ QUADFAULT_PLUGIN() {
                                        [](const NoGains&, const quadfault::core::VehicleParams&)
                                            -> quadfault::core::ControllerPair {
                                          throw std::runtime_error("no vehicle suits this controller");
+                                       });
+#elif defined(BROKEN_STEP_THROWS)
+  quadfault::core::register_controller({"step-throws", "an attitude step that throws", "none"}, NoGains{},
+                                       [](const NoGains&, const quadfault::core::VehicleParams& vehicle) {
+                                         auto pair = quadfault::core::make_controller("dob", quadfault::core::default_gains("dob"), vehicle);
+                                         pair.attitude = std::make_unique<ThrowingAttitude>();
+                                         return pair;
                                        });
 #elif defined(BROKEN_NAME)
   quadfault::core::register_controller({"Bad Name", "a name no matrix can use", "none"}, NoGains{},

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "quadfault/reports/detail/gnuplot.hpp"
+#include "quadfault/reports/detail/plots.hpp"
 #include "quadfault/reports/metric_columns.hpp"
 #include "quadfault/reports/detail/number_format.hpp"
 #include "quadfault/reports/report.hpp"
@@ -260,6 +261,33 @@ TEST_F(ReportTest, WithoutGnuplotTheTablesComeWithANote) {
 
   const ReportResult off = write(fresh_dir("b"), false);
   EXPECT_EQ(off.plot_note, "plots were switched off for this report");
+}
+
+/// The zoom panel's y range ("set yrange [lo:hi]" before its title) in a response script.
+std::string zoom_range(const std::string& script) {
+  const auto title = script.find("set title 'zoom on the band'");
+  const auto at = script.rfind("set yrange", title);
+  return script.substr(at, script.find('\n', at) - at);
+}
+
+// A crashed run does not size the zoom on the band: its last second is the fall, 10 m off the
+// target here, which made the zoom panel span more than the full response (s12 hunt3 11). The zoom
+// with the crashed run is the zoom without it: 5 band widths (0.2 m about the 2 m target, as the
+// settled dob run's errors in its final window are below 5 x 0.04 m / 1.2).
+TEST_F(ReportTest, ACrashedRunDoesNotSizeTheZoom) {
+  const auto settled = second_order_step(1.0, 0.0, 2.0, 0.8, 4.0);
+  ScenarioReportInput scenario{.id = "zoom", .title = "zoom", .spec = spec_of(0, 0.0, 2.0, 3.0), .claims = {}, .runs = {}};
+  scenario.runs.push_back({"dob", sampled_flight(8.0, 0.01, 0, settled, step_reference(1.0, 0.0, 2.0)), {}});
+  const std::filesystem::path alone = fresh_dir("alone"), with_crash = fresh_dir("crash");
+  (void)write_scenario_plots(scenario, alone, "gnuplot");
+  plant::FlightResult fell = sampled_flight(
+      3.5, 0.01, 0, [&](double t) { return t < 3.0 ? settled(t) : settled(t) - 20.0 * (t - 3.0); }, step_reference(1.0, 0.0, 2.0));
+  fell.outcome = plant::FlightOutcome::crashed;
+  scenario.runs.push_back({"bs", fell, {}});
+  (void)write_scenario_plots(scenario, with_crash, "gnuplot");
+  const std::string expected = zoom_range(read(alone / "zoom_response.gp"));
+  EXPECT_EQ(expected, "set yrange [1.800000:2.200000]");
+  EXPECT_EQ(zoom_range(read(with_crash / "zoom_response.gp")), expected);
 }
 
 TEST_F(ReportTest, RejectsBadCatalogs) {
