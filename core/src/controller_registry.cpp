@@ -3,6 +3,7 @@
 #include <map>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 
 namespace quadfault::core {
 
@@ -35,7 +36,29 @@ const Entry& find(std::string_view name) {
   throw std::invalid_argument("unknown controller '" + std::string(name) + "' (known: " + known + ")");
 }
 
+/// While a plugin loads: the first static registration error (plugins load on one thread, before
+/// anything flies).
+struct PluginLoading {
+  bool active = false;
+  std::string first_error;
+};
+PluginLoading& plugin_loading() {
+  static PluginLoading state;
+  return state;
+}
+
 }  // namespace
+
+bool defer_static_registration_error(const std::string& message) {
+  PluginLoading& state = plugin_loading();
+  if (!state.active) return false;
+  if (state.first_error.empty()) state.first_error = message;
+  return true;
+}
+
+StaticRegistrationErrors::StaticRegistrationErrors() { plugin_loading() = PluginLoading{true, {}}; }
+StaticRegistrationErrors::~StaticRegistrationErrors() { plugin_loading().active = false; }
+const std::string& StaticRegistrationErrors::first() const noexcept { return plugin_loading().first_error; }
 
 void register_controller(ControllerInfo info, GainSet defaults, ControllerFactory factory) {
   if (info.name.empty()) throw RegistrationError("register_controller: empty controller name");

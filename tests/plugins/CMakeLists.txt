@@ -13,7 +13,7 @@ function(quadfault_test_plugin name)
   add_dependencies(${name} quadfault_source_digest)
 endfunction()
 quadfault_test_plugin(pd_plugin ${example}/plugin.cpp ${example}/pd_controller.cpp)
-foreach(broken NO_ENTRY STAMP DUPLICATE FACTORY GAIN_RULE NAME GAIN_NAME STEP_THROWS)
+foreach(broken NO_ENTRY STAMP DUPLICATE FACTORY GAIN_RULE NAME GAIN_NAME STEP_THROWS STATIC_DUP)
   string(TOLOWER ${broken} lower)
   quadfault_test_plugin(broken_${lower} broken_plugin.cpp)
   target_compile_definitions(broken_${lower} PRIVATE BROKEN_${broken})
@@ -87,6 +87,8 @@ plugin_cli_test(other_build 2 "broken_stamp.so: built against quadfault [0-9.]+ 
                 --plugin ${plugins}/broken_stamp.so ${holds} --out ${out}/other_build-never)
 plugin_cli_test(duplicate_name 2 "broken_duplicate.so: register_controller: controller 'dob' is already registered"
                 --plugin ${plugins}/broken_duplicate.so ${holds} --out ${out}/duplicate_name-never)
+plugin_cli_test(static_duplicate 2 "broken_static_dup.so: register_controller: controller 'dob' is already registered.*\\(by a static ControllerRegistration: register in QUADFAULT_PLUGIN\\(\\)\\)"
+                --plugin ${plugins}/broken_static_dup.so ${holds} --out ${out}/static_duplicate-never)
 plugin_cli_test(factory_throws 2 "controller 'throws': its factory throws with the default gains: no vehicle suits"
                 --plugin ${plugins}/broken_factory.so ${holds} --out ${out}/factory_throws-never)
 # Names the rest of the tool cannot use or print are refused when the plugin loads (they loaded, and

@@ -4,6 +4,7 @@
 //   BROKEN_DUPLICATE   registers a name the executable already has ("dob")
 //   BROKEN_FACTORY     registers a controller whose factory throws
 //   BROKEN_STEP_THROWS registers dob's loops with an attitude step that throws through its noexcept
+//   BROKEN_STATIC_DUP  registers "dob" through a static ControllerRegistration (inside dlopen)
 //   BROKEN_NAME        registers a controller named "Bad Name" (not a matrix's name)
 //   BROKEN_GAIN_NAME   registers a controller with a gain named "k=1" (-g cannot set it)
 //   BROKEN_GAIN_RULE   registers a controller whose gains' own rule throws a plain invalid_argument, and one
@@ -55,6 +56,13 @@ class ThrowingAttitude final : public quadfault::core::AttitudeController {
     return false;
   }
 };
+#endif
+#if defined(BROKEN_STATIC_DUP)
+/// The in-tree pattern, in a plugin: it runs inside dlopen, and the name is taken (it ended the
+/// program there with std::terminate).
+const quadfault::core::ControllerRegistration kStaticDob{
+    {"dob", "a second dob, registered statically", "none"}, NoGains{},
+    [](const NoGains&, const quadfault::core::VehicleParams&) { return quadfault::core::ControllerPair{}; }};
 #endif
 /// A gain whose name -g NAME=VALUE cannot spell.
 struct OddGainName {

@@ -89,8 +89,12 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
   for (const LoadedPlugin& p : loaded())
     if (p.file == canonical) return p;
   if (const std::string problem = detail::elf_problem(canonical); !problem.empty()) fail(file, problem);
-  // RTLD_NOW: a symbol that does not resolve is an error here, not a crash in flight.
+  // RTLD_NOW: a symbol that does not resolve is an error here, not a crash in flight. A static
+  // ControllerRegistration in the plugin runs inside dlopen: its error is kept, and reported below.
+  const core::StaticRegistrationErrors static_registration;
   void* handle = dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!static_registration.first().empty())
+    fail(file, static_registration.first() + " (by a static ControllerRegistration: register in QUADFAULT_PLUGIN())");
   if (handle == nullptr) {
     const char* why = dlerror();
     fail(file, std::string("cannot be loaded: ") + (why ? why : "dlopen failed") +

@@ -64,12 +64,31 @@ void register_controller(ControllerInfo info, Gains defaults, Factory factory) {
                       }));
 }
 
+/// Keeps a static registration's RegistrationError while a plugin library loads (the plugin loader
+/// holds one around dlopen), where a throw would end the program inside dlopen; the loader reports
+/// it. Returns false, keeping nothing, when no plugin is loading.
+bool defer_static_registration_error(const std::string& message);
+/// Held by the plugin loader around dlopen: what defer_static_registration_error kept meanwhile.
+class StaticRegistrationErrors {
+ public:
+  StaticRegistrationErrors();
+  ~StaticRegistrationErrors();
+  StaticRegistrationErrors(const StaticRegistrationErrors&) = delete;
+  StaticRegistrationErrors& operator=(const StaticRegistrationErrors&) = delete;
+  /// The first error kept, or empty.
+  [[nodiscard]] const std::string& first() const noexcept;
+};
+
 /// A registration at namespace scope (static initialisation); a duplicate name terminates the
-/// program at start-up with the RegistrationError's message.
+/// program at start-up with the RegistrationError's message (in a plugin, the loader reports it).
 struct ControllerRegistration {
   template <class Gains, class Factory>
   ControllerRegistration(ControllerInfo info, Gains defaults, Factory factory) {
-    register_controller(std::move(info), std::move(defaults), std::move(factory));
+    try {
+      register_controller(std::move(info), std::move(defaults), std::move(factory));
+    } catch (const RegistrationError& e) {
+      if (!defer_static_registration_error(e.what())) throw;
+    }
   }
 };
 

@@ -12,7 +12,7 @@
 // calls into quadfault::core resolve against the executable that loads it (linked with
 // quadfault_enable_plugins()), so it registers into that executable's one registry and never into a
 // copy of its own. Register inside the body, not with a static ControllerRegistration: a static
-// registration runs inside dlopen, where a duplicate name could not be reported. The loader
+// registration runs inside dlopen, before the stamp is checked (its error is reported). The loader
 // (quadfault/matrix/plugin_loader.hpp) checks the stamp below before it calls the registration
 // body, so a plugin built against other quadfault sources is refused rather than run against a
 // different ABI; the plugin's own static initialisers (and constructors) run earlier, inside dlopen.
