@@ -13,7 +13,7 @@ function(quadfault_test_plugin name)
   add_dependencies(${name} quadfault_source_digest)
 endfunction()
 quadfault_test_plugin(pd_plugin ${example}/plugin.cpp ${example}/pd_controller.cpp)
-foreach(broken NO_ENTRY STAMP DUPLICATE FACTORY GAIN_RULE NAME GAIN_NAME STEP_THROWS STATIC_DUP)
+foreach(broken NO_ENTRY STAMP DUPLICATE FACTORY GAIN_RULE NAME GAIN_NAME STEP_THROWS STATIC_DUP TRUNCATES_ITSELF)
   string(TOLOWER ${broken} lower)
   quadfault_test_plugin(broken_${lower} broken_plugin.cpp)
   target_compile_definitions(broken_${lower} PRIVATE BROKEN_${broken})
@@ -107,6 +107,13 @@ file(WRITE ${plugins}/step-throws.yaml "name: step-throws\nplugins: [broken_step
 add_test(NAME plugin_step_throws_names_the_cell
          COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;\"$1\" matrix run \"$2\" --catalog \"$3\" --out \"$4\" -j1 --no-resume 2>&1 || echo \"exit status $?\";sh;$<TARGET_FILE:quadfault>;${plugins}/step-throws.yaml;${data}/matrix;${out}/step-throws"
                  -DEXPECTED=0 "-DEXPECT_TEXT=quadfault: ended while flying cell climb-payload~step-throws .*the attitude step threw.*exit status 134"
+                 -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
+# The loaded library is a private copy of the file's bytes: a plugin file emptied after it loaded
+# (as a rebuild in place does) killed the run with SIGBUS when the plugin's code next ran. The
+# plugin empties a copy of itself in its factory, then flies.
+add_test(NAME plugin_file_rewritten_after_loading
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;cp \"$1\" \"$2\" && QUADFAULT_TEST_TRUNCATE=\"$2\" \"$3\" --plugin \"$2\" fly -c truncates-itself -o \"$4\" && test ! -s \"$2\" && echo emptied;sh;${plugins}/broken_truncates_itself.so;${out}/truncated-copy.so;$<TARGET_FILE:quadfault>;${out}/truncates-itself.csv"
+                 -DEXPECTED=0 "-DEXPECT_TEXT=truncates-itself: completed at t = 10.000 s.*emptied"
                  -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
 # Resume: the same plugin reuses every cell, a changed plugin file flies them all again.
 add_test(NAME plugin_resume_digest

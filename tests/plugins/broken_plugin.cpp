@@ -5,10 +5,14 @@
 //   BROKEN_FACTORY     registers a controller whose factory throws
 //   BROKEN_STEP_THROWS registers dob's loops with an attitude step that throws through its noexcept
 //   BROKEN_STATIC_DUP  registers "dob" through a static ControllerRegistration (inside dlopen)
+//   BROKEN_TRUNCATES_ITSELF registers dob's loops behind a position loop of its own, whose factory empties
+//                      the file named by QUADFAULT_TEST_TRUNCATE (its own, as a rebuild in place would)
 //   BROKEN_NAME        registers a controller named "Bad Name" (not a matrix's name)
 //   BROKEN_GAIN_NAME   registers a controller with a gain named "k=1" (-g cannot set it)
 //   BROKEN_GAIN_RULE   registers a controller whose gains' own rule throws a plain invalid_argument, and one
 //                      whose factory refuses a gain value the rule lets through
+#include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <stdexcept>
 
@@ -64,6 +68,23 @@ const quadfault::core::ControllerRegistration kStaticDob{
     {"dob", "a second dob, registered statically", "none"}, NoGains{},
     [](const NoGains&, const quadfault::core::VehicleParams&) { return quadfault::core::ControllerPair{}; }};
 #endif
+#if defined(BROKEN_TRUNCATES_ITSELF)
+/// Forwards to dob's position loop: its code is this library's, so it runs from the loaded bytes.
+class ForwardingPosition final : public quadfault::core::PositionController {
+ public:
+  explicit ForwardingPosition(std::unique_ptr<quadfault::core::PositionController> inner) : inner_(std::move(inner)) {}
+  std::string_view name() const noexcept override { return "forwarding"; }
+  void reset(const quadfault::core::PositionMeasurement& initial) noexcept override { inner_->reset(initial); }
+  bool step(const quadfault::core::PositionMeasurement& meas, const quadfault::core::Reference& ref, double dt_s,
+            quadfault::core::AttitudeCommand& cmd) noexcept override {
+    return inner_->step(meas, ref, dt_s, cmd);
+  }
+  quadfault::core::Vec3 disturbance_estimate_W_mps2() const noexcept override { return inner_->disturbance_estimate_W_mps2(); }
+
+ private:
+  std::unique_ptr<quadfault::core::PositionController> inner_;
+};
+#endif
 /// A gain whose name -g NAME=VALUE cannot spell.
 struct OddGainName {
   double k = 1.0;
@@ -92,6 +113,15 @@ QUADFAULT_PLUGIN() {
                                          pair.attitude = std::make_unique<ThrowingAttitude>();
                                          return pair;
                                        });
+#elif defined(BROKEN_TRUNCATES_ITSELF)
+  quadfault::core::register_controller(
+      {"truncates-itself", "empties its own library file, then flies dob's loops", "none"}, NoGains{},
+      [](const NoGains&, const quadfault::core::VehicleParams& vehicle) {
+        if (const char* path = std::getenv("QUADFAULT_TEST_TRUNCATE")) std::ofstream(path, std::ios::trunc).flush();
+        auto pair = quadfault::core::make_controller("dob", quadfault::core::default_gains("dob"), vehicle);
+        pair.position = std::make_unique<ForwardingPosition>(std::move(pair.position));
+        return pair;
+      });
 #elif defined(BROKEN_NAME)
   quadfault::core::register_controller({"Bad Name", "a name no matrix can use", "none"}, NoGains{},
                                        [](const NoGains&, const quadfault::core::VehicleParams& vehicle) {

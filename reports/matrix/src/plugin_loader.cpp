@@ -3,9 +3,15 @@
 
 #include <dlfcn.h>
 #include <fmt/format.h>
+#include <sys/mman.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
 #include <system_error>
+#include <vector>
 
 #include "quadfault/matrix/plugin.hpp"
 #include "quadfault/matrix/detail/elf_check.hpp"
@@ -27,6 +33,44 @@ std::vector<LoadedPlugin>& loaded() {
 [[noreturn]] void fail(const std::filesystem::path& file, const std::string& what) {
   throw PluginError("plugin " + file.string() + ": " + what);
 }
+
+/// What dlerror() last said (it clears it), or empty.
+std::string dlerror_text() {
+  const char* text = dlerror();
+  return text ? text : "";
+}
+
+/// The plugin's bytes in an anonymous memory file (memfd_create): the library that is loaded is
+/// exactly the bytes that were checked and hashed, and rewriting the file on disk meanwhile (a
+/// rebuild during a run) can neither change it nor unmap it under the run (SIGBUS).
+class PrivateCopy {
+ public:
+  PrivateCopy(const std::filesystem::path& file, const std::filesystem::path& canonical)
+      : fd_(::memfd_create("quadfault-plugin", MFD_CLOEXEC)) {
+    if (fd_ < 0) fail(file, std::string("cannot make a private copy to load: ") + std::strerror(errno));
+    std::ifstream in(canonical, std::ios::binary);
+    if (!in) fail(file, "cannot be read");
+    std::vector<char> buffer(1 << 16);
+    while (in) {
+      in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+      for (std::streamsize done = 0, n = in.gcount(); done < n;) {
+        const ssize_t wrote = ::write(fd_, buffer.data() + done, static_cast<std::size_t>(n - done));
+        if (wrote < 0 && errno == EINTR) continue;
+        if (wrote <= 0) fail(file, std::string("cannot make a private copy to load: ") + std::strerror(errno));
+        done += wrote;
+      }
+    }
+    if (in.bad()) fail(file, "cannot be read");
+  }
+  ~PrivateCopy() { ::close(fd_); }
+  PrivateCopy(const PrivateCopy&) = delete;
+  PrivateCopy& operator=(const PrivateCopy&) = delete;
+  /// A path of the copy, for dlopen and the checks that read a file.
+  [[nodiscard]] std::filesystem::path path() const { return "/proc/self/fd/" + std::to_string(fd_); }
+
+ private:
+  int fd_;
+};
 
 const quadfault_plugin_v1& checked_stamp(const std::filesystem::path& file, void* handle) {
   using Entry = const quadfault_plugin_v1* (*)();
@@ -88,16 +132,21 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
   const std::filesystem::path canonical = std::filesystem::canonical(file, ec);
   for (const LoadedPlugin& p : loaded())
     if (p.file == canonical) return p;
-  if (const std::string problem = detail::elf_problem(canonical); !problem.empty()) fail(file, problem);
+  const PrivateCopy copy(file, canonical);
+  if (const std::string problem = detail::elf_problem(copy.path()); !problem.empty()) fail(file, problem);
   // RTLD_NOW: a symbol that does not resolve is an error here, not a crash in flight. A static
   // ControllerRegistration in the plugin runs inside dlopen: its error is kept, and reported below.
   const core::StaticRegistrationErrors static_registration;
-  void* handle = dlopen(canonical.c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* handle = dlopen(copy.path().c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!static_registration.first().empty())
     fail(file, static_registration.first() + " (by a static ControllerRegistration: register in QUADFAULT_PLUGIN())");
   if (handle == nullptr) {
-    const char* why = dlerror();
-    fail(file, std::string("cannot be loaded: ") + (why ? why : "dlopen failed") +
+    std::string why = dlerror_text();
+    if (why.empty()) why = "dlopen failed";
+    // dlerror names the private copy: name the file.
+    for (std::size_t at; (at = why.find(copy.path().string())) != std::string::npos;)
+      why.replace(at, copy.path().string().size(), canonical.string());
+    fail(file, "cannot be loaded: " + why +
                    " (a plugin resolves quadfault's symbols against the executable: link the executable with "
                    "quadfault_enable_plugins() and the plugin with quadfault::plugin only)");
   }
@@ -105,7 +154,7 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
   const quadfault_plugin_v1& info = checked_stamp(file, handle);
   const std::vector<std::string> before = core::controller_names();
   if (const char* error = info.register_controllers()) fail(file, error);
-  LoadedPlugin plugin{canonical, sha256_file_hex(canonical), {}};
+  LoadedPlugin plugin{canonical, sha256_file_hex(copy.path()), {}};
   for (const std::string& name : core::controller_names())
     if (!std::binary_search(before.begin(), before.end(), name)) plugin.controllers.push_back(name);
   if (plugin.controllers.empty()) fail(file, "registered no controller");
