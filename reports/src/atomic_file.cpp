@@ -123,11 +123,4 @@ std::optional<std::string> read_file(const std::filesystem::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
-void remove_output_folder(const std::filesystem::path& folder, std::string_view always_written) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  if (fs::is_directory(fs::symlink_status(folder, ec)) && fs::is_regular_file(fs::symlink_status(folder / always_written, ec)))
-    fs::remove_all(folder, ec);
-}
-
 }  // namespace quadfault::reports

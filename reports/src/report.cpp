@@ -133,6 +133,4 @@ std::optional<std::string> why_report_unwritable(const std::filesystem::path& di
   return std::nullopt;
 }
 
-void remove_report(const std::filesystem::path& dir) { remove_output_folder(dir, kReportJson); }
-
 }  // namespace quadfault::reports

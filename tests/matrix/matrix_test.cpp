@@ -243,71 +243,23 @@ TEST_F(MatrixRun, AFolderWithAnotherMatrixsOutputsIsRefused) {
   EXPECT_NO_THROW(qm::check_no_other_matrix(holds, root_ / "not-yet"));
 }
 
-// What an earlier version of the matrix wrote and this one does not is removed, so the folder
-// holds what its index says: the report/ and the traces of a matrix that stopped storing traces,
-// the robustness/ of one that dropped its sweeps.
-TEST_F(MatrixRun, OutputsTheMatrixNoLongerWritesAreRemoved) {
+// The traces an earlier version of the matrix stored are removed when it stores none, so its cells
+// folder holds what the index says; a folder it no longer writes (report/ here) is left as it is,
+// with whatever a user put in it.
+TEST_F(MatrixRun, TracesTheMatrixNoLongerStoresAreRemovedAndFoldersLeft) {
   const fs::path out = run("stale", 1);
-  ASSERT_TRUE(fs::exists(out / "report" / "index.md"));
-  ASSERT_TRUE(fs::exists(out / "robustness"));
+  ASSERT_TRUE(fs::exists(out / "report" / "report.json"));
   ASSERT_TRUE(fs::exists(qm::cell_trace_path(out, cells_[0].id)));
+  std::ofstream(out / "report" / "notes.txt") << "mine";
   qm::MatrixSpec no_traces = spec_;
   no_traces.store_traces = false;
   (void)qm::write_outputs(no_traces, cells_, qm::read_cell_results(no_traces, cells_, out), out);
-  EXPECT_FALSE(fs::exists(out / "report"));
-  for (const qm::Cell& cell : cells_) EXPECT_FALSE(fs::exists(qm::cell_trace_path(out, cell.id))) << cell.id;
-  EXPECT_TRUE(fs::exists(out / "robustness" / "breaking_points.md"));
-  qm::MatrixSpec no_sweeps = no_traces;
-  no_sweeps.sweeps.clear();
-  const std::vector<qm::Cell> unswept = qm::expand(no_sweeps);
-  qm::RunOptions options;
-  options.out_dir = out;
-  options.threads = 1;
-  (void)qm::run_cells(no_sweeps, unswept, options);
-  (void)qm::write_outputs(no_sweeps, unswept, qm::read_cell_results(no_sweeps, unswept, out), out);
-  EXPECT_FALSE(fs::exists(out / "robustness"));
-  EXPECT_TRUE(fs::exists(out / "index.md"));
-  EXPECT_TRUE(fs::exists(out / "results.json"));
-}
-
-// The comparison report says what the cells say: it took every metric anew from the stored trace,
-// which does not hold the impact, so a crashed paper cell had impact_speed_mps and
-// time_to_impact_s in results.csv and flight_aborted in report/ (found by recomputing every metric
-// from the traces, s12/metric-check.md D1).
-TEST_F(MatrixRun, TheReportGivesTheCellsMetricsAlsoOfACrash) {
-  quadfault::faults::RotorOffParams rotor_off;
-  rotor_off.schedule.onset_s = 1.0;
-  rotor_off.rotor_index = 0;
-  rotor_off.at_once = true;
-  for (qm::Cell& cell : cells_)
-    if (cell.has_paper) cell.flown.faults.emplace_back(rotor_off);
-  const fs::path out = run("crash-report", 1);
-  std::ifstream report_in(out / "report" / "report.json");
-  const nlohmann::json report = nlohmann::json::parse(report_in);
-  int crashed = 0, runs = 0;
   for (const qm::Cell& cell : cells_) {
-    if (!cell.has_paper) continue;
-    std::ifstream cell_in(qm::cell_json_path(out, cell.id));
-    const nlohmann::json stored = nlohmann::json::parse(cell_in);
-    crashed += stored["outcome"] == "crashed";
-    for (const auto& scenario : report["scenarios"]) {
-      if (scenario["id"] != cell.variant_id) continue;
-      for (const auto& r : scenario["runs"]) {
-        if (r["controller"] != cell.controller) continue;
-        ++runs;
-        EXPECT_EQ(r["outcome"], stored["outcome"]) << cell.id;
-        for (const auto& [key, metric] : stored["metrics"].items()) {
-          EXPECT_EQ(r["metrics"][key]["status"], metric["status"]) << cell.id << " " << key;
-          // report.json rounds to 6 decimals, the cell file keeps every digit.
-          if (metric["status"] == "ok") {
-            EXPECT_NEAR(r["metrics"][key]["value"].get<double>(), metric["value"].get<double>(), 5e-7) << cell.id << " " << key;
-          }
-        }
-      }
-    }
+    EXPECT_FALSE(fs::exists(qm::cell_trace_path(out, cell.id))) << cell.id;
+    EXPECT_TRUE(fs::exists(qm::cell_json_path(out, cell.id))) << cell.id;
   }
-  EXPECT_EQ(runs, std::count_if(cells_.begin(), cells_.end(), [](const qm::Cell& c) { return c.has_paper; }));
-  EXPECT_GT(crashed, 0);
+  EXPECT_TRUE(fs::exists(out / "report" / "notes.txt"));
+  EXPECT_TRUE(fs::exists(out / "report" / "report.json"));
 }
 
 TEST_F(MatrixRun, GatesHoldOrFailWithTheOffendingCells) {

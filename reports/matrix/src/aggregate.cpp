@@ -328,17 +328,13 @@ std::string robustness_outputs(const MatrixSpec& spec, const std::vector<CellRes
   return index;
 }
 
-/// What an earlier run of another version of the matrix wrote and this one does not (so the index
-/// does not link it): the robustness/, report/ and tracking/ folders, and the cells' traces when the
-/// matrix no longer stores them.
-void remove_outputs_not_written(const MatrixSpec& spec, const std::vector<Cell>& cells, const fs::path& out_dir) {
-  const OutputFolders folders = output_folders(spec);
+/// The traces an earlier version of the matrix stored and this one does not (its own cells' files,
+/// named by their ids): the folder then holds what its index says. Folders it no longer writes
+/// (report/, robustness/, tracking/) are left: they may hold a user's files too.
+void remove_traces_not_stored(const MatrixSpec& spec, const std::vector<Cell>& cells, const fs::path& out_dir) {
+  if (spec.store_traces) return;
   std::error_code ec;
-  if (!folders.robustness) reports::remove_output_folder(out_dir / kRobustnessDir, kBreakingPointsMd);
-  if (!folders.report) reports::remove_report(out_dir / kReportDir);
-  if (!folders.tracking) remove_tracking_outputs(out_dir);
-  if (!spec.store_traces)
-    for (const Cell& cell : cells) fs::remove(cell_trace_path(out_dir, cell.id), ec);
+  for (const Cell& cell : cells) fs::remove(cell_trace_path(out_dir, cell.id), ec);
 }
 
 }  // namespace
@@ -382,7 +378,7 @@ AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& 
   if (!robustness_index.empty()) index += "\n## Robustness curves\n\n" + robustness_index;
   if (!tracking_index.empty()) index += "\n## Tracking\n\n" + tracking_index;
   reports::write_file_atomically(out_dir / kIndexMd, index);
-  remove_outputs_not_written(spec, cells, out_dir);
+  remove_traces_not_stored(spec, cells, out_dir);
   return summary;
 }
 

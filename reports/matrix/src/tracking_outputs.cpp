@@ -234,6 +234,4 @@ std::optional<std::string> why_tracking_unwritable(const fs::path& out_dir) {
   return std::nullopt;
 }
 
-void remove_tracking_outputs(const fs::path& out_dir) { reports::remove_output_folder(out_dir / kTrackingDir, kCellsCsv); }
-
 }  // namespace quadfault::matrix

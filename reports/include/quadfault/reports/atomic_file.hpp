@@ -30,10 +30,6 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 /// there, or why_unwritable of a file in it. nullopt when one can.
 [[nodiscard]] std::optional<std::string> why_folder_unusable(const std::filesystem::path& dir);
 
-/// Removes `folder` when it is an output folder this program wrote: a folder (not a link) holding
-/// `always_written`, the file its writer always writes. Anything else of that name is left alone.
-void remove_output_folder(const std::filesystem::path& folder, std::string_view always_written);
-
 /// NAME_MAX of Linux file systems: the longest file name, in bytes.
 inline constexpr std::size_t kMaxFileNameBytes = 255;
 /// The longest suffix temporary_path_for adds (the largest pid and counter).

@@ -47,7 +47,5 @@ ReportResult write_report(const std::vector<ScenarioReportInput>& scenarios, con
 /// one of its fixed files goes, a file where scenarios/ or plots/ goes, a folder this process
 /// cannot write; reports::why_unwritable for each). nullopt when it can.
 [[nodiscard]] std::optional<std::string> why_report_unwritable(const std::filesystem::path& dir);
-/// Removes the folder write_report wrote into `dir` (reports::remove_output_folder).
-void remove_report(const std::filesystem::path& dir);
 
 }  // namespace quadfault::reports

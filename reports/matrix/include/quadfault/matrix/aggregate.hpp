@@ -35,9 +35,7 @@ void check_no_other_matrix(const MatrixSpec& spec, const std::filesystem::path& 
 /// Writes OUT/results.{csv,json,md}, OUT/summary.md, OUT/claims.md, OUT/gates.md, OUT/junit.xml,
 /// OUT/robustness/*, OUT/index.md (and per-scenario plots when traces are stored). The plots are
 /// drawn on up to `threads` threads (0: the machine's cores); the bytes do not depend on it. Then
-/// removes what an earlier version of the matrix wrote there and this one does not: the
-/// robustness/, report/ or tracking/ folder (when it holds its writer's files, not a file or folder
-/// of the user's by that name), the cells' traces when it stores none.
+/// removes the cells' traces an earlier version of the matrix stored when this one stores none.
 AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& cells,
                                const std::vector<CellResult>& results, const std::filesystem::path& out_dir,
                                int threads = 0);

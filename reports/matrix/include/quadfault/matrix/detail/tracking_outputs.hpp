@@ -39,7 +39,5 @@ struct SeedAggregate {
 /// Why write_tracking_outputs could not write its fixed files under out_dir (reports::why_unwritable
 /// for each), found before anything is flown; nullopt when it can.
 [[nodiscard]] std::optional<std::string> why_tracking_unwritable(const std::filesystem::path& out_dir);
-/// Removes what write_tracking_outputs writes under out_dir (for a matrix that no longer writes it).
-void remove_tracking_outputs(const std::filesystem::path& out_dir);
 
 }  // namespace quadfault::matrix
