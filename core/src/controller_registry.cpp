@@ -105,4 +105,15 @@ ControllerPair make_controller(std::string_view name, const GainSet& gains, cons
   return pair;
 }
 
+std::optional<std::string> build_problem(std::string_view name, const GainSet& gains, const VehicleParams& nominal) {
+  try {
+    (void)make_controller(name, gains, nominal);
+  } catch (const std::exception& e) {
+    return e.what();
+  } catch (...) {
+    return "an exception that is not a std::exception";
+  }
+  return std::nullopt;
+}
+
 }  // namespace quadfault::core

@@ -3,23 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cctype>
 #include <map>
 
 #include "quadfault/faults/scenario_parser.hpp"
 
 namespace quadfault::faults {
-
-namespace {
-
-/// ".yml", ".YAML", ...: a YAML file the catalog would otherwise skip without a word.
-bool other_yaml_extension(const std::filesystem::path& file) {
-  std::string extension = file.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(), [](unsigned char c) { return std::tolower(c); });
-  return (extension == ".yaml" || extension == ".yml") && file.extension() != ".yaml";
-}
-
-}  // namespace
 
 std::vector<std::filesystem::path> list_catalog(const std::filesystem::path& directory) {
   std::error_code ec;
@@ -32,9 +20,6 @@ std::vector<std::filesystem::path> list_catalog(const std::filesystem::path& dir
   for (; !ec && it != std::filesystem::directory_iterator(); it.increment(ec)) {
     const std::filesystem::path& file = it->path();
     if (file.filename().string().starts_with(".")) continue;  // hidden, as the shell's *.yaml leaves it
-    if (other_yaml_extension(file))
-      throw ScenarioError(file.string(), std::nullopt, "", "",
-                          "a YAML file the catalog would not read: its scenario files end in .yaml; rename it or move it out");
     if (file.extension() != ".yaml") continue;
     // A *.yaml entry that is not a readable regular file (a symlink loop, a dangling link, a
     // directory) is a bad catalog, named, not skipped.

@@ -7,7 +7,7 @@
 namespace quadfault::plant::detail {
 namespace {
 
-/// The most packets a link buffer holds, whatever the delays: 2^20 packets (~100 MiB). Packets
+/// The most packets a link buffer holds, whatever the delays: 2^20 packets (144 MiB). Packets
 /// beyond it are dropped and counted in the flight's message (CommandLink::dropped).
 constexpr std::size_t kMaxLinkPackets = std::size_t{1} << 20;
 

@@ -101,13 +101,11 @@ int fly(const FlyOptions& opt) {
     } catch (const std::invalid_argument& e) {
       throw UsageError(fmt::format("{}: {}", opt.scenario_file.empty() ? "the built-in flight" : opt.scenario_file, e.what()));
     }
-    core::ControllerPair controller;
-    try {
-      controller = core::make_controller(opt.controller, gains_with_overrides(opt.controller, opt.gains), config.vehicle);
-    } catch (const std::invalid_argument& e) {
-      // A factory may refuse gains its rule let through (controller_registry.hpp): bad input.
-      throw UsageError(fmt::format("controller '{}' refuses these gains: {}", opt.controller, e.what()));
-    }
+    const core::GainSet gains = gains_with_overrides(opt.controller, opt.gains);
+    // A factory may refuse gains its rule let through (controller_registry.hpp): bad input.
+    if (const auto problem = core::build_problem(opt.controller, gains, config.vehicle))
+      throw UsageError(fmt::format("controller '{}' refuses these gains: {}", opt.controller, *problem));
+    auto controller = core::make_controller(opt.controller, gains, config.vehicle);
     return plant::fly(config, *controller.position, *controller.attitude);
   };
   const plant::FlightResult result = fly_one(scenario);

@@ -32,6 +32,15 @@ quadfault_cli_test(matrix_gate_fails 1 "gate impossible +FAILS" matrix run ${dat
 add_test(NAME cli_matrix_bad_tmpdir
          COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${CMAKE_COMMAND};-E;env;TMPDIR=${out}/no-such-tmpdir;$<TARGET_FILE:quadfault>;matrix;run;${data}/matrix/small.yaml;--no-resume;--out;${out}/bad-tmpdir"
                  -DEXPECTED=1 "-DEXPECT_TEXT=gate impossible +FAILS" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# A folder holding another matrix's outputs is refused before anything flies, in run and in merge.
+add_test(NAME cli_matrix_other_matrix_folder
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;\"$1\" matrix run \"$2\" --out \"$4\" >/dev/null 2>&1 && \"$1\" matrix run \"$3\" --out \"$4\";sh;$<TARGET_FILE:quadfault>;${data}/matrix/holds.yaml;${data}/matrix/small.yaml;${out}/other-matrix"
+                 -DEXPECTED=2 "-DEXPECT_TEXT=error: the output folder '.*other-matrix' holds the outputs of another matrix, 'holds'"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+add_test(NAME cli_matrix_merge_into_other_matrix_folder
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;\"$1\" matrix run \"$2\" --out \"$4\" >/dev/null 2>&1 && \"$1\" matrix run \"$3\" --shard 1/1 --out \"$5\" >/dev/null 2>&1 && \"$1\" matrix merge \"$3\" --out \"$4\" \"$5\";sh;$<TARGET_FILE:quadfault>;${data}/matrix/holds.yaml;${data}/matrix/small.yaml;${out}/other-merge;${out}/other-merge-shard"
+                 -DEXPECTED=2 "-DEXPECT_TEXT=error: the output folder '.*other-merge' holds the outputs of another matrix, 'holds'"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 quadfault_cli_test(matrix_gates_hold 0 "gate no-divergence +holds" matrix run ${data}/matrix/holds.yaml
                    --out ${out}/holds --catalog ${data}/matrix --no-resume)
 # Bad input: exit 2 with file:line:column and key, nothing written.

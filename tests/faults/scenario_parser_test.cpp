@@ -6,6 +6,7 @@
 
 #include "quadfault/faults/scenario_flight.hpp"
 #include "quadfault/faults/scenario_parser.hpp"
+#include "thrown.hpp"
 
 namespace quadfault::faults {
 namespace {
@@ -162,6 +163,20 @@ TEST(ScenarioParser, AValueThatIsNotUtf8IsShownByItsBytes) {
   } catch (const ScenarioError& e) {
     EXPECT_STREQ(e.what(), "latin1.yaml:2:14: key 'description': value 'caf\\xe9': not valid UTF-8");
   }
+}
+
+// Text is one line: a folded block's closing line break is dropped, a newline inside is refused
+// (it ended a gnuplot title and ran the rest as commands).
+TEST(ScenarioParser, TextIsOneLineAndAFoldedBlockIsOne) {
+  std::string folded = kFull;
+  const std::string line = folded.substr(folded.find("description:"), folded.find('\n', folded.find("description:")) - folded.find("description:"));
+  folded.replace(folded.find(line), line.size(), "description: >\n  two folded\n  lines");
+  EXPECT_EQ(parse_scenario_text(folded, "folded.yaml").description, "two folded lines");
+  std::string literal = kFull;
+  literal.replace(literal.find(line), line.size(), "description: |\n  two\n  lines");
+  EXPECT_NE(quadfault::testing::thrown_message<ScenarioError>([&] { (void)parse_scenario_text(literal, "literal.yaml"); })
+                .find("key 'description': value 'two\\x0alines': contains a control character"),
+            std::string::npos);
 }
 
 TEST(ScenarioParser, SensorsSectionSetsTheTelemetryLagOfTheFlight) {

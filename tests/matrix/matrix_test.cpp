@@ -411,7 +411,7 @@ TEST_F(MatrixParser, ScenarioFilesAndCatalogsAreNamedAsWhatTheyAre) {
                        " is a folder, not a scenario file"));
   // A catalog that is a file exists: it is not a directory (it said "does not exist").
   EXPECT_TRUE(says("name: t\ncatalog: copy.yaml\nscenarios: all\ncontrollers: [dob]\n", "the catalog is not a directory"));
-  // A catalog's .yml file is refused, not skipped; a hidden .*.yaml file is skipped, as *.yaml leaves it.
+  // A hidden .*.yaml file is skipped, as *.yaml leaves it; so is a .yml file (only *.yaml is read).
   fs::create_directory(dir_ / "cat");
   fs::copy_file(kData / "climb-payload.yaml", dir_ / "cat" / "climb-payload.yaml");
   std::ofstream(dir_ / "cat" / ".editor-backup.yaml") << "not: [a scenario";
@@ -419,8 +419,7 @@ TEST_F(MatrixParser, ScenarioFilesAndCatalogsAreNamedAsWhatTheyAre) {
   ASSERT_EQ(hidden.scenarios.size(), 1u);
   EXPECT_EQ(hidden.scenarios[0].name, "climb-payload");
   fs::copy_file(kData / "hover-jitter.yaml", dir_ / "cat" / "hover.yml");
-  EXPECT_TRUE(says("name: t\ncatalog: cat\nscenarios: all\ncontrollers: [dob]\n",
-                   "hover.yml: a YAML file the catalog would not read: its scenario files end in .yaml"));
+  EXPECT_EQ(parse("name: t\ncatalog: cat\nscenarios: all\ncontrollers: [dob]\n").scenarios.size(), 1u);
 }
 
 TEST_F(MatrixParser, Issue11BadInputIsLocatedAndNothingIsReinterpreted) {
@@ -517,7 +516,8 @@ TEST_F(MatrixRun, AManifestsContentIsNamedInItsErrors) {
   edited["matrix"] = "other";
   EXPECT_EQ(merged_with(edited), file.string() + ": key 'matrix': value 'other': written for another matrix (this one is 'small')");
   edited.erase("plant");
-  EXPECT_EQ(merged_with(edited), file.string() + ": not a shard manifest (needs strings matrix, plant, digest and shard, a list of cell ids)");
+  EXPECT_EQ(merged_with(edited), file.string() + ": not a shard manifest of this version of quadfault (needs strings matrix, plant, digest and shard, a list of "
+                                                 "cell ids)");
   edited = pristine;
   edited["cells"].push_back(edited["cells"][0]);
   EXPECT_EQ(merged_with(edited), "cell " + edited["cells"][0].get<std::string>() + " is listed twice in the manifest of " +

@@ -52,6 +52,18 @@ class PayloadFrom final : public VehiclePerturbation {
   double mass_kg_, t_on_s_;
 };
 
+/// A wind that is not a number from t_on_s on (a perturbation gone wrong): the state goes non-finite.
+class NanWindFrom final : public VehiclePerturbation {
+ public:
+  explicit NanWindFrom(double t_on_s) : t_on_s_(t_on_s) {}
+  void apply(const PerturbationContext& ctx, std::mt19937_64&, VehicleCondition& c) noexcept override {
+    if (ctx.t_s >= t_on_s_) c.wind_W_mps.x() = std::numeric_limits<double>::quiet_NaN();
+  }
+
+ private:
+  double t_on_s_;
+};
+
 /// Gusts: wind drawn from the vehicle stream every step (tests that the stream is seeded).
 class RandomGust final : public VehiclePerturbation {
  public:
@@ -211,8 +223,18 @@ TEST(FlightLoop, RunawayIsADivergenceAndAFlipEndsInACrash) {
   const FlightResult flip = fly(config, position, one_rotor);
   EXPECT_EQ(flip.outcome, FlightOutcome::crashed);
   EXPECT_NE(flip.message.find("after a flip"), std::string::npos) << flip.message;
-  // (NaN rotor speeds, once a divergence here, are the controller's failure:
-  // ANanRotorSpeedIsTheControllersFailureInBothPlants.)
+  // A state that goes non-finite (here through a NaN wind from t = 0.5 s) is a divergence, in both
+  // plants; NaN rotor speeds are the controller's failure instead
+  // (ANanRotorSpeedIsTheControllersFailureInBothPlants).
+  for (const PlantKind kind : {PlantKind::bullet, PlantKind::reference}) {
+    FlightModel windy = hover_config(2.0);
+    windy.plant = kind;
+    windy.vehicle_faults.push_back([] { return std::make_unique<NanWindFrom>(0.5); });
+    RecordingAttitudeController hover(trim_rpm(windy));
+    const FlightResult bad = fly(windy, position, hover);
+    EXPECT_EQ(bad.outcome, FlightOutcome::diverged) << to_string(kind) << ": " << bad.message;
+    EXPECT_NE(bad.message.find("non-finite"), std::string::npos) << to_string(kind) << ": " << bad.message;
+  }
 }
 
 FlightModel noisy_gusty(std::uint64_t seed) {

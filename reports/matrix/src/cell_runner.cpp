@@ -36,7 +36,7 @@ std::terminate_handler previous_terminate = nullptr;
 [[noreturn]] void name_the_cell_and_terminate() noexcept {
   if (cell_in_flight != nullptr) {
     const std::string line = "quadfault: ended while flying cell " + core::shown(cell_in_flight->id) +
-                             " (a controller or fault threw from, or aborted in, its noexcept step?)\n";
+                             " (an exception thrown through a noexcept step: a controller's or a fault's?)\n";
     (void)!::write(STDERR_FILENO, line.data(), line.size());
   }
   if (previous_terminate != nullptr) previous_terminate();

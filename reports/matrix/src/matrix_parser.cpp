@@ -170,12 +170,9 @@ ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const st
   }
   // A factory may refuse gains its rule let through (std::invalid_argument, controller_registry.hpp):
   // built once here, as the plugin loader builds the defaults, that is bad input, not an error cell.
-  try {
-    (void)core::make_controller(v.base, resolved, core::VehicleParams{});
-  } catch (const std::exception& e) {
+  if (const auto problem = core::build_problem(v.base, resolved, core::VehicleParams{}))
     ctx.fail(gains ? *gains : node, gains ? key + ".gains" : key,
-             fmt::format("controller '{}' refuses these gains: {}", v.base, e.what()));
-  }
+             fmt::format("controller '{}' refuses these gains: {}", v.base, *problem));
   return v;
 }
 

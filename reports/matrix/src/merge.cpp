@@ -63,7 +63,8 @@ Manifest read_manifest(const MatrixSpec& spec, const fs::path& dir) {
   if (doc.is_discarded() || !doc.is_object() || !is_text("matrix") || !is_text("plant") || !is_text("digest") ||
       !is_text("shard") || !doc.contains("cells") || !is_text_list(doc["cells"]))
     throw MergeError(found[0].string() +
-                     ": not a shard manifest (needs strings matrix, plant, digest and shard, a list of cell ids)");
+                     ": not a shard manifest of this version of quadfault (needs strings matrix, plant, digest and shard, a list of "
+                     "cell ids)");
   // The name and the plant are in the digest too; checked first, they say what differs.
   if (const std::string matrix = doc["matrix"].get<std::string>(); matrix != spec.name)
     throw MergeError(fmt::format("{}: key 'matrix': value '{}': written for another matrix (this one is '{}')",

@@ -93,13 +93,9 @@ const quadfault_plugin_v1& checked_stamp(const std::filesystem::path& file, void
 
 /// Each new controller must build from its registered defaults (the only gains every run can use).
 void probe_factories(const std::filesystem::path& file, const std::vector<std::string>& names) {
-  for (const std::string& name : names) {
-    try {
-      const core::ControllerPair pair = core::make_controller(name, core::default_gains(name), core::VehicleParams{});
-    } catch (const std::exception& e) {
-      fail(file, "controller '" + name + "': its factory throws with the default gains: " + e.what());
-    }
-  }
+  for (const std::string& name : names)
+    if (const auto problem = core::build_problem(name, core::default_gains(name), core::VehicleParams{}))
+      fail(file, "controller '" + name + "': its factory throws with the default gains: " + *problem);
 }
 
 /// A registered controller's name follows a matrix's rule for names (it names cells and output
@@ -132,6 +128,8 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
   const std::filesystem::path canonical = std::filesystem::canonical(file, ec);
   for (const LoadedPlugin& p : loaded())
     if (p.file == canonical) return p;
+  // Taken before dlopen: a static registration inside it is the plugin's too, and checked as one.
+  const std::vector<std::string> before = core::controller_names();
   const PrivateCopy copy(file, canonical);
   if (const std::string problem = detail::elf_problem(copy.path()); !problem.empty()) fail(file, problem);
   // RTLD_NOW: a symbol that does not resolve is an error here, not a crash in flight. A static
@@ -152,7 +150,6 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
   }
   // The handle is never closed: the controllers' code lives in it for the rest of the process.
   const quadfault_plugin_v1& info = checked_stamp(file, handle);
-  const std::vector<std::string> before = core::controller_names();
   if (const char* error = info.register_controllers()) fail(file, error);
   LoadedPlugin plugin{canonical, sha256_file_hex(copy.path()), {}};
   for (const std::string& name : core::controller_names())

@@ -15,6 +15,7 @@
 // Plugins register at run time with register_controller().
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -86,7 +87,7 @@ struct ControllerRegistration {
   ControllerRegistration(ControllerInfo info, Gains defaults, Factory factory) {
     try {
       register_controller(std::move(info), std::move(defaults), std::move(factory));
-    } catch (const RegistrationError& e) {
+    } catch (const std::exception& e) {  // a RegistrationError, or the gains' own rule
       if (!defer_static_registration_error(e.what())) throw;
     }
   }
@@ -102,5 +103,10 @@ struct ControllerRegistration {
 /// Validates the gains (which must be this controller's, e.g. from default_gains(name)) and builds.
 [[nodiscard]] ControllerPair make_controller(std::string_view name, const GainSet& gains,
                                              const VehicleParams& nominal);
+/// Why make_controller(name, gains, nominal) throws (its message, whatever it throws), or nullopt
+/// when it builds: the probe the readers run once before flying, so that gains a factory refuses
+/// are bad input, not an error in flight.
+[[nodiscard]] std::optional<std::string> build_problem(std::string_view name, const GainSet& gains,
+                                                       const VehicleParams& nominal);
 
 }  // namespace quadfault::core

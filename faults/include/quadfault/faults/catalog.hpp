@@ -9,9 +9,8 @@
 
 namespace quadfault::faults {
 
-/// The *.yaml files directly in directory (not hidden ones, named .*), sorted by file name; throws
-/// ScenarioError if the directory does not exist or is not one, or holds a YAML file of another
-/// extension (.yml, .YAML: it would be skipped without a word).
+/// The *.yaml files directly in directory (not hidden ones, named .*; not .yml or .YAML ones),
+/// sorted by file name; throws ScenarioError if the directory does not exist or is not one.
 [[nodiscard]] std::vector<std::filesystem::path> list_catalog(const std::filesystem::path& directory);
 /// Parses every file list_catalog returns; throws ScenarioError for the first bad file or for two
 /// scenarios with the same name.

@@ -233,11 +233,13 @@ class MapReader {
     if (const auto n = get(key, Need::optional)) out = ctx_.boolean(*n, path(key));
   }
   /// One line of text: a control character (a newline, a tab, ESC) is refused, as every text here
-  /// becomes a title, a table cell or a plot script's string.
+  /// becomes a title, a table cell or a plot script's string. The line break a folded or literal
+  /// block (`>`, `|`) ends with is dropped first, so `description: >` over several lines is one line.
   void text(std::string_view key, std::string& out, Need need) {
     const auto n = get(key, need);
     if (!n) return;
     out = ctx_.scalar(*n, path(key), "text");
+    while (!out.empty() && out.back() == '\n') out.pop_back();
     if (std::any_of(out.begin(), out.end(), core::is_control_character))
       ctx_.fail(n->Mark(), path(key), core::shown(out), "contains a control character (a newline, tab or escape): text here is one line");
   }
