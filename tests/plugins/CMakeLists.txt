@@ -39,6 +39,14 @@ function(plugin_cli_test name expected text)
                    -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
 endfunction()
 set(holds matrix run ${data}/matrix/holds.yaml --catalog ${data}/matrix --no-resume)
+# A test whose command is a shell `script` with the positional arguments ARGN ($1, $2, ...): it must
+# exit 0 and print a text matching `text`. (No ';' in the script: it would cut the CMake list.)
+function(plugin_sh_test name text script)
+  list(JOIN ARGN ";" positional)
+  add_test(NAME plugin_${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;${script};sh;${positional}" -DEXPECTED=0 "-DEXPECT_TEXT=${text}"
+                   -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
+endfunction()
 
 plugin_cli_test(lists 0 "\ndob\t.*\npd\tPD position loop" --plugin ${plugins}/pd_plugin.so list controllers)
 plugin_cli_test(flies 0 "pd: completed at t = 10.000 s" --plugin ${plugins}/pd_plugin.so fly -c pd -g kp_z_per_s2=5
@@ -104,17 +112,16 @@ plugin_cli_test(matrix_missing 2 "missing-plugin.yaml:2:[0-9]+: key 'plugins\\[0
 # it was flying (it named none, and every resume died at the same cell). Through sh, which reports
 # the abort as exit status 134.
 file(WRITE ${plugins}/step-throws.yaml "name: step-throws\nplugins: [broken_step_throws.so]\nscenarios: [climb-payload]\ncontrollers: [step-throws]\n")
-add_test(NAME plugin_step_throws_names_the_cell
-         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;\"$1\" matrix run \"$2\" --catalog \"$3\" --out \"$4\" -j1 --no-resume 2>&1 || echo \"exit status $?\";sh;$<TARGET_FILE:quadfault>;${plugins}/step-throws.yaml;${data}/matrix;${out}/step-throws"
-                 -DEXPECTED=0 "-DEXPECT_TEXT=quadfault: ended while flying cell climb-payload~step-throws .*the attitude step threw.*exit status 134"
-                 -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
+plugin_sh_test(step_throws_names_the_cell
+               "quadfault: ended while flying cell climb-payload~step-throws .*the attitude step threw.*exit status 134"
+               "\"$1\" matrix run \"$2\" --catalog \"$3\" --out \"$4\" -j1 --no-resume 2>&1 || echo \"exit status $?\""
+               $<TARGET_FILE:quadfault> ${plugins}/step-throws.yaml ${data}/matrix ${out}/step-throws)
 # The loaded library is a private copy of the file's bytes: a plugin file emptied after it loaded
 # (as a rebuild in place does) killed the run with SIGBUS when the plugin's code next ran. The
 # plugin empties a copy of itself in its factory, then flies.
-add_test(NAME plugin_file_rewritten_after_loading
-         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;cp \"$1\" \"$2\" && QUADFAULT_TEST_TRUNCATE=\"$2\" \"$3\" --plugin \"$2\" fly -c truncates-itself -o \"$4\" && test ! -s \"$2\" && echo emptied;sh;${plugins}/broken_truncates_itself.so;${out}/truncated-copy.so;$<TARGET_FILE:quadfault>;${out}/truncates-itself.csv"
-                 -DEXPECTED=0 "-DEXPECT_TEXT=truncates-itself: completed at t = 10.000 s.*emptied"
-                 -P ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.cmake)
+plugin_sh_test(file_rewritten_after_loading "truncates-itself: completed at t = 10.000 s.*emptied"
+               "cp \"$1\" \"$2\" && QUADFAULT_TEST_TRUNCATE=\"$2\" \"$3\" --plugin \"$2\" fly -c truncates-itself -o \"$4\" && test ! -s \"$2\" && echo emptied"
+               ${plugins}/broken_truncates_itself.so ${out}/truncated-copy.so $<TARGET_FILE:quadfault> ${out}/truncates-itself.csv)
 # Resume: the same plugin reuses every cell, a changed plugin file flies them all again.
 add_test(NAME plugin_resume_digest
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:quadfault> -DPLUGIN=$<TARGET_FILE:pd_plugin>
