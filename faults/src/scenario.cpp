@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/faults/fields.hpp"
@@ -116,6 +117,22 @@ void validate_flight_setup(const Scenario& s) {
   }
 }
 
+/// A fault's window [onset_s, end_s) holds at least one physics step t_k = k / physics_hz (the
+/// finest loop; a vehicle fault acts on those): a window between two steps is as empty as one with
+/// end_s = onset_s, and its fault would never act, while its onset still times the recovery.
+void require_a_physics_step(const Schedule& schedule, double physics_hz) {
+  if (!schedule.end_s) return;
+  const double dt_s = 1.0 / physics_hz;
+  double k = std::ceil(schedule.onset_s / dt_s);  // the first step at or after the onset, as the loop's t = k dt
+  if (k > 0.0 && (k - 1.0) * dt_s >= schedule.onset_s) k -= 1.0;
+  if (k * dt_s < schedule.onset_s) k += 1.0;
+  if (k * dt_s >= *schedule.end_s)
+    throw InvalidParameter("end_s", number_text(*schedule.end_s),
+                           fmt::format("the window from onset_s ({}) holds no physics step (one every {} s at physics_hz "
+                                       "{}): the fault would never act",
+                                       number_text(schedule.onset_s), number_text(dt_s), number_text(physics_hz)));
+}
+
 /// The largest steady-state error a paper's figure can state, % of the step: ten times the step.
 constexpr double kMaxPaperSse_pct = 1000.0;
 
@@ -184,8 +201,12 @@ void validate(const Scenario& s) {
   if (s.sensors) within("sensors.", [&] { require_documented_fields(*s.sensors); });
   int payloads = 0;
   for (std::size_t i = 0; i < s.faults.size(); ++i) {
-    within(fmt::format("faults[{}].", i),
-           [&] { std::visit([&](const auto& f) { f.validate(s.duration_s); }, s.faults[i]); });
+    within(fmt::format("faults[{}].", i), [&] {
+      std::visit([&](const auto& f) {
+        f.validate(s.duration_s);
+        require_a_physics_step(f.schedule, s.rates.physics_hz.value_or(plant::LoopRates{}.physics_hz));
+      }, s.faults[i]);
+    });
     if (std::holds_alternative<PayloadStepParams>(s.faults[i]) &&
         ++payloads > plant::VehicleCondition::kMaxAttached)
       throw InvalidParameter(fmt::format("faults[{}].type", i), "payload_step",
