@@ -17,7 +17,8 @@ int finish_matrix(const matrix::MatrixSpec& spec, const std::vector<matrix::Cell
                   const std::filesystem::path& out_dir, int threads) {
   const auto results = matrix::read_cell_results(spec, cells, out_dir);
   const matrix::AggregateSummary summary = matrix::write_outputs(spec, cells, results, out_dir, threads);
-  std::cout << summary.summary_markdown << "\n";
+  // The table against the paper, when the matrix has a paper study (a header alone says nothing).
+  if (summary.summary_rows > 0) std::cout << summary.summary_markdown << "\n";
   for (const auto& gate : summary.gates) {
     std::cout << fmt::format("gate {:<28} {}  ({} checked){}\n", gate.name, gate.holds ? "holds" : "FAILS",
                              gate.checked, gate.holds ? "" : ": " + gate.failures.front());

@@ -41,6 +41,10 @@ add_test(NAME cli_matrix_merge_into_other_matrix_folder
          COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;\"$1\" matrix run \"$2\" --out \"$4\" >/dev/null 2>&1 && \"$1\" matrix run \"$3\" --shard 1/1 --out \"$5\" >/dev/null 2>&1 && \"$1\" matrix merge \"$3\" --out \"$4\" \"$5\";sh;$<TARGET_FILE:quadfault>;${data}/matrix/holds.yaml;${data}/matrix/small.yaml;${out}/other-merge;${out}/other-merge-shard"
                  -DEXPECTED=2 "-DEXPECT_TEXT=error: the output folder '.*other-merge' holds the outputs of another matrix, 'holds'"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
+# A matrix without a paper study prints no empty table against the paper: stdout starts with its gates.
+file(WRITE ${out}/no-paper.yaml "name: no-paper\ncatalog: ${data}/matrix\nscenarios: [hover-jitter]\ncontrollers: [dob]\ngates:\n  - {name: no-divergence, kind: no_divergence}\n")
+quadfault_cli_test(matrix_without_paper_study 0 "^gate no-divergence +holds" matrix run ${out}/no-paper.yaml --no-resume
+                   --out ${out}/no-paper)
 quadfault_cli_test(matrix_gates_hold 0 "gate no-divergence +holds" matrix run ${data}/matrix/holds.yaml
                    --out ${out}/holds --catalog ${data}/matrix --no-resume)
 # Bad input: exit 2 with file:line:column and key, nothing written.

@@ -348,7 +348,9 @@ AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& 
   reports::write_file_atomically(out_dir / kResultsJson, results_json(spec, results));
 
   const auto comparisons = paper_comparisons(spec, results);
-  summary.summary_markdown = reports::to_markdown(reports::summary_markdown_table(comparisons));
+  const reports::Table summary_table = reports::summary_markdown_table(comparisons);
+  summary.summary_markdown = reports::to_markdown(summary_table);
+  summary.summary_rows = summary_table.rows.size();
   reports::write_file_atomically(out_dir / kSummaryMd, "# " + spec.name + ": summary against the paper\n\n" +
                                                              summary.summary_markdown);
   reports::write_file_atomically(out_dir / kSummaryCsv, reports::to_csv(reports::summary_csv_table(comparisons)));

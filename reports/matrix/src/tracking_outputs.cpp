@@ -221,7 +221,8 @@ std::string write_tracking_outputs(const MatrixSpec& spec, const std::vector<Cel
   reports::write_file_atomically(
       dir / kSeedsMd, "# " + spec.name + ": across seeds\n\nRMSE 3D and fault-induced RMSE (m) of completed flights: "
                         "mean, population standard deviation, worst, CVaR 0.5 (mean of the worst half, rounded up); "
-                        "failure rate: share of the seeds that diverged or left the safety tube.\n\n" +
+                        "failure rate: share of the seeds whose flight did not complete (diverged, crashed, controller "
+                        "failed) or left the safety tube.\n\n" +
                             reports::to_markdown(seeds_table(spec, results, true)));
   return "- [Tracking metrics of every cell](tracking/cells.md) ([CSV](tracking/cells.csv))\n"
          "- [Tracking across seeds](tracking/seeds.md) ([CSV](tracking/seeds.csv))\n" +

@@ -2,6 +2,7 @@
 // From the cell files to the outputs: results table (CSV, JSON, Markdown), the comparison report of
 // the paper's claims, robustness curves, gates and JUnit XML. A pure function of the cell files and
 // the matrix, so single, resumed and merged runs write identical bytes.
+#include <cstddef>
 #include <filesystem>
 #include <vector>
 
@@ -18,6 +19,7 @@ struct AggregateSummary {
   std::vector<GateResult> gates;
   bool all_gates_hold = true;
   std::string summary_markdown;  ///< the paper-style summary table (also in OUT/summary.md)
+  std::size_t summary_rows = 0;  ///< its rows: 0 when the matrix has no paper study
 };
 
 /// Throws OutputUnusable (output_lock.hpp) naming the path and why, when write_outputs could not
