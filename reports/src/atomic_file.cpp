@@ -123,4 +123,14 @@ std::optional<std::string> read_file(const std::filesystem::path& path) {
   return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
+std::optional<std::string> why_any_unwritable(const std::filesystem::path& dir, std::span<const std::string_view> names) {
+  for (const std::string_view name : names)
+    if (auto reason = why_unwritable(dir / name)) return reason;
+  return std::nullopt;
+}
+
+std::optional<std::string> why_any_unwritable(const std::filesystem::path& dir, std::initializer_list<std::string_view> names) {
+  return why_any_unwritable(dir, std::span<const std::string_view>(names.begin(), names.size()));
+}
+
 }  // namespace quadfault::reports

@@ -126,8 +126,7 @@ ReportResult write_report(const std::vector<ScenarioReportInput>& scenarios, con
 }
 
 std::optional<std::string> why_report_unwritable(const std::filesystem::path& dir) {
-  for (const std::string_view name : kFixedFiles)
-    if (auto reason = why_unwritable(dir / name)) return reason;
+  if (auto reason = why_any_unwritable(dir, kFixedFiles)) return reason;
   for (const std::string_view folder : {kScenariosDir, kPlotsDir})
     if (auto reason = why_folder_unusable(dir / folder)) return reason;
   return std::nullopt;

@@ -71,11 +71,9 @@ std::optional<std::string> matrix_named_in(const fs::path& file) {
 
 void check_outputs_writable(const MatrixSpec& spec, const fs::path& out_dir) {
   const OutputFolders folders = output_folders(spec);
-  std::optional<std::string> reason;
-  for (const std::string_view name : kFixedFiles)
-    if (!reason) reason = reports::why_unwritable(out_dir / name);
-  for (const std::string_view name : {kBreakingPointsMd, kBreakingPointsCsv})
-    if (!reason && folders.robustness) reason = reports::why_unwritable(out_dir / kRobustnessDir / name);
+  std::optional<std::string> reason = reports::why_any_unwritable(out_dir, kFixedFiles);
+  if (!reason && folders.robustness)
+    reason = reports::why_any_unwritable(out_dir / kRobustnessDir, {kBreakingPointsMd, kBreakingPointsCsv});
   if (!reason && folders.report) reason = reports::why_report_unwritable(out_dir / kReportDir);
   if (!reason && folders.tracking) reason = why_tracking_unwritable(out_dir);
   if (reason) throw OutputUnusable(fmt::format("the output folder '{}': {}", out_dir.string(), *reason));

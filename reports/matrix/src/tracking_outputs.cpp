@@ -230,9 +230,7 @@ std::string write_tracking_outputs(const MatrixSpec& spec, const std::vector<Cel
 }
 
 std::optional<std::string> why_tracking_unwritable(const fs::path& out_dir) {
-  for (const std::string_view name : {kCellsCsv, kCellsMd, kSeedsCsv, kSeedsMd})
-    if (auto reason = reports::why_unwritable(out_dir / kTrackingDir / name)) return reason;
-  return std::nullopt;
+  return reports::why_any_unwritable(out_dir / kTrackingDir, {kCellsCsv, kCellsMd, kSeedsCsv, kSeedsMd});
 }
 
 }  // namespace quadfault::matrix

@@ -2,7 +2,9 @@
 // Writing output files so that a reader (or a resumed run) never sees half a file.
 #include <cstddef>
 #include <filesystem>
+#include <initializer_list>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -26,6 +28,12 @@ void write_file_atomically(const std::filesystem::path& path, std::string_view c
 /// replacing; the nearest existing folder on the way to `path` is not a folder, or this process
 /// cannot create a file in it (tried with a temporary file, removed at once). nullopt when it can.
 [[nodiscard]] std::optional<std::string> why_unwritable(const std::filesystem::path& path);
+/// why_unwritable of dir / name for each name in turn: the first reason, or nullopt when every one
+/// can be written (a writer's fixed names, checked before anything is flown).
+[[nodiscard]] std::optional<std::string> why_any_unwritable(const std::filesystem::path& dir,
+                                                            std::initializer_list<std::string_view> names);
+[[nodiscard]] std::optional<std::string> why_any_unwritable(const std::filesystem::path& dir,
+                                                            std::span<const std::string_view> names);
 /// Why a file could not be written into the folder `dir` (created if missing): a file stands
 /// there, or why_unwritable of a file in it. nullopt when one can.
 [[nodiscard]] std::optional<std::string> why_folder_unusable(const std::filesystem::path& dir);
