@@ -48,19 +48,24 @@ class PrivateCopy {
   PrivateCopy(const std::filesystem::path& file, const std::filesystem::path& canonical)
       : fd_(::memfd_create("quadfault-plugin", MFD_CLOEXEC)) {
     if (fd_ < 0) fail(file, std::string("cannot make a private copy to load: ") + std::strerror(errno));
+    // The destructor does not run when the constructor throws: the copy is closed here first.
+    const auto give_up = [&](const std::string& why) {
+      ::close(fd_);
+      fail(file, why);
+    };
     std::ifstream in(canonical, std::ios::binary);
-    if (!in) fail(file, "cannot be read");
+    if (!in) give_up("cannot be read");
     std::vector<char> buffer(1 << 16);
     while (in) {
       in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
       for (std::streamsize done = 0, n = in.gcount(); done < n;) {
         const ssize_t wrote = ::write(fd_, buffer.data() + done, static_cast<std::size_t>(n - done));
         if (wrote < 0 && errno == EINTR) continue;
-        if (wrote <= 0) fail(file, std::string("cannot make a private copy to load: ") + std::strerror(errno));
+        if (wrote <= 0) give_up(std::string("cannot make a private copy to load: ") + std::strerror(errno));
         done += wrote;
       }
     }
-    if (in.bad()) fail(file, "cannot be read");
+    if (in.bad()) give_up("cannot be read");
   }
   ~PrivateCopy() { ::close(fd_); }
   PrivateCopy(const PrivateCopy&) = delete;
