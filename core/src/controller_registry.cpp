@@ -4,6 +4,7 @@
 #include <mutex>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace quadfault::core {
 
@@ -105,9 +106,11 @@ ControllerPair make_controller(std::string_view name, const GainSet& gains, cons
   return pair;
 }
 
-std::optional<std::string> build_problem(std::string_view name, const GainSet& gains, const VehicleParams& nominal) {
+std::optional<std::string> build_problem(std::string_view name, const GainSet& gains, const VehicleParams& nominal,
+                                         ControllerPair* built) {
   try {
-    (void)make_controller(name, gains, nominal);
+    ControllerPair pair = make_controller(name, gains, nominal);
+    if (built != nullptr) *built = std::move(pair);
   } catch (const std::exception& e) {
     return e.what();
   } catch (...) {

@@ -103,9 +103,9 @@ int fly(const FlyOptions& opt) {
     }
     const core::GainSet gains = gains_with_overrides(opt.controller, opt.gains);
     // A factory may refuse gains its rule let through (controller_registry.hpp): bad input.
-    if (const auto problem = core::build_problem(opt.controller, gains, config.vehicle))
+    core::ControllerPair controller;
+    if (const auto problem = core::build_problem(opt.controller, gains, config.vehicle, &controller))
       throw UsageError(fmt::format("controller '{}' refuses these gains: {}", opt.controller, *problem));
-    auto controller = core::make_controller(opt.controller, gains, config.vehicle);
     return plant::fly(config, *controller.position, *controller.attitude);
   };
   const plant::FlightResult result = fly_one(scenario);

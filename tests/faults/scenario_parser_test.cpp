@@ -157,12 +157,8 @@ TEST(ScenarioParser, ErrorNamesFileLineColumnKeyValueAndReason) {
 TEST(ScenarioParser, AValueThatIsNotUtf8IsShownByItsBytes) {
   std::string text = kFull;
   text.replace(text.find("every section"), 13, "caf\xe9");
-  try {
-    (void)parse_scenario_text(text, "latin1.yaml");
-    FAIL() << "no error";
-  } catch (const ScenarioError& e) {
-    EXPECT_STREQ(e.what(), "latin1.yaml:2:14: key 'description': value 'caf\\xe9': not valid UTF-8");
-  }
+  EXPECT_EQ(quadfault::testing::thrown_message<ScenarioError>([&] { (void)parse_scenario_text(text, "latin1.yaml"); }),
+            "latin1.yaml:2:14: key 'description': value 'caf\\xe9': not valid UTF-8");
 }
 
 // Text is one line: a folded block's closing line break is dropped, a newline inside is refused

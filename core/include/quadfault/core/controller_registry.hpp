@@ -104,9 +104,9 @@ struct ControllerRegistration {
 [[nodiscard]] ControllerPair make_controller(std::string_view name, const GainSet& gains,
                                              const VehicleParams& nominal);
 /// Why make_controller(name, gains, nominal) throws (its message, whatever it throws), or nullopt
-/// when it builds: the probe the readers run once before flying, so that gains a factory refuses
-/// are bad input, not an error in flight.
+/// when it builds, the pair then moved into *built when given: the probe the readers run once before
+/// flying, so that gains a factory refuses are bad input, not an error in flight.
 [[nodiscard]] std::optional<std::string> build_problem(std::string_view name, const GainSet& gains,
-                                                       const VehicleParams& nominal);
+                                                       const VehicleParams& nominal, ControllerPair* built = nullptr);
 
 }  // namespace quadfault::core
