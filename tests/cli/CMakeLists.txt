@@ -34,11 +34,11 @@ add_test(NAME cli_matrix_bad_tmpdir
                  -DEXPECTED=1 "-DEXPECT_TEXT=gate impossible +FAILS" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 # A folder holding another matrix's outputs is refused before anything flies, in run and in merge.
 add_test(NAME cli_matrix_other_matrix_folder
-         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;\"$1\" matrix run \"$2\" --out \"$4\" >/dev/null 2>&1 && \"$1\" matrix run \"$3\" --out \"$4\";sh;$<TARGET_FILE:quadfault>;${data}/matrix/holds.yaml;${data}/matrix/small.yaml;${out}/other-matrix"
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;rm -rf \"$4\" && \"$1\" matrix run \"$2\" --out \"$4\" >/dev/null 2>&1 && \"$1\" matrix run \"$3\" --out \"$4\";sh;$<TARGET_FILE:quadfault>;${data}/matrix/holds.yaml;${data}/matrix/small.yaml;${out}/other-matrix"
                  -DEXPECTED=2 "-DEXPECT_TEXT=error: the output folder '.*other-matrix' holds the outputs of another matrix, 'holds'"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 add_test(NAME cli_matrix_merge_into_other_matrix_folder
-         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;\"$1\" matrix run \"$2\" --out \"$4\" >/dev/null 2>&1 && \"$1\" matrix run \"$3\" --shard 1/1 --out \"$5\" >/dev/null 2>&1 && \"$1\" matrix merge \"$3\" --out \"$4\" \"$5\";sh;$<TARGET_FILE:quadfault>;${data}/matrix/holds.yaml;${data}/matrix/small.yaml;${out}/other-merge;${out}/other-merge-shard"
+         COMMAND ${CMAKE_COMMAND} "-DCOMMAND=sh;-c;rm -rf \"$4\" \"$5\" && \"$1\" matrix run \"$2\" --out \"$4\" >/dev/null 2>&1 && \"$1\" matrix run \"$3\" --shard 1/1 --out \"$5\" >/dev/null 2>&1 && \"$1\" matrix merge \"$3\" --out \"$4\" \"$5\";sh;$<TARGET_FILE:quadfault>;${data}/matrix/holds.yaml;${data}/matrix/small.yaml;${out}/other-merge;${out}/other-merge-shard"
                  -DEXPECTED=2 "-DEXPECT_TEXT=error: the output folder '.*other-merge' holds the outputs of another matrix, 'holds'"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake)
 # A matrix without a paper study prints no empty table against the paper: stdout starts with its gates.
