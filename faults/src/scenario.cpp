@@ -3,9 +3,11 @@
 #include "quadfault/faults/detail/field_checks.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/faults/fields.hpp"
@@ -104,12 +106,12 @@ std::string scenario_key_of(std::string_view message) {
   return "";
 }
 
-/// One set of rules (issue 11): whatever this reader accepts, the flight set-up accepts. The
-/// FlightModel the scenario maps to is validated with the plant's own rules (e.g. every loop rate
-/// divides physics_hz); a failure is the scenario's InvalidParameter.
-void validate_flight_setup(const Scenario& s) {
+/// Runs a check of the plant's own rules (e.g. every loop rate divides physics_hz); a failure is
+/// the scenario's InvalidParameter, at the scenario's key.
+template <class Check>
+void as_scenario_rule(const Check& check) {
   try {
-    make_flight_model(s).validate();
+    check();
   } catch (const InvalidParameter& e) {
     throw InvalidParameter(scenario_key_of(e.what()), e.value(), e.what());
   } catch (const std::invalid_argument& e) {
@@ -117,20 +119,47 @@ void validate_flight_setup(const Scenario& s) {
   }
 }
 
-/// A fault's window [onset_s, end_s) holds at least one physics step t_k = k / physics_hz (the
-/// finest loop; a vehicle fault acts on those): a window between two steps is as empty as one with
-/// end_s = onset_s, and its fault would never act, while its onset still times the recovery.
-void require_a_physics_step(const Schedule& schedule, double physics_hz) {
+/// One set of rules (issue 11): whatever this reader accepts, the flight set-up accepts.
+void validate_flight_setup(const Scenario& s) {
+  as_scenario_rule([&] { make_flight_model(s).validate(); });
+}
+
+/// A loop a fault of some kind acts on: its ticks are the only times the fault is asked.
+struct ActingLoop {
+  std::string_view tick, rate_key;  ///< "physics step", "physics_hz"
+  double hz;
+};
+
+/// The loops a fault acts on, from its perturbation's interface (plant/perturbation.hpp): a vehicle
+/// fault on the physics steps, a link fault on the radio packets (one per position-controller
+/// step), a sensor fault on the motion-capture samples or the on-board attitude steps.
+template <class Params>
+std::vector<ActingLoop> acting_loops(const plant::LoopRates& rates) {
+  using Perturbation = typename Params::Perturbation;
+  if constexpr (std::is_base_of_v<plant::VehiclePerturbation, Perturbation>)
+    return {{"physics step", "physics_hz", rates.physics_hz}};
+  else if constexpr (std::is_base_of_v<plant::LinkPerturbation, Perturbation>)
+    return {{"radio packet", "position_hz", rates.position_hz}};
+  else
+    return {{"motion-capture sample", "mocap_hz", rates.mocap_hz}, {"attitude step", "attitude_hz", rates.attitude_hz}};
+}
+
+/// A fault's window [onset_s, end_s) holds at least one tick of a loop it acts on: a window between
+/// two ticks is as empty as one with end_s = onset_s, and its fault would never act, while its
+/// onset still times the recovery.
+template <class Params>
+void require_an_acting_tick(const Schedule& schedule, const plant::LoopRates& rates) {
   if (!schedule.end_s) return;
-  const double dt_s = 1.0 / physics_hz;
-  double k = std::ceil(schedule.onset_s / dt_s);  // the first step at or after the onset, as the loop's t = k dt
-  if (k > 0.0 && (k - 1.0) * dt_s >= schedule.onset_s) k -= 1.0;
-  if (k * dt_s < schedule.onset_s) k += 1.0;
-  if (k * dt_s >= *schedule.end_s)
-    throw InvalidParameter("end_s", number_text(*schedule.end_s),
-                           fmt::format("the window from onset_s ({}) holds no physics step (one every {} s at physics_hz "
-                                       "{}): the fault would never act",
-                                       number_text(schedule.onset_s), number_text(dt_s), number_text(physics_hz)));
+  const std::vector<ActingLoop> loops = acting_loops<Params>(rates);
+  std::vector<std::string> none;
+  for (const ActingLoop& loop : loops) {
+    if (rates.ticks_within(loop.hz, schedule.onset_s, *schedule.end_s)) return;
+    none.push_back(fmt::format("{} (one every {} s at {} {})", loop.tick, number_text(1.0 / loop.hz), loop.rate_key,
+                               number_text(loop.hz)));
+  }
+  throw InvalidParameter("end_s", number_text(*schedule.end_s),
+                         fmt::format("the window from onset_s ({}) holds no {}: the fault would never act",
+                                     number_text(schedule.onset_s), fmt::join(none, " nor ")));
 }
 
 /// The largest steady-state error a paper's figure can state, % of the step: ten times the step.
@@ -199,12 +228,14 @@ void validate(const Scenario& s) {
   within("rates.", [&] { validate_rates(s.rates); });
   if (s.crash) within("crash.", [&] { require_documented_fields(*s.crash); });
   if (s.sensors) within("sensors.", [&] { require_documented_fields(*s.sensors); });
+  const plant::LoopRates rates = make_loop_rates(s.rates);
+  as_scenario_rule([&] { rates.validate(); });  // before the faults: their windows are checked against its ticks
   int payloads = 0;
   for (std::size_t i = 0; i < s.faults.size(); ++i) {
     within(fmt::format("faults[{}].", i), [&] {
       std::visit([&](const auto& f) {
         f.validate(s.duration_s);
-        require_a_physics_step(f.schedule, s.rates.physics_hz.value_or(plant::LoopRates{}.physics_hz));
+        require_an_acting_tick<std::decay_t<decltype(f)>>(f.schedule, rates);
       }, s.faults[i]);
     });
     if (std::holds_alternative<PayloadStepParams>(s.faults[i]) &&

@@ -28,16 +28,20 @@ std::shared_ptr<const core::ReferenceTrajectory> make_reference(const ReferenceS
       spec);
 }
 
+plant::LoopRates make_loop_rates(const RatesSpec& spec) {
+  plant::LoopRates rates;
+  rates.physics_hz = spec.physics_hz.value_or(rates.physics_hz);
+  rates.mocap_hz = spec.mocap_hz.value_or(rates.mocap_hz);
+  rates.position_hz = spec.position_hz.value_or(rates.position_hz);
+  rates.attitude_hz = spec.attitude_hz.value_or(rates.attitude_hz);
+  rates.link_delay_s = spec.link_delay_s.value_or(rates.link_delay_s);
+  rates.rotor_time_constant_s = spec.rotor_time_constant_s.value_or(rates.rotor_time_constant_s);
+  return rates;
+}
+
 plant::FlightModel make_flight_model(const Scenario& scenario) {
   plant::FlightModel model;
-  const RatesSpec& r = scenario.rates;
-  plant::LoopRates& rates = model.rates;
-  rates.physics_hz = r.physics_hz.value_or(rates.physics_hz);
-  rates.mocap_hz = r.mocap_hz.value_or(rates.mocap_hz);
-  rates.position_hz = r.position_hz.value_or(rates.position_hz);
-  rates.attitude_hz = r.attitude_hz.value_or(rates.attitude_hz);
-  rates.link_delay_s = r.link_delay_s.value_or(rates.link_delay_s);
-  rates.rotor_time_constant_s = r.rotor_time_constant_s.value_or(rates.rotor_time_constant_s);
+  model.rates = make_loop_rates(scenario.rates);
   model.initial.pos_W_m = scenario.initial.position_W_m;
   model.initial.yaw_rad = scenario.initial.yaw_rad;
   model.initial.on_ground = scenario.initial.on_ground;

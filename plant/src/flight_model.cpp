@@ -41,6 +41,16 @@ void LoopRates::validate() const {
   core::require_positive("LoopRates", "rotor_time_constant_s", rotor_time_constant_s);
 }
 
+bool LoopRates::ticks_within(double loop_hz, double from_s, double to_s) const noexcept {
+  const double dt_s = 1.0 / physics_hz;  // as TickPlan: the loop's t = k dt_s
+  const long every = std::lround(physics_hz / loop_hz);
+  const auto t_of = [&](double j) { return static_cast<double>(static_cast<long>(j) * every) * dt_s; };
+  double j = std::ceil(from_s / (static_cast<double>(every) * dt_s));  // the first tick at or after from_s, up to rounding
+  if (j > 0.0 && t_of(j - 1.0) >= from_s) j -= 1.0;
+  if (t_of(j) < from_s) j += 1.0;
+  return t_of(j) < to_s;
+}
+
 void SensorParams::validate() const {
   core::require_non_negative("SensorParams", "mocap_pos_noise_std_m", mocap_pos_noise_std_m);
   core::require_non_negative("SensorParams", "mocap_att_noise_std_rad", mocap_att_noise_std_rad);

@@ -62,11 +62,33 @@ TEST(Ranking, MeanRanksWithTiesAndMissingValuesPerFamily) {
   // Settling time is not_applicable (default Metric) everywhere: no variant counts, no entry.
   EXPECT_EQ(rankings[3].metric_key, "settling_time_s");
   EXPECT_TRUE(rankings[3].entries.empty());
+  EXPECT_EQ(rankings[3].uncounted_statuses, (std::map<reports::MetricStatus, int>{{reports::MetricStatus::not_applicable, 6}}));
   const std::string md = ranking_markdown(rankings);
+  // An empty table would read as "no controller"; the sentence says why (6 flights, none applicable).
+  EXPECT_NE(md.find("## Settling (s)\n\nNo flight has a value: 6 not_applicable.\n"), std::string::npos) << md;
   EXPECT_NE(md.find("| a | 1.75 (2.00) | 1.00 (1.00) | 2.50 (3.00) |"), std::string::npos) << md;
   EXPECT_NE(md.find("| c | 2.00 (1.00) | 3.00 (none) | 1.00 (1.00) |"), std::string::npos) << md;
   const std::string csv = reports::to_csv(ranking_csv(rankings));
   EXPECT_NE(csv.find("sse_abs_pct,all,a,1.7500,1,2,2,2.000000"), std::string::npos) << csv;
+}
+
+TEST(Ranking, AVariantWithoutAnyValueIsCountedInTheSentenceNotTheRanks) {
+  // Variant A: a 1, b 2 -> ranks a 1, b 2. Variant B: neither settled (never_settled) -> not counted,
+  // so a's mean rank stays 1 and b's 2; the two flights of B are counted in uncounted_statuses.
+  std::vector<Cell> cells;
+  std::vector<CellResult> results;
+  for (const char* c : {"a", "b"}) cells.push_back(cell("A", c, faults::PayloadStepParams{}));
+  for (const char* c : {"a", "b"}) cells.push_back(cell("B", c, faults::PayloadStepParams{}));
+  results = {result("A", "a", 1.0), result("A", "b", 2.0), result("B", "a", std::nullopt), result("B", "b", std::nullopt)};
+  for (CellResult& r : results)
+    if (r.variant_id == "B") r.metrics.sse_abs_pct = reports::Metric::missing(reports::MetricStatus::never_settled);
+  const std::vector<Ranking> rankings = rank_controllers(cells, results);
+  ASSERT_EQ(rankings[0].entries.size(), 2u);
+  EXPECT_DOUBLE_EQ(rankings[0].entries[0].mean_rank, 1.0);
+  EXPECT_EQ(rankings[0].entries[0].variants, 1);
+  EXPECT_EQ(rankings[0].uncounted_statuses, (std::map<reports::MetricStatus, int>{{reports::MetricStatus::never_settled, 2}}));
+  const std::string md = ranking_markdown(rankings);
+  EXPECT_NE(md.find("| a | 1.00 (1.00) | 1.00 (1.00) |"), std::string::npos) << md;
 }
 
 }  // namespace

@@ -1,7 +1,9 @@
 // The closed loop around the plant: link timing, outcomes, determinism, plant agreement, eq 18.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <thread>
 
@@ -108,6 +110,44 @@ TEST(FlightLoop, LinkDelaysCommandsByExactlyTheConfiguredTime) {
       ASSERT_NEAR(attitude.tag(n), expected_tag(n, delay_s), 1e-12) << "call " << n << " delay " << delay_s;
     // The trace records the command the vehicle holds: the packet sent at 0.5 s arrives at 0.54 s.
     EXPECT_NEAR(r.trace[540].command.roll_rad, 1.5 + (extra_s > 0.0 ? -0.02 : 0.0), 1e-12);
+  }
+}
+
+/// Records the send time of every packet the flight asks it about.
+class SendTimeRecorder final : public LinkPerturbation {
+ public:
+  explicit SendTimeRecorder(std::vector<double>& sends_s) : sends_s_(sends_s) {}
+  double extra_delay_s(double send_time_s, std::mt19937_64&) noexcept override {
+    sends_s_.push_back(send_time_s);
+    return 0.0;
+  }
+
+ private:
+  std::vector<double>& sends_s_;
+};
+
+// LoopRates::ticks_within (what the scenario reader checks a fault's window against) agrees with
+// the ticks the flight loop runs: the packets it sends at position_hz 40 (every 25 physics steps
+// at 1 kHz), each window [a, b) tried just around every send time and between two of them.
+TEST(FlightLoop, TicksWithinAreThePacketsTheLoopSends) {
+  FlightModel config = hover_config(1.0);
+  config.rates.position_hz = 40.0;
+  std::vector<double> sends_s;
+  config.link_faults.push_back([&sends_s] { return std::make_unique<SendTimeRecorder>(sends_s); });
+  ClockPositionController position(config.vehicle.mass_kg * config.vehicle.gravity_mps2);
+  RecordingAttitudeController attitude(trim_rpm(config));
+  ASSERT_EQ(fly(config, position, attitude).outcome, FlightOutcome::completed);
+  ASSERT_EQ(sends_s.size(), 41u);  // t = 0, 0.025, ..., 1.0
+  const auto sent_within = [&](double a, double b) {
+    return std::any_of(sends_s.begin(), sends_s.end(), [&](double t) { return a <= t && t < b; });
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  for (std::size_t j = 0; j + 1 < sends_s.size(); ++j) {
+    const double t = sends_s[j], next = sends_s[j + 1];
+    for (const auto& [a, b] : {std::pair{t, std::nextafter(t, inf)}, std::pair{std::nextafter(t, inf), next},
+                               std::pair{std::nextafter(t, -inf), t}, std::pair{0.5 * (t + next), std::nextafter(next, inf)}})
+      EXPECT_EQ(config.rates.ticks_within(config.rates.position_hz, a, b), sent_within(a, b))
+          << "window [" << a << ", " << b << ") around the packet at " << t << " s";
   }
 }
 

@@ -122,6 +122,11 @@ plugin_sh_test(step_throws_names_the_cell
 plugin_sh_test(file_rewritten_after_loading "truncates-itself: completed at t = 10.000 s.*emptied"
                "cp \"$1\" \"$2\" && QUADFAULT_TEST_TRUNCATE=\"$2\" \"$3\" --plugin \"$2\" fly -c truncates-itself -o \"$4\" && test ! -s \"$2\" && echo emptied"
                ${plugins}/broken_truncates_itself.so ${out}/truncated-copy.so $<TARGET_FILE:quadfault> ${out}/truncates-itself.csv)
+# The same bytes by another path are the same plugin, loaded once: a hard link and a copy of
+# pd_plugin.so beside the file itself list pd once (they said "controller 'pd' is already registered").
+plugin_sh_test(same_bytes_loaded_once "^1\n$"
+               "rm -f \"$3\" \"$4\" && ln \"$2\" \"$3\" && cp \"$2\" \"$4\" && \"$1\" --plugin \"$2\" --plugin \"$3\" --plugin \"$4\" list controllers | grep -c '^pd[[:space:]]'"
+               $<TARGET_FILE:quadfault> ${plugins}/pd_plugin.so ${out}/pd-hard-link.so ${out}/pd-copy.so)
 # Resume: the same plugin reuses every cell, a changed plugin file flies them all again.
 add_test(NAME plugin_resume_digest
          COMMAND ${CMAKE_COMMAND} -DCLI=$<TARGET_FILE:quadfault> -DPLUGIN=$<TARGET_FILE:pd_plugin>

@@ -136,6 +136,10 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
   // Taken before dlopen: a static registration inside it is the plugin's too, and checked as one.
   const std::vector<std::string> before = core::controller_names();
   const PrivateCopy copy(file, canonical);
+  // The same bytes by another path (a hard link or a copy) are the same plugin: loaded once.
+  const std::string sha256 = sha256_file_hex(copy.path());
+  for (const LoadedPlugin& p : loaded())
+    if (p.sha256 == sha256) return p;
   if (const std::string problem = detail::elf_problem(copy.path()); !problem.empty()) fail(file, problem);
   // RTLD_NOW: a symbol that does not resolve is an error here, not a crash in flight. A static
   // ControllerRegistration in the plugin runs inside dlopen: its error is kept, and reported below.
@@ -156,7 +160,7 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
   // The handle is never closed: the controllers' code lives in it for the rest of the process.
   const quadfault_plugin_v1& info = checked_stamp(file, handle);
   if (const char* error = info.register_controllers()) fail(file, error);
-  LoadedPlugin plugin{canonical, sha256_file_hex(copy.path()), {}};
+  LoadedPlugin plugin{canonical, sha256, {}};
   for (const std::string& name : core::controller_names())
     if (!std::binary_search(before.begin(), before.end(), name)) plugin.controllers.push_back(name);
   if (plugin.controllers.empty()) fail(file, "registered no controller");

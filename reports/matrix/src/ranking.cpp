@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <map>
 
 #include "quadfault/faults/fault_spec.hpp"
@@ -23,7 +24,7 @@ struct Totals {
 
 /// The ranks of one variant's results (see the header's rule) added to the totals.
 void rank_variant(const std::vector<const CellResult*>& group, const reports::MetricColumn& column,
-                  std::map<std::string, Totals>& totals) {
+                  std::map<std::string, Totals>& totals, std::map<reports::MetricStatus, int>& uncounted_statuses) {
   std::vector<std::pair<double, const CellResult*>> valued;
   std::vector<const CellResult*> missing;
   for (const CellResult* r : group) {
@@ -33,7 +34,10 @@ void rank_variant(const std::vector<const CellResult*>& group, const reports::Me
     else
       missing.push_back(r);
   }
-  if (valued.empty()) return;
+  if (valued.empty()) {
+    for (const CellResult* r : missing) ++uncounted_statuses[(r->metrics.*column.member).status()];
+    return;
+  }
   std::sort(valued.begin(), valued.end(),
             [](const auto& a, const auto& b) { return a.first < b.first || (a.first == b.first && a.second->controller < b.second->controller); });
   for (std::size_t i = 0; i < valued.size();) {
@@ -62,8 +66,8 @@ Ranking ranking_of(const std::string& key, const std::string& family,
                    const std::vector<std::vector<const CellResult*>>& groups) {
   const reports::MetricColumn& column = reports::metric_column(key);
   std::map<std::string, Totals> totals;
-  for (const auto& group : groups) rank_variant(group, column, totals);
-  Ranking ranking{key, family, {}};
+  Ranking ranking{key, family, {}, {}};
+  for (const auto& group : groups) rank_variant(group, column, totals, ranking.uncounted_statuses);
   for (const auto& [name, t] : totals)
     ranking.entries.push_back({name, t.rank_sum / t.variants, t.best, t.valued, t.variants,
                                t.valued > 0 ? t.value_sum / t.valued : 0.0});
@@ -141,7 +145,15 @@ std::string ranking_markdown(const std::vector<Ranking>& rankings) {
       }
       table.add_row(std::move(row));
     }
-    md += fmt::format("\n## {}\n\n", column.definition->title) + reports::to_markdown(table);
+    md += fmt::format("\n## {}\n\n", column.definition->title);
+    if (table.rows.empty()) {
+      std::vector<std::string> counts;
+      for (const auto& [status, flights] : rankings[i].uncounted_statuses)
+        counts.push_back(fmt::format("{} {}", flights, reports::to_string(status)));
+      md += counts.empty() ? std::string("No flight.\n") : fmt::format("No flight has a value: {}.\n", fmt::join(counts, ", "));
+    } else {
+      md += reports::to_markdown(table);
+    }
     i = end;
   }
   return md;

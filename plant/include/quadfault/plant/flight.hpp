@@ -27,6 +27,10 @@ struct LoopRates {
   double link_delay_s = 0.04;          ///< nominal transport delay ground station -> vehicle
   double rotor_time_constant_s = 0.017;///< first-order rotor lag of eq 2 (model.md reading)
   void validate() const;
+  /// Whether the loop at loop_hz (physics_hz or one of the rates above) ticks in [from_s, to_s):
+  /// at a time t = k / physics_hz, k a multiple of physics_hz / loop_hz, computed as the flight
+  /// loop computes its t. Rates as validate() accepts them.
+  [[nodiscard]] bool ticks_within(double loop_hz, double from_s, double to_s) const noexcept;
 };
 
 struct InitialState {

@@ -25,7 +25,7 @@ struct LoadedPlugin {
 };
 
 /// Loads the plugin and registers its controllers; loading a file that is already loaded (same
-/// canonical path) returns its record again. Throws PluginError. Not thread-safe: load plugins
+/// canonical path, or the same bytes: a hard link or a copy) returns its record again. Throws PluginError. Not thread-safe: load plugins
 /// before flying.
 LoadedPlugin load_plugin(const std::filesystem::path& file);
 /// Loads each in order (what `--plugin` and a matrix's `plugins:` do, and the benchmarks may call).

@@ -8,6 +8,7 @@
 // a value is not counted. A controller's score is its mean rank over the counted variants; "best" is
 // how often its value was the smallest (ties included); the mean value is over its valued variants.
 // Internal (detail/): the matrix's outputs (aggregate.cpp).
+#include <map>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,10 @@ struct Ranking {
   std::string metric_key;
   std::string family;  ///< "all" or a fault type
   std::vector<RankingEntry> entries;  ///< by mean rank, then name
+  /// Why the flights of the variants not counted (no controller had a value) have none: flights
+  /// per status. It says what an empty table means ("not_applicable" everywhere: the metric is not
+  /// one of these studies'; "never_settled": nobody settled).
+  std::map<reports::MetricStatus, int> uncounted_statuses;
 };
 
 /// Every metric x (all, each family in first-appearance order). Cells and results are matched by id.
@@ -40,7 +45,7 @@ struct Ranking {
                                                     const std::vector<CellResult>& results);
 
 /// One Markdown table per metric: a row per controller, columns "all" and each family, each cell
-/// "mean rank (mean value)".
+/// "mean rank (mean value)"; a metric no flight has a value of gets a sentence counting why instead.
 [[nodiscard]] std::string ranking_markdown(const std::vector<Ranking>& rankings);
 /// metric, family, controller, mean_rank, best, valued, variants, mean_value (empty when none).
 [[nodiscard]] reports::Table ranking_csv(const std::vector<Ranking>& rankings);
