@@ -1,5 +1,8 @@
 #include "quadfault/core/controller_registry.hpp"
 
+#include "quadfault/core/detail/shown_text.hpp"
+#include "quadfault/core/names.hpp"
+
 #include <map>
 #include <mutex>
 #include <stdexcept>
@@ -62,7 +65,11 @@ StaticRegistrationErrors::~StaticRegistrationErrors() { plugin_loading().active 
 const std::string& StaticRegistrationErrors::first() const noexcept { return plugin_loading().first_error; }
 
 void register_controller(ControllerInfo info, GainSet defaults, ControllerFactory factory) {
-  if (info.name.empty()) throw RegistrationError("register_controller: empty controller name");
+  if (const auto problem = name_problem(info.name))
+    throw RegistrationError("register_controller: controller '" + shown(info.name) + "': the name " + *problem);
+  for (const std::string& gain : defaults.names())
+    if (const auto problem = gain_name_problem(gain))
+      throw RegistrationError("register_controller: controller '" + info.name + "': gain '" + shown(gain) + "': " + *problem);
   if (!factory) throw RegistrationError("register_controller: controller '" + info.name + "' has no factory");
   if (defaults.controller() != info.name)
     throw RegistrationError("register_controller: controller '" + info.name + "' given the gains of '" +

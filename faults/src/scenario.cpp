@@ -10,6 +10,7 @@
 #include <type_traits>
 
 #include "quadfault/core/controller_registry.hpp"
+#include "quadfault/core/names.hpp"
 #include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/scenario_flight.hpp"
 #include "quadfault/faults/detail/vector_checks.hpp"
@@ -31,7 +32,7 @@ void within(const std::string& prefix, F&& check) {
 }
 
 void validate_name(const std::string& name) {
-  if (const auto problem = name_problem(name)) throw InvalidParameter("name", name, *problem);
+  if (const auto problem = core::name_problem(name)) throw InvalidParameter("name", name, *problem);
 }
 
 void validate_reference(const ReferenceSpec& reference, double duration_s) {
@@ -197,16 +198,6 @@ void validate_paper(const PaperFigures& paper, double duration_s) {
 bool is_trajectory(const ReferenceSpec& reference) noexcept {
   return std::holds_alternative<CircleReferenceSpec>(reference) || std::holds_alternative<Figure8ReferenceSpec>(reference) ||
          std::holds_alternative<LissajousReferenceSpec>(reference) || std::holds_alternative<MinSnapReferenceSpec>(reference);
-}
-
-std::optional<std::string> name_problem(std::string_view name) {
-  const bool ok = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
-    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
-  });
-  if (!ok) return "must be non-empty, of a-z, 0-9, '-' and '_' (it names output files)";
-  if (name.size() > kMaxNameBytes)
-    return fmt::format("longer than {} characters (it is part of file names)", kMaxNameBytes);
-  return std::nullopt;
 }
 
 void validate(const Scenario& s) {

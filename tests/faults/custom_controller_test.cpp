@@ -138,6 +138,17 @@ TEST(CustomController, DuplicateNameIsRejected) {
   EXPECT_EQ(core::controller_info("dob").citation.substr(0, 4), "Dong");
 }
 
+// The name rules hold for every registration, in the tree or from a plugin: a controller's name
+// names cells and files (a-z, 0-9, '-', '_'), and a gain's is what -g NAME=VALUE can spell.
+TEST(CustomController, ANameAMatrixCannotSpellIsRejected) {
+  for (const char* bad : {"Test-PD", "test pd", "", "../up"}) {
+    const std::string why = testing_helpers::thrown_message<core::RegistrationError>(
+        [&] { core::register_controller({bad, "bad", "-"}, PdGains{}, make_pd); });
+    EXPECT_NE(why.find("the name must be non-empty, of a-z, 0-9, '-' and '_'"), std::string::npos) << bad << ": " << why;
+    EXPECT_FALSE(core::is_registered(bad)) << bad;
+  }
+}
+
 TEST(CustomController, GainsSetByNameAndValidated) {
   register_test_pd_once();
   core::GainSet g = core::default_gains("test-pd");

@@ -101,9 +101,9 @@ plugin_cli_test(factory_throws 2 "controller 'throws': its factory throws with t
                 --plugin ${plugins}/broken_factory.so ${holds} --out ${out}/factory_throws-never)
 # Names the rest of the tool cannot use or print are refused when the plugin loads (they loaded, and
 # broke list's lines, -g and the matrix's names).
-plugin_cli_test(bad_controller_name 2 "broken_name.so: controller 'Bad Name': the name must be non-empty, of a-z, 0-9"
+plugin_cli_test(bad_controller_name 2 "broken_name.so: register_controller: controller 'Bad Name': the name must be non-empty, of a-z, 0-9"
                 --plugin ${plugins}/broken_name.so ${holds} --out ${out}/bad_controller_name-never)
-plugin_cli_test(bad_gain_name 2 "broken_gain_name.so: controller 'odd-gain': gain 'k=1': a gain's name is non-empty printable ASCII"
+plugin_cli_test(bad_gain_name 2 "broken_gain_name.so: register_controller: controller 'odd-gain': gain 'k=1': a gain's name is non-empty printable ASCII"
                 --plugin ${plugins}/broken_gain_name.so ${holds} --out ${out}/bad_gain_name-never)
 plugin_cli_test(matrix_missing 2 "missing-plugin.yaml:2:[0-9]+: key 'plugins\\[0\\]'.*no such file" matrix run
                 ${plugins}/missing-plugin.yaml --catalog ${data}/matrix --out ${out}/matrix_missing-never)

@@ -1,5 +1,6 @@
 #include "quadfault/matrix/matrix_parser.hpp"
 
+#include "quadfault/core/names.hpp"
 #include "quadfault/matrix/cells.hpp"
 #include "quadfault/matrix/plugin_loader.hpp"
 #include "quadfault/matrix/build_info.hpp"
@@ -133,7 +134,7 @@ ControllerVariant read_controller(Context& ctx, const YAML::Node& node, const st
     map.text("base", v.base, Need::optional);
     gains = map.get("gains", Need::optional);
   }
-  if (const auto problem = faults::name_problem(v.name))
+  if (const auto problem = core::name_problem(v.name))
     ctx.fail(node.IsMap() ? node["name"] : node, node.IsMap() ? key + ".name" : key, *problem);
   if (std::find(registered.begin(), registered.end(), v.base) == registered.end())
     ctx.fail(node, key, fmt::format("unknown controller '{}' (known: {})", v.base, fmt::join(registered, ", ")));

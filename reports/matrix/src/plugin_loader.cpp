@@ -103,24 +103,6 @@ void probe_factories(const std::filesystem::path& file, const std::vector<std::s
       fail(file, "controller '" + name + "': its factory throws with the default gains: " + *problem);
 }
 
-/// A registered controller's name follows a matrix's rule for names (it names cells and output
-/// files); its gains' names are what `-g NAME=VALUE` and a YAML key can spell, and print on one line.
-void check_names(const std::filesystem::path& file, const std::vector<std::string>& names) {
-  for (const std::string& name : names) {
-    if (const auto problem = faults::name_problem(name))
-      fail(file, fmt::format("controller '{}': the name {}", core::shown(name), *problem));
-    for (const std::string& gain : core::default_gains(name).names()) {
-      const bool printable = !gain.empty() && std::all_of(gain.begin(), gain.end(), [](char c) {
-        return c > ' ' && c < '\x7f' && c != '=';
-      });
-      if (!printable)
-        fail(file, fmt::format("controller '{}': gain '{}': a gain's name is non-empty printable ASCII without spaces or '=' "
-                               "(-g NAME=VALUE sets it)",
-                               name, core::shown(gain)));
-    }
-  }
-}
-
 }  // namespace
 
 LoadedPlugin load_plugin(const std::filesystem::path& file) {
@@ -164,7 +146,6 @@ LoadedPlugin load_plugin(const std::filesystem::path& file) {
   for (const std::string& name : core::controller_names())
     if (!std::binary_search(before.begin(), before.end(), name)) plugin.controllers.push_back(name);
   if (plugin.controllers.empty()) fail(file, "registered no controller");
-  check_names(file, plugin.controllers);
   probe_factories(file, plugin.controllers);
   loaded().push_back(plugin);
   return plugin;

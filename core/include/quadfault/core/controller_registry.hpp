@@ -44,13 +44,16 @@ struct ControllerInfo {
 /// (InvalidParameter or std::invalid_argument) for gains or a vehicle it cannot work with.
 using ControllerFactory = std::function<ControllerPair(const GainSet& gains, const VehicleParams& nominal)>;
 
-/// Thrown by register_controller for an empty or already registered name, or a missing factory.
+/// Thrown by register_controller for a name that breaks the name rule (names.hpp: it names cells and
+/// files) or is already registered, a gain name -g cannot spell, a missing factory, or the gains of
+/// another controller.
 class RegistrationError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
 
-/// Registers a controller; defaults.controller() must be info.name. Throws RegistrationError.
+/// Registers a controller; defaults.controller() must be info.name. Throws RegistrationError, or
+/// InvalidParameter for defaults that break their own rules.
 void register_controller(ControllerInfo info, GainSet defaults, ControllerFactory factory);
 
 /// The typed form: Factory is callable as (const Gains&, const VehicleParams&) -> ControllerPair.

@@ -197,14 +197,6 @@ struct Scenario {
 /// True for the trajectory references (circle, figure8, lissajous, min_snap): judged by tracking:.
 [[nodiscard]] bool is_trajectory(const ReferenceSpec& reference) noexcept;
 
-/// The longest scenario (and matrix controller) name: names are parts of cell file names, which
-/// the file system limits to 255 bytes.
-inline constexpr std::size_t kMaxNameBytes = 64;
-
-/// Why name cannot name a scenario or a matrix controller (empty, a character outside a-z, 0-9,
-/// '-' and '_', longer than kMaxNameBytes), or nothing when it can.
-[[nodiscard]] std::optional<std::string> name_problem(std::string_view name);
-
 /// Checks every value and the rules between them; throws InvalidParameter whose key is the full dotted
 /// path ("faults[0].mass_kg").
 void validate(const Scenario& scenario);
