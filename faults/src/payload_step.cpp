@@ -2,6 +2,7 @@
 
 #include <limits>
 
+#include "quadfault/faults/detail/field_checks.hpp"
 #include "quadfault/faults/fields.hpp"
 #include "quadfault/faults/detail/vector_checks.hpp"
 
@@ -9,9 +10,7 @@ namespace quadfault::faults {
 
 void PayloadStepParams::validate(double duration_s) const {
   schedule.validate(duration_s);
-  require_finite("mass_kg", mass_kg);
-  if (!(mass_kg > 0.0 && mass_kg <= 5.0))
-    throw InvalidParameter("mass_kg", number_text(mass_kg), "must be in (0, 5] kg");
+  require_documented_fields(*this);
   require_norm_at_most("offset_B_m", offset_B_m, 1.0);
 }
 

@@ -3,15 +3,14 @@
 #include <limits>
 
 #include "quadfault/faults/detail/field_checks.hpp"
+#include "quadfault/faults/detail/rotor_selection.hpp"
 #include "quadfault/faults/fields.hpp"
 
 namespace quadfault::faults {
 
 void RotorDamageParams::validate(double duration_s) const {
   schedule.validate(duration_s);
-  if (rotor_index && (*rotor_index < 0 || *rotor_index > 3))
-    throw InvalidParameter("rotor_index", std::to_string(*rotor_index),
-                       "must be 0..3 (rotor order of eq 1); omit it to damage all four");
+  validate_rotor_index(rotor_index);
   require_documented_fields(*this);
 }
 
@@ -23,7 +22,7 @@ void RotorDamage::apply(const plant::PerturbationContext& ctx, std::mt19937_64& 
                         plant::VehicleCondition& condition) noexcept {
   if (!params_.schedule.active(ctx.t_s)) return;
   for (std::size_t i = 0; i < condition.rotor_efficiency.size(); ++i) {
-    if (params_.rotor_index && static_cast<std::size_t>(*params_.rotor_index) != i) continue;
+    if (!selects_rotor(params_.rotor_index, i)) continue;
     condition.rotor_efficiency[i] *= 1.0 - params_.loss_fraction;
     condition.rotor_imbalance_N[i] += params_.imbalance_N;
   }

@@ -68,7 +68,7 @@ TEST(ScenarioParameters, AValueThatBreaksARuleIsRejectedAndChangesNothing) {
     set_parameter(s, "faults[0].mass_kg", -0.1);
     FAIL() << "accepted";
   } catch (const ScenarioError& e) {
-    EXPECT_STREQ(e.what(), "sweep.yaml: key 'faults[0].mass_kg': value '-0.1': must be in (0, 5] kg");
+    EXPECT_STREQ(e.what(), "sweep.yaml: key 'faults[0].mass_kg': value '-0.1': must be in (0, 5]");
   }
   EXPECT_EQ(std::get<PayloadStepParams>(s.faults[0]).mass_kg, 0.2);
   EXPECT_THROW(set_parameter(s, "faults[0].onset_s", 11.0), ScenarioError);  // after duration_s

@@ -147,7 +147,7 @@ TEST(ScenarioParser, ErrorNamesFileLineColumnKeyValueAndReason) {
     FAIL() << "no error";
   } catch (const ScenarioError& e) {
     // Line 9 is the payload's flow mapping; its value "-0.1" starts at column 57.
-    EXPECT_STREQ(e.what(), "full.yaml:9:57: key 'faults[0].mass_kg': value '-0.1': must be in (0, 5] kg");
+    EXPECT_STREQ(e.what(), "full.yaml:9:57: key 'faults[0].mass_kg': value '-0.1': must be in (0, 5]");
     EXPECT_EQ(e.key(), "faults[0].mass_kg");
     EXPECT_EQ(e.value(), "-0.1");
   }

@@ -29,6 +29,13 @@ qp::FlightResult line_flight(const std::function<Vec3(double)>& offset, double d
 
 }  // namespace
 
+// A definition with neither function would be not_applicable on every flight, without a word; one
+// with both would be computed twice, from two different inputs.
+TEST(TrackingMetrics, EveryDefinitionIsOfTheFlightOrOfThePairNotBoth) {
+  for (const qr::TrackingColumn& c : qr::kTrackingColumns)
+    EXPECT_NE(c.definition->of_flight == nullptr, c.definition->of_pair == nullptr) << c.key;
+}
+
 TEST(TrackingMetrics, ConstantCrossTrackOffsetGivesItsNormEverywhere) {
   // d = (0, 0.03, 0.04): |d| = 0.05 at every sample, perpendicular to the path, so the path error
   // equals the tracking error; constant, so no vibration; inside a 0.1 m tube all the time.

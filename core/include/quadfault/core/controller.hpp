@@ -28,7 +28,8 @@ class AttitudeController {
   virtual ~AttitudeController() = default;
   [[nodiscard]] virtual std::string_view name() const noexcept = 0;
   virtual void reset() noexcept = 0;
-  /// One step of duration dt_s. Returns false, leaving out unchanged, on a non-finite input.
+  /// One step of duration dt_s. Returns false, leaving out and the internal state unchanged, when
+  /// an input is non-finite or dt_s is not positive.
   [[nodiscard]] virtual bool step(const AttitudeMeasurement& meas, const AttitudeCommand& cmd,
                                   double dt_s, RotorSpeedCommand& out) noexcept = 0;
 };

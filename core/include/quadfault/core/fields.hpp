@@ -21,7 +21,7 @@
 //   choice(key, int& index, std::span<const std::string_view> names, Need)   one of the names
 //   count(key, std::uint64_t&, Need)           a non-negative integer (the seed)
 //   optional_section(key, std::optional<T>&)   a nested mapping of a struct with visit()
-// Controller gains structs call number() and vector() only (gains_set.hpp).
+// Controller gains structs call number() and vector() only (gain_set.hpp).
 #include <limits>
 #include <string>
 #include <string_view>

@@ -25,7 +25,7 @@ struct PayloadStepParams {
   template <class V>
   void visit(V& v) {
     schedule.visit(v);
-    v.number("mass_kg", mass_kg, Need::required, {"kg", Range::any(), "payload mass, in (0, 5]"});
+    v.number("mass_kg", mass_kg, Need::required, {"kg", Range::left_open(0.0, 5.0), "payload mass"});
     v.vector("offset_B_m", offset_B_m, Need::optional, {"m", Range::closed(-1.0, 1.0), "payload centre of mass from the vehicle's, body frame (its length at most 1)"});
   }
 };

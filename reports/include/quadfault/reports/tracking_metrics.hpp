@@ -24,7 +24,8 @@ struct TrackingMetrics {
 #define QUADFAULT_TRACKING_MEMBER(key) Metric key;
   QUADFAULT_TRACKING_METRICS(QUADFAULT_TRACKING_MEMBER)
 #undef QUADFAULT_TRACKING_MEMBER
-  bool failed = false;             ///< diverged, controller failed, or left the safety tube
+  bool failed = false;             ///< the flight did not complete (diverged, crashed, controller failed),
+                                   ///< its trace holds a non-finite value, or it left the safety tube
   std::string failure;             ///< why ("diverged", "left the 1 m safety tube at t = 4.2 s")
 };
 
