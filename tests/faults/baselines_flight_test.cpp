@@ -24,8 +24,6 @@
 namespace quadfault::faults {
 namespace {
 
-constexpr const char* kBaselines[] = {"pid", "se3", "indi"};
-
 plant::FlightResult fly_named(const plant::FlightModel& config, std::string_view controller,
                               const core::GainSet& gains) {
   core::ControllerPair pair = core::make_controller(controller, gains, config.vehicle);
@@ -48,13 +46,15 @@ plant::FlightModel hover_config(plant::PlantKind plant, double duration_s) {
 }
 
 TEST(BaselineFlight, HoverTrimIsExactInBothPlants) {
-  // At the set-point each law commands exactly m g with no torque (hand-derived in
-  // tests/core/baseline_laws_test.cpp), the allocation turns m g / 4 into the hover speed through
-  // the inverse of eq 34, so the vehicle must stay put. Measured: |dpos| <= 3e-13 m in both plants.
+  // At the set-point every registered law commands exactly m g with no torque (hand-derived for
+  // the baselines in tests/core/baseline_laws_test.cpp, for dob and bs in tests/core/), the
+  // allocation turns m g / 4 into the hover speed through the inverse of eq 34, so the vehicle
+  // must stay put. Measured: |dpos| = 0 and the rotor speeds exactly the hover speed, for each of
+  // the six laws in both plants.
   const double hover_rpm = core::RotorCurve{}.speed_for_thrust_rpm(0.25 * 0.547 * 9.81);
   for (const plant::PlantKind kind : {plant::PlantKind::bullet, plant::PlantKind::reference})
-    for (const char* name : kBaselines) {
-      SCOPED_TRACE(std::string(name) + " " + std::string(plant::to_string(kind)));
+    for (const std::string& name : core::controller_names()) {
+      SCOPED_TRACE(name + " " + std::string(plant::to_string(kind)));
       const plant::FlightModel config = hover_config(kind, 5.0);
       const plant::FlightResult r = fly_named(config, name);
       ASSERT_EQ(r.outcome, plant::FlightOutcome::completed) << r.message;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -163,13 +164,13 @@ core::Vec3 held_attitude(const std::string& controller, const FaultSpec& fault) 
 }
 
 TEST(AttitudeEstimateBias, AnAttitudeHoldLawTiltsTheTrueVehicleByMinusTheError) {
-  // Every law drives the attitude it reads to its command: Exp([e]x) R_true = I, so R_true =
-  // Exp(-[e]x) = Rx(-0.05): roll -0.05 rad, pitch and yaw 0. No torque acts at equilibrium (drag
-  // acts at the centre of mass), so it is exact; 7.5 s after onset the transients are gone to
-  // 1e-6 rad (measured below 1e-9 for dob and se3, 4e-8 for pid, whose rate integral is the
-  // slowest: 2.9e-5 rad still 2.5 s after onset).
+  // Every registered law drives the attitude it reads to its command: Exp([e]x) R_true = I, so
+  // R_true = Exp(-[e]x) = Rx(-0.05): roll -0.05 rad, pitch and yaw 0. No torque acts at
+  // equilibrium (drag acts at the centre of mass), so it is exact; 7.5 s after onset the
+  // transients are gone to 1e-6 rad (measured below 1e-9 for every law but pid, 8.4e-8 for pid,
+  // whose rate integral is the slowest: 2.9e-5 rad still 2.5 s after onset).
   const FaultSpec fault = AttitudeEstimateBiasParams{Schedule{0.5, std::nullopt}, core::Vec3(0.05, 0.0, 0.0)};
-  for (const std::string controller : {"dob", "se3", "pid"}) {
+  for (const std::string& controller : core::controller_names()) {
     const core::Vec3 q = held_attitude(controller, fault);
     std::printf("%s: held attitude (%.9f, %.9f, %.9f) rad\n", controller.c_str(), q.x(), q.y(), q.z());
     EXPECT_NEAR(q.x(), -0.05, 1e-6) << controller;
@@ -232,20 +233,26 @@ AgainstFaultFree against_fault_free(const std::string& study, const std::string&
 }
 
 TEST(OnboardFailure, AccelerometerAndTelemetryFaultsReachOnlyTheLawsThatReadThem) {
-  // The failures catalog's expectation for accel-bias and telemetry-dropout: dob and bs read the
-  // Euler angles and rates, pid and se3 the quaternion and gyro, none the specific force or the
-  // rotor telemetry, so their flights are the fault-free flight's, sample for sample. indi reads
-  // the telemetry (its increments start from the reported speeds, eq 8-11): its rotor speeds
-  // through the dropout differ by hundreds of RPM (measured 848).
+  // The failures catalog's expectation for accel-bias and telemetry-dropout (and README's): dob
+  // and bs read the Euler angles and rates, pid and se3 the quaternion and gyro, no registered law
+  // the specific force, and only indi the rotor telemetry (its increments start from the reported
+  // speeds, eq 8-11). A law's flight under a fault of a sensor it does not read is the fault-free
+  // flight, sample for sample; indi's rotor speeds through the dropout differ by hundreds of RPM
+  // (measured 848). A new law that reads one of them is named here, and in those READMEs.
+  const std::map<std::string, std::string> reads_the_faulted_sensor = {{"telemetry-dropout-step", "indi"}};
   for (const std::string study : {"accel-bias-step", "telemetry-dropout-step"})
-    for (const std::string controller : {"dob", "bs", "pid", "se3"}) {
+    for (const std::string& controller : core::controller_names()) {
       const AgainstFaultFree d = against_fault_free(study, controller);
-      EXPECT_TRUE(d.same_positions) << study << " " << controller;
-      EXPECT_EQ(d.max_rotor_rpm, 0.0) << study << " " << controller;
+      const auto reader = reads_the_faulted_sensor.find(study);
+      if (reader != reads_the_faulted_sensor.end() && reader->second == controller) {
+        std::printf("%s through %s: rotor speeds differ by up to %.3f RPM\n", controller.c_str(), study.c_str(),
+                    d.max_rotor_rpm);
+        EXPECT_GT(d.max_rotor_rpm, 100.0) << study << " " << controller;
+      } else {
+        EXPECT_TRUE(d.same_positions) << study << " " << controller << " reads the faulted sensor";
+        EXPECT_EQ(d.max_rotor_rpm, 0.0) << study << " " << controller << " reads the faulted sensor";
+      }
     }
-  const AgainstFaultFree indi = against_fault_free("telemetry-dropout-step", "indi");
-  std::printf("indi through the telemetry dropout: rotor speeds differ by up to %.3f RPM\n", indi.max_rotor_rpm);
-  EXPECT_GT(indi.max_rotor_rpm, 100.0);
 }
 
 TEST(OnboardFailureParams, RejectOutOfRangeValues) {
