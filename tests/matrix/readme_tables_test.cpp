@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "quadfault/core/controller_registry.hpp"
 #include "quadfault/matrix/aggregate.hpp"
 #include "quadfault/matrix/cell_runner.hpp"
 #include "quadfault/matrix/cells.hpp"
@@ -55,6 +56,21 @@ std::vector<CellResult> fly(const MatrixSpec& spec, const std::vector<Cell>& cel
   std::vector<CellResult> results(cells.size());
   reports::parallel_for(cells.size(), 0, [&](std::size_t i) { results[i] = run_cell(cells[i], spec.digest).result; });
   return results;
+}
+
+// The CI matrices compare every law (.ci/run flies them and gates on them): a registered law that
+// one of them leaves out would be missing from every table, ranking and gate without a word. A new
+// law goes into their controllers: lines, and then into the README tables these tests compare.
+TEST(ReadmeTables, TheCiMatricesFlyEveryRegisteredLaw) {
+  for (const char* file : {"paper.yaml", "baselines.yaml", "robustness.yaml", "tracking.yaml", "failures.yaml",
+                           "failures-bullet.yaml"}) {
+    const MatrixSpec spec = matrix_file(file);
+    std::set<std::string> flown;
+    for (const ControllerVariant& c : spec.controllers) flown.insert(c.base);
+    for (const std::string& law : core::controller_names())
+      EXPECT_TRUE(flown.contains(law)) << "reports/matrices/" << file << " does not fly the registered law '" << law
+                                       << "': add it to its controllers: line";
+  }
 }
 
 /// How the README prints a percentage.
