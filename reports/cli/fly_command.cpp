@@ -22,6 +22,7 @@
 #include "quadfault/matrix/flight_judge.hpp"
 #include "quadfault/plant/trace_csv.hpp"
 #include "quadfault/reports/atomic_file.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
 
 namespace quadfault::cli {
 
@@ -53,9 +54,7 @@ plant::FlightModel builtin_step() {
 std::string metrics_summary(const faults::Scenario& scenario, const plant::FlightResult& result,
                             const plant::FlightResult* fault_free) {
   const matrix::Judgement j = matrix::judge(scenario, result, fault_free);
-  const auto value = [](const reports::Metric& m, std::string_view unit) {
-    return m.ok() ? fmt::format("{:.4f}{}", *m.value(), unit) : std::string(reports::to_string(m.status()));
-  };
+  const auto value = [](const reports::Metric& m, std::string_view unit) { return reports::metric_text(m, 4, unit); };
   std::string line;
   if (!faults::is_trajectory(scenario.reference))
     line += fmt::format("; SSE {} of the step, RMSE on {} {}", value(j.step.sse_abs_pct, " %"),
@@ -63,9 +62,9 @@ std::string metrics_summary(const faults::Scenario& scenario, const plant::Fligh
                         scenario.metric.quantity() == faults::MeasuredQuantity::velocity ? value(j.step.rmse_mps, " m/s") : value(j.step.rmse_m, " m"));
   if (j.tracking) line += "; " + reports::tracking_summary_line(*j.tracking, faults::resolve_tracking(scenario));
   if (j.tracking && fault_free)
-    line += fmt::format("; fault-induced: RMSE 3D {} m, SSE {}, peak deviation from the fault-free path {} m",
-                        value(j.tracking->fault_delta_rmse_3d_m, ""), value(j.tracking->fault_delta_sse_abs_pct, " %"),
-                        value(j.tracking->fault_peak_deviation_m, ""));
+    line += fmt::format("; fault-induced: RMSE 3D {}, SSE {}, peak deviation from the fault-free path {}",
+                        value(j.tracking->fault_delta_rmse_3d_m, " m"), value(j.tracking->fault_delta_sse_abs_pct, " %"),
+                        value(j.tracking->fault_peak_deviation_m, " m"));
   return line;
 }
 
@@ -114,13 +113,19 @@ int fly(const FlyOptions& opt) {
   std::ostringstream csv;
   plant::write_trace_csv(csv, result);
   reports::write_file_atomically(opt.out, csv.str());
-  std::cout << fmt::format("{}: {} at t = {:.3f} s{}", opt.controller, plant::to_string(result.outcome),
-                           result.end_time_s, result.message.empty() ? "" : " (" + result.message + ")");
+  // A message that starts with the outcome and its time (a crash's) is the outcome line itself.
+  const std::string outcome = fmt::format("{} at t = ", plant::to_string(result.outcome));
+  if (result.message.starts_with(outcome))
+    std::cout << fmt::format("{}: {}", opt.controller, result.message);
+  else
+    std::cout << fmt::format("{}: {} at t = {:.3f} s{}", opt.controller, plant::to_string(result.outcome),
+                             result.end_time_s, result.message.empty() ? "" : " (" + result.message + ")");
   if (!result.trace.empty()) {
     // The trace records every --decimation steps: its last sample may come before the flight's end.
     const plant::TraceSample& last = result.trace.back();
     const std::string when = last.t_s == result.end_time_s ? "final position" : fmt::format("position at the last sample (t = {:.3f} s)", last.t_s);
-    std::cout << fmt::format("; {} ({:.4f}, {:.4f}, {:.4f}) m", when, last.pos_W_m.x(), last.pos_W_m.y(), last.pos_W_m.z());
+    std::cout << fmt::format("; {} ({}, {}, {}) m", when, reports::format_fixed(last.pos_W_m.x(), 4),
+                             reports::format_fixed(last.pos_W_m.y(), 4), reports::format_fixed(last.pos_W_m.z(), 4));
   }
   std::cout << fmt::format("; {} samples -> {}", result.trace.size(), opt.out);
   if (scenario) std::cout << metrics_summary(*scenario, result, fault_free ? &*fault_free : nullptr);

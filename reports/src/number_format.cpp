@@ -13,6 +13,11 @@ std::string format_fixed(double value, int decimals) {
   return text;
 }
 
+std::string metric_text(const Metric& metric, int decimals, std::string_view unit) {
+  if (!metric.ok()) return std::string(to_string(metric.status()));
+  return format_fixed(*metric.value(), decimals) + std::string(unit);
+}
+
 double round_for_machines(double value) {
   if (!std::isfinite(value)) return value;
   const std::string text = format_fixed(value, kMachineDecimals);

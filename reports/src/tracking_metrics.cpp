@@ -1,4 +1,5 @@
 #include "quadfault/reports/tracking_metrics.hpp"
+#include "quadfault/reports/detail/number_format.hpp"
 
 #include <fmt/format.h>
 
@@ -60,13 +61,12 @@ const TrackingColumn* tracking_column(std::string_view key) noexcept {
 }
 
 std::string tracking_summary_line(const TrackingMetrics& m, const faults::TrackingSpec& spec) {
-  const auto v = [](const Metric& x, int decimals) {
-    return x.ok() ? fmt::format("{:.{}f}", *x.value(), decimals) : std::string(to_string(x.status()));
-  };
-  return fmt::format("RMSE 3D {} m (x {}, y {}, z {}), max path error {} m, {} % in the {} m tube, vibration {} m, {}",
-                     v(m.rmse_3d_m, 4), v(m.rmse_x_m, 4), v(m.rmse_y_m, 4), v(m.rmse_z_m, 4), v(m.max_path_error_m, 4),
-                     m.time_in_tube_fraction.ok() ? fmt::format("{:.1f}", 100.0 * *m.time_in_tube_fraction.value()) : "n/a",
-                     spec.tube_radius_m, v(m.vibration_3d_m, 4), m.failed ? "FAILED: " + m.failure : "ok");
+  const Metric& in_tube = m.time_in_tube_fraction;
+  const Metric in_tube_pct = in_tube.ok() ? Metric::of(100.0 * *in_tube.value()) : in_tube;
+  return fmt::format("RMSE 3D {} (x {}, y {}, z {}), max path error {}, time in the {} m tube {}, vibration {}, {}",
+                     metric_text(m.rmse_3d_m, 4, " m"), metric_text(m.rmse_x_m, 4, ""), metric_text(m.rmse_y_m, 4, ""),
+                     metric_text(m.rmse_z_m, 4, ""), metric_text(m.max_path_error_m, 4, " m"), spec.tube_radius_m,
+                     metric_text(in_tube_pct, 1, " %"), metric_text(m.vibration_3d_m, 4, " m"), m.failed ? "FAILED: " + m.failure : "ok");
 }
 
 }  // namespace quadfault::reports

@@ -125,6 +125,13 @@ quadfault_cli_test(gain_pair_any_order 0 "dob: completed" fly --plant reference 
                    -o ${out}/gain_pair_any_order.csv)
 quadfault_cli_test(gain_pair_broken 2 "--gain min_thrust_N=25: dob\\.max_thrust_N = 22: must be > min_thrust_N \\(25\\)"
                    fly --plant reference -g min_thrust_N=25 -o ${out}/gain_pair_broken-never)
+# The summary line of a crashed, paired flight: the crash said once, and a metric without a value
+# is its status word alone, with no unit after it (it was "crashed at t = 0.723 s (crashed at t =
+# 0.723 s: ...)" and "RMSE 3D flight_aborted m", "n/a % in the 0.1 m tube").
+quadfault_cli_test(fly_crash_summary 0
+                   "dob: crashed at t = 0\\.723 s: hit the ground at [0-9.]+ m/s [^;]*; .*SSE flight_aborted of the step, RMSE on z flight_aborted; RMSE 3D flight_aborted \\(x flight_aborted, y flight_aborted, z flight_aborted\\), max path error flight_aborted, time in the 0\\.1 m tube flight_aborted, vibration flight_aborted, FAILED: crashed; fault-induced: RMSE 3D flight_aborted, SSE flight_aborted, peak deviation from the fault-free path flight_aborted\n"
+                   fly ${PROJECT_SOURCE_DIR}/faults/catalog/fig7a.yaml --plant reference --paired -g max_thrust_N=3
+                   -o ${out}/fly_crash_summary.csv)
 
 # Issue 11: bad input and dangerous output paths are exit 2 with a located message, before anything
 # is written; values are never reinterpreted.

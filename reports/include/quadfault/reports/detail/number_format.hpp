@@ -3,6 +3,9 @@
 // the same bytes.
 // Internal (detail/): the report's and the matrix's tables.
 #include <string>
+#include <string_view>
+
+#include "quadfault/reports/metrics.hpp"
 
 namespace quadfault::reports {
 
@@ -10,6 +13,10 @@ namespace quadfault::reports {
 /// never carries a minus sign ("-0.00" is written "0.00"). Non-finite values give "nan", "inf",
 /// "-inf".
 [[nodiscard]] std::string format_fixed(double value, int decimals);
+
+/// A metric in a line of text: its value by format_fixed and its unit ("0.0123 m"; unit "" for
+/// none, " %" spaced as wanted), or its status word alone when it holds no value ("never_settled").
+[[nodiscard]] std::string metric_text(const Metric& metric, int decimals, std::string_view unit);
 
 /// Decimals of the machine formats (CSV and JSON): 6, enough for microseconds and micrometres.
 inline constexpr int kMachineDecimals = 6;
