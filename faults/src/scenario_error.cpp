@@ -9,6 +9,8 @@ std::string format(const std::string& file, const std::optional<SourcePosition>&
                    const std::string& key, const std::string& value, const std::string& reason) {
   const std::string where =
       position ? fmt::format("{}:{}:{}", file, position->line, position->column) : file;
+  // An error of the whole file (it cannot be read, its YAML is broken) has no key and no value.
+  if (key.empty() && value.empty()) return fmt::format("{}: {}", shown(where), shown(reason, 4 * kMaxShownBytes));
   return fmt::format("{}: key '{}': value '{}': {}", shown(where), shown(key), shown(value),
                      shown(reason, 4 * kMaxShownBytes));
 }

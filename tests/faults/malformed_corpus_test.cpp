@@ -45,8 +45,9 @@ void expect_rejected_as_stated(const std::filesystem::path& file) {
     EXPECT_EQ(e.position()->line, expected.line) << e.what();
     EXPECT_EQ(e.position()->column, expected.column) << e.what();
     EXPECT_EQ(e.key(), expected.key) << e.what();
-    const std::string prefix = file.string() + ":" + std::to_string(expected.line) + ":" +
-                               std::to_string(expected.column) + ": key '" + expected.key + "': value '";
+    // An error of the whole file (no key: empty, broken YAML) is "file:line:column: reason".
+    const std::string prefix = file.string() + ":" + std::to_string(expected.line) + ":" + std::to_string(expected.column) +
+                               (expected.key.empty() ? ": " : ": key '" + expected.key + "': value '");
     EXPECT_EQ(std::string(e.what()).rfind(prefix, 0), 0u) << e.what();
   }
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The one error a bad scenario raises: what() is "file:line:column: key 'K': value 'V': reason"
-// (line and column 1-based; "file: key ..." when there is no position, e.g. a sweep's set_parameter).
+// (line and column 1-based; "file: key ..." when there is no position, e.g. a sweep's set_parameter;
+// "file: reason" for an error of the whole file, which has no key: it cannot be read, its YAML is broken).
 #include <optional>
 #include <stdexcept>
 #include <string>
