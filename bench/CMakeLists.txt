@@ -46,17 +46,19 @@ if(TARGET quadfault::faults)
   endif()
 endif()
 
+# What bench_table and bench_compare share (tool_io.hpp): exit codes, checked JSON fields, --out.
+add_library(quadfault_bench_tool_io STATIC tool_io.cpp)
+target_link_libraries(quadfault_bench_tool_io PUBLIC nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE quadfault::warnings)
 # The Markdown table of medians against the targets (run.sh calls it).
 add_executable(bench_table bench_table.cpp)
-target_link_libraries(bench_table PRIVATE nlohmann_json::nlohmann_json CLI11::CLI11 quadfault::warnings)
+target_link_libraries(bench_table PRIVATE quadfault_bench_tool_io quadfault::warnings)
 # The U-test comparison of two runs (run.sh --compare BASELINE_DIR); its statistics in a library of
 # their own for tests/bench.
 add_library(quadfault_bench_stats STATIC mann_whitney.cpp)
 target_include_directories(quadfault_bench_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quadfault_bench_stats PRIVATE quadfault::warnings)
 add_executable(bench_compare bench_compare.cpp)
-target_link_libraries(bench_compare PRIVATE quadfault_bench_stats nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt
-                      quadfault::warnings)
+target_link_libraries(bench_compare PRIVATE quadfault_bench_stats quadfault_bench_tool_io fmt::fmt quadfault::warnings)
 
 # CI smoke: each benchmark runs once, briefly (a check that it builds and runs, not a measurement).
 if(QUADFAULT_BUILD_TESTS)

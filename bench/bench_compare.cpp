@@ -29,17 +29,18 @@
 #include <nlohmann/json.hpp>
 
 #include "mann_whitney.hpp"
+#include "tool_io.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-using quadfault::bench::mann_whitney_p;
-using quadfault::bench::median;
+using namespace quadfault::bench;
 
 /// Per-repetition times (ns) of every benchmark in the run's JSON files, in file order of names.
 struct Run {
   std::map<std::string, std::vector<double>> times;
+  std::map<std::string, fs::path> file_of;  ///< the file each benchmark's repetitions came from
   std::vector<std::string> order;
   std::vector<fs::path> files;  ///< the JSON files read
 };
@@ -48,81 +49,57 @@ struct Run {
 /// and std::regex_search recurses once per character (30,000 overflowed the stack).
 constexpr std::size_t kMaxNameBytes = 1000;
 
-double unit_ns(const std::string& unit) {
-  if (unit == "ns") return 1.0;
-  if (unit == "us") return 1e3;
-  if (unit == "ms") return 1e6;
-  if (unit == "s") return 1e9;
-  throw std::runtime_error("field 'time_unit' is not ns, us, ms or s: \"" + unit + "\"");
-}
-
-/// b[key], which must be there and be of the JSON type `is` tests; else an error naming the field
-/// and its value.
-const nlohmann::json& field(const nlohmann::json& b, const char* key, bool (nlohmann::json::*is)() const noexcept,
-                            const char* type) {
-  const auto it = b.find(key);
-  if (it == b.end()) throw std::runtime_error(std::string("field '") + key + "' is missing");
-  if (!((*it).*is)()) throw std::runtime_error(std::string("field '") + key + "' is not " + type + ": " + it->dump());
-  return *it;
-}
-
 /// Appends one Google Benchmark JSON file's repetitions to run; a malformed file or entry is an error
 /// naming the file, the entry and the field (nlohmann's message says which and, for a syntax error,
-/// the line and column).
+/// the line and column). A name already read from another file of the run is refused: pooling two
+/// files' repetitions would compare neither.
 void read_file(const fs::path& file, Run& run) {
-  std::error_code ec;
-  if (!fs::is_regular_file(fs::status(file, ec)))  // a FIFO would block the read, a folder fail it
-    throw std::runtime_error(file.string() + ": is not a regular file");
   run.files.push_back(file);
-  std::ifstream in(file);
-  nlohmann::json doc;
-  try {
-    doc = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error(file.string() + ": not JSON: " + e.what());
-  }
-  if (!doc.contains("benchmarks") || !doc["benchmarks"].is_array())
-    throw std::runtime_error(file.string() + ": no \"benchmarks\" array (Google Benchmark's JSON output?)");
-  const nlohmann::json& benchmarks = doc["benchmarks"];
+  const nlohmann::json doc = read_json_file(file);
+  const nlohmann::json& benchmarks = benchmarks_of(doc, file);
+  std::size_t repetitions = 0, aggregates = 0;
   for (std::size_t index = 0; index < benchmarks.size(); ++index) {
     const nlohmann::json& b = benchmarks[index];
-    if (!b.is_object()) throw std::runtime_error(file.string() + ": benchmarks[" + std::to_string(index) + "] is not an object");
+    if (!b.is_object()) throw BadInput(file.string() + ": benchmarks[" + std::to_string(index) + "] is not an object");
     try {
-      const std::string run_type =
-          b.contains("run_type") ? field(b, "run_type", &nlohmann::json::is_string, "a string").get<std::string>() : "iteration";
-      const bool errored = b.contains("error_occurred") &&
-                           field(b, "error_occurred", &nlohmann::json::is_boolean, "true or false").get<bool>();
+      const auto run_type = field_or<std::string>(b, "run_type", &nlohmann::json::is_string, "a string", "iteration");
+      const bool errored = field_or(b, "error_occurred", &nlohmann::json::is_boolean, "true or false", false);
+      aggregates += run_type == "aggregate";
       if (run_type != "iteration" || errored) continue;  // aggregates and failed runs are not repetitions
       const std::string name = field(b, "run_name", &nlohmann::json::is_string, "a string").get<std::string>();
       if (name.size() > kMaxNameBytes)
-        throw std::runtime_error(fmt::format("field 'run_name' is {} bytes long, longer than a benchmark name (at most {})",
-                                             name.size(), kMaxNameBytes));
+        throw BadInput(fmt::format("field 'run_name' is {} bytes long, longer than a benchmark name (at most {})",
+                                   name.size(), kMaxNameBytes));
       // The matrix benchmarks' work runs on worker threads: their wall time is the cost.
-      const char* time_key = name.find("workers:") != std::string::npos ? "real_time" : "cpu_time";
-      const double time = field(b, time_key, &nlohmann::json::is_number, "a number").get<double>();
-      if (!(std::isfinite(time) && time > 0.0))
-        throw std::runtime_error(std::string("field '") + time_key + "' is not a positive time: " + b[time_key].dump());
-      const double t =
-          time * unit_ns(b.contains("time_unit") ? field(b, "time_unit", &nlohmann::json::is_string, "a string").get<std::string>() : "ns");
-      if (!std::isfinite(t))
-        throw std::runtime_error(std::string("field '") + time_key + "' overflows in nanoseconds: " + b[time_key].dump());
+      const double t = positive_time_ns(b, name.find("workers:") != std::string::npos ? "real_time" : "cpu_time");
       auto [it, fresh] = run.times.try_emplace(name);
       if (fresh) run.order.push_back(name);
+      const fs::path& first_file = run.file_of.try_emplace(name, file).first->second;
+      if (first_file != file)
+        throw BadInput(fmt::format("benchmark '{}' is also in {}: one run's files must not share a name (their "
+                                   "repetitions would be pooled)",
+                                   name, first_file.string()));
       it->second.push_back(t);
+      ++repetitions;
     } catch (const std::exception& e) {
-      throw std::runtime_error(file.string() + ": benchmarks[" + std::to_string(index) + "]: " + e.what());
+      throw BadInput(file.string() + ": benchmarks[" + std::to_string(index) + "]: " + e.what());
     }
   }
+  if (repetitions == 0 && aggregates > 0)
+    throw BadInput(file.string() + ": no per-repetition entries, only aggregates (run with --benchmark_repetitions "
+                                   "and without --benchmark_report_aggregates_only)");
 }
 
 Run read_run(const fs::path& dir_arg) {
   const fs::path dir = fs::exists(dir_arg / "bench") ? dir_arg / "bench" : dir_arg;
   Run run;
   std::vector<fs::path> files;
-  for (const auto& entry : fs::directory_iterator(dir))
-    if (entry.path().extension() == ".json" && entry.path().stem().string().ends_with("_bench")) files.push_back(entry.path());
+  std::error_code ec;
+  for (auto entry = fs::directory_iterator(dir, ec); !ec && entry != fs::directory_iterator(); entry.increment(ec))
+    if (entry->path().extension() == ".json" && entry->path().stem().string().ends_with("_bench")) files.push_back(entry->path());
+  if (ec) throw BadInput(dir.string() + ": cannot be listed: " + ec.message());
   std::sort(files.begin(), files.end());
-  if (files.empty()) throw std::runtime_error(dir.string() + ": no *_bench.json (a bench/run.sh output folder?)");
+  if (files.empty()) throw BadInput(dir.string() + ": no *_bench.json (a bench/run.sh output folder?)");
   for (const fs::path& file : files) read_file(file, run);
   return run;
 }
@@ -181,7 +158,7 @@ std::string compare(const Run& old_run, const Run& new_run, const std::string& b
     md += fmt::format("| {} | {:.4g} ns | {:.4g} ns | {:+.1f} % | {} vs {} | {:.4f} | {} | {} |\n", name, ma, mb,
                       100.0 * change, a.size(), b.size(), p, verdict, against);
   }
-  if (compared == 0) throw std::runtime_error("no benchmark is in both runs: nothing to compare");
+  if (compared == 0) throw BadInput("no benchmark is in both runs: nothing to compare");
   std::vector<std::string> only_old, only_new;
   for (const std::string& name : old_run.order)
     if (!new_run.times.contains(name)) only_old.push_back(name);
@@ -207,55 +184,34 @@ int main(int argc, char** argv) {
                  "Benchmarks of code outside quadfault (ECMAScript regex on the name): their change is the machine's")
       ->capture_default_str();
   const CLI::Option* out_option = app.add_option("--out", out_path, "Also write the Markdown table here");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;  // --help is 0; a bad argument is bad input: 2
-  }
+  if (const std::optional<int> exit_code = parse_command_line(app, argc, argv)) return *exit_code;
   const bool out_path_given = out_option->count() > 0;
   if (!(alpha > 0.0 && alpha < 1.0)) {
     std::cerr << "bench_compare: --alpha " << alpha << " must be in (0, 1)\n";
-    return 2;
+    return kExitBadInput;
   }
   try {
     std::regex check(reference_pattern);
   } catch (const std::regex_error& e) {
     std::cerr << "bench_compare: --reference '" << reference_pattern << "' is not a regular expression: " << e.what() << "\n";
-    return 2;
+    return kExitBadInput;
   }
   try {
     const Run old_run = read_run(baseline_dir), new_run = read_run(current_dir);
-    if (out_path_given && out_path.empty()) throw std::runtime_error("--out: empty path");
-    for (const Run* run : {&old_run, &new_run})
-      for (const fs::path& input : run->files) {
-        std::error_code ec;
-        if (!out_path.empty() && fs::equivalent(out_path, input, ec))
-          throw std::runtime_error("--out " + out_path + ": is the input " + input.string() + "; refusing to overwrite an input");
-      }
-    const std::string md = compare(old_run, new_run, baseline_dir, alpha, reference_pattern);
-    if (!out_path.empty()) {
-      // Written beside and renamed into place: a failed write leaves no file.
-      const fs::path partial = out_path + ".partial";
-      std::ofstream out(partial);
-      out << md;
-      out.close();
-      if (!out) {
-        std::error_code ignored;
-        fs::remove(partial, ignored);
-        throw std::runtime_error(out_path + ": cannot be written");
-      }
-      std::error_code renamed;
-      fs::rename(partial, out_path, renamed);
-      if (renamed) {
-        std::error_code ignored;
-        fs::remove(partial, ignored);
-        throw std::runtime_error(out_path + ": cannot be written (" + renamed.message() + ")");
-      }
+    if (out_path_given) {
+      std::vector<fs::path> inputs = old_run.files;
+      inputs.insert(inputs.end(), new_run.files.begin(), new_run.files.end());
+      check_out_path(out_path, inputs);
     }
+    const std::string md = compare(old_run, new_run, baseline_dir, alpha, reference_pattern);
+    if (out_path_given) write_out(out_path, md);
     std::cout << md;
-  } catch (const std::exception& e) {
+  } catch (const BadInput& e) {
     std::cerr << "bench_compare: " << e.what() << "\n";
-    return 2;
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "bench_compare: internal error: " << e.what() << "\n";
+    return kExitInternalError;
   }
   return 0;
 }

@@ -9,9 +9,12 @@
 // unit: ns, us, ms, s) or "counter:NAME" (divided by 1024 for the unit KiB); with "over" it is the
 // ratio of that value to the same value of another benchmark. ratio = value / bound; pass when the
 // value is on the right side of the bound. A benchmark missing from the JSON gives "not measured".
+// Bad input (a malformed file, entry or field, named; a time that is not a positive number; an --out
+// that is one of the inputs) is exit 2, nothing written; an internal error exit 3.
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <optional>
@@ -23,9 +26,12 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "tool_io.hpp"
+
 namespace {
 
 using nlohmann::json;
+using namespace quadfault::bench;
 
 /// The median values of one benchmark, all times in ns.
 struct Measured {
@@ -35,14 +41,6 @@ struct Measured {
   long threads = 1;
 };
 
-double time_unit_ns(const std::string& unit) {
-  if (unit == "ns") return 1.0;
-  if (unit == "us") return 1e3;
-  if (unit == "ms") return 1e6;
-  if (unit == "s") return 1e9;
-  throw std::runtime_error("unknown time_unit '" + unit + "'");
-}
-
 bool is_counter_key(const std::string& key) {
   static const std::vector<std::string> kFixed = {
       "name", "family_index", "per_family_instance_index", "run_name", "run_type", "repetitions",
@@ -51,12 +49,11 @@ bool is_counter_key(const std::string& key) {
   return std::find(kFixed.begin(), kFixed.end(), key) == kFixed.end();
 }
 
-/// One run's values, times in ns.
+/// One run's values, times in ns; a time that is not a positive number is an error naming the field.
 std::map<std::string, double> run_values(const json& run) {
   std::map<std::string, double> v;
-  const double scale = time_unit_ns(run.value("time_unit", std::string("ns")));
-  v["real_time"] = run.at("real_time").get<double>() * scale;
-  v["cpu_time"] = run.at("cpu_time").get<double>() * scale;
+  v["real_time"] = positive_time_ns(run, "real_time");
+  v["cpu_time"] = positive_time_ns(run, "cpu_time");
   for (const auto& [key, value] : run.items())
     if (is_counter_key(key) && value.is_number()) v["counter:" + key] = value.get<double>();
   return v;
@@ -74,37 +71,67 @@ struct Collected {
   std::vector<json> contexts;
 };
 
-void collect(const std::string& path, Collected& out) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::exception& e) {
-    throw std::runtime_error(path + ": " + e.what());
+/// The context fields context_text reads, checked: of the wrong type they are an error naming them.
+void check_context(const json& ctx) {
+  for (const char* key : {"host_name", "date", "library_build_type"})
+    if (ctx.contains(key)) field(ctx, key, &json::is_string, "a string");
+  for (const char* key : {"num_cpus", "mhz_per_cpu"})
+    if (ctx.contains(key)) field(ctx, key, &json::is_number, "a number");
+  if (ctx.contains("load_avg")) {
+    const json& load = field(ctx, "load_avg", &json::is_array, "an array");
+    if (!load.empty() && !load[0].is_number()) throw BadInput("field 'load_avg' is not an array of numbers: " + load.dump());
   }
-  out.contexts.push_back(doc.value("context", json::object()));
+}
+
+/// One entry of the file into out (its medians, or its repetitions into iterations).
+void collect_entry(const json& run, Collected& out, std::map<std::string, std::vector<std::map<std::string, double>>>& iterations,
+                   std::map<std::string, json>& medians, std::map<std::string, json>& cvs) {
+  if (!run.is_object()) throw BadInput("is not an object");
+  if (field_or(run, "error_occurred", &json::is_boolean, "true or false", false)) return;
+  const std::string name = run.contains("run_name") ? field(run, "run_name", &json::is_string, "a string").get<std::string>()
+                                                    : field(run, "name", &json::is_string, "a string").get<std::string>();
+  if (std::find(out.order.begin(), out.order.end(), name) == out.order.end()) out.order.push_back(name);
+  Measured& m = out.benchmarks[name];
+  m.threads = field_or(run, "threads", &json::is_number_integer, "an integer", 1L);
+  m.repetitions = field_or(run, "repetitions", &json::is_number_integer, "an integer", 1L);
+  const auto type = field_or<std::string>(run, "run_type", &json::is_string, "a string", "iteration");
+  if (type == "aggregate") {
+    const auto agg = field_or<std::string>(run, "aggregate_name", &json::is_string, "a string", "");
+    if (agg == "median") medians[name] = run;
+    // A cv aggregate stores the ratio stddev / mean in real_time (aggregate_unit "percentage").
+    if (agg == "cv") cvs[name] = field(run, "real_time", &json::is_number, "a number");
+  } else {
+    iterations[name].push_back(run_values(run));
+  }
+}
+
+void collect(const std::string& path, Collected& out) {
+  const json doc = read_json_file(path);
+  const json& benchmarks = benchmarks_of(doc, path);
+  const json ctx = doc.value("context", json::object());
+  try {
+    if (!ctx.is_object()) throw BadInput("is not an object");
+    check_context(ctx);
+  } catch (const BadInput& e) {
+    throw BadInput(path + ": context: " + e.what());
+  }
+  out.contexts.push_back(ctx);
   std::map<std::string, std::vector<std::map<std::string, double>>> iterations;
   std::map<std::string, json> medians, cvs;
-  for (const auto& run : doc.at("benchmarks")) {
-    if (run.value("error_occurred", false)) continue;
-    const std::string name = run.value("run_name", run.at("name").get<std::string>());
-    if (std::find(out.order.begin(), out.order.end(), name) == out.order.end()) out.order.push_back(name);
-    Measured& m = out.benchmarks[name];
-    m.threads = run.value("threads", 1L);
-    m.repetitions = run.value("repetitions", 1L);
-    const std::string type = run.value("run_type", std::string("iteration"));
-    if (type == "aggregate") {
-      const std::string agg = run.value("aggregate_name", std::string());
-      if (agg == "median") medians[name] = run;
-      if (agg == "cv") cvs[name] = run;
-    } else {
-      iterations[name].push_back(run_values(run));
+  for (std::size_t index = 0; index < benchmarks.size(); ++index) {
+    try {
+      collect_entry(benchmarks[index], out, iterations, medians, cvs);
+    } catch (const std::exception& e) {
+      throw BadInput(path + ": benchmarks[" + std::to_string(index) + "]: " + e.what());
     }
   }
   for (auto& [name, m] : out.benchmarks) {
     if (const auto it = medians.find(name); it != medians.end()) {
-      m.values = run_values(it->second);
+      try {
+        m.values = run_values(it->second);
+      } catch (const BadInput& e) {
+        throw BadInput(path + ": the median of " + name + ": " + e.what());
+      }
     } else if (const auto runs = iterations.find(name); runs != iterations.end()) {
       for (const auto& [key, unused] : runs->second.front()) {
         std::vector<double> xs;
@@ -112,10 +139,10 @@ void collect(const std::string& path, Collected& out) {
           if (const auto v = r.find(key); v != r.end()) xs.push_back(v->second);
         m.values[key] = median(xs);
       }
+    } else if (m.values.empty()) {
+      throw BadInput(path + ": " + name + ": no repetition and no \"median\" aggregate to take its median from");
     }
-    // A cv aggregate stores the ratio stddev / mean in real_time (aggregate_unit "percentage").
-    if (const auto it = cvs.find(name); it != cvs.end())
-      m.cv_percent = 100.0 * it->second.at("real_time").get<double>();
+    if (const auto it = cvs.find(name); it != cvs.end()) m.cv_percent = 100.0 * it->second.get<double>();
   }
 }
 
@@ -141,7 +168,7 @@ std::string format_time(double ns) {
 
 double unit_divisor(const std::string& unit, const std::string& value_key) {
   if (value_key.rfind("counter:", 0) == 0) return unit == "KiB" ? 1024.0 : 1.0;
-  return time_unit_ns(unit.empty() ? std::string("ns") : unit);
+  return unit_ns(unit.empty() ? std::string("ns") : unit);
 }
 
 std::optional<double> lookup(const Collected& c, const std::string& bench, const std::string& key) {
@@ -152,35 +179,68 @@ std::optional<double> lookup(const Collected& c, const std::string& bench, const
   return v->second;
 }
 
-std::string target_table(const json& targets, const Collected& c) {
+/// One row of the targets file, checked.
+struct Target {
+  std::string row, benchmark, value_key, over, op, unit;
+  std::optional<std::string> note;
+  std::optional<double> bound;
+};
+
+Target read_target(const json& t) {
+  if (!t.is_object()) throw BadInput("is not an object");
+  const auto text = [&](const char* key, const char* absent) {
+    return field_or<std::string>(t, key, &json::is_string, "a string", absent);
+  };
+  Target target{field(t, "row", &json::is_string, "a string").get<std::string>(),
+                field(t, "benchmark", &json::is_string, "a string").get<std::string>(),
+                text("value", "real_time"), text("over", ""), text("op", "<="), "", std::nullopt, std::nullopt};
+  const bool counter = target.value_key.rfind("counter:", 0) == 0;
+  if (!counter && target.value_key != "real_time" && target.value_key != "cpu_time")
+    throw BadInput("field 'value' is not real_time, cpu_time or counter:NAME: \"" + target.value_key + "\"");
+  if (target.op != "<=" && target.op != ">=") throw BadInput("field 'op' is not <= or >=: \"" + target.op + "\"");
+  target.unit = target.over.empty() ? text("unit", counter ? "" : "ns") : "x";
+  if (!counter && target.over.empty() && target.unit != "ns" && target.unit != "us" && target.unit != "ms" && target.unit != "s")
+    throw BadInput("field 'unit' is not ns, us, ms or s (the value is a time): \"" + target.unit + "\"");
+  if (t.contains("note")) target.note = text("note", "");
+  if (t.contains("bound")) target.bound = field(t, "bound", &json::is_number, "a number").get<double>();
+  return target;
+}
+
+/// The targets file's rows; an error names the file, the row's index and the field.
+std::vector<Target> read_targets(const std::string& path) {
+  const json doc = read_json_file(path);
+  if (!doc.is_object() || !doc.contains("targets") || !doc["targets"].is_array())
+    throw BadInput(path + ": no \"targets\" array");
+  std::vector<Target> targets;
+  for (std::size_t index = 0; index < doc["targets"].size(); ++index) {
+    try {
+      targets.push_back(read_target(doc["targets"][index]));
+    } catch (const BadInput& e) {
+      throw BadInput(path + ": targets[" + std::to_string(index) + "]: " + e.what());
+    }
+  }
+  return targets;
+}
+
+std::string target_table(const std::vector<Target>& targets, const Collected& c) {
   std::ostringstream md;
   md << "| name | median | target | ratio | pass |\n|---|---:|---|---:|:---:|\n";
-  for (const auto& t : targets.at("targets")) {
-    const std::string row = t.at("row");
-    const std::string bench = t.at("benchmark");
-    const std::string key = t.value("value", std::string("real_time"));
-    const std::string over = t.value("over", std::string());
-    const std::string op = t.value("op", std::string("<="));
-    if (op != "<=" && op != ">=") throw std::runtime_error("target '" + row + "': op must be <= or >=, got " + op);
-    std::optional<double> bound;
-    if (t.contains("bound")) bound = t.at("bound").get<double>();
-    std::string unit = over.empty() ? t.value("unit", std::string(key.rfind("counter:", 0) == 0 ? "" : "ns")) : "x";
-    std::optional<double> value = lookup(c, bench, key);
-    if (value && !over.empty()) {
-      const std::optional<double> base = lookup(c, over, key);
+  for (const Target& t : targets) {
+    std::optional<double> value = lookup(c, t.benchmark, t.value_key);
+    if (value && !t.over.empty()) {
+      const std::optional<double> base = lookup(c, t.over, t.value_key);
       value = base && *base != 0.0 ? std::optional<double>(*value / *base) : std::nullopt;
     } else if (value) {
-      *value /= unit_divisor(unit, key);
+      *value /= unit_divisor(t.unit, t.value_key);
     }
-    const std::string unit_text = unit.empty() ? "" : (unit == "x" ? " x" : " " + unit);
+    const std::string unit_text = t.unit.empty() ? "" : (t.unit == "x" ? " x" : " " + t.unit);
     const std::string target_text =
-        bound ? op + " " + format(*bound) + unit_text + (t.contains("note") ? " (" + t.at("note").get<std::string>() + ")" : "")
-              : t.value("note", std::string("(no target)"));
-    md << "| " << row << " | " << (value ? format(*value) + unit_text : std::string("not measured")) << " | "
-       << target_text << " | ";
-    if (value && bound) {
-      const bool pass = op == "<=" ? *value <= *bound : *value >= *bound;
-      md << format(*value / *bound) << " | " << (pass ? "yes" : "**no**") << " |\n";
+        t.bound ? t.op + " " + format(*t.bound) + unit_text + (t.note ? " (" + *t.note + ")" : "") : t.note.value_or("(no target)");
+    md << "| " << markdown_cell(t.row) << " | " << (value ? format(*value) + unit_text : std::string("not measured")) << " | "
+       << markdown_cell(target_text) << " | ";
+    if (value && t.bound) {
+      const bool pass = t.op == "<=" ? *value <= *t.bound : *value >= *t.bound;
+      md << format(*value / *t.bound) << " | " << (pass ? "yes" : "**no**") << " |\n";
     } else {
       md << "- | - |\n";
     }
@@ -197,7 +257,7 @@ std::string median_table(const Collected& c) {
     std::string counters;
     for (const auto& [key, value] : m.values)
       if (key.rfind("counter:", 0) == 0) counters += (counters.empty() ? "" : ", ") + key.substr(8) + " " + format(value);
-    md << "| " << name << " | " << m.threads << " | " << format_time(m.values.at("real_time")) << " | "
+    md << "| " << markdown_cell(name) << " | " << m.threads << " | " << format_time(m.values.at("real_time")) << " | "
        << format_time(m.values.at("cpu_time")) << " | "
        << (m.cv_percent ? format(*m.cv_percent) + " %" : std::string("-")) << " | " << m.repetitions << " | "
        << counters << " |\n";
@@ -226,15 +286,12 @@ int main(int argc, char** argv) {
   app.add_option("--targets", targets_path, "targets file (JSON)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", out_path, "Markdown file to write")->required();
   app.add_option("inputs", inputs, "Google Benchmark JSON files")->required()->check(CLI::ExistingFile);
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = parse_command_line(app, argc, argv)) return *exit_code;
   try {
-    std::ifstream tin(targets_path);
-    json targets;
-    try {
-      targets = json::parse(tin);
-    } catch (const json::exception& e) {
-      throw std::runtime_error(targets_path + ": " + e.what());
-    }
+    std::vector<std::filesystem::path> input_files(inputs.begin(), inputs.end());
+    input_files.push_back(targets_path);
+    check_out_path(out_path, input_files);
+    const std::vector<Target> targets = read_targets(targets_path);
     Collected c;
     for (const auto& path : inputs) collect(path, c);
     std::ostringstream md;
@@ -245,16 +302,13 @@ int main(int argc, char** argv) {
        << "cpu time is the cost of one call on one core; with threads > 1, real time is the wall time "
           "per call of the whole machine.\n\n"
        << median_table(c);
-    const std::string tmp = out_path + ".tmp";
-    {
-      std::ofstream out(tmp);
-      out << md.str();
-      if (!out) throw std::runtime_error("cannot write " + tmp);
-    }
-    if (std::rename(tmp.c_str(), out_path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + out_path);
-  } catch (const std::exception& e) {
+    write_out(out_path, md.str());
+  } catch (const BadInput& e) {
     std::cerr << "bench_table: " << e.what() << "\n";
-    return 1;
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "bench_table: internal error: " << e.what() << "\n";
+    return kExitInternalError;
   }
   return 0;
 }

@@ -4,66 +4,29 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "report_files.hpp"
+#include "tool_runner.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
-
-/// A path as one shell word (single quotes; a quote inside closes, escapes and reopens them).
-std::string quoted(const fs::path& path) {
-  std::string out = "'";
-  for (const char c : path.string()) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return out + "'";
-}
+using quadfault::bench::testing::quoted;
+using quadfault::bench::testing::Result;
+using quadfault::bench::testing::run_command;
 
 const fs::path kData = fs::path(QUADFAULT_TEST_DATA_DIR) / "bench_compare";
 const std::string kRuns = "--baseline " + quoted(kData / "baseline") + " --current " + quoted(kData / "current");
 
-struct Result {
-  int exit_code = -1;
-  std::string output;  ///< stdout and stderr
-};
-
-/// Runs a shell command: its exit code and its standard output (with 2>&1 in it, stderr too).
-Result run_command(const std::string& command) {
-  Result r;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return r;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) r.output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
-
 Result run_compare(const std::string& args) { return run_command(quoted(QUADFAULT_BENCH_COMPARE) + " " + args + " 2>&1"); }
 
-/// Each test's own fresh folder (mkdtemp), removed afterwards.
-class BenchCompare : public ::testing::Test {
- protected:
-  void SetUp() override {
-    std::string name = (fs::temp_directory_path() / "quadfault-bench-compare-XXXXXX").string();
-    ASSERT_NE(mkdtemp(name.data()), nullptr);
-    dir_ = name;
-  }
-  void TearDown() override {
-    std::error_code ignored;
-    fs::remove_all(dir_, ignored);
-  }
-  fs::path dir_;
-};
+using BenchCompare = quadfault::bench::testing::ToolTest;
 
 TEST_F(BenchCompare, TableOfTwoRuns) {
   // tests/data/bench_compare: five repetitions of each benchmark per run (cpu_time, ns):
@@ -247,6 +210,49 @@ TEST_F(BenchCompare, FolderWithoutRunsAndMissingFolderAreBadInput) {
   const Result missing = run_compare("--baseline " + quoted(empty / "nowhere") + " --current " + quoted(kData / "current"));
   EXPECT_EQ(missing.exit_code, 2) << missing.output;
   EXPECT_NE(missing.output.find("nowhere"), std::string::npos) << missing.output;
+}
+
+/// One file of a run: the repetitions (cpu_time, ns unless unit says) of each named benchmark.
+void write_run(const fs::path& file, const std::vector<std::pair<std::string, std::vector<double>>>& benchmarks,
+               const std::string& unit = "ns") {
+  fs::create_directories(file.parent_path());
+  std::ofstream out(file);
+  out << "{\"benchmarks\": [";
+  const char* comma = "";
+  for (const auto& [name, times] : benchmarks)
+    for (const double t : times) {
+      out << comma << "{\"run_name\": \"" << name << "\", \"run_type\": \"iteration\", \"cpu_time\": " << t
+          << ", \"time_unit\": \"" << unit << "\"}";
+      comma = ",\n";
+    }
+  out << "]}";
+}
+
+// One run's files that share a benchmark name: their repetitions were pooled ("6 vs 3", a median
+// between the two sets); refused, naming both files.
+TEST_F(BenchCompare, SameNameInTwoFilesOfOneRunIsRefused) {
+  write_run(dir_ / "old" / "a_bench.json", {{"BM_A", {10, 11, 12}}});
+  write_run(dir_ / "old" / "b_bench.json", {{"BM_A", {1000, 1100, 1200}}});
+  write_run(dir_ / "new" / "a_bench.json", {{"BM_A", {10, 11, 12}}});
+  const Result r = run_compare("--baseline " + quoted(dir_ / "old") + " --current " + quoted(dir_ / "new"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find((dir_ / "old" / "b_bench.json").string() + ": benchmarks[0]: benchmark 'BM_A' is also in " +
+                          (dir_ / "old" / "a_bench.json").string()),
+            std::string::npos)
+      << r.output;
+}
+
+// --benchmark_report_aggregates_only writes no repetitions: it said "no benchmark is in both runs".
+TEST_F(BenchCompare, AggregatesOnlyIsSaid) {
+  fs::create_directories(dir_ / "old");
+  std::ofstream(dir_ / "old" / "c_bench.json")
+      << R"({"benchmarks": [{"run_name": "BM_A", "run_type": "aggregate", "aggregate_name": "median", "cpu_time": 10}]})";
+  const Result r = run_compare("--baseline " + quoted(dir_ / "old") + " --current " + quoted(kData / "current"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("c_bench.json: no per-repetition entries, only aggregates (run with --benchmark_repetitions "
+                          "and without --benchmark_report_aggregates_only)"),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace
