@@ -45,6 +45,8 @@ struct Run {
   std::vector<fs::path> files;  ///< the JSON files read
 };
 
+constexpr const char* kTooFew = "too few repetitions to tell";
+
 /// Longer than any benchmark name (Google Benchmark's are tens of bytes): a longer one is not a run's,
 /// and std::regex_search recurses once per character (30,000 overflowed the stack).
 constexpr std::size_t kMaxNameBytes = 1000;
@@ -116,13 +118,33 @@ std::vector<double> reference_changes(const Run& old_run, const Run& new_run, co
   return changes;
 }
 
+/// A change, ratio - 1, as a percentage from x 0.01 to x 100 (-99.0 % to +9900.0 %); beyond, as the
+/// factor ("x 150", "x 0.005"), whose percentage would read "+14900.0 %" or "-99.5 %", from
+/// exact_ratio, the same ratio in long double, whose range holds any ratio of two doubles (1e-300 ns
+/// against 1e299 ns overflows a double: it read "+inf %"; the reverse "-100.0 %"): "x 1e+599".
+std::string change_text(double ratio, long double exact_ratio) {
+  if (ratio >= 0.01 && ratio <= 100.0) return fmt::format("{:+.1f} %", 100.0 * (ratio - 1.0));
+  return fmt::format("x {:.3g}", exact_ratio);
+}
+
+/// The verdict of one benchmark. When smallest_p(n1, n2) >= alpha no result of n1 and n2 repetitions
+/// can reach p < alpha (at 0.05: 2 vs 2 gives p >= 1/3, 3 vs 3 >= 0.1, 3 vs 4 >= 0.057; 4 vs 4 can
+/// reach 0.029), so "within noise" would claim what the sample cannot show.
+std::string verdict_of(std::size_t n1, std::size_t n2, double p, double ratio, double alpha) {
+  if (smallest_p(static_cast<int>(n1), static_cast<int>(n2)) >= alpha) return kTooFew;
+  if (p >= alpha) return "within noise";
+  return ratio < 1.0 ? "faster" : "slower";
+}
+
 std::string compare(const Run& old_run, const Run& new_run, const std::string& baseline_dir, double alpha,
                     const std::string& reference_pattern) {
   std::string md = fmt::format(
       "## Comparison with {}\n\nMann-Whitney U test per benchmark over the repetitions of each run (cpu_time; real "
-      "time for the matrix), two-sided, alpha = {}. A benchmark moved when p < alpha; \"within noise\" otherwise. "
-      "Change = current median / baseline median - 1.\n\n",
-      baseline_dir, alpha);
+      "time for the matrix), two-sided, alpha = {}. A benchmark moved when p < alpha; \"within noise\" otherwise, "
+      "and \"{}\" when no result of that many repetitions could reach p < alpha (the exact test's smallest p for n1 "
+      "and n2 values is 2 / C(n1 + n2, n1): 1/3 for 2 vs 2, 0.1 for 3 vs 3). Change = current median / baseline "
+      "median - 1.\n\n",
+      baseline_dir, alpha, kTooFew);
   std::vector<double> references = reference_changes(old_run, new_run, std::regex(reference_pattern));
   double reference = 0.0;
   if (references.empty()) {
@@ -140,7 +162,7 @@ std::string compare(const Run& old_run, const Run& new_run, const std::string& b
   }
   md += "| benchmark | baseline median | current median | change | repetitions | p | verdict | change against the reference |\n"
         "|---|---:|---:|---:|---:|---:|---|---:|\n";
-  int moved = 0, compared = 0;
+  int moved = 0, compared = 0, untold = 0;
   for (const std::string& name : new_run.order) {
     const auto it = old_run.times.find(name);
     if (it == old_run.times.end()) continue;
@@ -148,15 +170,16 @@ std::string compare(const Run& old_run, const Run& new_run, const std::string& b
     const std::vector<double>& b = new_run.times.at(name);
     const double ma = median(a), mb = median(b), p = mann_whitney_p(a, b);
     const double change = mb / ma - 1.0;
-    std::string verdict = "within noise";
-    if (a.size() < 2 || b.size() < 2) verdict = "too few repetitions";
-    else if (p < alpha) verdict = change < 0.0 ? "faster" : "slower";
+    const long double exact_ratio = static_cast<long double>(mb) / ma;
+    const std::string verdict = verdict_of(a.size(), b.size(), p, mb / ma, alpha);
     moved += verdict == "faster" || verdict == "slower";
+    untold += verdict == kTooFew;
     ++compared;
     const std::string against =
-        references.empty() ? "-" : fmt::format("{:+.1f} %", 100.0 * ((1.0 + change) / (1.0 + reference) - 1.0));
-    md += fmt::format("| {} | {:.4g} ns | {:.4g} ns | {:+.1f} % | {} vs {} | {:.4f} | {} | {} |\n", name, ma, mb,
-                      100.0 * change, a.size(), b.size(), p, verdict, against);
+        references.empty() ? "-"
+                           : change_text((1.0 + change) / (1.0 + reference), exact_ratio / (1.0L + reference));
+    md += fmt::format("| {} | {:.4g} ns | {:.4g} ns | {} | {} vs {} | {:.4f} | {} | {} |\n", markdown_cell(name), ma, mb,
+                      change_text(mb / ma, exact_ratio), a.size(), b.size(), p, verdict, against);
   }
   if (compared == 0) throw BadInput("no benchmark is in both runs: nothing to compare");
   std::vector<std::string> only_old, only_new;
@@ -167,6 +190,9 @@ std::string compare(const Run& old_run, const Run& new_run, const std::string& b
   if (!only_old.empty()) md += fmt::format("\nOnly in the baseline (not compared): {}.\n", fmt::join(only_old, ", "));
   if (!only_new.empty()) md += fmt::format("\nOnly in the current run (not compared): {}.\n", fmt::join(only_new, ", "));
   md += fmt::format("\n{} of {} benchmarks moved beyond the noise.", moved, compared);
+  if (untold > 0)
+    md += fmt::format(" {} of the {} had too few repetitions to tell (no result of theirs could reach p < {}).", untold,
+                      compared, alpha);
   if (!references.empty()) md += fmt::format(" The machine's own speed moved by {:+.1f} %: see the last column.", 100.0 * reference);
   return md + "\n";
 }

@@ -34,6 +34,14 @@ std::vector<double> exact_u_counts(int n1, int n2) {
   return t[static_cast<std::size_t>(n1)][static_cast<std::size_t>(n2)];
 }
 
+double smallest_p(int n1, int n2) {
+  // C(n1 + n2, n1) as the product of (n2 + i) / i for i = 1 .. n1 (exact in double while it is below
+  // 2^53; far beyond that p is 0 to any alpha); inf for very large samples gives 0.
+  double orders = 1.0;
+  for (int i = 1; i <= n1; ++i) orders = orders * (n2 + i) / i;
+  return std::min(1.0, 2.0 / orders);
+}
+
 double mann_whitney_p(const std::vector<double>& x, const std::vector<double>& y) {
   const int n1 = static_cast<int>(x.size()), n2 = static_cast<int>(y.size());
   std::vector<std::pair<double, int>> all;

@@ -51,10 +51,11 @@ TEST_F(BenchCompare, TableOfTwoRuns) {
       "| BM_Faster | 22 ns | 12 ns | -45.5 % | 5 vs 5 | 0.0079 | faster | -50.4 % |\n",
       "| BM_Same | 5 ns | 6 ns | +20.0 % | 5 vs 5 | 0.6905 | within noise | +9.1 % |\n",
       "| BM_Micro | 1200 ns | 1200 ns | +0.0 % | 5 vs 5 | 1.0000 | within noise | -9.1 % |\n",
-      "| BM_Once | 3 ns | 4 ns | +33.3 % | 1 vs 1 | 1.0000 | too few repetitions | +21.2 % |\n",
+      "| BM_Once | 3 ns | 4 ns | +33.3 % | 1 vs 1 | 1.0000 | too few repetitions to tell | +21.2 % |\n",
       "| BM_Matrix/workers:2/iterations:1 | 1.02e+08 ns | 2.02e+08 ns | +98.0 % | 5 vs 5 | 0.0079 | slower | +80.0 % |\n",
       "| BM_BareWorldStep | 200 ns | 220 ns | +10.0 % | 5 vs 5 | 0.0079 | slower | +0.0 % |\n",
-      "\n5 of 8 benchmarks moved beyond the noise. The machine's own speed moved by +10.0 %: see the last column.\n",
+      "\n5 of 8 benchmarks moved beyond the noise. 1 of the 8 had too few repetitions to tell (no result of theirs "
+      "could reach p < 0.05). The machine's own speed moved by +10.0 %: see the last column.\n",
   };
   for (const std::string& row : rows) EXPECT_NE(r.output.find(row), std::string::npos) << row << "in:\n" << r.output;
   // Not compared, but said: a benchmark renamed or removed does not just drop out.
@@ -69,7 +70,7 @@ TEST_F(BenchCompare, WithoutReferenceBenchmarksTheDriftIsUnknown) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("No reference benchmark (a name matching `^BM_None$`) is in both runs"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("| BM_Moved | 12 ns | 22 ns | +83.3 % | 5 vs 5 | 0.0079 | slower | - |\n"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("\n5 of 8 benchmarks moved beyond the noise.\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("\n5 of 8 benchmarks moved beyond the noise. 1 of the 8 had too few"), std::string::npos) << r.output;
 }
 
 TEST_F(BenchCompare, BadReferencePatternIsBadInput) {
@@ -228,6 +229,43 @@ void write_run(const fs::path& file, const std::vector<std::pair<std::string, st
   out << "]}";
 }
 
+// With n1 and n2 repetitions the exact test's p is at least 2 / C(n1 + n2, n1) (bench/mann_whitney.hpp
+// smallest_p), however far apart the samples: a 3x slowdown at 2 vs 2 read "within noise". Each pair
+// below is entirely apart (U = 0), so p is that smallest value:
+//   BM_Two    10, 11 -> 30, 33:          medians 10.5 -> 31.5 (+200.0 %), p = 2 / C(4, 2) = 0.3333;
+//   BM_Three  10, 11, 12 -> 20, 22, 24:  11 -> 22 (+100.0 %),            p = 2 / C(6, 3) = 0.1000;
+//   BM_ThreeFour 10..12 -> 20..23:       11 -> 21.5 (+95.5 %),           p = 2 / C(7, 3) = 0.0571;
+//   BM_Four   10..13 -> 20..23:          11.5 -> 21.5 (+87.0 %),         p = 2 / C(8, 4) = 0.0286.
+// At alpha = 0.05 only 4 vs 4 can tell (0.0571 >= 0.05 for 3 vs 4: too few); at alpha = 0.15, 3 vs 3
+// (smallest p 0.1) can, and says "slower", while 2 vs 2 (1/3) still cannot.
+TEST_F(BenchCompare, TooFewRepetitionsToReachAlphaAreNotCalledNoise) {
+  write_run(dir_ / "old" / "c_bench.json",
+            {{"BM_Two", {10, 11}}, {"BM_Three", {10, 11, 12}}, {"BM_ThreeFour", {10, 11, 12}}, {"BM_Four", {10, 11, 12, 13}}});
+  write_run(dir_ / "new" / "c_bench.json",
+            {{"BM_Two", {30, 33}}, {"BM_Three", {20, 22, 24}}, {"BM_ThreeFour", {20, 21, 22, 23}}, {"BM_Four", {20, 21, 22, 23}}});
+  const std::string runs = "--baseline " + quoted(dir_ / "old") + " --current " + quoted(dir_ / "new");
+  const Result r = run_compare(runs);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* row : {"| BM_Two | 10.5 ns | 31.5 ns | +200.0 % | 2 vs 2 | 0.3333 | too few repetitions to tell | - |\n",
+                          "| BM_Three | 11 ns | 22 ns | +100.0 % | 3 vs 3 | 0.1000 | too few repetitions to tell | - |\n",
+                          "| BM_ThreeFour | 11 ns | 21.5 ns | +95.5 % | 3 vs 4 | 0.0571 | too few repetitions to tell | - |\n",
+                          "| BM_Four | 11.5 ns | 21.5 ns | +87.0 % | 4 vs 4 | 0.0286 | slower | - |\n",
+                          "\n1 of 4 benchmarks moved beyond the noise. 3 of the 4 had too few repetitions to tell (no "
+                          "result of theirs could reach p < 0.05).\n"})
+    EXPECT_NE(r.output.find(row), std::string::npos) << row << "in:\n" << r.output;
+  EXPECT_EQ(r.output.find("within noise |"), std::string::npos) << r.output;
+
+  const Result wide = run_compare(runs + " --alpha 0.15");
+  ASSERT_EQ(wide.exit_code, 0) << wide.output;
+  EXPECT_NE(wide.output.find("| BM_Three | 11 ns | 22 ns | +100.0 % | 3 vs 3 | 0.1000 | slower | - |\n"), std::string::npos)
+      << wide.output;
+  EXPECT_NE(wide.output.find("| BM_Two | 10.5 ns | 31.5 ns | +200.0 % | 2 vs 2 | 0.3333 | too few repetitions to tell |"),
+            std::string::npos)
+      << wide.output;
+  EXPECT_NE(wide.output.find("\n3 of 4 benchmarks moved beyond the noise. 1 of the 4 had too few"), std::string::npos)
+      << wide.output;
+}
+
 // One run's files that share a benchmark name: their repetitions were pooled ("6 vs 3", a median
 // between the two sets); refused, naming both files.
 TEST_F(BenchCompare, SameNameInTwoFilesOfOneRunIsRefused) {
@@ -253,6 +291,21 @@ TEST_F(BenchCompare, AggregatesOnlyIsSaid) {
                           "and without --benchmark_report_aggregates_only)"),
             std::string::npos)
       << r.output;
+}
+
+// A '|' in a name is escaped (it split the row into an extra column); a change beyond x 100 is a
+// factor: medians 2e-300 ns -> 2e290 s = 2e299 ns, a ratio of 1e599 (it read "+inf %"), and
+// 2 -> 300 ns, x 150 (+14900.0 %). Three repetitions each: p = 0.1, too few to tell.
+TEST_F(BenchCompare, PipesInNamesAndHugeChangesReadRight) {
+  write_run(dir_ / "old" / "a_bench.json", {{"BM_A|x", {1, 2, 3}}});
+  write_run(dir_ / "old" / "b_bench.json", {{"BM_Tiny", {1e-300, 2e-300, 3e-300}}});
+  write_run(dir_ / "new" / "a_bench.json", {{"BM_A|x", {200, 300, 400}}});
+  write_run(dir_ / "new" / "b_bench.json", {{"BM_Tiny", {1e290, 2e290, 3e290}}}, "s");
+  const Result r = run_compare("--baseline " + quoted(dir_ / "old") + " --current " + quoted(dir_ / "new"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("| BM_A\\|x | 2 ns | 300 ns | x 150 | 3 vs 3 |"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| BM_Tiny | 2e-300 ns | 2e+299 ns | x 1e+599 | 3 vs 3 |"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("inf"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // Google Benchmark's compare.py calls.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <vector>
@@ -27,6 +28,31 @@ TEST(MannWhitney, ExactDistributionsCountEveryOrderOnce) {
   ASSERT_EQ(c.size(), 26u);
   EXPECT_EQ(std::accumulate(c.begin(), c.end(), 0.0), 252.0);
   for (std::size_t u = 0; u < c.size(); ++u) EXPECT_EQ(c[u], c[c.size() - 1 - u]) << "U = " << u;
+}
+
+TEST(MannWhitney, SmallestPIsTheExactTestsMostExtremeOrder) {
+  // From the exact distribution itself: the two most extreme orders (U = 0 and U = n1 n2, one each)
+  // out of all, and the p of two samples entirely apart, for every size up to 8.
+  for (int n1 = 1; n1 <= 8; ++n1)
+    for (int n2 = 1; n2 <= 8; ++n2) {
+      const std::vector<double> c = exact_u_counts(n1, n2);
+      const double orders = std::accumulate(c.begin(), c.end(), 0.0);
+      EXPECT_DOUBLE_EQ(smallest_p(n1, n2), std::min(1.0, 2.0 * c.front() / orders)) << n1 << " vs " << n2;
+      std::vector<double> x(static_cast<std::size_t>(n1)), y(static_cast<std::size_t>(n2));
+      std::iota(x.begin(), x.end(), 0.0);
+      std::iota(y.begin(), y.end(), static_cast<double>(n1));
+      EXPECT_DOUBLE_EQ(smallest_p(n1, n2), mann_whitney_p(x, y)) << n1 << " vs " << n2;
+    }
+  // By hand, 2 / C(n1 + n2, n1): C(4, 2) = 6, C(5, 2) = 10, C(6, 3) = 20, C(7, 3) = 35, C(8, 4) = 70;
+  // 1 vs 1 has two orders, p = 1. At alpha = 0.05, 3 vs 4 cannot tell (0.057) and 4 vs 4 can (0.029).
+  EXPECT_DOUBLE_EQ(smallest_p(2, 2), 1.0 / 3.0);
+  EXPECT_DOUBLE_EQ(smallest_p(2, 3), 0.2);
+  EXPECT_DOUBLE_EQ(smallest_p(3, 3), 0.1);
+  EXPECT_DOUBLE_EQ(smallest_p(3, 4), 2.0 / 35.0);
+  EXPECT_DOUBLE_EQ(smallest_p(4, 4), 2.0 / 70.0);
+  EXPECT_DOUBLE_EQ(smallest_p(1, 1), 1.0);
+  // Sizes the normal approximation serves: C(2000, 1000), about 2e600, overflows a double; p is 0.
+  EXPECT_EQ(smallest_p(1000, 1000), 0.0);
 }
 
 TEST(MannWhitney, ExactPValuesOfSmallSamples) {
