@@ -35,19 +35,22 @@ if(TARGET quadfault::matrix)
 endif()
 
 # Single-step latency distributions of every registered controller (run.sh runs it after the suites).
-if(TARGET quadfault::faults)
-  add_executable(controller_latency latency/controller_latency.cpp latency/recorded_inputs.cpp)
-  target_link_libraries(controller_latency PRIVATE quadfault::faults quadfault::core nlohmann_json::nlohmann_json
-                        CLI11::CLI11 fmt::fmt Threads::Threads quadfault::warnings)
-  if(TARGET quadfault_bench_plugins)
-    target_link_libraries(controller_latency PRIVATE quadfault_bench_plugins)
-    quadfault_enable_plugins(controller_latency)
-    target_compile_definitions(controller_latency PRIVATE QUADFAULT_BENCH_PLUGINS=1)
-  endif()
+# Its output paths are checked as the quadfault CLI checks its own (reports/cli/output_paths.cpp,
+# compiled in) and written by reports' atomic writer.
+if(TARGET quadfault::matrix)
+  add_executable(controller_latency latency/controller_latency.cpp latency/recorded_inputs.cpp
+                 ${PROJECT_SOURCE_DIR}/reports/cli/output_paths.cpp)
+  target_include_directories(controller_latency PRIVATE ${PROJECT_SOURCE_DIR}/reports/cli)
+  target_link_libraries(controller_latency PRIVATE quadfault_bench_plugins quadfault_bench_tool_io quadfault::matrix
+                        quadfault::reports quadfault::faults quadfault::core nlohmann_json::nlohmann_json CLI11::CLI11
+                        fmt::fmt Threads::Threads quadfault::warnings)
+  quadfault_enable_plugins(controller_latency)
+  target_compile_definitions(controller_latency PRIVATE QUADFAULT_BENCH_PLUGINS=1)
 endif()
 
 # What bench_table and bench_compare share (tool_io.hpp): exit codes, checked JSON fields, --out.
 add_library(quadfault_bench_tool_io STATIC tool_io.cpp)
+target_include_directories(quadfault_bench_tool_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(quadfault_bench_tool_io PUBLIC nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE quadfault::warnings)
 # The Markdown table of medians against the targets (run.sh calls it).
 add_executable(bench_table bench_table.cpp)

@@ -14,6 +14,12 @@
 // times include it. Writes JSON and a Markdown table (bench/run.sh appends it to bench.md).
 //
 //   controller_latency --catalog faults/catalog --json latency.json --md latency.md [--steps N] [--plugin PATH.so]...
+//
+// Bad input is exit 2, before anything is measured: a bad argument (--steps outside 1 .. 10^8), an
+// output path the quadfault CLI would refuse (reports/cli/output_paths.hpp: a folder, device or
+// symlink, an input, a place no file can be created), a bad catalog or one whose recording flight
+// does not complete. The outputs are written atomically (reports::write_file_atomically); a write
+// that still fails, or any other error, is exit 3.
 #include <pthread.h>
 #include <sched.h>
 
@@ -22,7 +28,7 @@
 #include <barrier>
 #include <cmath>
 #include <cstdint>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
 #include <stdexcept>
 #include <string>
@@ -33,7 +39,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "exit_codes.hpp"
+#include "output_paths.hpp"
 #include "quadfault/core/controller_registry.hpp"
+#include "quadfault/faults/scenario_error.hpp"
+#include "quadfault/reports/atomic_file.hpp"
+#include "tool_io.hpp"
 #ifdef QUADFAULT_BENCH_PLUGINS
 #include "quadfault/matrix/plugin_loader.hpp"
 #endif
@@ -209,20 +220,59 @@ nlohmann::ordered_json to_json(const Result& r) {
 std::string markdown(const std::vector<Result>& results, const Result& timer, const Run& run, std::size_t position_ticks,
                      std::size_t attitude_ticks) {
   std::string md = "## Control-step latency (controller_latency)\n\n";
+  const std::string per_core = run.cpus.size() >= 2 ? fmt::format("2 cores: {} per core", run.steps)
+                                                     : "one CPU allowed: the 2-core placements were skipped";
   md += fmt::format(
-      "Single-step times of every registered controller, {} steps per distribution (2 cores: {} per core), "
+      "Single-step times of every registered controller, {} steps per distribution ({}), "
       "inputs replayed from the catalog's {} closed-loop flights ({} position and {} attitude ticks, dob on the "
       "reference plant). Clock: {}, {:.4f} ns per tick, resolution {:.1f} ns (smallest step of back-to-back reads). The times include the timer: an empty timed region "
-      "takes p50 {:.1f} ns, p99 {:.1f} ns, max {:.0f} ns (measured the same way, 1 core). Percentiles are "
+      "takes p50 {:.1f} ns, p99 {:.1f} ns, max {:.1f} ns (measured the same way, 1 core). Percentiles are "
       "nearest-rank; max is a single sample (an interrupt or a migration of the VM's vCPU shows there).\n\n",
-      run.steps, run.steps, run.flights.size(), position_ticks, attitude_ticks, qb::kClockName, run.ns_per_tick,
+      run.steps, per_core, run.flights.size(), position_ticks, attitude_ticks, qb::kClockName, run.ns_per_tick,
       run.ns_per_tick * static_cast<double>(run.resolution_ticks), timer.d.p50_ns, timer.d.p99_ns, timer.d.max_ns);
   md += "| controller | step | placement | p50 (ns) | p90 (ns) | p99 (ns) | p99.9 (ns) | max (ns) | failed steps |\n";
   md += "|---|---|---|---:|---:|---:|---:|---:|---:|\n";
   for (const Result& r : results)
-    md += fmt::format("| {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {:.0f} | {} |\n", r.controller, r.step,
+    md += fmt::format("| {} | {} | {} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {:.1f} | {} |\n", r.controller, r.step,
                       r.placement, r.d.p50_ns, r.d.p90_ns, r.d.p99_ns, r.d.p999_ns, r.d.max_ns, r.failed);
   return md;
+}
+
+/// The most steps per distribution: the 2-core placement holds two threads' samples of 4 bytes and
+/// merges them into one vector of 2 N, 12 bytes a step (1.2 GB at 10^8; the default is 10^6).
+constexpr std::size_t kMaxSteps = 100'000'000;
+
+/// The outputs checked as the quadfault CLI checks its own (exit 2 before anything is measured), and
+/// not the same file twice (the Markdown would replace the JSON).
+void check_outputs(const std::string& json_path, const std::string& md_path, const std::string& catalog) {
+  quadfault::cli::check_output_file("--json", json_path, {catalog});
+  quadfault::cli::check_output_file("--md", md_path, {catalog, json_path});
+  std::error_code json_ec, md_ec;
+  const std::filesystem::path json_file = std::filesystem::weakly_canonical(json_path, json_ec);
+  if (!json_ec && json_file == std::filesystem::weakly_canonical(md_path, md_ec) && !md_ec)
+    throw quadfault::cli::UsageError(fmt::format("--md '{}': is the --json file; the two outputs need two paths", md_path));
+}
+
+/// Writes both outputs, each atomically (a file is whole or not there). They passed check_outputs, so
+/// a write that fails now (a full disk, a folder removed meanwhile) is said and is exit 3.
+bool write_outputs(const std::string& json_path, const std::string& json_text, const std::string& md_path,
+                   const std::string& md_text) {
+  try {
+    quadfault::reports::write_file_atomically(json_path, json_text);
+    quadfault::reports::write_file_atomically(md_path, md_text);
+    return true;
+  } catch (const std::exception& e) {
+    std::cerr << "controller_latency: the results could not be written: " << e.what() << "\n";
+    return false;
+  }
+}
+
+/// A catalog's error: the file (and line) and the reason, with the key and value only when a field
+/// is at fault (what() reads "key '': value ''" for a missing folder).
+std::string catalog_error_text(const quadfault::faults::ScenarioError& e) {
+  if (!e.key().empty()) return e.what();
+  const std::string where = e.position() ? fmt::format("{}:{}:{}", e.file(), e.position()->line, e.position()->column) : e.file();
+  return where + ": " + e.reason();
 }
 
 }  // namespace
@@ -234,20 +284,28 @@ int main(int argc, char** argv) {
   app.add_option("--catalog", catalog, "Scenario catalog folder whose flights are recorded")->required();
   app.add_option("--json", json_path, "JSON output")->required();
   app.add_option("--md", md_path, "Markdown output")->required();
-  app.add_option("--steps", steps, "Timed steps per distribution (>= 10^6 for a p99.9 worth reading)")->capture_default_str();
+  app.add_option("--steps", steps, "Timed steps per distribution (>= 10^6 for a p99.9 worth reading; at most 10^8)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, kMaxSteps));
 #ifdef QUADFAULT_BENCH_PLUGINS
   std::vector<std::string> plugins;
   app.add_option("--plugin", plugins, "Load controllers from a plugin (a shared library; repeatable): timed like the tree's");
 #endif
-  CLI11_PARSE(app, argc, argv);
+  if (const std::optional<int> exit_code = qb::parse_command_line(app, argc, argv)) return *exit_code;
 #ifdef QUADFAULT_BENCH_PLUGINS
   try {
     quadfault::matrix::load_plugins(std::vector<std::filesystem::path>(plugins.begin(), plugins.end()));
   } catch (const quadfault::matrix::PluginError& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return 2;
+    return qb::kExitBadInput;
   }
 #endif
+  try {
+    check_outputs(json_path, md_path, catalog);
+  } catch (const quadfault::cli::UsageError& e) {
+    std::cerr << "controller_latency: " << e.what() << "\n";
+    return qb::kExitBadInput;
+  }
   try {
     const std::vector<qb::RecordedFlight> flights = qb::record_catalog(catalog);
     std::size_t position_ticks = 0, attitude_ticks = 0;
@@ -280,11 +338,17 @@ int main(int argc, char** argv) {
     doc["timer_overhead"] = to_json(timer);
     doc["results"] = nlohmann::ordered_json::array();
     for (const Result& r : results) doc["results"].push_back(to_json(r));
-    std::ofstream(json_path) << doc.dump(2) << "\n";
-    std::ofstream(md_path) << markdown(results, timer, run, position_ticks, attitude_ticks);
-  } catch (const std::exception& e) {
+    if (!write_outputs(json_path, doc.dump(2) + "\n", md_path, markdown(results, timer, run, position_ticks, attitude_ticks)))
+      return qb::kExitInternalError;
+  } catch (const quadfault::faults::ScenarioError& e) {
+    std::cerr << "controller_latency: " << catalog_error_text(e) << "\n";
+    return qb::kExitBadInput;
+  } catch (const qb::FlightNotRecorded& e) {
     std::cerr << "controller_latency: " << e.what() << "\n";
-    return 3;
+    return qb::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "controller_latency: internal error: " << e.what() << "\n";
+    return qb::kExitInternalError;
   }
   return 0;
 }

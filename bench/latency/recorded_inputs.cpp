@@ -66,7 +66,9 @@ std::vector<RecordedFlight> record_catalog(const std::filesystem::path& catalog_
     RecordingAttitude attitude(*dob.attitude, flight);
     const plant::FlightResult result = plant::fly(config, position, attitude);
     if (result.outcome != plant::FlightOutcome::completed)
-      throw std::runtime_error("recording flight " + scenario.name + " did not complete: " + result.message);
+      throw FlightNotRecorded(scenario.source_file + ": scenario " + scenario.name + ": its recording flight (dob on the "
+                              "reference plant) did not complete: " + result.message +
+                              "; the inputs replayed are those of flights that complete (faults/catalog's do)");
   }
   return flights;
 }
