@@ -14,9 +14,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using quadfault::bench::testing::quoted;
-using quadfault::bench::testing::Result;
-using quadfault::bench::testing::run_command;
+using namespace quadfault::bench::testing;  // quoted, Result, run_command, ToolTest
 using quadfault::reports::testing::read;
 
 const fs::path kTargets = fs::path(QUADFAULT_SOURCE_DIR) / "bench" / "targets.json";
@@ -29,7 +27,7 @@ std::string entry(const std::string& name, const std::string& fields) {
   return R"({"name": ")" + name + R"(", "run_name": ")" + name + R"(", "run_type": "iteration", )" + fields + "}";
 }
 
-using BenchTable = quadfault::bench::testing::ToolTest;
+using BenchTable = ToolTest;
 
 TEST_F(BenchTable, BadInputNamesTheFileEntryAndField) {
   const std::pair<std::string, std::string> cases[] = {

@@ -21,9 +21,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using quadfault::bench::testing::quoted;
-using quadfault::bench::testing::Result;
-using quadfault::bench::testing::run_command;
+using namespace quadfault::bench::testing;  // quoted, Result, run_command, ToolTest
 using quadfault::reports::testing::read;
 
 const fs::path kCatalog = fs::path(QUADFAULT_SOURCE_DIR) / "faults" / "catalog";
@@ -56,7 +54,7 @@ Result run_latency(const std::string& args, const std::string& prefix = "") {
   return run_command("bash -c " + quadfault::bench::testing::quoted(prefix + quoted(QUADFAULT_CONTROLLER_LATENCY) + " " + args + " 2>&1"));
 }
 
-using ControllerLatency = quadfault::bench::testing::ToolTest;
+using ControllerLatency = ToolTest;
 
 // It wrote nothing and exited 0 for /dev/full or a path under a file, after the whole measurement.
 TEST_F(ControllerLatency, OutputPathsAreCheckedBeforeAnythingIsMeasured) {
