@@ -267,14 +267,6 @@ bool write_outputs(const std::string& json_path, const std::string& json_text, c
   }
 }
 
-/// A catalog's error: the file (and line) and the reason, with the key and value only when a field
-/// is at fault (what() reads "key '': value ''" for a missing folder).
-std::string catalog_error_text(const quadfault::faults::ScenarioError& e) {
-  if (!e.key().empty()) return e.what();
-  const std::string where = e.position() ? fmt::format("{}:{}:{}", e.file(), e.position()->line, e.position()->column) : e.file();
-  return where + ": " + e.reason();
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -341,7 +333,7 @@ int main(int argc, char** argv) {
     if (!write_outputs(json_path, doc.dump(2) + "\n", md_path, markdown(results, timer, run, position_ticks, attitude_ticks)))
       return qb::kExitInternalError;
   } catch (const quadfault::faults::ScenarioError& e) {
-    std::cerr << "controller_latency: " << catalog_error_text(e) << "\n";
+    std::cerr << "controller_latency: " << e.what() << "\n";
     return qb::kExitBadInput;
   } catch (const qb::FlightNotRecorded& e) {
     std::cerr << "controller_latency: " << e.what() << "\n";
