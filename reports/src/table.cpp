@@ -69,6 +69,10 @@ void Table::add_row(std::vector<std::string> row) {
   rows.push_back(std::move(row));
 }
 
+std::string to_markdown_or(const Table& table, std::string_view no_rows) {
+  return table.rows.empty() ? std::string(no_rows) + "\n" : to_markdown(table);
+}
+
 std::string to_markdown(const Table& table) {
   std::string out = markdown_line(table.header);
   out += "|";

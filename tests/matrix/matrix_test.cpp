@@ -262,6 +262,24 @@ TEST_F(MatrixRun, TracesTheMatrixNoLongerStoresAreRemovedAndFoldersLeft) {
   EXPECT_TRUE(fs::exists(out / "report" / "report.json"));
 }
 
+// A matrix of the user's own studies (no paper: section) writes sentences where the tables against
+// the paper would be empty, and its index says why report/ holds no response plots.
+TEST_F(MatrixRun, AMatrixWithoutPaperStudiesSaysSoInsteadOfEmptyTables) {
+  for (quadfault::faults::Scenario& s : spec_.scenarios) s.paper.reset();
+  cells_ = qm::expand(spec_);
+  const fs::path out = run("no-paper", 1);
+  const auto files = snapshot(out);
+  EXPECT_NE(files.at("summary.md").find("\n\nNo study of this matrix has a paper: section.\n"), std::string::npos)
+      << files.at("summary.md");
+  EXPECT_NE(files.at("claims.md").find("\n\nNo study of this matrix states a result of the paper (paper.results).\n"),
+            std::string::npos)
+      << files.at("claims.md");
+  EXPECT_NE(files.at("index.md").find("- Response plots: none (report/ holds the studies with a paper: section"),
+            std::string::npos)
+      << files.at("index.md");
+  EXPECT_FALSE(fs::exists(out / "report"));
+}
+
 TEST_F(MatrixRun, GatesHoldOrFailWithTheOffendingCells) {
   const fs::path out = run("gates", 2);
   const auto summary = qm::write_outputs(spec_, cells_, qm::read_cell_results(spec_, cells_, out), out);

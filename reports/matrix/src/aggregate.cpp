@@ -236,7 +236,9 @@ std::string paper_report(const MatrixSpec& spec, const std::vector<CellResult>& 
     }
     inputs[it->second].runs.push_back({r.controller, read_cell_trace(out_dir, r), r.metrics});
   }
-  if (inputs.empty()) return "";
+  if (inputs.empty())
+    return "- Response plots: none (report/ holds the studies with a paper: section, and no scenario of this matrix has "
+           "one; the traces are in cells/)\n";
   reports::ReportOptions options;
   options.output_dir = out_dir / kReportDir;
   options.title = "quadfault matrix " + spec.name + ": comparison against the paper";
@@ -349,11 +351,14 @@ AggregateSummary write_outputs(const MatrixSpec& spec, const std::vector<Cell>& 
   const reports::Table summary_table = reports::summary_markdown_table(comparisons);
   summary.summary_markdown = reports::to_markdown(summary_table);
   summary.summary_rows = summary_table.rows.size();
-  reports::write_file_atomically(out_dir / kSummaryMd, "# " + spec.name + ": summary against the paper\n\n" +
-                                                             summary.summary_markdown);
+  reports::write_file_atomically(
+      out_dir / kSummaryMd, "# " + spec.name + ": summary against the paper\n\n" +
+                                reports::to_markdown_or(summary_table, "No study of this matrix has a paper: section."));
   reports::write_file_atomically(out_dir / kSummaryCsv, reports::to_csv(reports::summary_csv_table(comparisons)));
-  reports::write_file_atomically(out_dir / kClaimsMd, "# " + spec.name + ": the paper's claims\n\n" +
-                                                            reports::to_markdown(reports::claims_markdown_table(comparisons)));
+  reports::write_file_atomically(
+      out_dir / kClaimsMd, "# " + spec.name + ": the paper's claims\n\n" +
+                               reports::to_markdown_or(reports::claims_markdown_table(comparisons),
+                                                       "No study of this matrix states a result of the paper (paper.results)."));
   reports::write_file_atomically(out_dir / kClaimsCsv, reports::to_csv(reports::claims_csv_table(comparisons)));
 
   summary.gates = evaluate_gates(spec, results);

@@ -145,15 +145,12 @@ std::string ranking_markdown(const std::vector<Ranking>& rankings) {
       }
       table.add_row(std::move(row));
     }
-    md += fmt::format("\n## {}\n\n", column.definition->title);
-    if (table.rows.empty()) {
-      std::vector<std::string> counts;
-      for (const auto& [status, flights] : rankings[i].uncounted_statuses)
-        counts.push_back(fmt::format("{} {}", flights, reports::to_string(status)));
-      md += counts.empty() ? std::string("No flight.\n") : fmt::format("No flight has a value: {}.\n", fmt::join(counts, ", "));
-    } else {
-      md += reports::to_markdown(table);
-    }
+    std::vector<std::string> counts;
+    for (const auto& [status, flights] : rankings[i].uncounted_statuses)
+      counts.push_back(fmt::format("{} {}", flights, reports::to_string(status)));
+    md += fmt::format("\n## {}\n\n", column.definition->title) +
+          reports::to_markdown_or(table, counts.empty() ? std::string("No flight.")
+                                                        : fmt::format("No flight has a value: {}.", fmt::join(counts, ", ")));
     i = end;
   }
   return md;
