@@ -248,6 +248,15 @@ std::string paper_report(const MatrixSpec& spec, const std::vector<CellResult>& 
          (report.plots_drawn ? std::string() : " (no plots: " + report.plot_note + ")") + "\n";
 }
 
+/// The breaking point's cell: the severity, "none (held the band)", or, when some cells could not
+/// be judged, how many.
+std::string breaking_point_text(const BreakingPoint& bp) {
+  if (bp.value) return faults::number_text(*bp.value);
+  if (bp.undecided == 0) return "none (held the band)";
+  if (bp.undecided == bp.severities) return "undecided (no cell could be judged)";
+  return fmt::format("none where judged ({} of {} cells could not be)", bp.undecided, bp.severities);
+}
+
 std::string gates_markdown(const std::vector<GateResult>& gates) {
   reports::Table t;
   t.header = {"Gate", "Holds", "Checked", "What", "Failures"};
@@ -316,8 +325,7 @@ std::string robustness_outputs(const MatrixSpec& spec, const std::vector<CellRes
     index += fmt::format("- [{} / {}](robustness/{}.md) ([CSV](robustness/{}.csv)){}\n", curve.scenario,
                          curve.parameter, stem, stem, plot_links[i]);
     for (const BreakingPoint& bp : curve.breaking_points)
-      breaking.add_row({bp.scenario, bp.parameter, bp.controller,
-                        bp.value ? faults::number_text(*bp.value) : "none (held the band)", bp.why});
+      breaking.add_row({bp.scenario, bp.parameter, bp.controller, breaking_point_text(bp), bp.why});
   }
   if (!breaking.rows.empty()) {
     const std::string md = reports::to_markdown(breaking);

@@ -12,13 +12,21 @@ namespace quadfault::matrix {
 
 namespace {
 
-/// Why the cell is outside the band, or nothing when it holds it.
-std::optional<std::string> break_reason(const CellResult& r, double band_pct) {
-  if (r.outcome != "completed") return r.outcome;
+/// Whether a cell holds the band, breaks it (and why), or cannot tell: a completed flight whose SSE
+/// has no value (not_applicable: no sample in its window) neither holds nor breaks it.
+struct BandVerdict {
+  enum class Kind { holds, breaks, undecided } kind = Kind::holds;
+  std::string why;
+};
+
+BandVerdict band_verdict(const CellResult& r, double band_pct) {
+  if (r.outcome != "completed") return {BandVerdict::Kind::breaks, r.outcome};
   const auto& sse = r.metrics.sse_abs_pct;
-  if (!sse.ok()) return std::string(reports::to_string(sse.status()));
-  if (*sse.value() > band_pct) return fmt::format("SSE {:.2f} % > {:.2f} % band", *sse.value(), band_pct);
-  return std::nullopt;
+  if (sse.status() == reports::MetricStatus::flight_aborted) return {BandVerdict::Kind::breaks, "flight_aborted"};
+  if (!sse.ok()) return {BandVerdict::Kind::undecided, fmt::format("SSE {}", reports::to_string(sse.status()))};
+  if (*sse.value() > band_pct)
+    return {BandVerdict::Kind::breaks, fmt::format("SSE {:.2f} % > {:.2f} % band", *sse.value(), band_pct)};
+  return {};
 }
 
 }  // namespace
@@ -37,16 +45,20 @@ std::vector<RobustnessCurve> robustness_curves(const MatrixSpec& spec, const std
       curve.band_pct = scenario.metric.band_pct;
       curve.table.header = {"Controller", sweep.parameter, "Outcome", "SSE (%)", "Recovery (s)", "Peak dev. (%)"};
       for (const ControllerVariant& controller : spec.controllers) {
-        BreakingPoint bp{scenario.name, controller.name, sweep.parameter, std::nullopt, ""};
+        BreakingPoint bp{scenario.name, controller.name, sweep.parameter, std::nullopt, "", 0, 0};
         for (const CellResult& r : results) {
           if (r.scenario != scenario.name || r.controller != controller.name || r.parameter != sweep.parameter) continue;
           curve.table.add_row({controller.name, faults::number_text(r.value), r.outcome,
                                reports::markdown_cell(r.metrics.sse_abs_pct, 2),
                                reports::markdown_cell(r.metrics.recovery_time_s, 2),
                                reports::markdown_cell(r.metrics.peak_deviation_after_fault_pct, 1)});
-          if (const auto why = break_reason(r, curve.band_pct); why && !bp.value) {
+          ++bp.severities;
+          const BandVerdict verdict = band_verdict(r, curve.band_pct);
+          if (verdict.kind == BandVerdict::Kind::undecided) {
+            if (++bp.undecided == 1 && !bp.value) bp.why = verdict.why;
+          } else if (verdict.kind == BandVerdict::Kind::breaks && !bp.value) {
             bp.value = r.value;
-            bp.why = *why;
+            bp.why = verdict.why;
           }
         }
         curve.breaking_points.push_back(bp);

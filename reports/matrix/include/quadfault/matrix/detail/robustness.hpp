@@ -14,8 +14,11 @@ namespace quadfault::matrix {
 
 struct BreakingPoint {
   std::string scenario, controller, parameter;
-  std::optional<double> value;  ///< none: held the band at every swept severity
-  std::string why;              ///< "SSE 3.10 % > 2.00 % band", "diverged", ...
+  std::optional<double> value;  ///< none: held the band at every swept severity it could be judged at
+  std::string why;              ///< "SSE 3.10 % > 2.00 % band", "diverged", ...; without a value, why
+                                ///< the first undecided severity could not be judged ("SSE not_applicable")
+  int severities = 0;           ///< cells of the curve (swept values x seeds)
+  int undecided = 0;            ///< of them, completed flights whose SSE has no value: neither held nor broke
 };
 
 struct RobustnessCurve {
