@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
 #include <numbers>
 
 #include "quadfault/core/circle_reference.hpp"
@@ -57,6 +58,22 @@ void check_demand(const core::ReferenceTrajectory& ref, double duration_s, const
                                        number_text(reference_reach_m())));
 }
 
+/// Every axis of a Lissajous curve (and of a figure 8, one) repeats no faster than one period per
+/// kShortestJudged_s: a faster one can put every sample of the demand check on a zero of its
+/// acceleration (1 kHz at 1 mm, 3.9e4 m/s^2, passed), thrown at the field that sets its speed.
+void require_judged_frequencies(const core::LissajousParams& p, const Named& speed) {
+  for (int i = 0; i < 3; ++i) {
+    if (p.amplitude_m[i] == 0.0 || p.harmonic[i] == 0.0) continue;
+    const double axis_period_s = p.period_s / std::abs(p.harmonic[i]);
+    if (!(axis_period_s >= core::kShortestJudged_s))
+      throw InvalidParameter(std::string(speed.key), speed.value,
+                             fmt::format("axis {} would repeat every {:.3g} s, under the {} s the feasibility check "
+                                         "(sampled every {} s) can judge",
+                                         "xyz"[i], axis_period_s, number_text(core::kShortestJudged_s),
+                                         number_text(core::kDemandStep_s)));
+  }
+}
+
 /// The trajectory as a flight builds it; a rule of the built trajectory that its parameters break
 /// (a derived speed that overflows, a solve that misses a waypoint) is reported at `at`.
 template <class Spec>
@@ -86,11 +103,37 @@ double figure8_peak_speed_mps(const Figure8ReferenceSpec& r) {
                           : std::numbers::sqrt2 * r.amplitude_m * 2.0 * std::numbers::pi / r.period_s.value_or(1.0);
 }
 
+/// The Lissajous curve a figure 8 is (core::figure8_params; throws core::InvalidParameter).
+core::LissajousParams lissajous_params(const Figure8ReferenceSpec& r) {
+  core::Figure8Params p;
+  p.centre_W_m = r.centre_W_m;
+  p.amplitude_m = r.amplitude_m;
+  p.peak_speed_mps = figure8_peak_speed_mps(r);
+  r.copy_start_to(p);
+  return core::figure8_params(p);
+}
+
+core::LissajousParams lissajous_params(const LissajousReferenceSpec& r) {
+  core::LissajousParams p;
+  p.centre_W_m = r.centre_W_m;
+  p.amplitude_m = r.amplitude_m;
+  p.harmonic = r.harmonic;
+  p.phase_rad = r.phase_rad;
+  p.period_s = r.period_s;
+  r.copy_start_to(p);
+  return p;
+}
+
 }  // namespace
 
 void RampedStart::validate_start(double duration_s) const {
   validate_start_time(start_s, duration_s);
   require_positive("ramp_s", ramp_s);
+  if (ramp_s < core::kShortestJudged_s)
+    throw InvalidParameter("ramp_s", number_text(ramp_s),
+                           fmt::format("is under the {} s the feasibility check (sampled every {} s) can judge: a "
+                                       "shorter ramp passes between its samples",
+                                       number_text(core::kShortestJudged_s), number_text(core::kDemandStep_s)));
   require_finite("yaw_rad", yaw_rad);
 }
 
@@ -106,25 +149,9 @@ Ptr make_trajectory(const CircleReferenceSpec& r) {
   return std::make_shared<core::CircleReference>(p);
 }
 
-Ptr make_trajectory(const Figure8ReferenceSpec& r) {
-  core::Figure8Params p;
-  p.centre_W_m = r.centre_W_m;
-  p.amplitude_m = r.amplitude_m;
-  p.peak_speed_mps = figure8_peak_speed_mps(r);
-  r.copy_start_to(p);
-  return std::make_shared<core::LissajousReference>(core::figure8_params(p));
-}
+Ptr make_trajectory(const Figure8ReferenceSpec& r) { return std::make_shared<core::LissajousReference>(lissajous_params(r)); }
 
-Ptr make_trajectory(const LissajousReferenceSpec& r) {
-  core::LissajousParams p;
-  p.centre_W_m = r.centre_W_m;
-  p.amplitude_m = r.amplitude_m;
-  p.harmonic = r.harmonic;
-  p.phase_rad = r.phase_rad;
-  p.period_s = r.period_s;
-  r.copy_start_to(p);
-  return std::make_shared<core::LissajousReference>(p);
-}
+Ptr make_trajectory(const LissajousReferenceSpec& r) { return std::make_shared<core::LissajousReference>(lissajous_params(r)); }
 
 Ptr make_trajectory(const MinSnapReferenceSpec& r) {
   core::MinSnapParams p;
@@ -152,7 +179,9 @@ void validate_trajectory(const Figure8ReferenceSpec& r, double duration_s) {
   r.validate_start(duration_s);
   const Named speed{r.peak_speed_mps ? "peak_speed_mps" : "period_s",
                     number_text(r.peak_speed_mps ? *r.peak_speed_mps : *r.period_s)};
-  check_demand(*built(r, speed), duration_s, speed, {"amplitude_m", number_text(r.amplitude_m)});
+  const Ptr ref = built(r, speed);
+  require_judged_frequencies(lissajous_params(r), speed);
+  check_demand(*ref, duration_s, speed, {"amplitude_m", number_text(r.amplitude_m)});
 }
 
 void validate_trajectory(const LissajousReferenceSpec& r, double duration_s) {
@@ -170,7 +199,9 @@ void validate_trajectory(const LissajousReferenceSpec& r, double duration_s) {
   require_positive("period_s", r.period_s);
   r.validate_start(duration_s);
   const Named period{"period_s", number_text(r.period_s)};
-  check_demand(*built(r, period), duration_s, period, {"amplitude_m", vector_text(r.amplitude_m)});
+  const Ptr ref = built(r, period);
+  require_judged_frequencies(lissajous_params(r), period);
+  check_demand(*ref, duration_s, period, {"amplitude_m", vector_text(r.amplitude_m)});
 }
 
 void validate_trajectory(const MinSnapReferenceSpec& r, double duration_s) {
@@ -193,17 +224,17 @@ void validate_trajectory(const MinSnapReferenceSpec& r, double duration_s) {
   const Named waypoints{"waypoints_W_m", fmt::format("{} waypoints", r.waypoints_W_m.size())};
   const Named speed{"average_speed_mps", number_text(r.average_speed_mps)};
   const Ptr ref = built(r, waypoints);
-  // The demand is sampled every 1 ms (check_demand): a segment must last 10 samples for the check
-  // to see its peak (a 1 m segment at 1000 m/s lasts 1 ms and passed between two samples).
-  constexpr double kShortestSegment_s = 0.01;
+  // A segment must last kShortestJudged_s for the demand check to see its peak (a 1 m segment at
+  // 1000 m/s lasts 1 ms and passed between two samples).
   const auto& snap = static_cast<const core::MinSnapReference&>(*ref);
   for (std::size_t k = 1; k < r.waypoints_W_m.size(); ++k) {
     const double segment_s = snap.waypoint_time_s(k) - snap.waypoint_time_s(k - 1);
-    if (!(segment_s >= kShortestSegment_s))
+    if (!(segment_s >= core::kShortestJudged_s))
       throw InvalidParameter(std::string(speed.key), speed.value,
                              fmt::format("the segment to waypoints_W_m[{}] would last {:.3g} s, under the {} s the "
-                                         "feasibility check (sampled every 1 ms) can judge",
-                                         k, segment_s, number_text(kShortestSegment_s)));
+                                         "feasibility check (sampled every {} s) can judge",
+                                         k, segment_s, number_text(core::kShortestJudged_s),
+                                         number_text(core::kDemandStep_s)));
   }
   check_demand(*ref, duration_s, speed, waypoints);
 }

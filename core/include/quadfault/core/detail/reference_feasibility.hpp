@@ -23,9 +23,16 @@ struct ReferenceDemand {
   double peak_distance_at_s = 0.0;
 };
 
+/// The step at which the readers sample a reference's demand.
+inline constexpr double kDemandStep_s = 1e-3;
+/// The shortest feature (a segment, a ramp, a period) that sampling at kDemandStep_s judges: 10
+/// samples. A shorter one can fall between two samples, or put every sample on a zero of its
+/// acceleration, and pass whatever it demands.
+inline constexpr double kShortestJudged_s = 10.0 * kDemandStep_s;
+
 /// The demand of ref over [from_s, to_s], sampled every step_s (both ends included).
 [[nodiscard]] ReferenceDemand reference_demand(const ReferenceTrajectory& ref, double from_s, double to_s,
-                                               const VehicleParams& vehicle, double step_s = 1e-3);
+                                               const VehicleParams& vehicle, double step_s = kDemandStep_s);
 
 /// Empty when the demand is within the limits; otherwise why not, naming the peak and the limit, e.g.
 /// "needs a tilt of 0.62 rad (peak acceleration 7.1 m/s^2 at t = 3.2 s), beyond the tilt limit 0.5 rad
