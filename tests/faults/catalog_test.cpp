@@ -65,34 +65,78 @@ TEST(Catalog, EachScenarioGivesAValidFlightWithOnePerturbationPerFault) {
   }
 }
 
-TEST(Catalog, TheFormatDocumentsEveryRegisteredFaultType) {
-  // README.md beside the catalog documents the format: each registered type has its line there.
-  std::ifstream in(std::string(QUADFAULT_CATALOG_DIR) + "/README.md");
-  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+/// Every registered fault type (kType) with the fields it reads, in registration order.
+std::vector<std::pair<std::string, std::vector<ListedField>>> every_fault_type() {
+  std::vector<std::pair<std::string, std::vector<ListedField>>> types;
+  [&]<std::size_t... I>(std::index_sequence<I...>) {
+    (types.emplace_back(std::string(std::variant_alternative_t<I, FaultSpec>::kType),
+                        listed_fields<std::variant_alternative_t<I, FaultSpec>>()),
+     ...);
+  }(std::make_index_sequence<std::variant_size_v<FaultSpec>>{});
+  return types;
+}
+
+/// A field's YAML key without the sections above it ("turbulence.intensity_mps" -> "intensity_mps").
+std::string leaf_key(const ListedField& f) { return f.key.substr(f.key.rfind('.') + 1); }
+
+std::string source_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// The text of a fault's entry in the catalog README's format: from "{type: TYPE," to its closing
+/// brace (entries span lines and nest a {...}); empty when there is none.
+std::string format_entry(const std::string& readme, const std::string& type) {
+  const std::size_t begin = readme.find("{type: " + type + ",");
+  if (begin == std::string::npos) return "";
+  int depth = 0;
+  for (std::size_t i = begin; i < readme.size(); ++i) {
+    depth += readme[i] == '{' ? 1 : readme[i] == '}' ? -1 : 0;
+    if (depth == 0) return readme.substr(begin, i + 1 - begin);
+  }
+  return "";
+}
+
+TEST(Catalog, TheFormatDocumentsEveryRegisteredFaultTypeAndField) {
+  // README.md beside the catalog documents the format: each registered type has its entry there,
+  // naming every field the type reads (end_s, which every fault has, is said once above them).
+  const std::string readme = source_text(std::string(QUADFAULT_CATALOG_DIR) + "/README.md");
   ASSERT_FALSE(readme.empty());
-  for (const std::string& type : type_names<FaultSpec>())
-    EXPECT_NE(readme.find("{type: " + type + ","), std::string::npos) << type << " is not in faults/catalog/README.md";
+  for (const auto& [type, fields] : every_fault_type()) {
+    const std::string entry = format_entry(readme, type);
+    EXPECT_FALSE(entry.empty()) << type << " is not in faults/catalog/README.md";
+    for (const ListedField& f : fields) {
+      if (leaf_key(f) == "end_s") continue;
+      EXPECT_NE(entry.find(leaf_key(f)), std::string::npos) << type << "." << f.key << " is not in its entry: " << entry;
+    }
+  }
+}
+
+TEST(Catalog, TheFuzzDictionaryHoldsEveryFaultTypeAndKey) {
+  // The scenario fuzz target (tests/fuzz) mutates with these words: a type or key missing from
+  // its dictionary is reached only by chance.
+  const std::string dict = source_text(std::string(QUADFAULT_SOURCE_DIR) + "/tests/fuzz/scenario.dict");
+  ASSERT_FALSE(dict.empty());
+  for (const auto& [type, fields] : every_fault_type()) {
+    EXPECT_NE(dict.find("\n\"" + type + "\"\n"), std::string::npos) << type << " is not in tests/fuzz/scenario.dict";
+    for (const ListedField& f : fields)
+      EXPECT_NE(dict.find("\n\"" + leaf_key(f) + ":\"\n"), std::string::npos)
+          << type << "." << f.key << ": \"" << leaf_key(f) << ":\" is not in tests/fuzz/scenario.dict";
+  }
 }
 
 // `quadfault list faults TYPE` shows each field's unit and meaning: every registered type gives
 // both for every field (a dimensionless one says "-"). Only numbers and vectors have their range
 // checked by the readers, so only they may state one (another kind's would be listed, unchecked).
 TEST(Catalog, EveryFaultFieldHasAUnitAndAMeaning) {
-  [&]<std::size_t... I>(std::index_sequence<I...>) {
-    (
-        [] {
-          using Params = std::variant_alternative_t<I, FaultSpec>;
-          for (const ListedField& f : listed_fields<Params>()) {
-            EXPECT_FALSE(f.doc.unit.empty()) << Params::kType << "." << f.key << " has no unit";
-            EXPECT_FALSE(f.doc.meaning.empty()) << Params::kType << "." << f.key << " has no meaning";
-            if (f.kind.rfind("number", 0) != 0 && f.kind.rfind("vector", 0) != 0) {
-              EXPECT_EQ(f.doc.range.rule(), "") << Params::kType << "." << f.key << " (" << f.kind
-                                                << ") states a range nothing checks";
-            }
-          }
-        }(),
-        ...);
-  }(std::make_index_sequence<std::variant_size_v<FaultSpec>>{});
+  for (const auto& [type, fields] : every_fault_type())
+    for (const ListedField& f : fields) {
+      EXPECT_FALSE(f.doc.unit.empty()) << type << "." << f.key << " has no unit";
+      EXPECT_FALSE(f.doc.meaning.empty()) << type << "." << f.key << " has no meaning";
+      const bool range_checked = f.kind.rfind("number", 0) == 0 || f.kind.rfind("vector", 0) == 0;
+      if (range_checked) continue;
+      EXPECT_EQ(f.doc.range.rule(), "") << type << "." << f.key << " (" << f.kind << ") states a range nothing checks";
+    }
 }
 
 TEST(Catalog, AMissingDirectoryIsAnError) {
