@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "quadfault/core/controller_registry.hpp"
 #include "quadfault/faults/rotor_off.hpp"
 #include "quadfault/faults/scenario_error.hpp"
 #include "quadfault/faults/scenario_parameters.hpp"
@@ -24,6 +25,8 @@
 #include "quadfault/matrix/merge.hpp"
 #include "quadfault/matrix/output_lock.hpp"
 #include "quadfault/matrix/runner.hpp"
+#include "quadfault/reports/metric_columns.hpp"
+#include "quadfault/reports/tracking_metrics.hpp"
 #include "thrown.hpp"
 
 namespace fs = std::filesystem;
@@ -703,4 +706,17 @@ TEST(CellFile, AnOkMetricThatIsNotFiniteIsRefusedAsABug) {
             "metric 'sse_abs_pct' is inf with status ok; a measured metric must be finite");
   r.metrics.sse_abs_pct = quadfault::reports::Metric::of(2.5);
   EXPECT_EQ(qm::to_json(r)["metrics"]["sse_abs_pct"]["value"], 2.5);
+}
+
+// The matrix fuzz target (tests/fuzz) mutates with tests/fuzz/matrix.dict: a controller or a gate
+// metric missing from it is reached only by chance.
+TEST(FuzzDictionary, TheMatrixDictionaryHoldsEveryControllerAndGateMetric) {
+  std::ifstream in(std::string(QUADFAULT_SOURCE_DIR) + "/tests/fuzz/matrix.dict");
+  const std::string dict((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(dict.empty());
+  std::vector<std::string> words = quadfault::core::controller_names();
+  for (const auto& c : quadfault::reports::kMetricColumns) words.emplace_back(c.key);
+  for (const auto& c : quadfault::reports::kTrackingColumns) words.push_back("tracking." + std::string(c.key));
+  for (const std::string& word : words)
+    EXPECT_NE(dict.find("\n\"" + word + "\"\n"), std::string::npos) << '"' << word << "\" is not in tests/fuzz/matrix.dict";
 }
