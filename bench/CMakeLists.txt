@@ -34,34 +34,33 @@ if(TARGET quadfault::matrix)
     QUADFAULT_CATALOG_DIR="${PROJECT_SOURCE_DIR}/faults/catalog")
 endif()
 
-# Single-step latency distributions of every registered controller (run.sh runs it after the suites).
-# Its output paths are checked as the quadfault CLI checks its own (reports/cli/output_paths.cpp,
-# compiled in) and written by reports' atomic writer.
+# The U-test statistics of bench_compare, in a library of their own for tests/bench.
+add_library(quadfault_bench_stats STATIC mann_whitney.cpp)
+target_include_directories(quadfault_bench_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(quadfault_bench_stats PRIVATE quadfault::warnings)
+
 if(TARGET quadfault::matrix)
-  add_executable(controller_latency latency/controller_latency.cpp latency/recorded_inputs.cpp
-                 ${PROJECT_SOURCE_DIR}/reports/cli/output_paths.cpp)
-  target_include_directories(controller_latency PRIVATE ${PROJECT_SOURCE_DIR}/reports/cli)
+  # What the three tools share (tool_io.hpp): exit codes, checked JSON fields, and output files
+  # checked and written as the quadfault CLI's (reports/cli/output_paths.cpp, compiled in here).
+  add_library(quadfault_bench_tool_io STATIC tool_io.cpp ${PROJECT_SOURCE_DIR}/reports/cli/output_paths.cpp)
+  target_include_directories(quadfault_bench_tool_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
+                             PRIVATE ${PROJECT_SOURCE_DIR}/reports/cli)
+  target_link_libraries(quadfault_bench_tool_io PUBLIC nlohmann_json::nlohmann_json CLI11::CLI11
+                        PRIVATE quadfault::matrix quadfault::reports fmt::fmt quadfault::warnings)
+  # Single-step latency distributions of every registered controller (run.sh runs it after the suites).
+  add_executable(controller_latency latency/controller_latency.cpp latency/recorded_inputs.cpp)
   target_link_libraries(controller_latency PRIVATE quadfault_bench_plugins quadfault_bench_tool_io quadfault::matrix
                         quadfault::reports quadfault::faults quadfault::core nlohmann_json::nlohmann_json CLI11::CLI11
                         fmt::fmt Threads::Threads quadfault::warnings)
   quadfault_enable_plugins(controller_latency)
   target_compile_definitions(controller_latency PRIVATE QUADFAULT_BENCH_PLUGINS=1)
+  # The Markdown table of medians against the targets (run.sh calls it).
+  add_executable(bench_table bench_table.cpp)
+  target_link_libraries(bench_table PRIVATE quadfault_bench_tool_io quadfault::warnings)
+  # The U-test comparison of two runs (run.sh --compare BASELINE_DIR).
+  add_executable(bench_compare bench_compare.cpp)
+  target_link_libraries(bench_compare PRIVATE quadfault_bench_stats quadfault_bench_tool_io fmt::fmt quadfault::warnings)
 endif()
-
-# What bench_table and bench_compare share (tool_io.hpp): exit codes, checked JSON fields, --out.
-add_library(quadfault_bench_tool_io STATIC tool_io.cpp)
-target_include_directories(quadfault_bench_tool_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quadfault_bench_tool_io PUBLIC nlohmann_json::nlohmann_json CLI11::CLI11 PRIVATE quadfault::warnings)
-# The Markdown table of medians against the targets (run.sh calls it).
-add_executable(bench_table bench_table.cpp)
-target_link_libraries(bench_table PRIVATE quadfault_bench_tool_io quadfault::warnings)
-# The U-test comparison of two runs (run.sh --compare BASELINE_DIR); its statistics in a library of
-# their own for tests/bench.
-add_library(quadfault_bench_stats STATIC mann_whitney.cpp)
-target_include_directories(quadfault_bench_stats PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(quadfault_bench_stats PRIVATE quadfault::warnings)
-add_executable(bench_compare bench_compare.cpp)
-target_link_libraries(bench_compare PRIVATE quadfault_bench_stats quadfault_bench_tool_io fmt::fmt quadfault::warnings)
 
 # CI smoke: each benchmark runs once, briefly (a check that it builds and runs, not a measurement).
 if(QUADFAULT_BUILD_TESTS)

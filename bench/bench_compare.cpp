@@ -227,7 +227,7 @@ int main(int argc, char** argv) {
     if (out_path_given) {
       std::vector<fs::path> inputs = old_run.files;
       inputs.insert(inputs.end(), new_run.files.begin(), new_run.files.end());
-      check_out_path(out_path, inputs);
+      check_out_path("--out", out_path, inputs);
     }
     const std::string md = compare(old_run, new_run, baseline_dir, alpha, reference_pattern);
     if (out_path_given) write_out(out_path, md);

@@ -290,7 +290,7 @@ int main(int argc, char** argv) {
   try {
     std::vector<std::filesystem::path> input_files(inputs.begin(), inputs.end());
     input_files.push_back(targets_path);
-    check_out_path(out_path, input_files);
+    check_out_path("--out", out_path, input_files);
     const std::vector<Target> targets = read_targets(targets_path);
     Collected c;
     for (const auto& path : inputs) collect(path, c);

@@ -1,8 +1,11 @@
 #include "tool_io.hpp"
 
+#include "exit_codes.hpp"
+#include "output_paths.hpp"
+#include "quadfault/reports/atomic_file.hpp"
+
 #include <cmath>
 #include <fstream>
-#include <system_error>
 
 namespace quadfault::bench {
 
@@ -50,31 +53,19 @@ const nlohmann::json& benchmarks_of(const nlohmann::json& doc, const fs::path& f
   return doc["benchmarks"];
 }
 
-void check_out_path(const std::string& out_path, const std::vector<fs::path>& inputs) {
-  if (out_path.empty()) throw BadInput("--out: empty path");
-  for (const fs::path& input : inputs) {
-    std::error_code ec;
-    if (fs::equivalent(out_path, input, ec))
-      throw BadInput("--out " + out_path + ": is the input " + input.string() + "; refusing to overwrite an input");
+void check_out_path(const std::string& option, const std::string& path, const std::vector<fs::path>& inputs) {
+  try {
+    cli::check_output_file(option, path, inputs);
+  } catch (const cli::UsageError& e) {
+    throw BadInput(e.what());
   }
 }
 
-void write_out(const std::string& out_path, std::string_view text) {
-  const fs::path partial = out_path + ".partial";
-  std::ofstream out(partial);
-  out << text;
-  out.close();
-  if (!out) {
-    std::error_code ignored;
-    fs::remove(partial, ignored);
-    throw BadInput(out_path + ": cannot be written");
-  }
-  std::error_code renamed;
-  fs::rename(partial, out_path, renamed);
-  if (renamed) {
-    std::error_code ignored;
-    fs::remove(partial, ignored);
-    throw BadInput(out_path + ": cannot be written (" + renamed.message() + ")");
+void write_out(const std::string& path, std::string_view text) {
+  try {
+    reports::write_file_atomically(path, text);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": cannot be written: " + e.what());
   }
 }
 

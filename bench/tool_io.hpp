@@ -1,8 +1,9 @@
 #pragma once
-// What bench_table and bench_compare share: their command line's exit codes, the checked reading of
-// Google Benchmark's JSON (an error names the file, the entry and the field), and their --out (not
-// one of the inputs; written beside and renamed into place). Bad input is exit 2 (BadInput),
-// anything else an internal error, exit 3.
+// What bench_table, bench_compare and controller_latency share: their command line's exit codes, the
+// checked reading of Google Benchmark's JSON (an error names the file, the entry and the field), and
+// their output files, checked and written as the quadfault CLI's (reports/cli/output_paths.hpp,
+// reports::write_file_atomically). Bad input is exit 2 (BadInput), anything else an internal error,
+// exit 3.
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
@@ -61,13 +62,14 @@ template <class T>
 /// The document's "benchmarks" array; BadInput naming the file when there is none.
 const nlohmann::json& benchmarks_of(const nlohmann::json& doc, const std::filesystem::path& file);
 
-/// BadInput unless out_path is a name that is none of the inputs (an --out given as one of them
-/// would replace it).
-void check_out_path(const std::string& out_path, const std::vector<std::filesystem::path>& inputs);
+/// BadInput unless the output file `path` (given by `option`) passes the quadfault CLI's rules
+/// (cli::check_output_file: a name, not a folder, device, FIFO or symlink, none of the inputs, and
+/// creatable): checked before any work, so that bad input writes nothing.
+void check_out_path(const std::string& option, const std::string& path, const std::vector<std::filesystem::path>& inputs);
 
-/// Writes text to out_path beside and renamed into place (a failed write leaves no file and creates
-/// no folder); BadInput naming the path when it cannot be written.
-void write_out(const std::string& out_path, std::string_view text);
+/// Writes text to path atomically (reports::write_file_atomically: whole or not there); a failure
+/// now, after check_out_path passed (a full disk), is an internal error naming the path.
+void write_out(const std::string& path, std::string_view text);
 
 /// A table cell of Markdown: '|' escaped, so that a benchmark name holding one does not split its row.
 [[nodiscard]] std::string markdown_cell(std::string_view text);

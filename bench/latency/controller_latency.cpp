@@ -39,11 +39,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "exit_codes.hpp"
-#include "output_paths.hpp"
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/faults/scenario_error.hpp"
-#include "quadfault/reports/atomic_file.hpp"
 #include "tool_io.hpp"
 #ifdef QUADFAULT_BENCH_PLUGINS
 #include "quadfault/matrix/plugin_loader.hpp"
@@ -242,29 +239,23 @@ std::string markdown(const std::vector<Result>& results, const Result& timer, co
 /// merges them into one vector of 2 N, 12 bytes a step (1.2 GB at 10^8; the default is 10^6).
 constexpr std::size_t kMaxSteps = 100'000'000;
 
-/// The outputs checked as the quadfault CLI checks its own (exit 2 before anything is measured), and
-/// not the same file twice (the Markdown would replace the JSON).
+/// The outputs checked as the quadfault CLI checks its own (exit 2 before anything is measured):
+/// neither may be a file of the catalog it reads, and they are two files (the Markdown would replace
+/// the JSON), also when neither exists yet ("a.json" and "./a.json").
 void check_outputs(const std::string& json_path, const std::string& md_path, const std::string& catalog) {
-  quadfault::cli::check_output_file("--json", json_path, {catalog});
-  quadfault::cli::check_output_file("--md", md_path, {catalog, json_path});
-  std::error_code json_ec, md_ec;
-  const std::filesystem::path json_file = std::filesystem::weakly_canonical(json_path, json_ec);
-  if (!json_ec && json_file == std::filesystem::weakly_canonical(md_path, md_ec) && !md_ec)
-    throw quadfault::cli::UsageError(fmt::format("--md '{}': is the --json file; the two outputs need two paths", md_path));
-}
-
-/// Writes both outputs, each atomically (a file is whole or not there). They passed check_outputs, so
-/// a write that fails now (a full disk, a folder removed meanwhile) is said and is exit 3.
-bool write_outputs(const std::string& json_path, const std::string& json_text, const std::string& md_path,
-                   const std::string& md_text) {
-  try {
-    quadfault::reports::write_file_atomically(json_path, json_text);
-    quadfault::reports::write_file_atomically(md_path, md_text);
-    return true;
-  } catch (const std::exception& e) {
-    std::cerr << "controller_latency: the results could not be written: " << e.what() << "\n";
-    return false;
-  }
+  std::vector<std::filesystem::path> inputs{catalog};
+  std::error_code ec;
+  for (auto it = std::filesystem::directory_iterator(catalog, ec); !ec && it != std::filesystem::directory_iterator();
+       it.increment(ec))
+    inputs.push_back(it->path());
+  qb::check_out_path("--json", json_path, inputs);
+  qb::check_out_path("--md", md_path, inputs);
+  const auto resolved = [](const std::string& path) {
+    std::error_code ignored;
+    return std::filesystem::weakly_canonical(std::filesystem::absolute(path), ignored);
+  };
+  if (resolved(json_path) == resolved(md_path))
+    throw qb::BadInput(fmt::format("--md '{}': is the --json file; the two outputs need two paths", md_path));
 }
 
 }  // namespace
@@ -294,7 +285,7 @@ int main(int argc, char** argv) {
 #endif
   try {
     check_outputs(json_path, md_path, catalog);
-  } catch (const quadfault::cli::UsageError& e) {
+  } catch (const qb::BadInput& e) {
     std::cerr << "controller_latency: " << e.what() << "\n";
     return qb::kExitBadInput;
   }
@@ -330,8 +321,10 @@ int main(int argc, char** argv) {
     doc["timer_overhead"] = to_json(timer);
     doc["results"] = nlohmann::ordered_json::array();
     for (const Result& r : results) doc["results"].push_back(to_json(r));
-    if (!write_outputs(json_path, doc.dump(2) + "\n", md_path, markdown(results, timer, run, position_ticks, attitude_ticks)))
-      return qb::kExitInternalError;
+    // Checked before measuring: a write that fails now (a full disk) is an internal error, each file
+    // whole or not there.
+    qb::write_out(json_path, doc.dump(2) + "\n");
+    qb::write_out(md_path, markdown(results, timer, run, position_ticks, attitude_ticks));
   } catch (const quadfault::faults::ScenarioError& e) {
     std::cerr << "controller_latency: " << e.what() << "\n";
     return qb::kExitBadInput;

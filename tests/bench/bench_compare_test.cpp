@@ -194,12 +194,15 @@ TEST_F(BenchCompare, AlphaOutsideZeroToOneIsBadInput) {
   }
 }
 
+// --out is checked as the quadfault CLI checks its outputs (cli::check_output_file): a path under a
+// regular file cannot be created, and nothing is written.
 TEST_F(BenchCompare, UnwritableOutIsBadInputAndLeavesNothing) {
-  const fs::path out = dir_ / "no-such-folder" / "compare.md";
+  std::ofstream(dir_ / "a-file") << "mine";
+  const fs::path out = dir_ / "a-file" / "compare.md";
   const Result r = run_compare(kRuns + " --out " + quoted(out));
   EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_NE(r.output.find(out.string() + ": cannot be written"), std::string::npos) << r.output;
-  EXPECT_FALSE(fs::exists(out.parent_path()));
+  EXPECT_NE(r.output.find("bench_compare: --out '" + out.string() + "': "), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "a-file"));
 }
 
 TEST_F(BenchCompare, FolderWithoutRunsAndMissingFolderAreBadInput) {

@@ -108,6 +108,21 @@ TEST_F(BenchTable, OutThatIsAnInputIsRefused) {
   }
 }
 
+// A symlink or a device at --out is refused, not replaced by a regular file (as root, --out
+// /dev/stdout turned the link into a file), with the CLI's rule: here a symlink to a file of the
+// user's, which keeps its bytes.
+TEST_F(BenchTable, OutThatIsASymlinkIsRefused) {
+  std::ofstream(dir_ / "in.json") << R"({"benchmarks": [)" + entry("BM_A", R"("real_time": 1, "cpu_time": 1)") + "]}";
+  std::ofstream(dir_ / "mine.md") << "mine";
+  fs::create_symlink(dir_ / "mine.md", dir_ / "link.md");
+  const Result r = run_table("--targets " + quoted(kTargets) + " --out " + quoted(dir_ / "link.md") + " " +
+                             quoted(dir_ / "in.json"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("exists and is not a regular file"), std::string::npos) << r.output;
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.md"));
+  EXPECT_EQ(read(dir_ / "mine.md"), "mine");
+}
+
 // A good run: its row in the table of medians, with a '|' in the name escaped (it split the row).
 TEST_F(BenchTable, GoodRunIsWritten) {
   std::ofstream(dir_ / "in.json") << R"({"benchmarks": [)" + entry("BM_A|x", R"("real_time": 2, "cpu_time": 1.5)") + "]}";

@@ -67,6 +67,8 @@ TEST_F(ControllerLatency, OutputPathsAreCheckedBeforeAnythingIsMeasured) {
       {"--json " + quoted(dir_ / "fifo") + " --md " + md, "--json '" + (dir_ / "fifo").string() + "': exists and is not a regular file"},
       {"--json " + json + " --md " + quoted(dir_ / "file" / "l.md"), "--md '" + (dir_ / "file" / "l.md").string() + "': Not a directory"},
       {"--json " + json + " --md " + json, "--md '" + (dir_ / "l.json").string() + "': is the --json file"},
+      // Two spellings of one file that does not exist yet (the Markdown replaced the JSON).
+      {"--json " + json + " --md " + quoted(dir_ / "." / "l.json"), "': is the --json file"},
   };
   for (const auto& [outputs, message] : cases) {
     const Result r = run_latency("--catalog " + quoted(kCatalog) + " --steps 100 " + outputs);
@@ -75,6 +77,15 @@ TEST_F(ControllerLatency, OutputPathsAreCheckedBeforeAnythingIsMeasured) {
     EXPECT_EQ(r.output.find(" p50 "), std::string::npos) << "measured before refusing:\n" << r.output;  // a progress line
     EXPECT_FALSE(fs::exists(dir_ / "l.json") || fs::exists(dir_ / "l.md")) << outputs;
   }
+  // A file of the catalog it reads is an input (a scenario was replaced by the JSON, exit 0).
+  fs::create_directories(dir_ / "cat");
+  fs::copy_file(kCatalog / "fig7a.yaml", dir_ / "cat" / "fig7a.yaml");
+  const std::string scenario = read(dir_ / "cat" / "fig7a.yaml");
+  const Result r = run_latency("--catalog " + quoted(dir_ / "cat") + " --steps 100 --json " +
+                               quoted(dir_ / "cat" / "fig7a.yaml") + " --md " + md);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("is the input " + (dir_ / "cat" / "fig7a.yaml").string()), std::string::npos) << r.output;
+  EXPECT_EQ(read(dir_ / "cat" / "fig7a.yaml"), scenario);
 }
 
 // --steps 0 crashed (SIGSEGV: the percentiles of no sample), -1 wrapped to 2^64 - 1 (exit 3,
@@ -121,8 +132,8 @@ TEST_F(ControllerLatency, FailedWriteIsExitThreeAndLeavesNothing) {
                                    quoted(dir_ / "out" / "l.md") + " --steps 100",
                                "trap '' XFSZ; ulimit -f 0; ");
   EXPECT_EQ(r.exit_code, 3) << r.output;
-  EXPECT_NE(r.output.find("controller_latency: the results could not be written: cannot write '" +
-                          (dir_ / "out" / "l.json").string() + ".tmp-"),
+  EXPECT_NE(r.output.find("controller_latency: internal error: " + (dir_ / "out" / "l.json").string() +
+                          ": cannot be written: cannot write '" + (dir_ / "out" / "l.json").string() + ".tmp-"),
             std::string::npos)
       << r.output;
   EXPECT_TRUE(fs::is_empty(dir_ / "out"));
