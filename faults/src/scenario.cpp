@@ -133,34 +133,48 @@ struct ActingLoop {
 
 /// The loops a fault acts on, from its perturbation's interface (plant/perturbation.hpp): a vehicle
 /// fault on the physics steps, a link fault on the radio packets (one per position-controller
-/// step), a sensor fault on the motion-capture samples or the on-board attitude steps.
+/// step), a sensor fault on the stream its parameters state (sensor_stream.hpp).
 template <class Params>
 std::vector<ActingLoop> acting_loops(const plant::LoopRates& rates) {
   using Perturbation = typename Params::Perturbation;
-  if constexpr (std::is_base_of_v<plant::VehiclePerturbation, Perturbation>)
+  if constexpr (std::is_base_of_v<plant::VehiclePerturbation, Perturbation>) {
     return {{"physics step", "physics_hz", rates.physics_hz}};
-  else if constexpr (std::is_base_of_v<plant::LinkPerturbation, Perturbation>)
+  } else if constexpr (std::is_base_of_v<plant::LinkPerturbation, Perturbation>) {
     return {{"radio packet", "position_hz", rates.position_hz}};
-  else
-    return {{"motion-capture sample", "mocap_hz", rates.mocap_hz}, {"attitude step", "attitude_hz", rates.attitude_hz}};
+  } else {
+    static_assert(requires { Params::kStream; },
+                  "a sensor fault's parameters state the stream they perturb: static constexpr SensorStream kStream");
+    std::vector<ActingLoop> loops;
+    if (perturbs_mocap(Params::kStream)) loops.push_back({"motion-capture sample", "mocap_hz", rates.mocap_hz});
+    if (perturbs_onboard(Params::kStream)) loops.push_back({"attitude step", "attitude_hz", rates.attitude_hz});
+    return loops;
+  }
 }
 
-/// A fault's window [onset_s, end_s) holds at least one tick of a loop it acts on: a window between
-/// two ticks is as empty as one with end_s = onset_s, and its fault would never act, while its
-/// onset still times the recovery.
+/// A fault's window [onset_s, end_s), within the flight, holds at least one tick of a loop it acts
+/// on: a window between two ticks, or after the flight's last one, is as empty as one with end_s =
+/// onset_s, and its fault would never act, while its onset still times the recovery. The flight's
+/// last tick is at duration_s (the loops run at the last step too), kept by half a physics step of
+/// rounding.
 template <class Params>
-void require_an_acting_tick(const Schedule& schedule, const plant::LoopRates& rates) {
-  if (!schedule.end_s) return;
-  const std::vector<ActingLoop> loops = acting_loops<Params>(rates);
+void require_an_acting_tick(const Schedule& schedule, const plant::LoopRates& rates, double duration_s) {
+  const double flight_end_s = duration_s + 0.5 / rates.physics_hz;
+  const double to_s = schedule.end_s ? std::min(*schedule.end_s, flight_end_s) : flight_end_s;
   std::vector<std::string> none;
-  for (const ActingLoop& loop : loops) {
-    if (rates.ticks_within(loop.hz, schedule.onset_s, *schedule.end_s)) return;
+  for (const ActingLoop& loop : acting_loops<Params>(rates)) {
+    if (rates.ticks_within(loop.hz, schedule.onset_s, to_s)) return;
     none.push_back(fmt::format("{} (one every {} s at {} {})", loop.tick, number_text(1.0 / loop.hz), loop.rate_key,
                                number_text(loop.hz)));
   }
-  throw InvalidParameter("end_s", number_text(*schedule.end_s),
-                         fmt::format("the window from onset_s ({}) holds no {}: the fault would never act",
-                                     number_text(schedule.onset_s), fmt::join(none, " nor ")));
+  const std::string key = schedule.end_s ? "end_s" : "onset_s";
+  const double value = schedule.end_s ? *schedule.end_s : schedule.onset_s;
+  throw InvalidParameter(key, number_text(value),
+                         fmt::format("the window from onset_s ({}) to {} holds no {}: the fault would never act",
+                                     number_text(schedule.onset_s),
+                                     schedule.end_s && *schedule.end_s <= flight_end_s
+                                         ? "end_s"
+                                         : fmt::format("the flight's end (duration_s {})", number_text(duration_s)),
+                                     fmt::join(none, " nor ")));
 }
 
 /// The largest steady-state error a paper's figure can state, % of the step: ten times the step.
@@ -226,7 +240,7 @@ void validate(const Scenario& s) {
     within(fmt::format("faults[{}].", i), [&] {
       std::visit([&](const auto& f) {
         f.validate(s.duration_s);
-        require_an_acting_tick<std::decay_t<decltype(f)>>(f.schedule, rates);
+        require_an_acting_tick<std::decay_t<decltype(f)>>(f.schedule, rates, s.duration_s);
       }, s.faults[i]);
     });
     if (std::holds_alternative<PayloadStepParams>(s.faults[i]) &&

@@ -48,6 +48,35 @@ bool same(const core::AttitudeMeasurement& a, const core::AttitudeMeasurement& b
          a.rotor_speed_rpm == b.rotor_speed_rpm && a.rotor_speed_age_s == b.rotor_speed_age_s;
 }
 
+/// Whether the single sensor perturbation installed in model changes a motion-capture sample at t_s:
+/// two samples of different poses (a freeze shows only in the second), or drops it.
+bool mocap_acts_at(const plant::FlightModel& model, double t_s) {
+  std::mt19937_64 rng(7);
+  const auto sensor = model.sensor_faults.front()();
+  core::Vec3 pos = core::Vec3::Zero(), euler = core::Vec3::Zero();
+  sensor->perturb(t_s, rng, pos, euler);
+  const core::Vec3 moved(1.0, 1.0, 1.0);
+  core::Vec3 pos2 = moved, euler2 = moved;
+  sensor->perturb(t_s, rng, pos2, euler2);
+  return !pos.isZero(0.0) || !euler.isZero(0.0) || pos2 != moved || euler2 != moved || sensor->drops_sample(t_s);
+}
+
+/// Whether it changes the on-board measurement at t_s: twice with different readings, a held
+/// report (telemetry dropout) shows only in the second.
+bool onboard_acts_at(const plant::FlightModel& model, double t_s) {
+  std::mt19937_64 rng(7);
+  const auto onboard = model.sensor_faults.front()();
+  const core::AttitudeMeasurement at_rest;
+  core::AttitudeMeasurement read = at_rest;
+  onboard->perturb_onboard(t_s, rng, read);
+  core::AttitudeMeasurement turning = at_rest;
+  turning.gyro_B_radps = turning.specific_force_B_mps2 = core::Vec3(1.0, 1.0, 1.0);
+  turning.rotor_speed_rpm = core::Vec4::Constant(3000.0);
+  core::AttitudeMeasurement read2 = turning;
+  onboard->perturb_onboard(t_s, rng, read2);
+  return !same(read, at_rest) || !same(read2, turning);
+}
+
 /// Whether the single perturbation installed in model acts at t_s (a fresh instance of it).
 bool acts_at(const plant::FlightModel& model, double t_s) {
   std::mt19937_64 rng(7);
@@ -75,26 +104,7 @@ bool acts_at(const plant::FlightModel& model, double t_s) {
     ADD_FAILURE() << "no perturbation installed";
     return false;
   }
-  // Two samples of different poses: a freeze shows only in the second.
-  const auto sensor = model.sensor_faults.front()();
-  core::Vec3 pos = core::Vec3::Zero(), euler = core::Vec3::Zero();
-  sensor->perturb(t_s, rng, pos, euler);
-  const core::Vec3 moved(1.0, 1.0, 1.0);
-  core::Vec3 pos2 = moved, euler2 = moved;
-  sensor->perturb(t_s, rng, pos2, euler2);
-  // The on-board measurement likewise, twice with different readings: a held report (telemetry
-  // dropout) shows only in the second.
-  const auto onboard = model.sensor_faults.front()();
-  const core::AttitudeMeasurement at_rest;
-  core::AttitudeMeasurement read = at_rest;
-  onboard->perturb_onboard(t_s, rng, read);
-  core::AttitudeMeasurement turning = at_rest;
-  turning.gyro_B_radps = turning.specific_force_B_mps2 = moved;
-  turning.rotor_speed_rpm = core::Vec4::Constant(3000.0);
-  core::AttitudeMeasurement read2 = turning;
-  onboard->perturb_onboard(t_s, rng, read2);
-  return !pos.isZero(0.0) || !euler.isZero(0.0) || pos2 != moved || euler2 != moved || sensor->drops_sample(t_s) ||
-         !same(read, at_rest) || !same(read2, turning);
+  return mocap_acts_at(model, t_s) || onboard_acts_at(model, t_s);
 }
 
 TEST(Schedule, ActiveFromOnsetInclusiveToEndExclusive) {
@@ -122,6 +132,26 @@ TEST(Schedule, EveryFaultTypeStartsAndEndsWithinOnePhysicsStep) {
            "grows from no effect needs an example that starts with a step)";
     EXPECT_TRUE(acts_at(config, kEnd_s - kPhysicsDt_s)) << "stops before its end_s";
     EXPECT_FALSE(acts_at(config, kEnd_s)) << "still acts at its end_s";
+  }
+}
+
+// A sensor fault's kStream is the stream it perturbs: the scenario reader checks its window against
+// that stream's ticks only, so a stream it leaves out must be one it never changes, and the one it
+// names one it changes (at its kExample's onset).
+TEST(Schedule, EverySensorFaultPerturbsTheStreamItStates) {
+  for (const FaultSpec& spec : one_of_each()) {
+    std::visit(
+        [&](const auto& fault) {
+          using Params = std::decay_t<decltype(fault)>;
+          if constexpr (requires { Params::kStream; }) {
+            SCOPED_TRACE(std::string(Params::kType));
+            plant::FlightModel config;
+            install(spec, config);
+            EXPECT_EQ(mocap_acts_at(config, kOnset_s), perturbs_mocap(Params::kStream));
+            EXPECT_EQ(onboard_acts_at(config, kOnset_s), perturbs_onboard(Params::kStream));
+          }
+        },
+        spec);
   }
 }
 

@@ -8,6 +8,7 @@
 
 #include "quadfault/core/types.hpp"
 #include "quadfault/faults/schedule.hpp"
+#include "quadfault/faults/sensor_stream.hpp"
 #include "quadfault/plant/perturbation.hpp"
 
 namespace quadfault::faults {
@@ -20,6 +21,7 @@ struct AccelBiasParams {
       "on-board accelerometer off by bias_B_mps2 + drift_B_mps3 (t - onset), body frame";
   static constexpr std::string_view kExample = "{type: accel_bias, onset_s: 2, bias_B_mps2: [0.5, 0, 0]}";
   using Perturbation = AccelBias;  ///< what a flight makes of these parameters
+  static constexpr SensorStream kStream = SensorStream::onboard;  ///< the on-board measurement
   Schedule schedule;
   core::Vec3 bias_B_mps2 = core::Vec3::Zero();
   core::Vec3 drift_B_mps3 = core::Vec3::Zero();

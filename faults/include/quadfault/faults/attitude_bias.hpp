@@ -7,6 +7,7 @@
 
 #include "quadfault/core/types.hpp"
 #include "quadfault/faults/schedule.hpp"
+#include "quadfault/faults/sensor_stream.hpp"
 #include "quadfault/plant/perturbation.hpp"
 
 namespace quadfault::faults {
@@ -18,6 +19,7 @@ struct AttitudeBiasParams {
   static constexpr std::string_view kSummary = "motion-capture Euler angles off by bias_rad";
   static constexpr std::string_view kExample = "{type: attitude_bias, onset_s: 1, bias_rad: [0, 0, 0.1]}";
   using Perturbation = AttitudeBias;  ///< what a flight makes of these parameters
+  static constexpr SensorStream kStream = SensorStream::mocap;  ///< the motion-capture samples
   Schedule schedule;
   core::Vec3 bias_rad = core::Vec3::Zero();
 

@@ -10,6 +10,7 @@
 
 #include "quadfault/core/types.hpp"
 #include "quadfault/faults/schedule.hpp"
+#include "quadfault/faults/sensor_stream.hpp"
 #include "quadfault/plant/perturbation.hpp"
 
 namespace quadfault::faults {
@@ -22,6 +23,7 @@ struct AttitudeEstimateBiasParams {
       "the on-board attitude estimate is the true attitude turned by error_W_rad (rotation vector, world frame)";
   static constexpr std::string_view kExample = "{type: attitude_estimate_bias, onset_s: 2, error_W_rad: [0.05, 0, 0]}";
   using Perturbation = AttitudeEstimateBias;  ///< what a flight makes of these parameters
+  static constexpr SensorStream kStream = SensorStream::onboard;  ///< the on-board measurement
   Schedule schedule;
   core::Vec3 error_W_rad = core::Vec3::Zero();
 

@@ -11,6 +11,7 @@
 
 #include "quadfault/core/types.hpp"
 #include "quadfault/faults/schedule.hpp"
+#include "quadfault/faults/sensor_stream.hpp"
 #include "quadfault/plant/perturbation.hpp"
 
 namespace quadfault::faults {
@@ -23,6 +24,7 @@ struct GyroBiasParams {
       "on-board gyro off by bias_B_radps + drift_B_radps2 (t - onset), body frame";
   static constexpr std::string_view kExample = "{type: gyro_bias, onset_s: 2, bias_B_radps: [0.05, 0, 0]}";
   using Perturbation = GyroBias;  ///< what a flight makes of these parameters
+  static constexpr SensorStream kStream = SensorStream::onboard;  ///< the on-board measurement
   Schedule schedule;
   core::Vec3 bias_B_radps = core::Vec3::Zero();
   core::Vec3 drift_B_radps2 = core::Vec3::Zero();

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "quadfault/faults/schedule.hpp"
+#include "quadfault/faults/sensor_stream.hpp"
 #include "quadfault/plant/perturbation.hpp"
 
 namespace quadfault::faults {
@@ -17,6 +18,7 @@ struct MocapDropoutParams {
   static constexpr std::string_view kSummary = "no motion-capture sample reaches the ground station in the window; it holds its last estimate and says stale";
   static constexpr std::string_view kExample = "{type: mocap_dropout, onset_s: 2, end_s: 2.5}";
   using Perturbation = MocapDropout;  ///< what a flight makes of these parameters
+  static constexpr SensorStream kStream = SensorStream::mocap;  ///< the motion-capture samples
   Schedule schedule;                  ///< the window without samples
 
   void validate(double duration_s) const { schedule.validate(duration_s); }

@@ -7,6 +7,7 @@
 
 #include "quadfault/core/types.hpp"
 #include "quadfault/faults/schedule.hpp"
+#include "quadfault/faults/sensor_stream.hpp"
 #include "quadfault/plant/perturbation.hpp"
 
 namespace quadfault::faults {
@@ -18,6 +19,7 @@ struct MocapFreezeParams {
   static constexpr std::string_view kSummary = "every motion-capture sample in the window repeats the first one";
   static constexpr std::string_view kExample = "{type: mocap_freeze, onset_s: 2, end_s: 2.5}";
   using Perturbation = MocapFreeze;  ///< what a flight makes of these parameters
+  static constexpr SensorStream kStream = SensorStream::mocap;  ///< the motion-capture samples
   Schedule schedule;                 ///< the window of repeated samples
 
   void validate(double duration_s) const { schedule.validate(duration_s); }

@@ -7,6 +7,7 @@
 
 #include "quadfault/core/types.hpp"
 #include "quadfault/faults/schedule.hpp"
+#include "quadfault/faults/sensor_stream.hpp"
 #include "quadfault/plant/perturbation.hpp"
 
 namespace quadfault::faults {
@@ -18,6 +19,7 @@ struct PositionBiasParams {
   static constexpr std::string_view kSummary = "motion-capture position off by bias_W_m + drift_W_mps (t - onset), world frame";
   static constexpr std::string_view kExample = "{type: position_bias, onset_s: 4, bias_W_m: [0.05, 0, 0], drift_W_mps: [0, 0.01, 0]}";
   using Perturbation = PositionBias;  ///< what a flight makes of these parameters
+  static constexpr SensorStream kStream = SensorStream::mocap;  ///< the motion-capture samples
   Schedule schedule;
   core::Vec3 bias_W_m = core::Vec3::Zero();
   core::Vec3 drift_W_mps = core::Vec3::Zero();

@@ -9,6 +9,7 @@
 
 #include "quadfault/core/types.hpp"
 #include "quadfault/faults/schedule.hpp"
+#include "quadfault/faults/sensor_stream.hpp"
 #include "quadfault/plant/perturbation.hpp"
 
 namespace quadfault::faults {
@@ -21,6 +22,7 @@ struct RotorTelemetryDropoutParams {
       "no rotor-speed report reaches the attitude controller in the window; it holds the last one and says stale";
   static constexpr std::string_view kExample = "{type: rotor_telemetry_dropout, onset_s: 2, end_s: 2.5}";
   using Perturbation = RotorTelemetryDropout;  ///< what a flight makes of these parameters
+  static constexpr SensorStream kStream = SensorStream::onboard;  ///< the on-board measurement
   Schedule schedule;                           ///< the window without reports
 
   void validate(double duration_s) const { schedule.validate(duration_s); }

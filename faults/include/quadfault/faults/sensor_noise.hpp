@@ -7,6 +7,7 @@
 #include <string_view>
 
 #include "quadfault/faults/schedule.hpp"
+#include "quadfault/faults/sensor_stream.hpp"
 #include "quadfault/plant/perturbation.hpp"
 
 namespace quadfault::faults {
@@ -17,8 +18,10 @@ struct SensorNoiseParams {
   static constexpr std::string_view kType = "sensor_noise";
   static constexpr std::string_view kSummary =
       "Gaussian noise on the motion-capture position and attitude; on board, gyro noise and bias, accelerometer noise";
-  static constexpr std::string_view kExample = "{type: sensor_noise, onset_s: 0, position_std_m: 0.0003, attitude_std_rad: 0.002}";
+  static constexpr std::string_view kExample =
+      "{type: sensor_noise, onset_s: 0, position_std_m: 0.0003, attitude_std_rad: 0.002, gyro_std_radps: 0.01}";
   using Perturbation = SensorNoise;  ///< what a flight makes of these parameters
+  static constexpr SensorStream kStream = SensorStream::both;  ///< both streams
   Schedule schedule;
   double position_std_m = 0.0;    ///< per-axis standard deviation of position, [0, 1] m
   double attitude_std_rad = 0.0;  ///< per-angle standard deviation of (phi, theta, psi), [0, 0.5] rad
