@@ -24,8 +24,7 @@ Eigen::Quaterniond AttitudeCommand::attitude() const noexcept {
 
 bool AttitudeCommand::all_finite() const noexcept {
   // From finite angles the quaternion is finite and of unit norm; a given one is checked itself.
-  const bool rotation_finite =
-      !quaternion_given_ || (q_WB_des_.coeffs().allFinite() && q_WB_des_.squaredNorm() > 0.0);
+  const bool rotation_finite = !quaternion_given_ || finite_nonzero(q_WB_des_);
   return rotation_finite && euler_des_rad_.allFinite() &&
          std::isfinite(thrust_N) && body_rate_ff_Bd_radps.allFinite() && angular_accel_ff_Bd_radps2.allFinite();
 }

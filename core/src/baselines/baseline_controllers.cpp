@@ -10,7 +10,7 @@ namespace quadfault::core::baselines {
 namespace {
 /// What the torque laws read of the measurement: the attitude and the gyro.
 bool finite(const AttitudeMeasurement& m) noexcept {
-  return m.q_WB.coeffs().allFinite() && m.q_WB.squaredNorm() > 0.0 && m.gyro_B_radps.allFinite();
+  return finite_nonzero(m.q_WB) && m.gyro_B_radps.allFinite();
 }
 
 /// The command over the link: the attitude set-point as given, the collective thrust and the

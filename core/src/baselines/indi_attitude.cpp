@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "quadfault/core/attitude_kinematics.hpp"
 #include "quadfault/core/validation.hpp"
 
 namespace quadfault::core::baselines {
@@ -49,8 +50,8 @@ Eigen::Matrix4d IndiAttitude::effectiveness(const Vec4& u) const noexcept {
 }
 
 bool IndiAttitude::update(const IndiInput& in, double dt_s, IndiOutput& out) noexcept {
-  if (!(dt_s > 0.0) || !std::isfinite(dt_s) || !in.q_WB.coeffs().allFinite() || !in.q_d_WB.coeffs().allFinite() ||
-      !(in.q_WB.squaredNorm() > 0.0) || !(in.q_d_WB.squaredNorm() > 0.0) || !in.gyro_B_radps.allFinite() ||
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s) || !finite_nonzero(in.q_WB) || !finite_nonzero(in.q_d_WB) ||
+      !in.gyro_B_radps.allFinite() ||
       !in.rotor_speed_rpm.allFinite() || !std::isfinite(in.thrust_N) || !in.omega_ff_B_radps.allFinite() ||
       !in.omega_dot_ff_B_radps2.allFinite())
     return false;
@@ -67,8 +68,7 @@ bool IndiAttitude::update(const IndiInput& in, double dt_s, IndiOutput& out) noe
   const Vec3 accel_f = (gyro_f - gyro_prev) / dt_s;
 
   // (19): angular acceleration demand.
-  Eigen::Quaterniond q_e = in.q_WB.normalized().conjugate() * in.q_d_WB.normalized();
-  if (q_e.w() < 0.0) q_e.coeffs() = -q_e.coeffs();  // the short way round
+  const Eigen::Quaterniond q_e = short_way(in.q_WB.normalized().conjugate() * in.q_d_WB.normalized());
   const Vec3 e_q = 2.0 * q_e.vec();
   const Vec3 nu = g_.att_p_per_s2.cwiseProduct(e_q) -
                   g_.rate_d_per_s.cwiseProduct(in.gyro_B_radps - in.omega_ff_B_radps) + in.omega_dot_ff_B_radps2;

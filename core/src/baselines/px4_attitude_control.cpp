@@ -4,19 +4,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "quadfault/core/attitude_kinematics.hpp"
 #include "quadfault/core/validation.hpp"
 
 namespace quadfault::core::baselines {
 
 namespace {
 using Quat = Eigen::Quaterniond;
-
-/// The representative with w >= 0 of a unit quaternion (matrix::Quaternion::canonical).
-Quat canonical(const Quat& q) noexcept {
-  return q.w() < 0.0 ? Quat(-q.w(), -q.x(), -q.y(), -q.z()) : q;
-}
-
-bool finite_quat(const Quat& q) noexcept { return q.coeffs().allFinite() && q.coeffs().squaredNorm() > 0.0; }
 }  // namespace
 
 void Px4AttitudeGains::validate() const {
@@ -69,20 +63,20 @@ Vec3 Px4AttitudeControl::rate_setpoint(const Quat& q_in, const Quat& q_sp_in, do
   else
     qd_red = qd_red * q;
   // (A2) the remaining yaw, scaled by the yaw weight.
-  Quat q_mix = canonical(qd_red.conjugate() * qd);
+  Quat q_mix = short_way(qd_red.conjugate() * qd);
   const double w = std::clamp(q_mix.w(), -1.0, 1.0);
   const double z = std::clamp(q_mix.z(), -1.0, 1.0);
   const Quat q_yaw(std::cos(g_.yaw_weight * std::acos(w)), 0.0, 0.0, std::sin(g_.yaw_weight * std::asin(z)));
   const Quat qd_weighted = qd_red * q_yaw;
   // (A3) P on 2 vec(q_e), yaw-rate feed-forward about the world z axis, rate limits.
-  const Quat qe = canonical(q.conjugate() * qd_weighted);
+  const Quat qe = short_way(q.conjugate() * qd_weighted);
   Vec3 rate_sp = (2.0 * qe.vec()).cwiseProduct(att_gain_);
   rate_sp += (q.conjugate() * Vec3::UnitZ()) * yawspeed_ff;
   return rate_sp.cwiseMax(-g_.rate_max_radps).cwiseMin(g_.rate_max_radps);
 }
 
 bool Px4AttitudeControl::update(const Px4AttitudeInput& in, double dt_s, Px4AttitudeOutput& out) noexcept {
-  if (!(dt_s > 0.0) || !std::isfinite(dt_s) || !finite_quat(in.q_WB) || !finite_quat(in.q_sp_WB) ||
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s) || !finite_nonzero(in.q_WB) || !finite_nonzero(in.q_sp_WB) ||
       !in.gyro_B_radps.allFinite() || !std::isfinite(in.yawspeed_ff_radps))
     return false;
   const Vec3 rate_sp = rate_setpoint(in.q_WB, in.q_sp_WB, in.yawspeed_ff_radps);

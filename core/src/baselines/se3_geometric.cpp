@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "quadfault/core/attitude_kinematics.hpp"
 #include "quadfault/core/validation.hpp"
 
 namespace quadfault::core::baselines {
@@ -89,9 +90,8 @@ Se3Attitude::Se3Attitude(const Se3Gains& gains, const Vec3& inertia_kgm2)
 }
 
 bool Se3Attitude::update(const Se3AttitudeInput& in, Se3AttitudeOutput& out) const noexcept {
-  if (!in.q_WB.coeffs().allFinite() || !in.q_d_WB.coeffs().allFinite() || !in.gyro_B_radps.allFinite() ||
-      !std::isfinite(in.thrust_N) || !in.omega_d_B_radps.allFinite() || !in.omega_dot_d_B_radps2.allFinite() ||
-      !(in.q_WB.squaredNorm() > 0.0) || !(in.q_d_WB.squaredNorm() > 0.0))
+  if (!finite_nonzero(in.q_WB) || !finite_nonzero(in.q_d_WB) || !in.gyro_B_radps.allFinite() ||
+      !std::isfinite(in.thrust_N) || !in.omega_d_B_radps.allFinite() || !in.omega_dot_d_B_radps2.allFinite())
     return false;
   const Mat3 r = in.q_WB.normalized().toRotationMatrix();
   const Mat3 r_d = in.q_d_WB.normalized().toRotationMatrix();

@@ -53,4 +53,15 @@ using Mat3 = Eigen::Matrix3d;
   return wrap_angle_far_rad(a);
 }
 
+/// Whether q names a rotation: finite coefficients, not all zero (so that q.normalized() is one).
+[[nodiscard]] inline bool finite_nonzero(const Eigen::Quaterniond& q) noexcept {
+  return q.coeffs().allFinite() && q.squaredNorm() > 0.0;
+}
+
+/// The representative with w >= 0 of a unit quaternion (PX4's matrix::Quaternion::canonical): q and
+/// -q are the same rotation, and an error quaternion with w >= 0 turns the short way round.
+[[nodiscard]] inline Eigen::Quaterniond short_way(const Eigen::Quaterniond& q) noexcept {
+  return q.w() < 0.0 ? Eigen::Quaterniond(-q.w(), -q.x(), -q.y(), -q.z()) : q;
+}
+
 }  // namespace quadfault::core
