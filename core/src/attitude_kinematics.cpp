@@ -49,6 +49,16 @@ Vec3 body_rates_from_euler_rates(const Vec3& e, const Vec3& rate) noexcept {
   return Vec3(rate.x() - rate.z() * st, rate.y() * cp + rate.z() * sp * ct, -rate.y() * sp + rate.z() * cp * ct);
 }
 
+BodyRateFeedForward feedforward_in_body(const Eigen::Quaterniond& q_WB, const Eigen::Quaterniond& q_d_WB,
+                                        const Vec3& omega_d_Bd_radps, const Vec3& omega_dot_d_Bd_radps2,
+                                        const Vec3& gyro_B_radps) noexcept {
+  const Mat3 rt_rd = q_WB.normalized().toRotationMatrix().transpose() * q_d_WB.normalized().toRotationMatrix();
+  BodyRateFeedForward ff;
+  ff.omega_B_radps = rt_rd * omega_d_Bd_radps;
+  ff.omega_dot_B_radps2 = rt_rd * omega_dot_d_Bd_radps2 - gyro_B_radps.cross(ff.omega_B_radps);
+  return ff;
+}
+
 double wrap_angle_far_rad(double a) noexcept {
   constexpr double kTwoPi = 2.0 * std::numbers::pi;
   const double r = std::remainder(a, kTwoPi);  // in [-pi, pi]; NaN stays NaN

@@ -308,7 +308,7 @@ TEST(Se3, OneMetreStepAlongXMatchesHandValues) {
   ASSERT_TRUE(att.update(ai, out));
   // (21): R = I, e_R = 1/2 (R_d^T - R_d)^vee = (0, -sin theta, 0); (16): M_y = Jy 544 sin theta =
   // 0.0033 * 544 * 6.5 / 11.768012 = 0.991569 N m; (17): f = F cos theta = m 9.81 = 5.366070 N.
-  EXPECT_NEAR(out.e_R.y(), -6.5 / 11.768011726711, 1e-12);
+  EXPECT_NEAR(out.e_R_B_rad.y(), -6.5 / 11.768011726711, 1e-12);
   EXPECT_NEAR(out.torque_B_Nm.y(), 0.991569372209, 1e-9);
   EXPECT_NEAR(out.torque_B_Nm.x(), 0.0, 1e-15);
   EXPECT_NEAR(out.thrust_N, kMass * kG, 1e-12);
@@ -357,13 +357,13 @@ TEST(Se3, FlatnessRatesMatchTheNumericalDerivativeOfTheDesiredAttitude) {
       (command_at(t + h).q_d_WB.toRotationMatrix() - command_at(t - h).q_d_WB.toRotationMatrix()) / (2 * h);
   const Eigen::Matrix3d s = r.transpose() * r_dot;
   const qc::Vec3 omega_numeric(s(2, 1), s(0, 2), s(1, 0));
-  EXPECT_NEAR((now.omega_d_B_radps - omega_numeric).norm(), 0.0, 1e-7) << omega_numeric.transpose();
+  EXPECT_NEAR((now.omega_d_Bd_radps - omega_numeric).norm(), 0.0, 1e-7) << omega_numeric.transpose();
   const qc::Vec3 alpha_numeric =
-      (command_at(t + h).omega_d_B_radps - command_at(t - h).omega_d_B_radps) / (2 * h);
-  EXPECT_NEAR((now.omega_dot_d_B_radps2 - alpha_numeric).norm(), 0.0, 1e-6) << alpha_numeric.transpose();
+      (command_at(t + h).omega_d_Bd_radps - command_at(t - h).omega_d_Bd_radps) / (2 * h);
+  EXPECT_NEAR((now.omega_dot_d_Bd_radps2 - alpha_numeric).norm(), 0.0, 1e-6) << alpha_numeric.transpose();
   // The case matters: the rates are not small.
-  EXPECT_GT(now.omega_d_B_radps.norm(), 0.2);
-  EXPECT_GT(now.omega_dot_d_B_radps2.norm(), 0.2);
+  EXPECT_GT(now.omega_d_Bd_radps.norm(), 0.2);
+  EXPECT_GT(now.omega_dot_d_Bd_radps2.norm(), 0.2);
 }
 
 TEST(Se3, RejectsNonFiniteInput) {

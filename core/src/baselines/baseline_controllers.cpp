@@ -109,7 +109,7 @@ bool Se3PositionController::step(const PositionMeasurement& meas, const Referenc
   AttitudeCommand c;
   // R_d with its body rates and their rate from the reference's jerk and snap (eq 20).
   if (!law_.update(in, out) ||
-      !to_command(out.q_d_WB, out.thrust_N, c, out.omega_d_B_radps, out.omega_dot_d_B_radps2))
+      !to_command(out.q_d_WB, out.thrust_N, c, out.omega_d_Bd_radps, out.omega_dot_d_Bd_radps2))
     return false;
   cmd = c;
   return true;
@@ -126,8 +126,8 @@ bool Se3AttitudeController::step(const AttitudeMeasurement& meas, const Attitude
   in.gyro_B_radps = meas.gyro_B_radps;
   in.q_d_WB = cmd.attitude();
   in.thrust_N = cmd.thrust_N;
-  in.omega_d_B_radps = cmd.body_rate_ff_Bd_radps;
-  in.omega_dot_d_B_radps2 = cmd.angular_accel_ff_Bd_radps2;
+  in.omega_d_Bd_radps = cmd.body_rate_ff_Bd_radps;
+  in.omega_dot_d_Bd_radps2 = cmd.angular_accel_ff_Bd_radps2;
   Se3AttitudeOutput u;
   if (!law_.update(in, u)) return false;
   out.speed_rpm = allocation_.allocate(u.thrust_N, u.torque_B_Nm).speed_rpm;
@@ -147,12 +147,11 @@ bool IndiAttitudeController::step(const AttitudeMeasurement& meas, const Attitud
   in.rotor_speed_rpm = meas.rotor_speed_rpm;  // telemetry (IndiAttitude::update rejects a non-finite one)
   in.q_d_WB = cmd.attitude();
   in.thrust_N = cmd.thrust_N;
-  // Omega_d and its rate in the current body frame: R^T R_d Omega_d, and its derivative
-  // R^T R_d Omega_d' - Omega x (R^T R_d Omega_d) (Lee et al. 2010 eq 16's feed-forward terms).
-  const Eigen::Matrix3d rt_rd = meas.q_WB.normalized().toRotationMatrix().transpose() *
-                                cmd.attitude().normalized().toRotationMatrix();
-  in.omega_ff_B_radps = rt_rd * cmd.body_rate_ff_Bd_radps;
-  in.omega_dot_ff_B_radps2 = rt_rd * cmd.angular_accel_ff_Bd_radps2 - meas.gyro_B_radps.cross(in.omega_ff_B_radps);
+  // Omega_d and its rate in the current body frame (Lee et al. 2010 eq 16's feed-forward terms).
+  const BodyRateFeedForward ff = feedforward_in_body(meas.q_WB, cmd.attitude(), cmd.body_rate_ff_Bd_radps,
+                                                     cmd.angular_accel_ff_Bd_radps2, meas.gyro_B_radps);
+  in.omega_ff_B_radps = ff.omega_B_radps;
+  in.omega_dot_ff_B_radps2 = ff.omega_dot_B_radps2;
   IndiOutput u;
   if (!law_.update(in, dt_s, u)) return false;
   out.speed_rpm = u.rotor_speed_rpm;

@@ -79,8 +79,8 @@ bool Se3Position::update(const Se3PositionInput& in, Se3PositionOutput& out) con
                           b2d.dot(b1c_ddot)) / b1d_b1c;
   out.q_d_WB = Eigen::Quaterniond(r_d).normalized();
   out.thrust_N = mass_kg_ * f;
-  out.omega_d_B_radps = omega_d;
-  out.omega_dot_d_B_radps2 = Vec3(alpha_x, alpha_y, alpha_z);
+  out.omega_d_Bd_radps = omega_d;
+  out.omega_dot_d_Bd_radps2 = Vec3(alpha_x, alpha_y, alpha_z);
   return true;
 }
 
@@ -91,7 +91,7 @@ Se3Attitude::Se3Attitude(const Se3Gains& gains, const Vec3& inertia_kgm2)
 
 bool Se3Attitude::update(const Se3AttitudeInput& in, Se3AttitudeOutput& out) const noexcept {
   if (!finite_nonzero(in.q_WB) || !finite_nonzero(in.q_d_WB) || !in.gyro_B_radps.allFinite() ||
-      !std::isfinite(in.thrust_N) || !in.omega_d_B_radps.allFinite() || !in.omega_dot_d_B_radps2.allFinite())
+      !std::isfinite(in.thrust_N) || !in.omega_d_Bd_radps.allFinite() || !in.omega_dot_d_Bd_radps2.allFinite())
     return false;
   const Mat3 r = in.q_WB.normalized().toRotationMatrix();
   const Mat3 r_d = in.q_d_WB.normalized().toRotationMatrix();
@@ -99,17 +99,18 @@ bool Se3Attitude::update(const Se3AttitudeInput& in, Se3AttitudeOutput& out) con
   const Vec3& omega = in.gyro_B_radps;
   // (21)-(22)
   const Vec3 e_r = 0.5 * vee(r_d.transpose() * r - rt_rd);
-  const Vec3 omega_d_B = rt_rd * in.omega_d_B_radps;
+  const Vec3 omega_d_B = rt_rd * in.omega_d_Bd_radps;
   const Vec3 e_omega = omega - omega_d_B;
-  // (16): PD per unit inertia, gyroscopic cancellation and the R_d feed-forward.
+  // (16): PD per unit inertia, gyroscopic cancellation and the R_d feed-forward (the terms of
+  // feedforward_in_body, summed here in eq 16's order).
   const Vec3 j_omega = inertia_kgm2_.cwiseProduct(omega);
   const Vec3 accel = -g_.kr_per_s2 * e_r - g_.komega_per_s * e_omega - omega.cross(omega_d_B) +
-                     rt_rd * in.omega_dot_d_B_radps2;
+                     rt_rd * in.omega_dot_d_Bd_radps2;
   out.torque_B_Nm = inertia_kgm2_.cwiseProduct(accel) + omega.cross(j_omega);
   // (17): the thrust along the current body axis.
   out.thrust_N = in.thrust_N * (r_d.col(2).dot(r.col(2)));
-  out.e_R = e_r;
-  out.e_Omega = e_omega;
+  out.e_R_B_rad = e_r;
+  out.e_Omega_B_radps = e_omega;
   return true;
 }
 

@@ -53,6 +53,19 @@ using Mat3 = Eigen::Matrix3d;
   return wrap_angle_far_rad(a);
 }
 
+/// Lee et al. 2010 eq 16's feed-forward terms: the desired body rate Omega_d and its rate Omega_d',
+/// both in the desired body frame Bd, seen in the current body frame B (R = R_WB, R_d = R_WBd).
+struct BodyRateFeedForward {
+  Vec3 omega_B_radps = Vec3::Zero();       ///< R^T R_d Omega_d
+  Vec3 omega_dot_B_radps2 = Vec3::Zero();  ///< its rate in B, R^T R_d Omega_d' - Omega x (R^T R_d Omega_d)
+};
+
+/// BodyRateFeedForward from the attitude q_WB, the desired attitude q_d_WB (both normalised first),
+/// Omega_d, Omega_d' and the body rate Omega (gyro_B_radps).
+[[nodiscard]] BodyRateFeedForward feedforward_in_body(const Eigen::Quaterniond& q_WB, const Eigen::Quaterniond& q_d_WB,
+                                                      const Vec3& omega_d_Bd_radps, const Vec3& omega_dot_d_Bd_radps2,
+                                                      const Vec3& gyro_B_radps) noexcept;
+
 /// Whether q names a rotation: finite coefficients, not all zero (so that q.normalized() is one).
 [[nodiscard]] inline bool finite_nonzero(const Eigen::Quaterniond& q) noexcept {
   return q.coeffs().allFinite() && q.squaredNorm() > 0.0;

@@ -50,8 +50,8 @@ struct Se3PositionInput {
 struct Se3PositionOutput {
   Eigen::Quaterniond q_d_WB = Eigen::Quaterniond::Identity();  ///< R_d of (18)-(19)
   double thrust_N = 0.0;                                       ///< |F_d| of (15)
-  Vec3 omega_d_B_radps = Vec3::Zero();                         ///< Omega_d of (20)
-  Vec3 omega_dot_d_B_radps2 = Vec3::Zero();                    ///< Omega_d' of (20)
+  Vec3 omega_d_Bd_radps = Vec3::Zero();                        ///< Omega_d of (20), in the desired body frame
+  Vec3 omega_dot_d_Bd_radps2 = Vec3::Zero();                   ///< Omega_d' of (20), in the desired body frame
 };
 
 /// Ground-station part: (11)-(15), (18)-(20).
@@ -72,15 +72,15 @@ struct Se3AttitudeInput {
   Vec3 gyro_B_radps = Vec3::Zero();
   Eigen::Quaterniond q_d_WB = Eigen::Quaterniond::Identity();
   double thrust_N = 0.0;                         ///< |F_d|
-  Vec3 omega_d_B_radps = Vec3::Zero();
-  Vec3 omega_dot_d_B_radps2 = Vec3::Zero();
+  Vec3 omega_d_Bd_radps = Vec3::Zero();         ///< Omega_d, in the desired body frame
+  Vec3 omega_dot_d_Bd_radps2 = Vec3::Zero();    ///< Omega_d', in the desired body frame
 };
 
 struct Se3AttitudeOutput {
-  double thrust_N = 0.0;          ///< f of (17): |F_d| (b3d . R e3)
-  Vec3 torque_B_Nm = Vec3::Zero();///< M of (16)
-  Vec3 e_R = Vec3::Zero();        ///< (21)
-  Vec3 e_Omega = Vec3::Zero();    ///< (22)
+  double thrust_N = 0.0;                ///< f of (17): |F_d| (b3d . R e3)
+  Vec3 torque_B_Nm = Vec3::Zero();      ///< M of (16)
+  Vec3 e_R_B_rad = Vec3::Zero();        ///< (21), in B: sin(error angle) times its axis (rad when small)
+  Vec3 e_Omega_B_radps = Vec3::Zero();  ///< (22), in B
 };
 
 /// On-board part: (16)-(17), (21)-(22).
