@@ -4,6 +4,7 @@
 // sources' defaults, reflected by the one field mechanism (fields.hpp).
 // Internal (detail/): the baselines' registrations.
 #include <numbers>
+#include <string_view>
 
 #include "quadfault/core/baselines/indi_attitude.hpp"
 #include "quadfault/core/baselines/px4_attitude_control.hpp"
@@ -104,14 +105,21 @@ struct PidGains {
   }
 };
 
+/// Lee's position-loop gains (eq 15), the fields of se3 and of indi's outer loop; each law says in
+/// its meanings what they are to it.
+template <class V>
+void visit_position_gains(V& v, Se3Gains& g, std::string_view kx_meaning, std::string_view kv_meaning) {
+  v.vector("kx_per_s2", g.kx_per_s2, Need::optional, {"1/s^2", Range::positive(), kx_meaning});
+  v.vector("kv_per_s", g.kv_per_s, Need::optional, {"1/s", Range::positive(), kv_meaning});
+}
+
 /// Lee's gains per unit mass / inertia (RotorPy's defaults).
 struct Se3RegisteredGains {
   Se3Gains law;
   void validate() const { law.validate(); }
   template <class V>
   void visit(V& v) {
-    v.vector("kx_per_s2", law.kx_per_s2, Need::optional, {"1/s^2", Range::positive(), "K_x / m: position gain (eq 15)"});
-    v.vector("kv_per_s", law.kv_per_s, Need::optional, {"1/s", Range::positive(), "K_v / m: velocity gain (eq 15)"});
+    visit_position_gains(v, law, "K_x / m: position gain (eq 15)", "K_v / m: velocity gain (eq 15)");
     v.number("kr_per_s2", law.kr_per_s2, Need::optional, {"1/s^2", Range::positive(), "k_R / J: attitude gain (eq 16)"});
     v.number("komega_per_s", law.komega_per_s, Need::optional, {"1/s", Range::positive(), "k_Omega / J: rate gain (eq 16)"});
   }
@@ -127,8 +135,7 @@ struct IndiRegisteredGains {
   }
   template <class V>
   void visit(V& v) {
-    v.vector("kx_per_s2", outer.kx_per_s2, Need::optional, {"1/s^2", Range::positive(), "outer loop K_x / m (Lee eq 15)"});
-    v.vector("kv_per_s", outer.kv_per_s, Need::optional, {"1/s", Range::positive(), "outer loop K_v / m (Lee eq 15)"});
+    visit_position_gains(v, outer, "outer loop K_x / m (Lee eq 15)", "outer loop K_v / m (Lee eq 15)");
     v.vector("att_p_per_s2", inner.att_p_per_s2, Need::optional, {"1/s^2", Range::positive(), "nu: attitude-error gain (Smeur eq 19)"});
     v.vector("rate_d_per_s", inner.rate_d_per_s, Need::optional, {"1/s", Range::non_negative(), "nu: rate-damping gain (Smeur eq 19)"});
     v.number("filter_cutoff_hz", inner.filter_cutoff_hz, Need::optional, {"Hz", Range::left_open(0, 200), "Butterworth cutoff on gyro and rotor speeds"});
