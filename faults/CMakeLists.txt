@@ -2,8 +2,9 @@
 
 # Every fault type, one registration line each: `yaml_name ParamsStruct`. The type's own files are
 # include/quadfault/faults/<yaml_name>.hpp (ParamsStruct with kType == "yaml_name", kSummary,
-# kExample, visit(), validate() and `using Perturbation = ...`) and src/<yaml_name>.cpp. The list
-# order is the order `quadfault list faults` and the parser's "known:" list use.
+# kExample, visit(), validate(double duration_s) const and `using Perturbation = ...`; the concepts
+# of fault_params.hpp check each part) and src/<yaml_name>.cpp. The list order is the order
+# `quadfault list faults` and the parser's "known:" list use.
 set(QUADFAULT_FAULT_TYPES
   payload_step  PayloadStepParams
   rotor_damage  RotorDamageParams
@@ -42,7 +43,12 @@ foreach(i RANGE 0 ${fault_list_last} 2)
   list(GET QUADFAULT_FAULT_TYPES ${j} params)
   list(APPEND fault_type_sources src/${yaml_name}.cpp)
   string(APPEND fault_type_includes "#include \"quadfault/faults/${yaml_name}.hpp\"\n")
-  string(APPEND fault_type_checks "static_assert(${params}::kType == \"${yaml_name}\", \"faults/CMakeLists.txt names ${params} ${yaml_name}\");\n")
+  string(APPEND fault_type_checks
+    "static_assert(FaultNames<${params}>, \"${params} needs static constexpr std::string_view kType, kSummary, kExample\");\n"
+    "static_assert(FaultFields<${params}>, \"${params} needs template <class V> void visit(V& v)\");\n"
+    "static_assert(FaultValidation<${params}>, \"${params} needs void validate(double duration_s) const\");\n"
+    "static_assert(FaultPerturbation<${params}>, \"${params}::Perturbation must be constructible from const ${params}& and derive from one plant interface (plant/perturbation.hpp)\");\n"
+    "static_assert(${params}::kType == \"${yaml_name}\", \"faults/CMakeLists.txt names ${params} ${yaml_name}\");\n")
   list(APPEND fault_type_names ${params})
 endforeach()
 list(JOIN fault_type_names ",\n                                " fault_type_alternatives)
@@ -53,6 +59,7 @@ file(CONFIGURE OUTPUT ${QUADFAULT_FAULTS_GENERATED_DIR}/quadfault/faults/fault_t
 // that list, not this file.
 #include <variant>
 
+#include \"quadfault/faults/fault_params.hpp\"
 ${fault_type_includes}
 namespace quadfault::faults {
 
