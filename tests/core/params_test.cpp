@@ -47,6 +47,14 @@ TEST(Params, GainErrorsNameControllerAndGain) {
   g.set("max_thrust_N", 1.0);
   g.set("min_thrust_N", 2.0);
   EXPECT_EQ(message_of([&] { g.validate(); }), "bs.max_thrust_N = 1: must be > min_thrust_N (2)");
+  // pid's rules across gains name the PX4 parameters a user sets, not the law's fields.
+  g = qc::default_gains("pid");
+  g.set("mpc_thr_min", 0.6);
+  g.set("mpc_thr_max", 0.5);
+  EXPECT_EQ(message_of([&] { g.validate(); }), "pid.mpc_thr_max = 0.5: must be > mpc_thr_min (0.6)");
+  g = qc::default_gains("pid");
+  g.set("mpc_thr_max", 0.2);
+  EXPECT_EQ(message_of([&] { g.validate(); }), "pid.mpc_thr_max = 0.2: must be > mpc_thr_xy_marg (0.3)");
 }
 
 TEST(Registry, PaperVariants) {

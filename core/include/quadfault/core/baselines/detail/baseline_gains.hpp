@@ -11,6 +11,7 @@
 #include "quadfault/core/baselines/px4_position_control.hpp"
 #include "quadfault/core/baselines/se3_geometric.hpp"
 #include "quadfault/core/fields.hpp"
+#include "quadfault/core/validation.hpp"
 
 namespace quadfault::core::baselines {
 
@@ -58,7 +59,11 @@ struct PidGains {
     g.dgyro_cutoff_hz = imu_dgyro_cutoff_hz;
     return g;
   }
+  /// The rules across fields in the names a user sets (the FieldDocs hold the per-field ones),
+  /// then the laws' own checks, which restate them under their internal names.
   void validate() const {
+    require_greater("pid", "mpc_thr_max", mpc_thr_max, "mpc_thr_min", mpc_thr_min);
+    require_greater("pid", "mpc_thr_max", mpc_thr_max, "mpc_thr_xy_marg", mpc_thr_xy_marg);
     position().validate();
     attitude().validate();
   }
