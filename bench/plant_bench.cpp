@@ -26,7 +26,7 @@ namespace {
 
 /// Hover speed of the nominal vehicle: (m g / 4 / kF)^(1/eF) = 2784.7 RPM (eq 34).
 double hover_rpm(const qp::PlantConfig& c) {
-  return qp::hover_speed_rpm(c.rotor, c.vehicle.mass_kg, c.vehicle.gravity_mps2);
+  return c.rotor.hover_speed_rpm(c.vehicle.mass_kg, c.vehicle.gravity_mps2);
 }
 
 /// The vehicle hovering at 1 m with rotors at hover speed.

@@ -1,6 +1,5 @@
 add_library(quadfault_plant
   src/mass_properties.cpp
-  src/rotor_model.cpp
   src/rotor_telemetry.cpp
   src/plant_config.cpp
   src/bullet_plant.cpp

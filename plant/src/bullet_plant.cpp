@@ -112,7 +112,7 @@ BulletPlant::BulletPlant(const PlantConfig& config, const PlantInitialState& ini
   world_ = std::make_unique<World>(config_, config_.vehicle.mass_kg,
                                    btTransform(to_bt(state_.R_WB), to_bt(state_.pos_W_m)));
   state_.omega_B_radps.setZero();
-  state_.rotor_speed_rpm = clamp_speed_rpm(config_.rotor, initial.rotor_speed_rpm);
+  state_.rotor_speed_rpm = config_.rotor.clamp_rpm(initial.rotor_speed_rpm);
   set_mass_properties(nominal_);
   read_state();
   state_.specific_force_B_mps2 = state_.R_WB.transpose() * core::Vec3(0.0, 0.0, config_.vehicle.gravity_mps2);
@@ -186,7 +186,7 @@ void BulletPlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleCondition& 
   if (condition.rotor_failures) {
     mean_rpm = failed_rotors_lag(rotor_cmd_rpm, condition);
   } else {
-    const core::Vec4 cmd_rpm = clamp_speed_rpm(config_.rotor, rotor_cmd_rpm);
+    const core::Vec4 cmd_rpm = config_.rotor.clamp_rpm(rotor_cmd_rpm);
     const core::Vec4 lag_rpm = state_.rotor_speed_rpm - cmd_rpm;
     mean_rpm = cmd_rpm + lag_mean_ * lag_rpm;                 // eq 2, mean over the step
     state_.rotor_speed_rpm = cmd_rpm + lag_decay_ * lag_rpm;  // eq 2, end of the step

@@ -303,7 +303,7 @@ Start start_of(const FlightModel& model) {
     start.state.rotor_speed_rpm.setConstant(model.rotor.min_speed_rpm);
   } else {
     start.state.rotor_speed_rpm.setConstant(
-        hover_speed_rpm(model.rotor, model.vehicle.mass_kg, model.vehicle.gravity_mps2));
+        model.rotor.hover_speed_rpm(model.vehicle.mass_kg, model.vehicle.gravity_mps2));
     hold_thrust_N = model.vehicle.mass_kg * model.vehicle.gravity_mps2;
   }
   start.command = core::AttitudeCommand::from_euler(core::Vec3(0.0, 0.0, model.initial.yaw_rad), hold_thrust_N);

@@ -54,7 +54,7 @@ ReferencePlant::ReferencePlant(const PlantConfig& config, const PlantInitialStat
   segment3(body_, kVel) = initial.vel_W_mps;
   body_[kQuat] = std::cos(0.5 * initial.yaw_rad);
   body_[kQuat + 3] = std::sin(0.5 * initial.yaw_rad);
-  rotor_speed_rpm_ = initial.rotor_speed_rpm.cwiseMax(config_.rotor.min_speed_rpm).cwiseMin(config_.rotor.max_speed_rpm);
+  rotor_speed_rpm_ = config_.rotor.clamp_rpm(initial.rotor_speed_rpm);
   set_mass(VehicleCondition{});
   read_state();
   state_.specific_force_B_mps2 = state_.R_WB.row(2).transpose() * config_.vehicle.gravity_mps2;
@@ -118,7 +118,7 @@ void ReferencePlant::step(const core::Vec4& rotor_cmd_rpm, const VehicleConditio
 
   const double h = config_.dt_s;
   const core::RotorCurve& curve = config_.rotor;
-  core::Vec4 cmd_rpm = rotor_cmd_rpm.cwiseMax(curve.min_speed_rpm).cwiseMin(curve.max_speed_rpm);
+  core::Vec4 cmd_rpm = curve.clamp_rpm(rotor_cmd_rpm);
   // Each rotor's lag (a slow rotor has its own tau).
   const RotorLag* lag = &nominal_lag_;
   RotorLag failed_lag;

@@ -50,7 +50,7 @@ plant::FlightModel hover_model(plant::PlantKind kind, double duration_s) {
 std::vector<core::AttitudeMeasurement> measurements(plant::PlantKind kind, const FaultSpec* fault) {
   plant::FlightModel model = hover_model(kind, 1.0);
   if (fault) install(*fault, model);
-  const double omega0 = plant::hover_speed_rpm(model.rotor, model.vehicle.mass_kg, model.vehicle.gravity_mps2);
+  const double omega0 = model.rotor.hover_speed_rpm(model.vehicle.mass_kg, model.vehicle.gravity_mps2);
   IdlePosition position;
   MeasurementRecorder attitude(core::Vec4(omega0 + 5.0, omega0, omega0 - 5.0, omega0 + 2.0));
   const plant::FlightResult r = plant::fly(model, position, attitude);

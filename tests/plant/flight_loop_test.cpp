@@ -84,7 +84,7 @@ FlightModel hover_config(double duration_s) {
 }
 
 core::Vec4 trim_rpm(const FlightModel& c) {
-  return core::Vec4::Constant(hover_speed_rpm(c.rotor, c.vehicle.mass_kg, c.vehicle.gravity_mps2));
+  return core::Vec4::Constant(c.rotor.hover_speed_rpm(c.vehicle.mass_kg, c.vehicle.gravity_mps2));
 }
 
 /// The send time the vehicle should hold at attitude call n: the newest packet with

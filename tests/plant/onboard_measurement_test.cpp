@@ -68,7 +68,7 @@ TEST(OnboardMeasurement, TelemetryFollowsTheRotorsBehindItsOwnLagInBothPlants) {
   for (PlantKind kind : {PlantKind::bullet, PlantKind::reference}) {
     SCOPED_TRACE(std::string(to_string(kind)));
     const FlightModel model = hover_model(kind, 0.1);
-    const double omega0 = hover_speed_rpm(model.rotor, model.vehicle.mass_kg, model.vehicle.gravity_mps2);
+    const double omega0 = model.rotor.hover_speed_rpm(model.vehicle.mass_kg, model.vehicle.gravity_mps2);
     const double c = omega0 + 200.0, tau = model.rates.rotor_time_constant_s,
                  tau_t = model.sensors.rotor_telemetry_time_constant_s;
     IdlePosition position;
@@ -103,7 +103,7 @@ TEST(OnboardMeasurement, ImuPerturbationsReachTheGyroAndTheEulerRatesFollowIt) {
     FlightModel model = hover_model(kind, 0.05);
     const core::Vec3 bias(0.01, -0.02, 0.03);
     model.sensor_faults.push_back([bias] { return std::make_unique<GyroBias>(bias); });
-    const double omega0 = hover_speed_rpm(model.rotor, model.vehicle.mass_kg, model.vehicle.gravity_mps2);
+    const double omega0 = model.rotor.hover_speed_rpm(model.vehicle.mass_kg, model.vehicle.gravity_mps2);
     IdlePosition position;
     MeasurementRecorder attitude(core::Vec4::Constant(omega0));
     ASSERT_EQ(fly(model, position, attitude).outcome, FlightOutcome::completed);

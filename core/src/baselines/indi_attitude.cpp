@@ -36,8 +36,8 @@ Eigen::Matrix4d IndiAttitude::effectiveness(const Vec4& u) const noexcept {
   Vec4 df, dm;
   for (int i = 0; i < 4; ++i) {
     const double w = std::max(u[i], rotor_.min_speed_rpm);
-    df[i] = rotor_.thrust_exponent * rotor_.thrust_coeff * std::pow(w, rotor_.thrust_exponent - 1.0);
-    dm[i] = rotor_.torque_exponent * rotor_.torque_coeff * std::pow(w, rotor_.torque_exponent - 1.0);
+    df[i] = rotor_.thrust_slope_N_per_rpm(w);
+    dm[i] = rotor_.torque_slope_Nm_per_rpm(w);
   }
   const double lx = arm_m_ / inertia_kgm2_.x(), ly = arm_m_ / inertia_kgm2_.y(), iz = 1.0 / inertia_kgm2_.z();
   Eigen::Matrix4d g;
@@ -83,7 +83,7 @@ bool IndiAttitude::update(const IndiInput& in, double dt_s, IndiOutput& out) noe
   for (int i = 0; i < 4; ++i) thrust_f_N += rotor_.thrust_N(std::max(u_f[i], 0.0));
   Vec4 demand;
   demand << nu - accel_f, in.thrust_N - thrust_f_N;
-  const Vec4 u_c = (u_f + g_inv * demand).cwiseMax(rotor_.min_speed_rpm).cwiseMin(rotor_.max_speed_rpm);
+  const Vec4 u_c = rotor_.clamp_rpm(u_f + g_inv * demand);
   if (!u_c.allFinite()) return false;
 
   gyro_filter_ = gyro_filter;

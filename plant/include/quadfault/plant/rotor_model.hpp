@@ -61,14 +61,6 @@ class RotorModel {
   core::FixedPowerPair powers_;  ///< (Omega^eF, Omega^eM) from one split of Omega
 };
 
-/// The command clamped to the rotor's speed limits [min_speed_rpm, max_speed_rpm] (section 5.1).
-[[nodiscard]] core::Vec4 clamp_speed_rpm(const core::RotorCurve& curve,
-                                         const core::Vec4& speed_rpm) noexcept;
-
-/// Hover trim: the speed at which four rotors carry mass_kg, (m g / 4 / kF)^(1/eF) (eq 34).
-[[nodiscard]] double hover_speed_rpm(const core::RotorCurve& curve, double mass_kg,
-                                     double gravity_mps2) noexcept;
-
 inline constexpr double kRpmToRadps = 0.10471975511965977;  ///< 2 pi / 60
 
 /// An angle brought back into [-pi, pi] after a step of less than a turn (cheaper than std::remainder).
