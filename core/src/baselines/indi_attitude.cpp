@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "quadfault/core/attitude_kinematics.hpp"
 #include "quadfault/core/validation.hpp"
 
 namespace quadfault::core::baselines {
@@ -35,8 +36,8 @@ Eigen::Matrix4d IndiAttitude::effectiveness(const Vec4& u) const noexcept {
   Vec4 df, dm;
   for (int i = 0; i < 4; ++i) {
     const double w = std::max(u[i], rotor_.min_speed_rpm);
-    df[i] = rotor_.thrust_exponent * rotor_.thrust_coeff * std::pow(w, rotor_.thrust_exponent - 1.0);
-    dm[i] = rotor_.torque_exponent * rotor_.torque_coeff * std::pow(w, rotor_.torque_exponent - 1.0);
+    df[i] = rotor_.thrust_slope_N_per_rpm(w);
+    dm[i] = rotor_.torque_slope_Nm_per_rpm(w);
   }
   const double lx = arm_m_ / inertia_kgm2_.x(), ly = arm_m_ / inertia_kgm2_.y(), iz = 1.0 / inertia_kgm2_.z();
   Eigen::Matrix4d g;
@@ -49,8 +50,8 @@ Eigen::Matrix4d IndiAttitude::effectiveness(const Vec4& u) const noexcept {
 }
 
 bool IndiAttitude::update(const IndiInput& in, double dt_s, IndiOutput& out) noexcept {
-  if (!(dt_s > 0.0) || !std::isfinite(dt_s) || !in.q_WB.coeffs().allFinite() || !in.q_d_WB.coeffs().allFinite() ||
-      !(in.q_WB.squaredNorm() > 0.0) || !(in.q_d_WB.squaredNorm() > 0.0) || !in.gyro_B_radps.allFinite() ||
+  if (!(dt_s > 0.0) || !std::isfinite(dt_s) || !finite_nonzero(in.q_WB) || !finite_nonzero(in.q_d_WB) ||
+      !in.gyro_B_radps.allFinite() ||
       !in.rotor_speed_rpm.allFinite() || !std::isfinite(in.thrust_N) || !in.omega_ff_B_radps.allFinite() ||
       !in.omega_dot_ff_B_radps2.allFinite())
     return false;
@@ -67,8 +68,7 @@ bool IndiAttitude::update(const IndiInput& in, double dt_s, IndiOutput& out) noe
   const Vec3 accel_f = (gyro_f - gyro_prev) / dt_s;
 
   // (19): angular acceleration demand.
-  Eigen::Quaterniond q_e = in.q_WB.normalized().conjugate() * in.q_d_WB.normalized();
-  if (q_e.w() < 0.0) q_e.coeffs() = -q_e.coeffs();  // the short way round
+  const Eigen::Quaterniond q_e = short_way(in.q_WB.normalized().conjugate() * in.q_d_WB.normalized());
   const Vec3 e_q = 2.0 * q_e.vec();
   const Vec3 nu = g_.att_p_per_s2.cwiseProduct(e_q) -
                   g_.rate_d_per_s.cwiseProduct(in.gyro_B_radps - in.omega_ff_B_radps) + in.omega_dot_ff_B_radps2;
@@ -83,7 +83,7 @@ bool IndiAttitude::update(const IndiInput& in, double dt_s, IndiOutput& out) noe
   for (int i = 0; i < 4; ++i) thrust_f_N += rotor_.thrust_N(std::max(u_f[i], 0.0));
   Vec4 demand;
   demand << nu - accel_f, in.thrust_N - thrust_f_N;
-  const Vec4 u_c = (u_f + g_inv * demand).cwiseMax(rotor_.min_speed_rpm).cwiseMin(rotor_.max_speed_rpm);
+  const Vec4 u_c = rotor_.clamp_rpm(u_f + g_inv * demand);
   if (!u_c.allFinite()) return false;
 
   gyro_filter_ = gyro_filter;
