@@ -48,6 +48,7 @@ foreach(i RANGE 0 ${fault_list_last} 2)
     "static_assert(FaultFields<${params}>, \"${params} needs template <class V> void visit(V& v)\");\n"
     "static_assert(FaultValidation<${params}>, \"${params} needs void validate(double duration_s) const\");\n"
     "static_assert(FaultPerturbation<${params}>, \"${params}::Perturbation must be constructible from const ${params}& and derive from one plant interface (plant/perturbation.hpp)\");\n"
+    "static_assert(FaultStream<${params}>, \"${params} perturbs a sensor: it needs static constexpr SensorStream kStream (sensor_stream.hpp)\");\n"
     "static_assert(${params}::kType == \"${yaml_name}\", \"faults/CMakeLists.txt names ${params} ${yaml_name}\");\n")
   list(APPEND fault_type_names ${params})
 endforeach()

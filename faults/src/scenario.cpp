@@ -142,8 +142,6 @@ std::vector<ActingLoop> acting_loops(const plant::LoopRates& rates) {
   } else if constexpr (std::is_base_of_v<plant::LinkPerturbation, Perturbation>) {
     return {{"radio packet", "position_hz", rates.position_hz}};
   } else {
-    static_assert(requires { Params::kStream; },
-                  "a sensor fault's parameters state the stream they perturb: static constexpr SensorStream kStream");
     std::vector<ActingLoop> loops;
     if (perturbs_mocap(Params::kStream)) loops.push_back({"motion-capture sample", "mocap_hz", rates.mocap_hz});
     if (perturbs_onboard(Params::kStream)) loops.push_back({"attitude step", "attitude_hz", rates.attitude_hz});

@@ -14,6 +14,7 @@
 #include <concepts>
 #include <string_view>
 
+#include "quadfault/faults/sensor_stream.hpp"
 #include "quadfault/plant/perturbation.hpp"
 
 namespace quadfault::faults {
@@ -48,5 +49,11 @@ template <class T>
 concept FaultPerturbation = requires { typename T::Perturbation; } &&
                             PlantPerturbation<typename T::Perturbation> &&
                             std::constructible_from<typename T::Perturbation, const T&>;
+
+/// A sensor fault states the stream it perturbs (sensor_stream.hpp): its window is checked against
+/// that stream's ticks.
+template <class T>
+concept FaultStream = !std::derived_from<typename T::Perturbation, plant::SensorPerturbation> ||
+                      requires { { T::kStream } -> std::convertible_to<SensorStream>; };
 
 }  // namespace quadfault::faults
