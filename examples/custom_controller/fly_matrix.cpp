@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
     const qm::RunCounts counts = qm::run_cells(spec, cells, options);
     const qm::AggregateSummary summary =
         qm::write_outputs(spec, cells, qm::read_cell_results(spec, cells, options.out_dir), options.out_dir);
-    std::printf("%s\n", summary.summary_markdown.c_str());
+    if (summary.summary_rows > 0) std::printf("%s\n", summary.summary_markdown.c_str());
     for (const qm::GateResult& gate : summary.gates)
       std::printf("gate %-28s %s\n", gate.name.c_str(), gate.holds ? "holds" : "FAILS");
     std::printf("%zu cells, %zu flown; report: %s/index.md\n", counts.total, counts.flown, argv[2]);

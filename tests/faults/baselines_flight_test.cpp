@@ -50,7 +50,7 @@ TEST(BaselineFlight, HoverTrimIsExactInBothPlants) {
   // the baselines in tests/core/baseline_laws_test.cpp, for dob and bs in tests/core/), the
   // allocation turns m g / 4 into the hover speed through the inverse of eq 34, so the vehicle
   // must stay put. Measured: |dpos| = 0 and the rotor speeds exactly the hover speed, for each of
-  // the six laws in both plants.
+  // the registered laws in both plants (dob, bs, bs-hi, pid, se3, indi at this writing).
   const double hover_rpm = core::RotorCurve{}.speed_for_thrust_rpm(0.25 * 0.547 * 9.81);
   for (const plant::PlantKind kind : {plant::PlantKind::bullet, plant::PlantKind::reference})
     for (const std::string& name : core::controller_names()) {

@@ -60,10 +60,17 @@ std::vector<CellResult> fly(const MatrixSpec& spec, const std::vector<Cell>& cel
 
 // The CI matrices compare every law (.ci/run flies them and gates on them): a registered law that
 // one of them leaves out would be missing from every table, ranking and gate without a word. A new
-// law goes into their controllers: lines, and then into the README tables these tests compare.
+// law goes into their controllers: lines, and then into the README tables these tests compare. The
+// matrices are the ones .ci/run names ("matrix run reports/matrices/NAME.yaml"), so a new CI
+// matrix is held to it too.
 TEST(ReadmeTables, TheCiMatricesFlyEveryRegisteredLaw) {
-  for (const char* file : {"paper.yaml", "baselines.yaml", "robustness.yaml", "tracking.yaml", "failures.yaml",
-                           "failures-bullet.yaml"}) {
+  const std::string ci = read_text(fs::path(QUADFAULT_SOURCE_DIR) / ".ci" / "run");
+  std::vector<std::string> files;
+  const std::regex run_line(R"(matrix run reports/matrices/([a-z0-9_-]+\.yaml))");
+  for (auto it = std::sregex_iterator(ci.begin(), ci.end(), run_line); it != std::sregex_iterator(); ++it)
+    files.push_back((*it)[1]);
+  EXPECT_GE(files.size(), 6u) << ".ci/run names fewer matrices than the six it flew when this test was written";
+  for (const std::string& file : files) {
     const MatrixSpec spec = matrix_file(file);
     std::set<std::string> flown;
     for (const ControllerVariant& c : spec.controllers) flown.insert(c.base);

@@ -54,6 +54,12 @@ TEST(BreakingPoints, ACellThatCannotBeJudgedNeitherHoldsNorBreaksTheBand) {
   EXPECT_EQ(bp[2].severities, 2);
   EXPECT_EQ(bp[3].value, 0.2);
   EXPECT_EQ(bp[3].why, "crashed");
+  // As breaking_points.md gives them: the severity, said to be the first judged when a cell before
+  // could not be, and the undecided counts (L10: "0.001 | not_applicable" read as a break).
+  EXPECT_EQ(breaking_point_text(bp[0]), "0.3 (1 of 3 cells could not be judged)");
+  EXPECT_EQ(breaking_point_text(bp[1]), "undecided (no cell could be judged)");
+  EXPECT_EQ(breaking_point_text(bp[2]), "none where judged (1 of 2 cells could not be judged)");
+  EXPECT_EQ(breaking_point_text(bp[3]), "0.2");
 }
 
 }  // namespace

@@ -248,15 +248,6 @@ std::string paper_report(const MatrixSpec& spec, const std::vector<CellResult>& 
          (report.plots_drawn ? std::string() : " (no plots: " + report.plot_note + ")") + "\n";
 }
 
-/// The breaking point's cell: the severity, "none (held the band)", or, when some cells could not
-/// be judged, how many.
-std::string breaking_point_text(const BreakingPoint& bp) {
-  if (bp.value) return faults::number_text(*bp.value);
-  if (bp.undecided == 0) return "none (held the band)";
-  if (bp.undecided == bp.severities) return "undecided (no cell could be judged)";
-  return fmt::format("none where judged ({} of {} cells could not be)", bp.undecided, bp.severities);
-}
-
 std::string gates_markdown(const std::vector<GateResult>& gates) {
   reports::Table t;
   t.header = {"Gate", "Holds", "Checked", "What", "Failures"};

@@ -31,6 +31,14 @@ BandVerdict band_verdict(const CellResult& r, double band_pct) {
 
 }  // namespace
 
+std::string breaking_point_text(const BreakingPoint& bp) {
+  const std::string judged = fmt::format("{} of {} cells could not be judged", bp.undecided, bp.severities);
+  if (bp.value) return faults::number_text(*bp.value) + (bp.undecided == 0 ? "" : " (" + judged + ")");
+  if (bp.undecided == 0) return "none (held the band)";
+  if (bp.undecided == bp.severities) return "undecided (no cell could be judged)";
+  return "none where judged (" + judged + ")";
+}
+
 std::vector<RobustnessCurve> robustness_curves(const MatrixSpec& spec, const std::vector<CellResult>& results) {
   std::vector<RobustnessCurve> curves;
   for (const faults::Scenario& scenario : spec.scenarios) {

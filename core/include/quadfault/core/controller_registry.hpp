@@ -83,8 +83,9 @@ class StaticRegistrationErrors {
   [[nodiscard]] const std::string& first() const noexcept;
 };
 
-/// A registration at namespace scope (static initialisation); a duplicate name terminates the
-/// program at start-up with the RegistrationError's message (in a plugin, the loader reports it).
+/// A registration at namespace scope (static initialisation); a duplicate name, or one that breaks
+/// the name rules (names.hpp), terminates the program at start-up with the RegistrationError's
+/// message (in a plugin, the loader reports it).
 struct ControllerRegistration {
   template <class Gains, class Factory>
   ControllerRegistration(ControllerInfo info, Gains defaults, Factory factory) {

@@ -81,8 +81,8 @@ inline constexpr std::array kTrackingColumns{QUADFAULT_TRACKING_METRICS(QUADFAUL
 /// The column of key, or nullptr.
 [[nodiscard]] const TrackingColumn* tracking_column(std::string_view key) noexcept;
 
-/// One line for a terminal: "RMSE 3D 0.0412 m (x 0.03, y 0.02, z 0.01), max path error 0.09 m, 97.1 % in
-/// the 0.1 m tube, ok".
+/// One line for a terminal: "RMSE 3D 0.0412 m (x 0.0300, y 0.0200, z 0.0100), max path error 0.0900 m,
+/// time in the 0.1 m tube 97.1 %, vibration 0.0008 m, ok"; a metric without a value is its status word.
 [[nodiscard]] std::string tracking_summary_line(const TrackingMetrics& m, const faults::TrackingSpec& spec);
 
 }  // namespace quadfault::reports

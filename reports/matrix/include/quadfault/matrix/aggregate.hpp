@@ -18,8 +18,9 @@ namespace quadfault::matrix {
 struct AggregateSummary {
   std::vector<GateResult> gates;
   bool all_gates_hold = true;
-  std::string summary_markdown;  ///< the paper-style summary table (also in OUT/summary.md)
-  std::size_t summary_rows = 0;  ///< its rows: 0 when the matrix has no paper study
+  std::string summary_markdown;  ///< the paper-style summary table (OUT/summary.md holds it, or a sentence
+                                 ///< when it has no rows)
+  std::size_t summary_rows = 0;  ///< its rows: 0 when the matrix has no paper study (print nothing then)
 };
 
 /// Throws OutputUnusable (output_lock.hpp) naming the path and why, when write_outputs could not

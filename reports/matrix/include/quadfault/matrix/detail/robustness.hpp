@@ -28,6 +28,11 @@ struct RobustnessCurve {
   std::vector<BreakingPoint> breaking_points;  ///< one per controller, in matrix order
 };
 
+/// The breaking point as breaking_points.md|csv give it: the severity, "none (held the band)", or,
+/// when cells of the curve could not be judged, how many ("0.3 (1 of 3 cells could not be judged)",
+/// "none where judged (...)", "undecided (no cell could be judged)").
+[[nodiscard]] std::string breaking_point_text(const BreakingPoint& bp);
+
 /// One curve per (scenario, swept parameter), in matrix order.
 [[nodiscard]] std::vector<RobustnessCurve> robustness_curves(const MatrixSpec& spec, const std::vector<CellResult>& results);
 
