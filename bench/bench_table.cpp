@@ -69,6 +69,7 @@ struct Collected {
   std::map<std::string, Measured> benchmarks;
   std::vector<std::string> order;  ///< run names in file order
   std::vector<json> contexts;
+  std::map<std::string, std::string> file_of;  ///< the input file each run name came from
 };
 
 /// The context fields context_text reads, checked: of the wrong type they are an error naming them.
@@ -84,12 +85,16 @@ void check_context(const json& ctx) {
 }
 
 /// One entry of the file into out (its medians, or its repetitions into iterations).
-void collect_entry(const json& run, Collected& out, std::map<std::string, std::vector<std::map<std::string, double>>>& iterations,
+void collect_entry(const std::string& path, const json& run, Collected& out,
+                   std::map<std::string, std::vector<std::map<std::string, double>>>& iterations,
                    std::map<std::string, json>& medians, std::map<std::string, json>& cvs) {
   if (!run.is_object()) throw BadInput("is not an object");
   if (field_or(run, "error_occurred", &json::is_boolean, "true or false", false)) return;
   const std::string name = run.contains("run_name") ? field(run, "run_name", &json::is_string, "a string").get<std::string>()
                                                     : field(run, "name", &json::is_string, "a string").get<std::string>();
+  // One name in two input files would take the later file's values for both, without a word.
+  if (const std::string& first = out.file_of.try_emplace(name, path).first->second; first != path)
+    throw BadInput("benchmark '" + name + "' is also in " + first + ": the input files must not share a name");
   if (std::find(out.order.begin(), out.order.end(), name) == out.order.end()) out.order.push_back(name);
   Measured& m = out.benchmarks[name];
   m.threads = field_or(run, "threads", &json::is_number_integer, "an integer", 1L);
@@ -120,7 +125,7 @@ void collect(const std::string& path, Collected& out) {
   std::map<std::string, json> medians, cvs;
   for (std::size_t index = 0; index < benchmarks.size(); ++index) {
     try {
-      collect_entry(benchmarks[index], out, iterations, medians, cvs);
+      collect_entry(path, benchmarks[index], out, iterations, medians, cvs);
     } catch (const std::exception& e) {
       throw BadInput(path + ": benchmarks[" + std::to_string(index) + "]: " + e.what());
     }

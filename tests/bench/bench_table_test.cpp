@@ -123,6 +123,20 @@ TEST_F(BenchTable, OutThatIsASymlinkIsRefused) {
   EXPECT_EQ(read(dir_ / "mine.md"), "mine");
 }
 
+// A name in two input files took the later file's values for both, silently; refused as bench_compare
+// refuses it, naming the first file.
+TEST_F(BenchTable, ANameInTwoInputFilesIsRefused) {
+  for (const char* file : {"a.json", "b.json"})
+    std::ofstream(dir_ / file) << R"({"benchmarks": [)" + entry("BM_A", R"("real_time": 1, "cpu_time": 1)") + "]}";
+  const Result r = run_table("--targets " + quoted(kTargets) + " --out " + quoted(dir_ / "bench.md") + " " +
+                             quoted(dir_ / "a.json") + " " + quoted(dir_ / "b.json"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("b.json: benchmarks[0]: benchmark 'BM_A' is also in " + (dir_ / "a.json").string()),
+            std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir_ / "bench.md"));
+}
+
 // A good run: its row in the table of medians, with a '|' in the name escaped (it split the row).
 TEST_F(BenchTable, GoodRunIsWritten) {
   std::ofstream(dir_ / "in.json") << R"({"benchmarks": [)" + entry("BM_A|x", R"("real_time": 2, "cpu_time": 1.5)") + "]}";
