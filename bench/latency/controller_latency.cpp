@@ -40,7 +40,6 @@
 #include <nlohmann/json.hpp>
 
 #include "quadfault/core/controller_registry.hpp"
-#include "quadfault/faults/scenario_error.hpp"
 #include "tool_io.hpp"
 #ifdef QUADFAULT_BENCH_PLUGINS
 #include "quadfault/matrix/plugin_loader.hpp"
@@ -325,10 +324,7 @@ int main(int argc, char** argv) {
     // whole or not there.
     qb::write_out(json_path, doc.dump(2) + "\n");
     qb::write_out(md_path, markdown(results, timer, run, position_ticks, attitude_ticks));
-  } catch (const quadfault::faults::ScenarioError& e) {
-    std::cerr << "controller_latency: " << e.what() << "\n";
-    return qb::kExitBadInput;
-  } catch (const qb::FlightNotRecorded& e) {
+  } catch (const qb::BadInput& e) {  // a bad catalog, or one whose recording flight does not complete
     std::cerr << "controller_latency: " << e.what() << "\n";
     return qb::kExitBadInput;
   } catch (const std::exception& e) {

@@ -6,6 +6,8 @@
 
 #include "quadfault/core/controller_registry.hpp"
 #include "quadfault/faults/catalog.hpp"
+#include "quadfault/faults/scenario_error.hpp"
+#include "tool_io.hpp"
 #include "quadfault/faults/scenario_flight.hpp"
 #include "quadfault/plant/flight.hpp"
 
@@ -56,8 +58,14 @@ class RecordingAttitude final : public core::AttitudeController {
 }  // namespace
 
 std::vector<RecordedFlight> record_catalog(const std::filesystem::path& catalog_dir) {
+  std::vector<faults::Scenario> catalog;
+  try {
+    catalog = faults::load_catalog(catalog_dir);
+  } catch (const faults::ScenarioError& e) {
+    throw BadInput(e.what());
+  }
   std::vector<RecordedFlight> flights;
-  for (const faults::Scenario& scenario : faults::load_catalog(catalog_dir)) {
+  for (const faults::Scenario& scenario : catalog) {
     plant::FlightModel config = faults::make_flight_model(scenario);
     config.plant = plant::PlantKind::reference;
     core::ControllerPair dob = core::make_controller("dob", core::default_gains("dob"), config.vehicle);
@@ -66,7 +74,7 @@ std::vector<RecordedFlight> record_catalog(const std::filesystem::path& catalog_
     RecordingAttitude attitude(*dob.attitude, flight);
     const plant::FlightResult result = plant::fly(config, position, attitude);
     if (result.outcome != plant::FlightOutcome::completed)
-      throw FlightNotRecorded(scenario.source_file + ": scenario " + scenario.name + ": its recording flight (dob on the "
+      throw BadInput(scenario.source_file + ": scenario " + scenario.name + ": its recording flight (dob on the "
                               "reference plant) did not complete: " + result.message +
                               "; the inputs replayed are those of flights that complete (faults/catalog's do)");
   }

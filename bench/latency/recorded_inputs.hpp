@@ -3,7 +3,6 @@
 // that every timed step sees the states, references and commands of a flight (not a constant input
 // the branch predictor learns).
 #include <filesystem>
-#include <stdexcept>
 #include <vector>
 
 #include "quadfault/core/controller.hpp"
@@ -32,16 +31,10 @@ struct RecordedFlight {
   std::vector<AttitudeTick> attitude;
 };
 
-/// A catalog scenario whose recording flight did not complete (a user's catalog, faults/failures):
-/// bad input, its message names the file and the scenario.
-class FlightNotRecorded : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 /// Flies every scenario of the catalog folder with the registered `dob` controller on the reference
-/// plant and records what its steps read. Throws faults::ScenarioError for a bad catalog and
-/// FlightNotRecorded for a flight that does not complete.
+/// plant and records what its steps read. Throws BadInput (tool_io.hpp) for a bad catalog (the
+/// ScenarioError's message) and for a flight that does not complete (a user's catalog,
+/// faults/failures: the message names the file and the scenario).
 [[nodiscard]] std::vector<RecordedFlight> record_catalog(const std::filesystem::path& catalog_dir);
 
 }  // namespace quadfault::bench
